@@ -1,0 +1,38 @@
+# Sumyeon: one CMake project, two builds from the presets: native (build/native: core,
+# tools, tests, the GL path and the desktop window) and WebAssembly (build/web: the core and
+# tools for node, and the playground page).
+cmake_minimum_required(VERSION 3.20)
+project(Sumyeon LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# NOTE: bit-identical results native and WASM need IEEE arithmetic as written: no fused
+# multiply-add contraction, no fast-math reassociation.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+# Tools land at the top of the build folder: build/native/water-sim, build/web/water-sim.js.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# GLM is header-only. emcc must see a folder holding only glm/, never all of /usr/include.
+find_path(SUMYEON_SYSTEM_GLM glm/glm.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+set(SUMYEON_GLM_INCLUDE ${CMAKE_BINARY_DIR}/glm-include)
+file(MAKE_DIRECTORY ${SUMYEON_GLM_INCLUDE})
+if(NOT EXISTS ${SUMYEON_GLM_INCLUDE}/glm)
+  file(CREATE_LINK ${SUMYEON_SYSTEM_GLM}/glm ${SUMYEON_GLM_INCLUDE}/glm SYMBOLIC)
+endif()
+
+add_subdirectory(src/core)
+add_subdirectory(src/tools)
+
+if(EMSCRIPTEN)
+  add_subdirectory(web)
+else()
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+set(  core_tests_TESTS)

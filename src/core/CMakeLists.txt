@@ -1,0 +1,15 @@
+# The headless core: C++17 and GLM only. No GL, GLFW or emscripten header may appear here.
+add_library(sumyeon_core STATIC
+  bodies.cpp
+  fish_mesh.cpp
+  height_field.cpp
+  params.cpp
+  scene.cpp
+  sphere_contact.cpp
+  water_backend.cpp)
+target_include_directories(sumyeon_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(sumyeon_core SYSTEM PUBLIC ${SUMYEON_GLM_INCLUDE})
+target_compile_options(sumyeon_core PUBLIC -O3)
+if(EMSCRIPTEN)
+  target_compile_options(sumyeon_core PUBLIC -msimd128)
+endif()

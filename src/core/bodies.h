@@ -1,0 +1,104 @@
+// Bodies that meet the water: cannon shells, the jumping fish and dropped spheres. Each
+// carries bounding spheres (paper section IV); advance() moves them one fixed step and says,
+// by Table 1, which spheres reshape the field: captures (step 1) and imprints (steps 3-6).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/params.h"
+#include "core/sphere_contact.h"
+
+namespace sumyeon {
+
+constexpr float kGravity = 9.81f;        // m/s^2
+constexpr float kWaterDensity = 1000.0f; // kg/m^3
+constexpr float kDragCoefficient = 0.47f;// a sphere's Cd
+constexpr float kFishMass = 4.0f;        // kg (a 1 m fish)
+
+enum class BodyKind { Shell, Fish, Sphere };
+
+// Centre in the body frame (+x forward along the velocity, +y up), radius in metres.
+struct BoundingSphere {
+  glm::vec3 offset;
+  float radius;
+};
+
+struct Impact {
+  float x, z;
+  int step;
+};
+
+struct Body {
+  int id = 0;
+  BodyKind kind = BodyKind::Shell;
+  glm::vec3 position{0.0f};  // metres, world (y up, 0 = rest level)
+  glm::vec3 velocity{0.0f};  // m/s
+  float mass = 1.0f;         // kg
+  float heading = 0.0f;      // radians, from +z toward +x (fish orientation)
+  float pitch = 0.0f;        // radians above the horizon, along the velocity
+  std::vector<BoundingSphere> spheres;
+  float spawnY = 0.0f;       // the fish's start depth: it is gone when it sinks back there
+  float accelFactor = 0.0f;  // paper: AF, set at each first contact (Table 1, step 5)
+  bool touching = false;     // a sphere crosses the water this step
+  int contacts = 0;          // how many times Table 1 step 1 ran for this body
+  std::optional<Impact> firstImpact;
+  bool alive = true;
+
+  glm::mat3 orientation() const;             // body frame -> world
+  glm::vec3 sphereCentre(size_t i) const;    // world centre of sphere i
+  float extent() const;                      // farthest sphere surface from the origin
+};
+
+// What one fixed step does to the water.
+struct StepPlan {
+  std::vector<CaptureDisk> captures;
+  std::vector<Imprint> imprints;
+};
+
+struct ShotSpec {
+  float elevationDeg, azimuthDeg, force, radius, density;
+};
+struct FishSpec {
+  float x, z, headingDeg, speed, angleDeg;
+};
+struct SphereDropSpec {
+  float x, z, radius, height, density;
+};
+
+// The cannon stands on the wall at the south edge (z = -L/2), centred in x, its pivot
+// kCannonHeight above the water; azimuth 0 fires along +z, across the square.
+constexpr float kCannonHeight = 1.5f;
+constexpr float kBarrelLength = 1.0f;
+glm::vec3 cannonPivot(float size);
+glm::vec3 shotDirection(float elevationDeg, float azimuthDeg);
+
+Body makeShell(const ShotSpec& shot, float size);
+Body makeFish(const FishSpec& fish);
+Body makeSphereDrop(const SphereDropSpec& drop);
+
+ShotSpec shotFrom(const Params& params);
+FishSpec fishFrom(const Params& params, float x, float z, float headingDeg);
+
+// The shot's flight until its sphere first touches the rest level, by the same integrator
+// the body uses: the points (every step) and the landing point.
+struct Trajectory {
+  std::vector<glm::vec3> points;
+  std::optional<glm::vec3> landing;
+};
+Trajectory predictShot(const ShotSpec& shot, float size, double dt);
+
+// How AF is chosen at contact (Table 1, step 5).
+float contactAccelFactor(const Params& params, const Body& body);
+
+// Moves one body by dt (sub-stepped so no sphere jumps the surface) and appends what it
+// does to the water. `step` is the index of the step, for the impact record.
+void advanceBody(Body& body, double dt, const Params& params, float spacing, int step,
+                 StepPlan& plan);
+
+// Keeps at most kMaxImprints, evenly spread, in the order given.
+void limitImprints(std::vector<Imprint>& imprints);
+
+}  // namespace sumyeon

@@ -1,0 +1,114 @@
+// Equations (1) and (2) of the paper, written so the compiler vectorises the interior rows.
+#include "core/height_field.h"
+
+#include <algorithm>
+
+namespace sumyeon {
+namespace {
+
+// NOTE: the sums are written in one fixed order everywhere (here, convolveAt, the shader) so
+// that every build rounds the same way; -ffp-contract=off keeps them from fusing.
+inline float sum8(const float* up, const float* mid, const float* dn, int l, int x, int r) {
+  return 0.25f * (((up[l] + up[x]) + up[r]) + (mid[l] + mid[r]) + ((dn[l] + dn[x]) + dn[r]));
+}
+inline float sum4(const float* up, const float* mid, const float* dn, int l, int x, int r) {
+  return 0.5f * ((up[x] + dn[x]) + (mid[l] + mid[r]));
+}
+
+template <Kernel K>
+inline float temp(const float* up, const float* mid, const float* dn, int l, int x, int r) {
+  return K == Kernel::Eight ? sum8(up, mid, dn, l, x, r) : sum4(up, mid, dn, l, x, r);
+}
+
+// One output row: out[x] = (temp(x) - prev[x]) * rowFactor * colFactor[x]    (2)
+template <Kernel K>
+void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
+             int n, float rowFactor, const float* colFactor) {
+  out[0] = (temp<K>(up, mid, dn, 0, 0, 1) - prev[0]) * (rowFactor * colFactor[0]);
+  for (int x = 1; x < n - 1; ++x)
+    out[x] = (temp<K>(up, mid, dn, x - 1, x, x + 1) - prev[x]) * (rowFactor * colFactor[x]);
+  int e = n - 1;
+  out[e] = (temp<K>(up, mid, dn, e - 1, e, e) - prev[e]) * (rowFactor * colFactor[e]);
+}
+
+template <Kernel K>
+void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
+             const float* profile) {
+  for (int y = 0; y < n; ++y) {
+    const float* up = cur + static_cast<size_t>(std::max(y - 1, 0)) * n;
+    const float* mid = cur + static_cast<size_t>(y) * n;
+    const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
+    size_t row = static_cast<size_t>(y) * n;
+    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping * profile[y], profile);
+  }
+}
+
+}  // namespace
+
+StepOptions stepOptionsFrom(const Params& p) {
+  return StepOptions{p.kernel(), p.damping(), p.boundary(), p.sponge()};
+}
+
+std::vector<float> spongeProfile(int n, const StepOptions& o) {
+  std::vector<float> profile(static_cast<size_t>(n), 1.0f);
+  if (o.boundary != Boundary::Absorb) return profile;
+  int w = std::min(o.sponge, n / 2);
+  for (int d = 0; d < w; ++d) {
+    float u = static_cast<float>(w - d) / static_cast<float>(w);
+    float s = 1.0f - kSpongeStrength * (u * u);
+    profile[static_cast<size_t>(d)] = s;
+    profile[static_cast<size_t>(n - 1 - d)] = s;
+  }
+  return profile;
+}
+
+HeightField::HeightField(int n, float size)
+    : n_(n), size_(size),
+      prev_(static_cast<size_t>(n) * n, 0.0f),
+      cur_(static_cast<size_t>(n) * n, 0.0f),
+      next_(static_cast<size_t>(n) * n, 0.0f) {}
+
+void HeightField::step(const StepOptions& o) {
+  bool same = profileValid_ && o.boundary == profileFor_.boundary && o.sponge == profileFor_.sponge;
+  if (!same) {
+    profile_ = spongeProfile(n_, o);
+    profileFor_ = o;
+    profileValid_ = true;
+  }
+  if (o.kernel == Kernel::Eight)
+    stepAll<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data());
+  else
+    stepAll<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data());
+  // "Update the height field after all vertices are done": rotate the three buffers.
+  std::swap(prev_, cur_);
+  std::swap(cur_, next_);
+}
+
+void HeightField::clear() {
+  std::fill(prev_.begin(), prev_.end(), 0.0f);
+  std::fill(cur_.begin(), cur_.end(), 0.0f);
+}
+
+float convolveAt(const float* f, int n, int col, int row, Kernel kernel) {
+  const float* up = f + static_cast<size_t>(std::max(row - 1, 0)) * n;
+  const float* mid = f + static_cast<size_t>(row) * n;
+  const float* dn = f + static_cast<size_t>(std::min(row + 1, n - 1)) * n;
+  int l = std::max(col - 1, 0), r = std::min(col + 1, n - 1);
+  return kernel == Kernel::Eight ? sum8(up, mid, dn, l, col, r) : sum4(up, mid, dn, l, col, r);
+}
+
+double waveEnergy(const std::vector<float>& cur, const std::vector<float>& prev, int n,
+                  Kernel kernel) {
+  double e = 0.0;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      size_t i = static_cast<size_t>(y) * n + x;
+      double h = cur[i], hp = prev[i];
+      e += h * h + hp * hp - h * convolveAt(prev.data(), n, x, y, kernel);
+    }
+  return e;
+}
+
+double HeightField::energy(Kernel kernel) const { return waveEnergy(cur_, prev_, n_, kernel); }
+
+}  // namespace sumyeon

@@ -1,0 +1,69 @@
+// The paper's height field (section III.1) and its linear convolution (equations 1 and 2).
+// Two time levels h[t-1], h[t]; step() computes h[t+1] for every vertex and rotates.
+#pragma once
+
+#include <vector>
+
+#include "core/params.h"
+
+namespace sumyeon {
+
+struct StepOptions {
+  Kernel kernel = Kernel::Eight;
+  float damping = 0.99f;  // paper: Dp
+  Boundary boundary = Boundary::Absorb;
+  int sponge = 16;        // absorbing band width, cells
+};
+
+StepOptions stepOptionsFrom(const Params& params);
+
+// Per-cell multiplier of the absorbing band along one axis: 1 inside, falling toward the
+// edge as 1 - kSpongeStrength * ((w - d) / w)^2 at distance d < w cells from the border.
+// The field's factor at (x, y) is damping * profile[x] * profile[y].
+constexpr float kSpongeStrength = 0.12f;
+std::vector<float> spongeProfile(int n, const StepOptions& options);
+
+// Row-major N x N heights: index = row * N + col, row along world z, col along world x.
+// Vertex (col, row) sits at x = -L/2 + col * L/(N-1), z = -L/2 + row * L/(N-1).
+class HeightField {
+ public:
+  HeightField(int n, float size);
+
+  int n() const { return n_; }
+  float size() const { return size_; }
+  float spacing() const { return size_ / static_cast<float>(n_ - 1); }
+  float worldX(int col) const { return -0.5f * size_ + static_cast<float>(col) * spacing(); }
+  float worldZ(int row) const { return worldX(row); }
+
+  std::vector<float>& current() { return cur_; }    // h[t]
+  std::vector<float>& previous() { return prev_; }  // h[t-1]
+  const std::vector<float>& current() const { return cur_; }
+  const std::vector<float>& previous() const { return prev_; }
+  float& at(int col, int row) { return cur_[static_cast<size_t>(row) * n_ + col]; }
+  float at(int col, int row) const { return cur_[static_cast<size_t>(row) * n_ + col]; }
+
+  // Equations (1) and (2) on every vertex, then h[t-1] <- h[t], h[t] <- h[t+1].
+  void step(const StepOptions& options);
+  void clear();
+
+  // The discretised wave energy that (1)-(2) conserves when Dp = 1 (for a symmetric S):
+  //   E = sum h^2 + sum h'^2 - sum h * (S h'),  h = h[t], h' = h[t-1], S = the 3x3 filter.
+  double energy(Kernel kernel) const;
+
+ private:
+  int n_;
+  float size_;
+  std::vector<float> prev_, cur_, next_;
+  std::vector<float> profile_;  // cached sponge profile
+  StepOptions profileFor_{};
+  bool profileValid_ = false;
+};
+
+// The energy above for any pair of fields (used where the fields came from a backend).
+double waveEnergy(const std::vector<float>& cur, const std::vector<float>& prev, int n,
+                  Kernel kernel);
+
+// Equation (1) at one vertex with a clamped (mirrored-edge) border: temp(x, y).
+float convolveAt(const float* field, int n, int col, int row, Kernel kernel);
+
+}  // namespace sumyeon

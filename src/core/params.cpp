@@ -1,0 +1,157 @@
+// The parameter table and its validation (see params.h).
+#include "core/params.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace sumyeon {
+namespace {
+
+using P = ParamId;
+// name, flag, unit, default, min, max, integer, choices, help
+const std::array<ParamSpec, kParamCount> kSpecs = {{
+    {P::Grid, "grid", "grid", "vertices", 256, 8, 4096, true, nullptr,
+     "height-field vertices per side (N x N)"},
+    {P::Size, "size", "size", "m", 20, 1, 1000, false, nullptr, "side of the water square"},
+    {P::Dt, "dt", "dt", "s", 1.0 / 60.0, 1e-4, 0.1, false, nullptr, "fixed simulation step"},
+    {P::Damping, "dp", "dp", "", 0.99, 0, 1, false, nullptr,
+     "paper: Dp, wave lifetime (0 = gone next step, 1 = never dies)"},
+    {P::Kernel, "kernel", "kernel", "", 1, 0, 1, true, "4|8",
+     "3x3 filter C(i,j): 4-neighbour (1/2 on axes) or 8-neighbour (1/4 on all)"},
+    {P::Boundary, "boundary", "boundary", "", 1, 0, 1, true, "reflect|absorb",
+     "border: reflect (pool walls) or absorb (open water, sponge band)"},
+    {P::Sponge, "sponge", "sponge", "cells", 16, 1, 256, true, nullptr,
+     "width of the absorbing band"},
+    {P::AccelFactor, "af", "af", "", 0, -1, 1, false, nullptr,
+     "paper: AF, the acceleration factor of equation (3) in fixed mode"},
+    {P::AfMode, "afMode", "af-mode", "", 0, 0, 1, true, "fixed|physical",
+     "AF as given (fixed) or from mass and speed at contact (physical)"},
+    {P::AfCoeff, "afCoeff", "af-coeff", "1/(kg m/s)", 0.0005, 0, 1, false, nullptr,
+     "physical AF = afCoeff * mass * speed, clamped to [-1, 1]"},
+    {P::Elevation, "elevation", "elevation", "deg", 30, 0, 89, false, nullptr,
+     "cannon launch angle above the horizon"},
+    {P::Azimuth, "azimuth", "azimuth", "deg", 0, -80, 80, false, nullptr,
+     "cannon steering angle, from +z (across the water) toward +x"},
+    {P::Force, "force", "force", "N s", 850, 10, 5000, false, nullptr,
+     "launch impulse J; the shell leaves at v0 = J / mass"},
+    {P::Radius, "radius", "radius", "m", 0.25, 0.05, 1, false, nullptr, "shell radius"},
+    {P::Density, "density", "density", "kg/m^3", 1500, 100, 20000, false, nullptr,
+     "shell density; mass = density * 4/3 pi r^3"},
+    {P::FishSpeed, "fishSpeed", "fish-speed", "m/s", 5.5, 0.5, 15, false, nullptr,
+     "speed at which the fish leaves its start point"},
+    {P::FishAngle, "fishAngle", "fish-angle", "deg", 60, 10, 85, false, nullptr,
+     "fish leap angle above the horizon"},
+    {P::StepsPerFrame, "stepsPerFrame", "steps-per-frame", "steps", 8, 1, 64, true, nullptr,
+     "fixed-step clock: most steps taken for one displayed frame"},
+    {P::Backend, "backend", "backend", "", 0, 0, 2, true, "auto|gpu|cpu",
+     "where the convolution runs in the browser (auto picks gpu when it can)"},
+}};
+
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// Index of `label` in "a|b|c", or -1.
+int choiceIndex(const char* choices, std::string_view label) {
+  int index = 0;
+  const char* start = choices;
+  for (const char* c = choices;; ++c) {
+    if (*c == '|' || *c == '\0') {
+      if (std::string_view(start, static_cast<size_t>(c - start)) == label) return index;
+      if (*c == '\0') return -1;
+      ++index;
+      start = c + 1;
+    }
+  }
+}
+
+std::string choiceLabel(const char* choices, int index) {
+  std::string all(choices);
+  size_t pos = 0;
+  for (int i = 0; i < index; ++i) pos = all.find('|', pos) + 1;
+  return all.substr(pos, all.find('|', pos) - pos);
+}
+
+}  // namespace
+
+const ParamSpec& paramSpec(ParamId id) { return kSpecs[static_cast<int>(id)]; }
+const std::array<ParamSpec, kParamCount>& allParamSpecs() { return kSpecs; }
+
+std::optional<ParamId> findParam(std::string_view key) {
+  for (const ParamSpec& s : kSpecs)
+    if (key == s.name || key == s.flag) return s.id;
+  return std::nullopt;
+}
+
+std::string rangeText(const ParamSpec& spec) {
+  if (spec.choices) return spec.choices;
+  std::string r = "[" + formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]";
+  return spec.integer ? "an integer in " + r : r;
+}
+
+std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag) {
+  std::string who = useFlag ? std::string("--") + spec.flag : std::string(spec.name);
+  std::string what = spec.choices ? " is not one of " : " is out of range ";
+  std::string unit = spec.unit[0] && !spec.choices ? std::string(" ") + spec.unit : "";
+  return who + ": '" + std::string(valueText) + "'" + what + rangeText(spec) + unit;
+}
+
+std::string withFlagNames(const std::string& message) {
+  for (const ParamSpec& s : kSpecs) {
+    std::string prefix = std::string(s.name) + ":";
+    if (message.compare(0, prefix.size(), prefix) == 0)
+      return std::string("--") + s.flag + ":" + message.substr(prefix.size());
+  }
+  return message;
+}
+
+Params::Params() {
+  for (const ParamSpec& s : kSpecs) values_[static_cast<int>(s.id)] = s.def;
+}
+
+std::string Params::set(ParamId id, double v) {
+  const ParamSpec& s = paramSpec(id);
+  if (s.choices) {
+    // A number given for a choice names the label (kernel 4 or 8).
+    if (!std::isfinite(v) || v != std::floor(v)) return paramError(s, formatNumber(v), false);
+    return setText(id, formatNumber(v));
+  }
+  // NOTE: the negated comparison also rejects NaN.
+  if (!(v >= s.min && v <= s.max) || (s.integer && v != std::floor(v)))
+    return paramError(s, formatNumber(v), false);
+  values_[static_cast<int>(id)] = v;
+  return "";
+}
+
+std::string Params::setText(ParamId id, std::string_view text) {
+  const ParamSpec& s = paramSpec(id);
+  if (s.choices) {
+    int index = choiceIndex(s.choices, text);
+    if (index < 0) return paramError(s, text, false);
+    values_[static_cast<int>(id)] = index;
+    return "";
+  }
+  std::string owned(text);
+  char* end = nullptr;
+  double v = std::strtod(owned.c_str(), &end);
+  if (owned.empty() || end != owned.c_str() + owned.size()) return paramError(s, text, false);
+  return set(id, v);
+}
+
+std::string Params::checkConsistency() const {
+  if (sponge() * 4 > grid())
+    return "sponge: '" + formatNumber(sponge()) + "' is out of range: at most grid/4 = " +
+           formatNumber(grid() / 4) + " cells for grid " + formatNumber(grid());
+  return "";
+}
+
+std::string Params::text(ParamId id) const {
+  const ParamSpec& s = paramSpec(id);
+  if (s.choices) return choiceLabel(s.choices, choice(id));
+  return formatNumber(value(id));
+}
+
+}  // namespace sumyeon

@@ -1,0 +1,98 @@
+// The one parameter set of Sumyeon: every value any front end (CLI, panel, JS API) can set,
+// with its name, unit, default and valid range. Validation lives here and nowhere else.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace sumyeon {
+
+enum class ParamId {
+  Grid,            // vertices per side
+  Size,            // side of the square, metres
+  Dt,              // fixed step, seconds
+  Damping,         // paper: Dp
+  Kernel,          // 3x3 filter C(i,j): 4- or 8-neighbour
+  Boundary,        // reflect | absorb
+  Sponge,          // absorbing band width, cells
+  AccelFactor,     // paper: AF (fixed mode)
+  AfMode,          // fixed | physical
+  AfCoeff,         // physical AF = afCoeff * mass * speed
+  Elevation,       // cannon launch angle, degrees above the horizon
+  Azimuth,         // cannon steering angle, degrees from +z toward +x
+  Force,           // launch impulse, N s  (v0 = force / mass)
+  Radius,          // shell radius, metres
+  Density,         // shell density, kg/m^3 (mass = density * 4/3 pi r^3)
+  FishSpeed,       // fish leap speed, m/s
+  FishAngle,       // fish leap angle, degrees above the horizon
+  StepsPerFrame,   // fixed-step clock cap
+  Backend,         // auto | gpu | cpu (front ends only; the core ignores it)
+  Count
+};
+
+constexpr int kParamCount = static_cast<int>(ParamId::Count);
+
+struct ParamSpec {
+  ParamId id;
+  const char* name;     // key in the JS API and the panel (camelCase)
+  const char* flag;     // water-sim flag, without the leading "--"
+  const char* unit;     // "" for unitless values
+  double def, min, max; // for a choice parameter: index of the default, 0, count-1
+  bool integer;
+  const char* choices;  // "a|b|c" for an enumeration, nullptr for a number
+  const char* help;
+};
+
+const ParamSpec& paramSpec(ParamId id);
+const std::array<ParamSpec, kParamCount>& allParamSpecs();
+// Finds a parameter by its API name or its CLI flag.
+std::optional<ParamId> findParam(std::string_view nameOrFlag);
+// "[0, 1]" or "4|8": the valid range as the error messages print it.
+std::string rangeText(const ParamSpec& spec);
+
+enum class Kernel { Four, Eight };
+enum class Boundary { Reflect, Absorb };
+enum class AfMode { Fixed, Physical };
+enum class Backend { Auto, Gpu, Cpu };
+
+// A complete, always valid set of values. set*() leave it unchanged on error and return a
+// message that names the parameter and its range; they return "" on success.
+class Params {
+ public:
+  Params();
+
+  std::string set(ParamId id, double value);
+  std::string setText(ParamId id, std::string_view text);
+  // Checks the relations between values (e.g. the sponge must fit in the grid).
+  std::string checkConsistency() const;
+
+  double value(ParamId id) const { return values_[static_cast<int>(id)]; }
+  // The value as text: the number, or the choice's label.
+  std::string text(ParamId id) const;
+
+  int grid() const { return static_cast<int>(value(ParamId::Grid)); }
+  float size() const { return static_cast<float>(value(ParamId::Size)); }
+  double dt() const { return value(ParamId::Dt); }
+  float damping() const { return static_cast<float>(value(ParamId::Damping)); }
+  Kernel kernel() const { return static_cast<Kernel>(choice(ParamId::Kernel)); }
+  Boundary boundary() const { return static_cast<Boundary>(choice(ParamId::Boundary)); }
+  int sponge() const { return static_cast<int>(value(ParamId::Sponge)); }
+  float accelFactor() const { return static_cast<float>(value(ParamId::AccelFactor)); }
+  AfMode afMode() const { return static_cast<AfMode>(choice(ParamId::AfMode)); }
+  float afCoeff() const { return static_cast<float>(value(ParamId::AfCoeff)); }
+  int stepsPerFrame() const { return static_cast<int>(value(ParamId::StepsPerFrame)); }
+  Backend backend() const { return static_cast<Backend>(choice(ParamId::Backend)); }
+
+ private:
+  int choice(ParamId id) const { return static_cast<int>(value(id)); }
+  std::array<double, kParamCount> values_{};
+};
+
+// Formats "name: <value> is out of range [min, max]" style messages; useFlag picks "--flag".
+std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag);
+// Rewrites a message produced with API names so it names CLI flags instead.
+std::string withFlagNames(const std::string& message);
+
+}  // namespace sumyeon

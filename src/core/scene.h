@@ -1,0 +1,69 @@
+// The simulated world: the water (on some backend), the bodies, the parameters, and the
+// fixed step that runs Table 1 of the paper. Every front end (water-sim, the native window,
+// the web page) drives the water through this one class.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/bodies.h"
+#include "core/fixed_clock.h"
+#include "core/params.h"
+#include "core/water_backend.h"
+
+namespace sumyeon {
+
+enum class Scenario { None, Drop, Cannon, Fish };
+// The paper's presets (section V): cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90.
+void applyScenarioPreset(Params& params, Scenario scenario);
+const char* scenarioName(Scenario scenario);
+
+class Scene {
+ public:
+  explicit Scene(const Params& params, std::unique_ptr<WaterBackend> backend = nullptr);
+
+  // Table 1, one fixed step: bodies (steps 1-7), then the convolution (step 8).
+  void step();
+  // Feeds a display frame's duration to the fixed-step clock; returns the steps taken.
+  int advanceFrame(double seconds);
+
+  // Replaces the parameters (they must be valid). A new grid or size resets the water.
+  void setParams(const Params& params);
+  void reset();  // water to rest, bodies gone, clock at zero
+
+  int fire(const ShotSpec& shot);
+  int fire() { return fire(shotFrom(params_)); }
+  int jumpFish(const FishSpec& fish);
+  int dropSphere(const SphereDropSpec& drop);
+  // A smooth cosine dent of depth `depth` and radius `radius` (metres) at (x, z), in both
+  // time levels so it starts from rest.
+  void addDent(float x, float z, float depth, float radius);
+
+  const Params& params() const { return params_; }
+  const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
+  const Body* body(int id) const;
+  const StepPlan& lastPlan() const { return lastPlan_; }
+  int steps() const { return steps_; }
+  double time() const { return steps_ * params_.dt(); }
+  WaterBackend& water() { return *water_; }
+  void heights(std::vector<float>& out) { water_->readHeights(out); }
+  // World position of vertex (col, row) and back.
+  float worldOf(int index) const;
+  // Bodies ever created (gone ones included), for reports.
+  const std::vector<Body>& history() const { return history_; }
+
+ private:
+  int addBody(Body body);
+
+  Params params_;
+  std::unique_ptr<WaterBackend> water_;
+  FixedClock clock_;
+  std::vector<Body> bodies_;
+  std::vector<Body> history_;
+  StepPlan lastPlan_;
+  int steps_ = 0;
+  int nextId_ = 0;
+};
+
+}  // namespace sumyeon

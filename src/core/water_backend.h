@@ -1,0 +1,55 @@
+// Where the water's fields live and the per-vertex passes run. The core's CpuWater is the
+// reference; the GPU path (src/gpu/gpu_water.h) implements the same interface with
+// fragment-shader passes. The scene (scene.h) drives either one the same way.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/height_field.h"
+#include "core/sphere_contact.h"
+
+namespace sumyeon {
+
+// The whole water state: h[t], h[t-1] and fixHeight, each N x N row-major.
+struct FieldState {
+  int n = 0;
+  std::vector<float> current, previous, fixHeight;
+};
+
+class WaterBackend {
+ public:
+  virtual ~WaterBackend() = default;
+  virtual const char* name() const = 0;
+  virtual void reset(int n, float size) = 0;                          // all fields to rest
+  virtual void capture(const std::vector<CaptureDisk>& disks) = 0;    // Table 1, step 1
+  virtual void imprint(const std::vector<Imprint>& imprints) = 0;     // steps 4 and 6
+  virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
+  virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
+  virtual FieldState readState() = 0;
+  virtual void writeState(const FieldState& state) = 0;
+};
+
+class CpuWater final : public WaterBackend {
+ public:
+  CpuWater(int n, float size) : field_(n, size), fix_(static_cast<size_t>(n) * n, 0.0f) {}
+
+  const char* name() const override { return "cpu"; }
+  void reset(int n, float size) override;
+  void capture(const std::vector<CaptureDisk>& disks) override;
+  void imprint(const std::vector<Imprint>& imprints) override;
+  void convolve(const StepOptions& options) override { field_.step(options); }
+  void readHeights(std::vector<float>& out) override { out = field_.current(); }
+  FieldState readState() override;
+  void writeState(const FieldState& state) override;
+
+  HeightField& field() { return field_; }
+  const std::vector<float>& fixHeight() const { return fix_; }
+
+ private:
+  HeightField field_;
+  std::vector<float> fix_;
+  std::vector<float> scratch_;
+};
+
+}  // namespace sumyeon

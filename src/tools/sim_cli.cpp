@@ -1,0 +1,205 @@
+// water-sim argument parsing (see sim_cli.h).
+#include "tools/sim_cli.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+namespace sumyeon {
+namespace {
+
+constexpr int kMaxSteps = 10000000;
+
+bool parseNumber(const std::string& text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);
+}
+
+// "a,b,c" into exactly `count` finite numbers.
+bool parseList(const std::string& text, size_t count, std::vector<float>& out) {
+  out.clear();
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v;
+    if (!parseNumber(item, v)) return false;
+    out.push_back(static_cast<float>(v));
+  }
+  return out.size() == count && text.back() != ',';
+}
+
+struct Parser {
+  SimOptions& o;
+  std::string& error;
+  float half = 0.0f;  // L/2, known once the params are final
+
+  bool fail(const std::string& message) {
+    error = message;
+    return false;
+  }
+  bool inside(float v) const { return v >= -half && v <= half; }
+  std::string worldRange() const {
+    std::ostringstream s;
+    s << "[" << -half << ", " << half << "] m";
+    return s.str();
+  }
+  bool point(const std::string& flag, const std::string& v, const char* form, size_t count,
+             std::vector<float>& out) {
+    if (!parseList(v, count, out))
+      return fail("--" + flag + ": expected " + form + ", got '" + v + "'");
+    if (!inside(out[0]) || !inside(out[1]))
+      return fail("--" + flag + ": x and z must be in " + worldRange() + ", got '" + v + "'");
+    return true;
+  }
+  bool positive(const std::string& flag, const char* what, float v, float max) {
+    if (v > 0.0f && v <= max) return true;
+    std::ostringstream s;
+    s << "--" << flag << ": " << what << " must be in (0, " << max << "] m, got " << v;
+    return fail(s.str());
+  }
+  bool integer(const std::string& flag, const std::string& v, int lo, int hi, int& out) {
+    double d;
+    if (!parseNumber(v, d) || d != std::floor(d) || d < lo || d > hi)
+      return fail("--" + flag + ": '" + v + "' is out of range: an integer in [" +
+                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    out = static_cast<int>(d);
+    return true;
+  }
+  bool scenario(const std::string& v) {
+    static const std::map<std::string, Scenario> names = {
+        {"none", Scenario::None}, {"drop", Scenario::Drop}, {"cannon", Scenario::Cannon},
+        {"fish", Scenario::Fish}};
+    auto it = names.find(v);
+    if (it == names.end()) return fail("--scenario: '" + v + "' is not one of none|drop|cannon|fish");
+    o.scenario = it->second;
+    return true;
+  }
+  // Flags whose ranges depend on the final size are checked after the parameters.
+  bool late(const std::string& flag, const std::string& v) {
+    std::vector<float> f;
+    if (flag == "drop") {
+      if (!point(flag, v, "X,Z,A,R (metres)", 4, f)) return false;
+      if (!positive(flag, "depth A", f[2], 10.0f) || !positive(flag, "radius R", f[3], half))
+        return false;
+      o.dents.push_back({f[0], f[1], f[2], f[3]});
+    } else if (flag == "probe") {
+      if (!point(flag, v, "X,Z (metres)", 2, f)) return false;
+      o.probes.push_back({f[0], f[1]});
+    } else if (flag == "drop-sphere") {
+      if (!point(flag, v, "X,Z,R,H (metres)", 4, f)) return false;
+      if (!positive(flag, "radius R", f[2], 2.0f) || !positive(flag, "height H", f[3], 100.0f))
+        return false;
+      float density = static_cast<float>(o.params.value(ParamId::Density));
+      o.sphereDrop = SphereDropSpec{f[0], f[1], f[2], f[3], density};
+    } else if (flag == "fish") {
+      if (!point(flag, v, "X,Z (metres)", 2, f)) return false;
+      o.fishX = f[0];
+      o.fishZ = f[1];
+    }
+    return true;
+  }
+};
+
+const char* kLateFlags[] = {"drop", "probe", "drop-sphere", "fish"};
+
+bool isLate(const std::string& flag) {
+  for (const char* f : kLateFlags)
+    if (flag == f) return true;
+  return false;
+}
+
+}  // namespace
+
+bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string& error) {
+  Parser p{o, error};
+  std::vector<std::pair<ParamId, std::string>> paramFlags;
+  std::vector<std::pair<std::string, std::string>> late;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + arg + "' (see --help)");
+    std::string flag = arg.substr(2);
+    if (flag == "help") { o.help = true; return true; }
+    if (flag == "hash") { o.hash = true; continue; }
+    if (flag == "json") { o.json = true; continue; }
+    auto param = findParam(flag);
+    bool known = param || isLate(flag) || flag == "steps" || flag == "csv" || flag == "out" ||
+                 flag == "png" || flag == "png-step" || flag == "scenario" || flag == "fish-heading";
+    if (!known || (param && flag != paramSpec(*param).flag))
+      return p.fail("unknown flag '" + arg + "' (see --help)");
+    if (i + 1 >= argc) return p.fail(arg + ": missing value");
+    std::string v = argv[++i];
+    if (param) paramFlags.emplace_back(*param, v);
+    else if (isLate(flag)) late.emplace_back(flag, v);
+    else if (flag == "steps") { if (!p.integer(flag, v, 0, kMaxSteps, o.steps)) return false; }
+    else if (flag == "png-step") {
+      int k;
+      if (!p.integer(flag, v, 0, kMaxSteps, k)) return false;
+      o.pngSteps.push_back(k);
+    } else if (flag == "scenario") { if (!p.scenario(v)) return false; }
+    else if (flag == "fish-heading") {
+      double d;
+      if (!parseNumber(v, d) || d < -360 || d > 360)
+        return p.fail("--fish-heading: '" + v + "' is out of range [-360, 360] deg");
+      o.fishHeading = static_cast<float>(d);
+    } else if (flag == "csv") o.csv = v;
+    else if (flag == "out") o.out = v;
+    else if (flag == "png") o.png = v;
+  }
+  // Scenario presets first, so that flags given explicitly win over them.
+  applyScenarioPreset(o.params, o.scenario);
+  for (auto& [id, v] : paramFlags) {
+    std::string e = o.params.setText(id, v);
+    if (!e.empty()) return p.fail(withFlagNames(e));
+  }
+  std::string consistency = o.params.checkConsistency();
+  if (!consistency.empty()) return p.fail(withFlagNames(consistency));
+  p.half = 0.5f * o.params.size();
+  for (auto& [flag, v] : late)
+    if (!p.late(flag, v)) return false;
+  for (int k : o.pngSteps)
+    if (k > o.steps)
+      return p.fail("--png-step: " + std::to_string(k) + " is out of range [0, --steps = " +
+                    std::to_string(o.steps) + "]");
+  if (!o.pngSteps.empty() && o.png.empty()) return p.fail("--png-step: needs --png FILE");
+  return true;
+}
+
+std::string pngPathFor(const std::string& base, int step, bool perStep) {
+  if (!perStep) return base;
+  size_t dot = base.rfind(".png");
+  std::string stem = dot == std::string::npos ? base : base.substr(0, dot);
+  return stem + "-step" + std::to_string(step) + ".png";
+}
+
+std::string simUsage() {
+  std::ostringstream s;
+  s << "water-sim: batch runs of the Sumyeon water (height-field convolution, Table 1 bodies)\n"
+       "usage: water-sim [flags]\n"
+       "  --steps K               fixed steps to run (default 0)\n"
+       "  --scenario S            none|drop|cannon|fish (presets set the paper's AF and Dp)\n"
+       "  --drop X,Z,A,R          start from rest with a cosine dent, depth A, radius R (m)\n"
+       "  --drop-sphere X,Z,R,H   drop a sphere of radius R from height H above (x, z)\n"
+       "  --fish X,Z              where the fish leaps (with --fish-heading DEG)\n"
+       "  --probe X,Z             height at a world point, a CSV column (repeatable)\n"
+       "  --csv FILE              a row per step: step,time,min,max,mean,energy,probes,bodies\n"
+       "  --out FILE              final h[t], raw little-endian float32, row-major N*N\n"
+       "  --png FILE              final field as an image; --png-step K (repeatable) instead\n"
+       "                          writes FILE-stepK.png at step K\n"
+       "  --hash                  print the FNV-1a 64 hash of the final h[t] bytes\n"
+       "  --json                  print the bodies' first impact points as JSON\n"
+       "parameters:\n";
+  for (const ParamSpec& spec : allParamSpecs()) {
+    std::string flag = std::string("--") + spec.flag;
+    flag.resize(20, ' ');
+    s << "  " << flag << "    " << spec.help << "; " << rangeText(spec);
+    if (spec.unit[0] && !spec.choices) s << " " << spec.unit;
+    Params defaults;
+    s << " (default " << defaults.text(spec.id) << ")\n";
+  }
+  s << "World: x, z in metres, origin at the centre; heights in metres from rest.\n";
+  return s.str();
+}
+
+}  // namespace sumyeon

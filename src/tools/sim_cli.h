@@ -1,0 +1,41 @@
+// water-sim's command line: every flag, its parsing and its range checks.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/bodies.h"
+#include "core/params.h"
+#include "core/scene.h"
+
+namespace sumyeon {
+
+struct Dent {
+  float x, z, depth, radius;
+};
+struct Probe {
+  float x, z;
+};
+
+struct SimOptions {
+  Params params;
+  Scenario scenario = Scenario::None;
+  int steps = 0;
+  std::vector<Dent> dents;         // --drop
+  std::vector<Probe> probes;       // --probe
+  std::optional<SphereDropSpec> sphereDrop;  // --drop-sphere
+  float fishX = 0.0f, fishZ = 0.0f, fishHeading = 0.0f;
+  std::string csv, out, png;
+  std::vector<int> pngSteps;
+  bool hash = false, json = false, help = false;
+};
+
+// Parses argv into options. On a bad argument returns false with a one-line message that
+// names the flag and its valid range.
+bool parseSimArgs(int argc, const char* const* argv, SimOptions& options, std::string& error);
+std::string simUsage();
+// Where --png writes the image of step k ("fig.png" -> "fig-step40.png" when --png-step).
+std::string pngPathFor(const std::string& base, int step, bool perStep);
+
+}  // namespace sumyeon

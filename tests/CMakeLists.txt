@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(core_tests
+  test_params.cpp
+  test_height_field.cpp)
+target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
