@@ -1,1 +1,0 @@
-set(  core_tests_TESTS)
