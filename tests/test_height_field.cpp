@@ -1,0 +1,219 @@
+// Equations (1)-(2): damping, stability, symmetry, wave speed and the two borders
+// (PAPER.md sections 2 and 7).
+#include <gtest/gtest.h>
+
+#include "core/fixed_clock.h"
+#include "core/fnv_hash.h"
+#include "test_util.h"
+
+using namespace sumyeon;
+using namespace sumyeon::test;
+
+namespace {
+
+StepOptions options(Kernel k, float dp, Boundary b, int sponge = 16) { return {k, dp, b, sponge}; }
+
+TEST(HeightField, DpZeroEmptiesTheFieldInOneStep) {
+  for (Kernel k : {Kernel::Four, Kernel::Eight}) {
+    HeightField f(64, 10.0f);
+    cosineDent(f, 30, 33, 0.5f, 6.0f);
+    f.current()[5] = 0.25f;  // and a level that differs from h[t-1]
+    ASSERT_GT(maxAbs(f.current()), 0.4f);
+    f.step(options(k, 0.0f, Boundary::Reflect));
+    EXPECT_EQ(maxAbs(f.current()), 0.0f);
+  }
+}
+
+TEST(HeightField, DampedDisturbanceDecaysBelowAMillionthOfItsPeak) {
+  for (Kernel k : {Kernel::Four, Kernel::Eight})
+    for (Boundary b : {Boundary::Reflect, Boundary::Absorb}) {
+      HeightField f(64, 10.0f);
+      cosineDent(f, 20, 40, 1.0f, 5.0f);
+      float peak = maxAbs(f.current());
+      int steps = 0;
+      while (maxAbs(f.current()) >= 1e-6f * peak && steps < 5000) {
+        f.step(options(k, 0.95f, b));
+        ++steps;
+      }
+      // Every mode of (2) has |lambda| = sqrt(Dp) per step (lambda^2 - Dp S lambda + Dp = 0),
+      // so 1e-6 takes at most ln(1e-6) / ln(sqrt(0.95)) = 539 steps; spreading helps.
+      EXPECT_LT(maxAbs(f.current()), 1e-6f * peak);
+      EXPECT_LE(steps, 540) << "kernel " << static_cast<int>(k) << " border " << static_cast<int>(b);
+      std::printf("Dp 0.95 kernel %d border %d: below 1e-6 of peak after %d steps\n",
+                  k == Kernel::Four ? 4 : 8, static_cast<int>(b), steps);
+    }
+}
+
+TEST(HeightField, UndampedEightNeighbourEnergyStaysBoundedFor100kSteps) {
+  HeightField f(48, 10.0f);
+  cosineDent(f, 20, 25, 1.0f, 5.0f);
+  // Start off rest too: h[t-1] differs from h[t] so every mode moves. NOTE: the uniform mode
+  // (S = 2, a double root) drifts linearly if its two levels differ, so both are zero-mean.
+  for (size_t i = 0; i < f.previous().size(); ++i) f.previous()[i] *= 0.9f;
+  for (auto* level : {&f.current(), &f.previous()}) {
+    double mean = 0.0;
+    for (float v : *level) mean += v;
+    mean /= static_cast<double>(level->size());
+    for (float& v : *level) v -= static_cast<float>(mean);
+  }
+  const double e0 = f.energy(Kernel::Eight);
+  ASSERT_GT(e0, 0.0);
+  double lo = e0, hi = e0;
+  for (int s = 0; s < 100000; ++s) {
+    f.step(options(Kernel::Eight, 1.0f, Boundary::Reflect));
+    if (s % 100 == 0) {
+      double e = f.energy(Kernel::Eight);
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+  }
+  std::printf("energy over 100000 steps: [%.6f, %.6f] x E0\n", lo / e0, hi / e0);
+  EXPECT_GT(lo, 0.999 * e0);
+  EXPECT_LT(hi, 1.001 * e0);
+  EXPECT_LT(maxAbs(f.current()), 10.0f);
+}
+
+// The field under one of the square's 8 symmetries (odd n: the centre is a vertex).
+float symmetric(const std::vector<float>& h, int n, int x, int y, int s) {
+  int a = (s & 1) ? n - 1 - x : x, b = (s & 2) ? n - 1 - y : y;
+  if (s & 4) std::swap(a, b);
+  return h[static_cast<size_t>(b) * n + a];
+}
+
+TEST(HeightField, CentralDropKeepsTheSquaresEightSymmetries) {
+  for (Kernel k : {Kernel::Four, Kernel::Eight})
+    for (Boundary b : {Boundary::Reflect, Boundary::Absorb}) {
+      const int n = 65;
+      HeightField f(n, 10.0f);
+      cosineDent(f, 32, 32, 1.0f, 7.0f);
+      for (int s = 0; s < 150; ++s) f.step(options(k, 0.999f, b));  // the ring hits the border
+      const std::vector<float>& h = f.current();
+      float peak = maxAbs(h), worst = 0.0f;
+      for (int s = 1; s < 8; ++s)
+        for (int y = 0; y < n; ++y)
+          for (int x = 0; x < n; ++x)
+            worst = std::max(worst, std::fabs(h[static_cast<size_t>(y) * n + x] - symmetric(h, n, x, y, s)));
+      ASSERT_GT(peak, 1e-3f);
+      EXPECT_LE(worst, 1e-5f * peak) << "largest asymmetry " << worst << " of peak " << peak;
+    }
+}
+
+// Radius (cells) of the ring's outermost crest: the last local maximum of the radially
+// averaged |h| above a tenth of its largest value.
+double ringRadius(const HeightField& f, int cx, int cy) {
+  int n = f.n();
+  std::vector<double> sum(n, 0.0), count(n, 0.0);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      int r = static_cast<int>(std::lround(std::hypot(x - cx, y - cy)));
+      if (r >= n) continue;
+      sum[r] += std::fabs(f.current()[static_cast<size_t>(y) * n + x]);
+      count[r] += 1;
+    }
+  double top = 0;
+  for (int r = 0; r < n; ++r) if (count[r] > 0) { sum[r] /= count[r]; top = std::max(top, sum[r]); }
+  for (int r = n - 2; r > 0; --r)
+    if (sum[r] > 0.1 * top && sum[r] >= sum[r - 1] && sum[r] >= sum[r + 1]) return r;
+  return 0;
+}
+
+TEST(HeightField, RingFrontTravelsAtTheLongWaveSpeed) {
+  struct Case { Kernel k; double c; };
+  for (Case c : {Case{Kernel::Four, std::sqrt(0.5)}, Case{Kernel::Eight, std::sqrt(3.0) / 2.0}}) {
+    const int n = 201, steps = 60;
+    HeightField f(n, 20.0f);
+    cosineDent(f, 100, 100, 1.0f, 4.0f);
+    for (int s = 0; s < steps; ++s) f.step(options(c.k, 1.0f, Boundary::Reflect));
+    double r = ringRadius(f, 100, 100);
+    std::printf("kernel %d: ring at %.1f cells after %d steps, c*n = %.1f\n",
+                c.k == Kernel::Four ? 4 : 8, r, steps, c.c * steps);
+    EXPECT_NEAR(r, c.c * steps, 2.0);
+  }
+}
+
+// Energy-like measure over the interior (outside the sponge band): sum of h^2 + h'^2.
+double interiorMeasure(const std::vector<float>& h, const std::vector<float>& hp, int n, int margin,
+                       int offset = 0, int stride = 0) {
+  if (stride == 0) stride = n;
+  double e = 0.0;
+  for (int y = margin; y < n - margin; ++y)
+    for (int x = margin; x < n - margin; ++x) {
+      size_t i = static_cast<size_t>(y + offset) * stride + (x + offset);
+      e += static_cast<double>(h[i]) * h[i] + static_cast<double>(hp[i]) * hp[i];
+    }
+  return e;
+}
+
+// The part of the small domain's field that differs from a domain 3x as large (where no
+// wave has reached the edge yet): the reflection from the small domain's border.
+double reflectedFraction(Boundary border, Kernel kernel) {
+  const int n = 121, big = 3 * n, off = n, sponge = 16;  // the default band
+  HeightField small(n, 12.0f), large(big, 36.0f);
+  cosineDent(small, 60, 60, 1.0f, 4.0f);
+  cosineDent(large, 60 + off, 60 + off, 1.0f, 4.0f);
+  StepOptions so = options(kernel, 1.0f, border, sponge);
+  StepOptions lo = options(kernel, 1.0f, Boundary::Reflect);
+  // At step 40 the ring is wholly inside and outgoing: its measure is the reference.
+  for (int s = 0; s < 40; ++s) { small.step(so); large.step(lo); }
+  // The reflecting border has no band: all of its domain is interior.
+  int margin = border == Boundary::Absorb ? sponge : 0;
+  double ring = interiorMeasure(small.current(), small.previous(), n, margin);
+  // By step 150 the ring has crossed the border and any echo is back inside.
+  for (int s = 40; s < 150; ++s) { small.step(so); large.step(lo); }
+  std::vector<float> dh(n * n), dp(n * n);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      size_t i = static_cast<size_t>(y) * n + x, j = static_cast<size_t>(y + off) * big + (x + off);
+      dh[i] = small.current()[i] - large.current()[j];
+      dp[i] = small.previous()[i] - large.previous()[j];
+    }
+  return interiorMeasure(dh, dp, n, margin) / ring;
+}
+
+TEST(HeightField, AbsorbingBorderReflectsUnderFivePercentReflectingKeepsIt) {
+  for (Kernel k : {Kernel::Four, Kernel::Eight}) {
+    double absorbed = reflectedFraction(Boundary::Absorb, k);
+    double reflected = reflectedFraction(Boundary::Reflect, k);
+    std::printf("kernel %d: reflected energy fraction absorb %.4f, reflect %.4f\n",
+                k == Kernel::Four ? 4 : 8, absorbed, reflected);
+    EXPECT_LT(absorbed, 0.05);
+    EXPECT_GT(reflected, 0.8);
+  }
+  // And the reflecting border loses nothing: with Dp = 1 the conserved energy stays.
+  HeightField f(64, 10.0f);
+  cosineDent(f, 20, 40, 1.0f, 5.0f);
+  double e0 = f.energy(Kernel::Eight);
+  for (int s = 0; s < 2000; ++s) f.step(options(Kernel::Eight, 1.0f, Boundary::Reflect));
+  EXPECT_NEAR(f.energy(Kernel::Eight) / e0, 1.0, 1e-3);
+}
+
+TEST(FixedClock, ThirtySixtyAnd144FpsGiveIdenticalFieldsAfterOneSecond) {
+  std::vector<std::string> hashes;
+  for (int fps : {30, 60, 144}) {
+    Params p = ParamsBuilder().set(ParamId::Grid, 96).build();
+    Scene scene(p);
+    scene.addDent(2.0f, -1.0f, 0.3f, 1.5f);
+    scene.fire();
+    int steps = 0;
+    for (int frame = 0; frame < fps; ++frame) steps += scene.advanceFrame(1.0 / fps);
+    EXPECT_EQ(steps, 60) << fps << " fps";
+    std::vector<float> h;
+    scene.heights(h);
+    ASSERT_GT(maxAbs(h), 0.0f);
+    hashes.push_back(hex16(fnv1a64(h.data(), h.size() * 4)));
+    ASSERT_FALSE(scene.bodies().empty());
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+  EXPECT_EQ(hashes[1], hashes[2]);
+}
+
+TEST(FixedClock, CapsStepsPerFrameAndDropsTheBacklog) {
+  FixedClock clock(1.0 / 60.0, 8);
+  EXPECT_EQ(clock.advance(1.0), 8);       // a one-second hitch: 8 steps, not 60
+  EXPECT_EQ(clock.advance(1.0 / 60.0), 1);
+  EXPECT_EQ(clock.advance(0.0), 0);
+  EXPECT_EQ(clock.advance(std::nan("")), 0);
+  EXPECT_EQ(clock.advance(-1.0), 0);
+}
+
+}  // namespace

@@ -52,7 +52,12 @@ int substepsFor(const Body& b, double dt) {
   return std::clamp(n, 1, 512);
 }
 
-bool crossesRestLevel(const glm::vec3& c, float r) { return c.y - r < 0.0f && c.y + r > 0.0f; }
+// The sphere cuts the rest level somewhere over the square of water.
+bool crossesWater(const glm::vec3& c, float r, float size) {
+  float reach = 0.5f * size + r;
+  bool over = std::fabs(c.x) < reach && std::fabs(c.z) < reach;
+  return over && c.y - r < 0.0f && c.y + r > 0.0f;
+}
 
 CaptureDisk captureFor(const Body& b, float spacing) {
   // Table 1, step 1 saves the surface the body will cut through between first contact (B)
@@ -71,7 +76,7 @@ void emitContacts(Body& b, const Params& params, float spacing, int step, StepPl
     glm::vec3 c = b.sphereCentre(i);
     float r = b.spheres[i].radius;
     // Table 1, step 2: a sphere wholly below the water (or above it) changes nothing.
-    if (!crossesRestLevel(c, r)) continue;
+    if (!crossesWater(c, r, params.size())) continue;
     if (!b.touching && !touchingNow) {
       // Table 1, steps 1 and 5: first contact saves fixHeight and fixes AF for the contact.
       plan.captures.push_back(captureFor(b, spacing));

@@ -20,15 +20,22 @@ inline float temp(const float* up, const float* mid, const float* dn, int l, int
   return K == Kernel::Eight ? sum8(up, mid, dn, l, x, r) : sum4(up, mid, dn, l, x, r);
 }
 
-// One output row: out[x] = (temp(x) - prev[x]) * rowFactor * colFactor[x]    (2)
+// Equation (2) with the sponge's friction b (1 outside the band, so there it is exactly
+// (temp - h[t-1]) * Dp):  h[t+1] = Dp * (b * temp - (2b - 1) * h[t-1]).
+inline float update(float t, float p, float b, float damping) {
+  return damping * (b * t - (2.0f * b - 1.0f) * p);
+}
+
+// One output row; b = rowFriction * colFriction[x].
 template <Kernel K>
 void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
-             int n, float rowFactor, const float* colFactor) {
-  out[0] = (temp<K>(up, mid, dn, 0, 0, 1) - prev[0]) * (rowFactor * colFactor[0]);
+             int n, float damping, float rowFriction, const float* colFriction) {
+  out[0] = update(temp<K>(up, mid, dn, 0, 0, 1), prev[0], rowFriction * colFriction[0], damping);
   for (int x = 1; x < n - 1; ++x)
-    out[x] = (temp<K>(up, mid, dn, x - 1, x, x + 1) - prev[x]) * (rowFactor * colFactor[x]);
+    out[x] = update(temp<K>(up, mid, dn, x - 1, x, x + 1), prev[x], rowFriction * colFriction[x],
+                    damping);
   int e = n - 1;
-  out[e] = (temp<K>(up, mid, dn, e - 1, e, e) - prev[e]) * (rowFactor * colFactor[e]);
+  out[e] = update(temp<K>(up, mid, dn, e - 1, e, e), prev[e], rowFriction * colFriction[e], damping);
 }
 
 template <Kernel K>
@@ -39,7 +46,7 @@ void stepAll(const float* cur, const float* prev, float* next, int n, float damp
     const float* mid = cur + static_cast<size_t>(y) * n;
     const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
     size_t row = static_cast<size_t>(y) * n;
-    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping * profile[y], profile);
+    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile);
   }
 }
 
@@ -55,7 +62,8 @@ std::vector<float> spongeProfile(int n, const StepOptions& o) {
   int w = std::min(o.sponge, n / 2);
   for (int d = 0; d < w; ++d) {
     float u = static_cast<float>(w - d) / static_cast<float>(w);
-    float s = 1.0f - kSpongeStrength * (u * u);
+    float sigma = kSpongeStrength * (u * u);
+    float s = 1.0f / (1.0f + 0.5f * sigma);
     profile[static_cast<size_t>(d)] = s;
     profile[static_cast<size_t>(n - 1 - d)] = s;
   }

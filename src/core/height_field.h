@@ -17,10 +17,13 @@ struct StepOptions {
 
 StepOptions stepOptionsFrom(const Params& params);
 
-// Per-cell multiplier of the absorbing band along one axis: 1 inside, falling toward the
-// edge as 1 - kSpongeStrength * ((w - d) / w)^2 at distance d < w cells from the border.
-// The field's factor at (x, y) is damping * profile[x] * profile[y].
-constexpr float kSpongeStrength = 0.12f;
+// The absorbing band is a friction layer, u_tt + sigma u_t = c^2 lap u, discretised as
+//   h[t+1] = Dp * (b * temp - (2b - 1) * h[t-1]),   b = 1 / (1 + sigma / 2),
+// which is exactly equation (2) where b = 1. Along one axis, at distance d < w cells from the
+// border, sigma = kSpongeStrength * ((w - d) / w)^2; the profile holds b per index, and the
+// friction at (x, y) is profile[x] * profile[y]. A smooth ramp of friction (rather than a
+// multiplier on h) keeps the band itself from reflecting.
+constexpr float kSpongeStrength = 0.5f;
 std::vector<float> spongeProfile(int n, const StepOptions& options);
 
 // Row-major N x N heights: index = row * N + col, row along world z, col along world x.

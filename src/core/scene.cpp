@@ -84,6 +84,11 @@ int Scene::fire(const ShotSpec& shot) { return addBody(makeShell(shot, params_.s
 int Scene::jumpFish(const FishSpec& fish) { return addBody(makeFish(fish)); }
 int Scene::dropSphere(const SphereDropSpec& drop) { return addBody(makeSphereDrop(drop)); }
 
+void Scene::removeBody(int id) {
+  bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [id](const Body& b) { return b.id == id; }),
+                bodies_.end());
+}
+
 const Body* Scene::body(int id) const {
   for (const Body& b : bodies_)
     if (b.id == id) return &b;

@@ -36,6 +36,9 @@ class Scene {
   int fire() { return fire(shotFrom(params_)); }
   int jumpFish(const FishSpec& fish);
   int dropSphere(const SphereDropSpec& drop);
+  // Any body (tests, tools); returns its id. removeBody() takes it out before the next step.
+  int addBody(Body body);
+  void removeBody(int id);
   // A smooth cosine dent of depth `depth` and radius `radius` (metres) at (x, z), in both
   // time levels so it starts from rest.
   void addDent(float x, float z, float depth, float radius);
@@ -54,7 +57,6 @@ class Scene {
   const std::vector<Body>& history() const { return history_; }
 
  private:
-  int addBody(Body body);
 
   Params params_;
   std::unique_ptr<WaterBackend> water_;

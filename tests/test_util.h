@@ -1,0 +1,61 @@
+// Helpers shared by the core tests: field measures and quick scene set-up.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "core/height_field.h"
+#include "core/params.h"
+#include "core/scene.h"
+
+namespace sumyeon::test {
+
+inline float maxAbs(const std::vector<float>& v) {
+  float m = 0.0f;
+  for (float x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+inline float minOf(const std::vector<float>& v) { return *std::min_element(v.begin(), v.end()); }
+inline float maxOf(const std::vector<float>& v) { return *std::max_element(v.begin(), v.end()); }
+
+// Params with the given values; fails the calling test on a bad value.
+struct ParamsBuilder {
+  Params p;
+  ParamsBuilder& set(ParamId id, double v) {
+    std::string e = p.set(id, v);
+    if (!e.empty()) std::fprintf(stderr, "bad test parameter: %s\n", e.c_str());
+    return *this;
+  }
+  ParamsBuilder& text(ParamId id, const char* v) {
+    std::string e = p.setText(id, v);
+    if (!e.empty()) std::fprintf(stderr, "bad test parameter: %s\n", e.c_str());
+    return *this;
+  }
+  Params build() const { return p; }
+};
+
+// A smooth cosine dent of `depth` and radius `radiusCells` at vertex (col, row), both levels.
+inline void cosineDent(HeightField& f, int col, int row, float depth, float radiusCells) {
+  for (int y = 0; y < f.n(); ++y)
+    for (int x = 0; x < f.n(); ++x) {
+      float d = std::sqrt(static_cast<float>((x - col) * (x - col) + (y - row) * (y - row)));
+      if (d >= radiusCells) continue;
+      float h = -depth * 0.5f * (1.0f + std::cos(3.14159265f * d / radiusCells));
+      f.current()[static_cast<size_t>(y) * f.n() + x] += h;
+      f.previous()[static_cast<size_t>(y) * f.n() + x] += h;
+    }
+}
+
+// Height at the vertex nearest a world point.
+inline float heightAt(const std::vector<float>& h, const Params& p, float x, float z) {
+  int n = p.grid();
+  float spacing = p.size() / static_cast<float>(n - 1);
+  int col = std::clamp(static_cast<int>(std::lround((x + 0.5f * p.size()) / spacing)), 0, n - 1);
+  int row = std::clamp(static_cast<int>(std::lround((z + 0.5f * p.size()) / spacing)), 0, n - 1);
+  return h[static_cast<size_t>(row) * n + col];
+}
+
+}  // namespace sumyeon::test
