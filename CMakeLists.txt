@@ -28,8 +28,10 @@ if(NOT EXISTS ${SUMYEON_GLM_INCLUDE}/glm)
 endif()
 
 add_subdirectory(src/core)
-# Each module around the core brings its own CMakeLists.txt.
-foreach(module src/gpu src/render src/app)
+# Each module around the core brings its own CMakeLists.txt. SUMYEON_MODULES="" builds the
+# core, the tools and the core tests alone (for machines without GL).
+set(SUMYEON_MODULES "src/gpu;src/render;src/app" CACHE STRING "modules around the core")
+foreach(module ${SUMYEON_MODULES})
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -88,15 +88,15 @@ std::optional<ParamId> findParam(std::string_view key) {
 
 std::string rangeText(const ParamSpec& spec) {
   if (spec.choices) return spec.choices;
-  std::string r = "[" + formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]";
-  return spec.integer ? "an integer in " + r : r;
+  return "[" + formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]";
 }
 
 std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag) {
   std::string who = useFlag ? std::string("--") + spec.flag : std::string(spec.name);
   std::string what = spec.choices ? " is not one of " : " is out of range ";
   std::string unit = spec.unit[0] && !spec.choices ? std::string(" ") + spec.unit : "";
-  return who + ": '" + std::string(valueText) + "'" + what + rangeText(spec) + unit;
+  std::string integer = spec.integer && !spec.choices ? " (an integer)" : "";
+  return who + ": '" + std::string(valueText) + "'" + what + rangeText(spec) + unit + integer;
 }
 
 std::string withFlagNames(const std::string& message) {

@@ -1,0 +1,281 @@
+// Table 1 of the paper: bounding spheres reshape the field, AF, the cannon shot and the fish
+// (PAPER.md sections 3 and 4). Each test measures what the paper claims.
+#include <gtest/gtest.h>
+
+#include "core/fnv_hash.h"
+#include "core/scene.h"
+#include "test_util.h"
+
+using namespace sumyeon;
+using namespace sumyeon::test;
+
+namespace {
+
+Params cannonPreset() {
+  Params p;
+  applyScenarioPreset(p, Scenario::Cannon);
+  return p;
+}
+
+std::string fieldHash(Scene& s) {
+  std::vector<float> h;
+  s.heights(h);
+  return hex16(fnv1a64(h.data(), h.size() * 4));
+}
+
+// Runs until body `id` first touches the water; returns its impact.
+Impact runToImpact(Scene& s, int id) {
+  for (int k = 0; k < 2000 && !s.history()[static_cast<size_t>(id)].firstImpact; ++k) s.step();
+  EXPECT_TRUE(s.history()[static_cast<size_t>(id)].firstImpact.has_value());
+  return s.history()[static_cast<size_t>(id)].firstImpact.value_or(Impact{0, 0, 0});
+}
+
+TEST(Cannon, DefaultShotLandsWellInsideTheSquare) {
+  Params p = cannonPreset();
+  Trajectory t = predictShot(shotFrom(p), p.size(), p.dt());
+  ASSERT_TRUE(t.landing.has_value());
+  EXPECT_LT(std::fabs(t.landing->x), 0.25f * p.size());
+  EXPECT_LT(std::fabs(t.landing->z), 0.25f * p.size());
+  Scene s(p);
+  int id = s.fire();
+  Impact i = runToImpact(s, id);
+  // The prediction uses the body's own integrator: the same point.
+  EXPECT_NEAR(i.x, t.landing->x, 1e-4f);
+  EXPECT_NEAR(i.z, t.landing->z, 1e-4f);
+}
+
+TEST(Cannon, ShellDigsACraterThatRisesIntoAColumn) {
+  Params p = cannonPreset();
+  float r = static_cast<float>(p.value(ParamId::Radius));
+  Scene s(p);
+  int id = s.fire();
+  Impact impact = runToImpact(s, id);
+  // The crater and the column are measured where the shell went under: its position when
+  // wholly submerged (Table 1, step 2), a little past the first contact along its path.
+  float lowest = 0.0f, highest = 0.0f;
+  int lowestStep = 0, highestStep = 0;
+  glm::vec3 under{impact.x, 0.0f, impact.z};
+  std::vector<float> h;
+  for (int k = 0; k < 150; ++k) {
+    s.step();
+    if (const Body* b = s.body(id); b && b->position.y + r > 0.0f) under = b->position;
+    s.heights(h);
+    float v = heightAt(h, p, under.x, under.z);
+    if (v < lowest) { lowest = v; lowestStep = s.steps(); }
+    if (lowestStep > 0 && v > highest) { highest = v; highestStep = s.steps(); }
+  }
+  std::printf("cannon preset: crater depth %.3f m = %.2f r at step %d; column %.3f m = %.2f r "
+              "at step %d\n", -lowest, -lowest / r, lowestStep, highest, highest / r, highestStep);
+  EXPECT_GT(-lowest, 0.5f * r);    // a crater at least half the shell's radius deep
+  EXPECT_GT(highestStep, lowestStep);
+  EXPECT_GT(highest, 0.1f * r);    // then the same point stands above rest: the column
+}
+
+// Energy-weighted centroid (weights h^2) of the field.
+glm::vec2 centroid(Scene& s) {
+  std::vector<float> h;
+  s.heights(h);
+  int n = s.params().grid();
+  double w = 0, x = 0, z = 0;
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      double e = static_cast<double>(h[static_cast<size_t>(row) * n + col]);
+      e *= e;
+      w += e;
+      x += e * s.worldOf(col);
+      z += e * s.worldOf(row);
+    }
+  return w > 0 ? glm::vec2(x / w, z / w) : glm::vec2(0.0f);
+}
+
+TEST(Cannon, ObliqueShotsDisturbanceMovesOnAlongTheAzimuth) {
+  for (float azimuth : {-30.0f, 0.0f, 25.0f}) {
+    Params p = cannonPreset();
+    p.set(ParamId::Azimuth, azimuth);
+    p.set(ParamId::Elevation, 20.0);
+    p.set(ParamId::Force, 1000.0);
+    Scene s(p);
+    Impact i = runToImpact(s, s.fire());
+    glm::vec3 d = shotDirection(20.0f, azimuth);
+    glm::vec2 dir = glm::normalize(glm::vec2(d.x, d.z));
+    for (int k = 0; k < 30; ++k) s.step();
+    glm::vec2 ahead = centroid(s) - glm::vec2(i.x, i.z);
+    float along = glm::dot(ahead, dir), across = std::fabs(dir.x * ahead.y - dir.y * ahead.x);
+    std::printf("azimuth %+.0f: centroid %.3f m ahead of impact, %.3f m across\n", azimuth, along,
+                across);
+    EXPECT_GT(along, 0.2f);  // ahead along the shot by more than two cells
+    EXPECT_LT(across, 0.5f * along);
+  }
+}
+
+struct DropRun {
+  float peak;
+  int settle;
+};
+
+DropRun dropWithAf(float af) {
+  Params p;
+  p.set(ParamId::AccelFactor, af);
+  p.set(ParamId::Damping, 0.95);
+  p.set(ParamId::Grid, 128);
+  Scene s(p);
+  s.dropSphere({0.0f, 0.0f, 0.4f, 1.5f, 1500.0f});
+  std::vector<float> h;
+  DropRun r{0.0f, 0};
+  for (int k = 0; k < 600; ++k) {
+    s.step();
+    s.heights(h);
+    float m = maxAbs(h);
+    r.peak = std::max(r.peak, m);
+    if (m > 1e-3f) r.settle = s.steps();  // the last step with a visible disturbance
+  }
+  return r;
+}
+
+TEST(Drop, PeakGrowsWithAfAndSettlingShrinksAsAfFalls) {
+  DropRun neg = dropWithAf(-0.3f), zero = dropWithAf(0.0f), pos = dropWithAf(0.3f);
+  std::printf("vertical drop, r 0.4 m from 1.5 m: AF -0.3 peak %.3f settle %d; AF 0 peak %.3f "
+              "settle %d; AF 0.3 peak %.3f settle %d\n", neg.peak, neg.settle, zero.peak,
+              zero.settle, pos.peak, pos.settle);
+  EXPECT_LT(neg.peak, zero.peak);
+  EXPECT_LT(zero.peak, pos.peak);
+  EXPECT_LT(neg.settle, zero.settle);
+  EXPECT_LT(zero.settle, pos.settle);
+}
+
+TEST(TableOne, ASubmergedSphereChangesNothing) {
+  // Run A as is; run B removes the body at the step it is wholly under the water (step 2).
+  Params p;
+  p.set(ParamId::Grid, 128);
+  Scene a(p), b(p);
+  SphereDropSpec drop{1.0f, -2.0f, 0.3f, 1.0f, 2000.0f};
+  int ia = a.dropSphere(drop), ib = b.dropSphere(drop);
+  int removedAt = -1;
+  for (int k = 0; k < 200; ++k) {
+    const Body* body = b.body(ib);
+    if (removedAt < 0 && body && body->position.y + 0.3f < 0.0f) {
+      b.removeBody(ib);
+      removedAt = b.steps();
+    }
+    a.step();
+    b.step();
+  }
+  ASSERT_GT(removedAt, 0);
+  EXPECT_TRUE(a.history()[static_cast<size_t>(ia)].firstImpact.has_value());
+  EXPECT_EQ(fieldHash(a), fieldHash(b)) << "removed at step " << removedAt;
+}
+
+TEST(TableOne, FastestShellDentsAlongItsWholeEntry) {
+  // 60 m/s, 15 degrees down: 1 m per step, four radii. Without the sweep the sphere would
+  // touch the surface at a few isolated points of its path.
+  Params p;
+  p.set(ParamId::Grid, 256);
+  Scene s(p);
+  Body shell = makeShell(shotFrom(p), p.size());
+  glm::vec3 dir = glm::normalize(glm::vec3(0.0f, -0.2679f, 1.0f));
+  shell.velocity = dir * 60.0f;
+  shell.position = glm::vec3(0.0f, 0.30f, -4.0f);
+  float r = shell.spheres[0].radius;
+  int id = s.addBody(shell);
+  int steps = 0;
+  while (s.body(id) && s.body(id)->position.y + r > 0.0f && steps < 10) {
+    s.step();
+    ++steps;
+  }
+  EXPECT_LE(steps, 3);  // a step moves 1 m: the whole entry takes two or three steps
+  std::vector<float> h;
+  s.heights(h);
+  // From where the centre meets the rest level (the sphere half under) to where the sphere
+  // is wholly under, every point of the path must be dented well below rest.
+  float zHalf = -4.0f + 0.30f / 0.2679f, zUnder = -4.0f + (0.30f + r) / 0.2679f;
+  int samples = 0;
+  for (float z = zHalf; z <= zUnder; z += 0.05f, ++samples)
+    EXPECT_LT(heightAt(h, p, 0.0f, z), -0.25f * r) << "no dent at z = " << z;
+  EXPECT_GT(samples, 15);
+}
+
+TEST(Fish, RisingRaisesTheWaterFallingDentsIt) {
+  Params p;
+  applyScenarioPreset(p, Scenario::Fish);
+  Scene s(p);
+  int id = s.jumpFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+  std::vector<float> h;
+  float risingMax = 0.0f, fallingMin = 0.0f;
+  int contacts = 0;
+  for (int k = 0; k < 200 && s.body(id); ++k) {
+    s.step();
+    const Body* b = s.body(id);
+    if (!b) break;
+    contacts = b->contacts;
+    if (!b->touching) continue;
+    s.heights(h);
+    if (b->velocity.y > 0) risingMax = std::max(risingMax, maxOf(h));
+    else fallingMin = std::min(fallingMin, minOf(h));
+  }
+  std::printf("fish: rising bulge %.3f m, falling dent %.3f m, %d contacts\n", risingMax,
+              fallingMin, contacts);
+  EXPECT_EQ(contacts, 2);  // up through the surface, then back down: a new fixHeight each time
+  EXPECT_GT(risingMax, 0.05f);
+  EXPECT_LT(fallingMin, -0.05f);
+}
+
+TEST(Cannon, TwoShellsFarApartActIndependently) {
+  Params p = cannonPreset();
+  ShotSpec left = shotFrom(p), right = shotFrom(p);
+  left.azimuthDeg = -35.0f;
+  right.azimuthDeg = 35.0f;
+  Scene a(p), b(p), both(p);
+  a.fire(left);
+  b.fire(right);
+  both.fire(left);
+  both.fire(right);
+  for (int k = 0; k < 90; ++k) { a.step(); b.step(); both.step(); }
+  ASSERT_TRUE(both.history()[0].firstImpact && both.history()[1].firstImpact);
+  std::vector<float> ha, hb, hab;
+  a.heights(ha);
+  b.heights(hb);
+  both.heights(hab);
+  // Before their waves meet, each side of the field is what that shell alone made.
+  int n = p.grid(), worst = 0;
+  float diff = 0.0f;
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col) {
+      size_t i = static_cast<size_t>(row) * n + col;
+      diff = std::max(diff, std::fabs(hab[i] - (ha[i] + hb[i])));
+      worst += std::fabs(ha[i]) > 1e-6f && std::fabs(hb[i]) > 1e-6f;
+    }
+  EXPECT_GT(maxAbs(ha), 0.05f);
+  EXPECT_GT(maxAbs(hb), 0.05f);
+  EXPECT_EQ(worst, 0) << "the two disturbances overlap already";
+  EXPECT_LE(diff, 1e-6f * maxAbs(hab));
+}
+
+TEST(TableOne, ABodyThatNeverReachesTheWaterChangesNothing) {
+  Params p;
+  p.set(ParamId::Force, 5000.0);   // far over the square: it lands beyond the far wall
+  p.set(ParamId::Elevation, 45.0);
+  Scene s(p);
+  int id = s.fire();
+  for (int k = 0; k < 400; ++k) s.step();
+  std::vector<float> h;
+  s.heights(h);
+  EXPECT_EQ(maxAbs(h), 0.0f);
+  EXPECT_FALSE(s.history()[static_cast<size_t>(id)].firstImpact.has_value());
+}
+
+TEST(Af, PhysicalModeGrowsWithMassAndSpeed) {
+  Params p;
+  p.setText(ParamId::AfMode, "physical");
+  Body light = makeShell(shotFrom(p), p.size()), heavy = light;
+  heavy.mass *= 2.0f;
+  float a = contactAccelFactor(p, light), b = contactAccelFactor(p, heavy);
+  EXPECT_GT(a, 0.0f);
+  EXPECT_NEAR(b, 2.0f * a, 1e-6f);
+  heavy.velocity *= 1000.0f;
+  EXPECT_EQ(contactAccelFactor(p, heavy), 1.0f);  // clamped to the AF range
+  p.setText(ParamId::AfMode, "fixed");
+  p.set(ParamId::AccelFactor, -0.3);
+  EXPECT_FLOAT_EQ(contactAccelFactor(p, heavy), -0.3f);
+}
+
+}  // namespace
