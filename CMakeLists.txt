@@ -39,7 +39,7 @@ endforeach()
 add_subdirectory(src/tools)
 
 if(EMSCRIPTEN)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/web/CMakeLists.txt)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/web/CMakeLists.txt AND "src/app" IN_LIST SUMYEON_MODULES)
     add_subdirectory(web)
   endif()
 else()

@@ -6,6 +6,17 @@ add_executable(core_tests
   test_bodies.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# water-sim's command-line interface, on the native build and on the WASM build under node,
+# and the bit-identical hashes of the two. The WASM build must exist (scripts/test.sh builds
+# it first): a missing build fails these tests rather than skipping them.
+set(SUMYEON_WEB_BUILD ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "the WASM build folder")
+find_program(SUMYEON_NODE node REQUIRED)
+add_test(NAME cli_native COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:water-sim>)
+add_test(NAME cli_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SUMYEON_NODE}
+  ${SUMYEON_WEB_BUILD}/water-sim.js)
+add_test(NAME hash_native_vs_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hash_parity.sh
+  $<TARGET_FILE:water-sim> ${SUMYEON_WEB_BUILD}/water-sim.js)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()

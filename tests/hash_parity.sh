@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Native and WebAssembly builds of the core give bit-identical fields: the same --hash for
+# the same water-sim command. usage: hash_parity.sh <native water-sim> <wasm water-sim.js>
+set -u
+native=$1
+wasm=$2
+[ -x "$native" ] || { echo "FAIL: no native water-sim at $native"; exit 1; }
+[ -f "$wasm" ] || { echo "FAIL: no WASM water-sim at $wasm (build the web preset first)"; exit 1; }
+zero=$("$native" --grid 64 --hash)  # the hash of a field at rest
+passes=0
+fails=0
+while read -r args; do
+  [ -z "$args" ] && continue
+  a=$("$native" $args --hash)
+  b=$(node "$wasm" $args --hash)
+  if [ "$a" = "$b" ] && [ -n "$a" ] && [ "$a" != "$zero" ]; then
+    echo "same   $a  $args"
+    passes=$((passes + 1))
+  else
+    echo "FAIL   native $a wasm $b  $args"
+    fails=$((fails + 1))
+  fi
+done <<'CASES'
+--scenario cannon --steps 300
+--scenario cannon --steps 240 --azimuth 30 --elevation 25 --force 1100 --radius 0.4
+--scenario fish --steps 200
+--scenario fish --steps 150 --fish 2,-3 --fish-heading 60 --af-mode physical
+--scenario drop --steps 200 --af 0.3
+--drop 1,2,0.2,1 --steps 500 --kernel 4 --boundary reflect
+--drop -3,0,0.1,2 --steps 400 --kernel 8 --boundary absorb --dp 1 --grid 200 --size 30
+CASES
+echo "$passes passed, $fails failed"
+[ "$fails" -eq 0 ]
