@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs what Sumyeon needs on Debian/Ubuntu and is missing: compilers and libraries from
+# apt, the browser-test packages from the npm lockfile. Quick when everything is there.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake ninja-build g++ pkg-config libgtest-dev libglm-dev libglfw3-dev libgles-dev
+  libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# npm packages exactly as the lockfile says, re-installed only when the lockfile changed.
+if [ -f package-lock.json ]; then
+  stamp=node_modules/.sumyeon-lock
+  if [ ! -f "$stamp" ] || ! cmp -s package-lock.json "$stamp"; then
+    echo "setup: npm ci"
+    npm ci --no-audit --no-fund
+    cp package-lock.json "$stamp"
+  fi
+fi
