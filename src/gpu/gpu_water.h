@@ -5,7 +5,11 @@
 // Texture layout (see README "GPU path"):
 //   state  RG32F (RG16F fallback): r = h[t], g = h[t-1]; two of them, ping-ponged
 //   fix    R32F  (R16F fallback):  fixHeight; two of them, ping-ponged by the capture pass
-//   normal RGBA8 (or RGBA16F): xyz = surface normal * 0.5 + 0.5, written by the normals pass
+//   normal RGBA8: xyz = surface normal * 0.5 + 0.5, written by the normals pass
+// Why RG: the convolution reads h[t] at nine texels and h[t-1] at one, and writes (h[t+1],
+// h[t]): one target per step carries both time levels, so the swap is one index flip. The
+// capture pass (Table 1, step 1) writes fixHeight; the imprint pass (steps 4, 6) rewrites
+// both levels under the spheres. Texel (col, row) is vertex (col, row), row along world z.
 #pragma once
 
 #include <string>
@@ -13,10 +17,9 @@
 
 #include "core/water_backend.h"
 #include "gpu/gl.h"
+#include "gpu/gpu_targets.h"
 
 namespace sumyeon {
-
-enum class GpuPrecision { Float32, Float16 };
 
 class GpuWater final : public WaterBackend {
  public:
@@ -43,8 +46,16 @@ class GpuWater final : public WaterBackend {
   void updateNormals();
 
   // A lost context took every GL object: forget them without deleting, then rebuild.
+  // rebuild() makes programs and targets anew with the water at rest (false + error() on
+  // failure); the caller then writeState()s its last snapshot to continue.
   void abandonGlObjects();
   bool rebuild();
+
+  // The benchmark: runs `iterations` convolution passes (copy = false; 8-neighbour, absorb)
+  // or pass-through copy passes (copy = true) over the state targets, synchronised by a
+  // one-pixel readback; returns milliseconds per pass. Leaves the field changed.
+  double benchmarkPass(bool copy, int iterations);
+  GpuPrecision precision() const { return precision_; }
 
   int n() const { return n_; }
   float size() const { return size_; }
@@ -54,6 +65,7 @@ class GpuWater final : public WaterBackend {
   Impl* impl_ = nullptr;
   int n_;
   float size_;
+  GpuPrecision precision_;
   std::string error_;
 };
 

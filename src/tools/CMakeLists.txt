@@ -1,12 +1,23 @@
 # water-sim (batch runs, figures, hashes) and water-bench (step rate against memcpy).
 add_library(sumyeon_tools STATIC sim_cli.cpp png_writer.cpp backend_factory.cpp)
 target_link_libraries(sumyeon_tools PUBLIC sumyeon_core)
+if(TARGET sumyeon_gpu_headless)
+  # water-sim --backend gpu: the GPU water in a hidden ES 3.0 context (native, src/gpu built).
+  target_link_libraries(sumyeon_tools PUBLIC sumyeon_gpu_headless)
+  target_compile_definitions(sumyeon_tools PRIVATE SUMYEON_HAVE_GPU=1)
+endif()
 
 add_executable(water-sim water_sim.cpp)
 target_link_libraries(water-sim PRIVATE sumyeon_tools)
 
 add_executable(water-bench water_bench.cpp)
 target_link_libraries(water-bench PRIVATE sumyeon_core)
+
+if(TARGET sumyeon_gpu_headless)
+  # water-gpu-bench: the convolution pass against a pass-through copy over the same targets.
+  add_executable(water-gpu-bench gpu_bench.cpp)
+  target_link_libraries(water-gpu-bench PRIVATE sumyeon_gpu_headless)
+endif()
 
 if(EMSCRIPTEN)
   # Runnable with node from build/web/: the wasm inside the .js, files through node's fs.

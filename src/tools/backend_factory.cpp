@@ -1,14 +1,66 @@
 // Backend choice for water-sim (see backend_factory.h).
 #include "tools/backend_factory.h"
 
+#ifdef SUMYEON_HAVE_GPU
+#include "gpu/gpu_water.h"
+#include "gpu/headless_gl.h"
+#endif
+
 namespace sumyeon {
+namespace {
+
+#ifdef SUMYEON_HAVE_GPU
+// The GPU water together with the hidden context it lives in; the water goes first.
+class HeadlessGpuWater final : public WaterBackend {
+ public:
+  explicit HeadlessGpuWater(const Params& p) {
+    if (gl_.ok()) water_ = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+  }
+  std::string error() const {
+    if (!gl_.ok()) return gl_.error();
+    return water_->ok() ? "" : water_->error();
+  }
+
+  const char* name() const override { return water_->name(); }
+  void reset(int n, float size) override { water_->reset(n, size); }
+  void capture(const std::vector<CaptureDisk>& d) override { water_->capture(d); }
+  void imprint(const std::vector<Imprint>& i) override { water_->imprint(i); }
+  void convolve(const StepOptions& o) override { water_->convolve(o); }
+  void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
+  FieldState readState() override { return water_->readState(); }
+  void writeState(const FieldState& s) override { water_->writeState(s); }
+
+ private:
+  HeadlessGl gl_;  // NOTE: declared first: the context must outlive the water's GL objects
+  std::unique_ptr<GpuWater> water_;
+};
+
+std::unique_ptr<WaterBackend> makeGpu(const Params& params, std::string& error) {
+  auto water = std::make_unique<HeadlessGpuWater>(params);
+  error = water->error();
+  if (error.empty()) return water;
+  error = "--backend gpu: " + error;
+  return nullptr;
+}
+#endif
+
+}  // namespace
 
 std::unique_ptr<WaterBackend> makeToolBackend(Backend which, const Params& params,
                                               std::string& error) {
   // NOTE: a batch tool stays on the reference unless asked: "auto" means cpu here.
   if (which != Backend::Gpu) return std::make_unique<CpuWater>(params.grid(), params.size());
-  error = "--backend: 'gpu' needs the native build with GL; this build offers cpu";
+#ifdef SUMYEON_HAVE_GPU
+  return makeGpu(params, error);
+#elif defined(__EMSCRIPTEN__)
+  error = "--backend: 'gpu' is not available in the WebAssembly water-sim (no GL under node); "
+          "valid choices in this build: auto|cpu";
   return nullptr;
+#else
+  error = "--backend: 'gpu' is not available in this build (src/gpu is not in SUMYEON_MODULES); "
+          "valid choices in this build: auto|cpu";
+  return nullptr;
+#endif
 }
 
 }  // namespace sumyeon

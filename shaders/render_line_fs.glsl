@@ -1,0 +1,6 @@
+// Debug lines in one colour, blended over the scene.
+uniform vec4 u_color;
+
+out vec4 o_color;
+
+void main() { o_color = u_color; }

@@ -1,0 +1,36 @@
+// The water surface: a grid over [0,1]^2 displaced by h[t] from the height texture (r), with
+// normals from the field's central differences.
+layout(location = 0) in vec3 a_position;  // (u, 0, v)
+
+uniform sampler2D u_height;  // r = h[t], one texel per field vertex, row = z, column = x
+uniform mat4 u_viewProj;
+uniform float u_size;        // side of the square, metres
+
+out vec3 v_world;
+out vec3 v_normal;
+
+float texelHeight(ivec2 p) {
+  ivec2 n = textureSize(u_height, 0);
+  return texelFetch(u_height, clamp(p, ivec2(0), n - 1), 0).r;
+}
+
+// NOTE: float textures need not be filterable (OES_texture_float_linear): bilinear by hand,
+// so a mesh coarser than the field still follows it.
+float heightAt(vec2 uv) {
+  vec2 p = uv * vec2(textureSize(u_height, 0) - 1);
+  ivec2 i = ivec2(floor(p));
+  vec2 f = p - vec2(i);
+  float a = texelHeight(i), b = texelHeight(i + ivec2(1, 0));
+  float c = texelHeight(i + ivec2(0, 1)), d = texelHeight(i + ivec2(1, 1));
+  return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
+}
+
+void main() {
+  vec2 uv = a_position.xz;
+  float du = 1.0 / float(textureSize(u_height, 0).x - 1);
+  float dx = heightAt(uv + vec2(du, 0.0)) - heightAt(uv - vec2(du, 0.0));
+  float dz = heightAt(uv + vec2(0.0, du)) - heightAt(uv - vec2(0.0, du));
+  v_normal = normalize(vec3(-dx, 2.0 * u_size * du, -dz));
+  v_world = vec3((uv.x - 0.5) * u_size, heightAt(uv), (uv.y - 0.5) * u_size);
+  gl_Position = u_viewProj * vec4(v_world, 1.0);
+}

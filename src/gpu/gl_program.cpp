@@ -1,0 +1,72 @@
+// GL program helper (see gl_program.h).
+#include "gpu/gl_program.h"
+
+#include <vector>
+
+namespace sumyeon {
+namespace {
+
+std::string shaderLog(GLuint shader) {
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<size_t>(length > 1 ? length : 1), '\0');
+  glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  return log.data();
+}
+
+std::string programLog(GLuint program) {
+  GLint length = 0;
+  glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<size_t>(length > 1 ? length : 1), '\0');
+  glGetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  return log.data();
+}
+
+// Compiles shaders/<name>.glsl; returns 0 with `error` set on failure.
+GLuint compile(GLenum type, const std::string& name, std::string& error) {
+  const char* body = shaderSource(name);
+  if (!body) { error = "shader '" + name + "' is not embedded in this build"; return 0; }
+  GLuint shader = glCreateShader(type);
+  if (!shader) { error = "glCreateShader failed for '" + name + "' (no GL context?)"; return 0; }
+  const char* parts[2] = {kGlslPrelude, body};
+  glShaderSource(shader, 2, parts, nullptr);
+  glCompileShader(shader);
+  GLint okFlag = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &okFlag);
+  if (okFlag == GL_TRUE) return shader;
+  error = "shader '" + name + "' does not compile: " + shaderLog(shader);
+  glDeleteShader(shader);
+  return 0;
+}
+
+}  // namespace
+
+GlProgram::~GlProgram() { release(); }
+
+void GlProgram::release() {
+  if (id_) glDeleteProgram(id_);
+  id_ = 0;
+}
+
+std::string GlProgram::build(const std::string& vertex, const std::string& fragment) {
+  release();
+  std::string error;
+  GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
+  if (!vs) return error;
+  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
+  if (!fs) { glDeleteShader(vs); return error; }
+  id_ = glCreateProgram();
+  glAttachShader(id_, vs);
+  glAttachShader(id_, fs);
+  glLinkProgram(id_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = GL_FALSE;
+  glGetProgramiv(id_, GL_LINK_STATUS, &linked);
+  if (linked == GL_TRUE) return "";
+  error = "program '" + vertex + "' + '" + fragment + "' does not link: " + programLog(id_);
+  release();
+  return error;
+}
+
+}  // namespace sumyeon

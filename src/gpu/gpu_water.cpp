@@ -1,0 +1,229 @@
+// The GPU water: one method per pass, each ending in its ping-pong swap (see gpu_water.h).
+#include "gpu/gpu_water.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "core/bodies.h"
+#include "gpu/field_normals.h"
+#include "gpu/gl_program.h"
+#include "gpu/gpu_pass.h"
+
+namespace sumyeon {
+namespace {
+
+constexpr int kSpongeSlots = 256;    // u_sponge[64] vec4 in convolve.glsl; >= the max sponge
+constexpr int kDisksPerPass = 16;    // u_disks[16] in capture.glsl
+constexpr const char* kPrograms[] = {"convolve", "capture", "imprint", "copy"};
+
+}  // namespace
+
+struct GpuWater::Impl {
+  RenderTarget state[2], fix[2];
+  int cur = 0, fixCur = 0;
+  GlProgram convolve, capture, imprint, copy;
+  FieldNormals normals;
+  GLuint vertexArray = 0;
+  std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
+  int spongeWidth = 0;
+  StepOptions spongeFor{};
+  int spongeForN = -1;
+
+  GlProgram& program(int i) { return i == 0 ? convolve : i == 1 ? capture : i == 2 ? imprint : copy; }
+  RenderTarget& curState() { return state[cur]; }
+  RenderTarget& nextState() { return state[1 - cur]; }
+};
+
+GpuWater::GpuWater(int n, float size, GpuPrecision precision)
+    : impl_(new Impl), n_(n), size_(size), precision_(precision) {
+  rebuild();
+}
+
+GpuWater::~GpuWater() {
+  for (int i = 0; i < 4; ++i) impl_->program(i).release();
+  for (int i = 0; i < 2; ++i) { destroyTarget(impl_->state[i]); destroyTarget(impl_->fix[i]); }
+  if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
+  delete impl_;
+}
+
+bool GpuWater::rebuild() {
+  error_.clear();
+  if (n_ < 2 || !(size_ > 0.0f)) {
+    error_ = "GpuWater: needs a grid of at least 2 and a size > 0";
+    return false;
+  }
+  for (int i = 0; i < 4; ++i) {
+    std::string e = impl_->program(i).build("fullscreen", kPrograms[i]);
+    if (!e.empty()) { error_ = "GpuWater: " + e; return false; }
+  }
+  if (!impl_->vertexArray) glGenVertexArrays(1, &impl_->vertexArray);
+  reset(n_, size_);
+  return ok();
+}
+
+void GpuWater::abandonGlObjects() {
+  for (int i = 0; i < 4; ++i) impl_->program(i).abandon();
+  for (int i = 0; i < 2; ++i) { abandonTarget(impl_->state[i]); abandonTarget(impl_->fix[i]); }
+  impl_->normals.abandonGlObjects();
+  impl_->vertexArray = 0;
+}
+
+void GpuWater::reset(int n, float size) {
+  n_ = n;
+  size_ = size;
+  impl_->cur = impl_->fixCur = 0;
+  const char* what = precision_ == GpuPrecision::Float32 ? "32-bit" : "16-bit";
+  for (int i = 0; i < 2; ++i) {
+    std::string e = createTarget(impl_->state[i], n, n, stateFormat(precision_), GL_RG, nullptr);
+    if (e.empty()) e = createTarget(impl_->fix[i], n, n, fixFormat(precision_), GL_RED, nullptr);
+    if (!e.empty()) { error_ = std::string("GpuWater: ") + what + " float target: " + e; return; }
+  }
+}
+
+void GpuWater::capture(const std::vector<CaptureDisk>& disks) {
+  if (!ok() || disks.empty()) return;
+  PassScope scope;
+  GlProgram& p = impl_->capture;
+  p.use();
+  glUniform1f(p.uniform("u_size"), size_);
+  glUniform1f(p.uniform("u_spacing"), size_ / static_cast<float>(n_ - 1));
+  // NOTE: every disc copies the same h[t], so splitting the list over passes is exact.
+  for (size_t first = 0; first < disks.size(); first += kDisksPerPass) {
+    size_t count = std::min(disks.size() - first, static_cast<size_t>(kDisksPerPass));
+    std::vector<float> packed(count * 4, 0.0f);
+    for (size_t k = 0; k < count; ++k) {
+      const CaptureDisk& d = disks[first + k];
+      packed[k * 4] = d.x; packed[k * 4 + 1] = d.z; packed[k * 4 + 2] = d.radius;
+    }
+    bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
+    bindTexture(p.uniform("u_fix"), 1, impl_->fix[impl_->fixCur].texture);
+    glUniform1i(p.uniform("u_count"), static_cast<GLint>(count));
+    glUniform4fv(p.uniform("u_disks"), static_cast<GLsizei>(count), packed.data());
+    drawInto(impl_->fix[1 - impl_->fixCur], impl_->vertexArray);  // Table 1, step 1
+    impl_->fixCur = 1 - impl_->fixCur;
+  }
+}
+
+void GpuWater::imprint(const std::vector<Imprint>& imprints) {
+  if (!ok() || imprints.empty()) return;
+  // NOTE: the deepest-dent rule needs every sphere in one pass; the Scene already keeps at
+  // most kMaxImprints (limitImprints); a longer list is cut the same way here.
+  std::vector<Imprint> list = imprints;
+  limitImprints(list);
+  std::vector<float> packed(list.size() * 8, 0.0f);
+  for (size_t k = 0; k < list.size(); ++k) {
+    const Imprint& m = list[k];
+    float* v = &packed[k * 8];
+    v[0] = m.x; v[1] = m.y; v[2] = m.z; v[3] = m.radius; v[4] = m.mode; v[5] = m.accelFactor;
+  }
+  PassScope scope;
+  GlProgram& p = impl_->imprint;
+  p.use();
+  bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
+  bindTexture(p.uniform("u_fix"), 1, impl_->fix[impl_->fixCur].texture);
+  glUniform1f(p.uniform("u_size"), size_);
+  glUniform1f(p.uniform("u_spacing"), size_ / static_cast<float>(n_ - 1));
+  glUniform1i(p.uniform("u_count"), static_cast<GLint>(list.size()));
+  glUniform4fv(p.uniform("u_imprints"), static_cast<GLsizei>(list.size() * 2), packed.data());
+  drawInto(impl_->nextState(), impl_->vertexArray);  // Table 1, steps 4 and 6
+  impl_->cur = 1 - impl_->cur;
+}
+
+void GpuWater::convolve(const StepOptions& o) {
+  if (!ok()) return;
+  bool same = impl_->spongeForN == n_ && o.boundary == impl_->spongeFor.boundary &&
+              o.sponge == impl_->spongeFor.sponge;
+  if (!same) {
+    // The CPU's own profile values, so both paths multiply by identical factors.
+    std::vector<float> profile = spongeProfile(n_, o);
+    impl_->spongeWidth = o.boundary == Boundary::Absorb ? std::min({o.sponge, n_ / 2, kSpongeSlots}) : 0;
+    for (int d = 0; d < impl_->spongeWidth; ++d) impl_->sponge[static_cast<size_t>(d)] = profile[static_cast<size_t>(d)];
+    impl_->spongeFor = o;
+    impl_->spongeForN = n_;
+  }
+  PassScope scope;
+  GlProgram& p = impl_->convolve;
+  p.use();
+  bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
+  glUniform1i(p.uniform("u_n"), n_);
+  glUniform1i(p.uniform("u_kernel"), o.kernel == Kernel::Eight ? 8 : 4);
+  glUniform1f(p.uniform("u_damping"), o.damping);  // paper: Dp
+  glUniform1i(p.uniform("u_spongeWidth"), impl_->spongeWidth);
+  glUniform4fv(p.uniform("u_sponge"), kSpongeSlots / 4, impl_->sponge.data());
+  drawInto(impl_->nextState(), impl_->vertexArray);  // Table 1, step 8
+  impl_->cur = 1 - impl_->cur;
+}
+
+void GpuWater::readHeights(std::vector<float>& out) {
+  if (!ok()) { out.assign(static_cast<size_t>(n_) * n_, 0.0f); return; }
+  readTarget(impl_->curState(), 1, out);
+}
+
+FieldState GpuWater::readState() {
+  FieldState s;
+  s.n = n_;
+  size_t cells = static_cast<size_t>(n_) * n_;
+  s.current.assign(cells, 0.0f);
+  s.previous.assign(cells, 0.0f);
+  s.fixHeight.assign(cells, 0.0f);
+  if (!ok()) return s;
+  std::vector<float> rg;
+  readTarget(impl_->curState(), 2, rg);
+  for (size_t i = 0; i < cells; ++i) { s.current[i] = rg[2 * i]; s.previous[i] = rg[2 * i + 1]; }
+  readTarget(impl_->fix[impl_->fixCur], 1, s.fixHeight);
+  return s;
+}
+
+void GpuWater::writeState(const FieldState& s) {
+  size_t cells = static_cast<size_t>(s.n) * s.n;
+  if (s.n < 2 || s.current.size() != cells || s.previous.size() != cells ||
+      s.fixHeight.size() != cells) {
+    error_ = "GpuWater::writeState: the state's fields do not match its grid n";
+    return;
+  }
+  if (!ok()) return;
+  if (s.n != n_) reset(s.n, size_);
+  std::vector<float> rg(cells * 2);
+  for (size_t i = 0; i < cells; ++i) { rg[2 * i] = s.current[i]; rg[2 * i + 1] = s.previous[i]; }
+  GLint previous = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glBindTexture(GL_TEXTURE_2D, impl_->curState().texture);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n_, n_, GL_RG, GL_FLOAT, rg.data());
+  glBindTexture(GL_TEXTURE_2D, impl_->fix[impl_->fixCur].texture);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n_, n_, GL_RED, GL_FLOAT, s.fixHeight.data());
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+}
+
+GLuint GpuWater::stateTexture() const { return impl_->state[impl_->cur].texture; }
+GLuint GpuWater::normalTexture() const { return impl_->normals.texture(); }
+
+void GpuWater::updateNormals() {
+  if (!ok()) return;
+  std::string e = impl_->normals.compute(stateTexture(), n_, size_ / static_cast<float>(n_ - 1));
+  if (!e.empty()) error_ = "GpuWater: " + e;
+}
+
+double GpuWater::benchmarkPass(bool copy, int iterations) {
+  if (!ok() || iterations < 1) return 0.0;
+  float pixel[4];
+  auto sync = [&] { readPixel(impl_->curState(), pixel); };
+  sync();
+  auto t0 = std::chrono::steady_clock::now();
+  StepOptions options;  // 8-neighbour, absorbing border: the playground's default
+  for (int i = 0; i < iterations; ++i) {
+    if (!copy) { convolve(options); continue; }
+    PassScope scope;
+    impl_->copy.use();
+    bindTexture(impl_->copy.uniform("u_state"), 0, impl_->curState().texture);
+    drawInto(impl_->nextState(), impl_->vertexArray);
+    impl_->cur = 1 - impl_->cur;
+  }
+  sync();
+  auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::milli>(t1 - t0).count() / iterations;
+}
+
+}  // namespace sumyeon

@@ -1,0 +1,55 @@
+// The convolution pass (equations 1-2) against HeightField::step, pass by pass.
+#include <cstdio>
+
+#include "gpu/gpu_water.h"
+#include "gpu_test_env.h"
+
+namespace sumyeon::test {
+namespace {
+
+struct Case {
+  Kernel kernel;
+  Boundary boundary;
+  const char* name;
+};
+
+class ConvolvePass : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ConvolvePass, MatchesCpuStepByStep) {
+  SUMYEON_REQUIRE_GL();
+  const int n = 96;
+  const float size = 20.0f;
+  StepOptions o{GetParam().kernel, 0.97f, GetParam().boundary, 12};
+  CpuWater cpu(n, size);
+  GpuWater gpu(n, size, GpuPrecision::Float32);
+  ASSERT_TRUE(gpu.ok()) << gpu.error();
+  FieldState start = bumpyState(n, size);
+  cpu.writeState(start);
+  gpu.writeState(start);
+  double worst = 0.0, peak = 0.0;
+  for (int k = 0; k < 150; ++k) {
+    cpu.convolve(o);
+    gpu.convolve(o);
+    if (k % 10 != 9) continue;
+    std::vector<float> hc, hg;
+    cpu.readHeights(hc);
+    gpu.readHeights(hg);
+    peak = maxAbs(hc);
+    worst = std::max(worst, maxAbsDiff(hc, hg) / peak);
+  }
+  std::printf("[ measured ] convolve %s: peak %.6g, max |cpu - gpu| / peak %.3g\n",
+              GetParam().name, peak, worst);
+  EXPECT_GT(peak, 1e-3);
+  EXPECT_LE(worst, kRelativeTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllFilters, ConvolvePass,
+    ::testing::Values(Case{Kernel::Eight, Boundary::Reflect, "k8_reflect"},
+                      Case{Kernel::Eight, Boundary::Absorb, "k8_absorb"},
+                      Case{Kernel::Four, Boundary::Reflect, "k4_reflect"},
+                      Case{Kernel::Four, Boundary::Absorb, "k4_absorb"}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace sumyeon::test
