@@ -26,27 +26,37 @@ inline float update(float t, float p, float b, float damping) {
   return damping * (b * t - (2.0f * b - 1.0f) * p);
 }
 
-// One output row; b = rowFriction * colFriction[x].
+// One output row; b = rowFriction * colFriction[x]. `band` columns at each side carry
+// friction; between them, in a row without friction, b = 1 and equation (2) is used as is:
+// the same numbers (b * t = t, 2b - 1 = 1 exactly), fewer operations.
 template <Kernel K>
 void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
-             int n, float damping, float rowFriction, const float* colFriction) {
-  out[0] = update(temp<K>(up, mid, dn, 0, 0, 1), prev[0], rowFriction * colFriction[0], damping);
-  for (int x = 1; x < n - 1; ++x)
-    out[x] = update(temp<K>(up, mid, dn, x - 1, x, x + 1), prev[x], rowFriction * colFriction[x],
-                    damping);
-  int e = n - 1;
-  out[e] = update(temp<K>(up, mid, dn, e - 1, e, e), prev[e], rowFriction * colFriction[e], damping);
+             int n, float damping, float rowFriction, const float* colFriction, int band) {
+  auto edge = [&](int x) {
+    int l = x > 0 ? x - 1 : 0, r = x < n - 1 ? x + 1 : n - 1;
+    out[x] = update(temp<K>(up, mid, dn, l, x, r), prev[x], rowFriction * colFriction[x], damping);
+  };
+  int lo = std::max(band, 1), hi = std::min(n - band, n - 1);
+  if (rowFriction != 1.0f) { lo = 1; hi = 1; }
+  edge(0);
+  for (int x = 1; x < lo; ++x) edge(x);
+  for (int x = lo; x < hi; ++x)
+    out[x] = damping * (temp<K>(up, mid, dn, x - 1, x, x + 1) - prev[x]);
+  for (int x = std::max(hi, 1); x < n - 1; ++x) edge(x);
+  edge(n - 1);
 }
 
 template <Kernel K>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
              const float* profile) {
+  int band = 0;
+  while (band < n / 2 && profile[band] != 1.0f) ++band;
   for (int y = 0; y < n; ++y) {
     const float* up = cur + static_cast<size_t>(std::max(y - 1, 0)) * n;
     const float* mid = cur + static_cast<size_t>(y) * n;
     const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
     size_t row = static_cast<size_t>(y) * n;
-    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile);
+    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band);
   }
 }
 
