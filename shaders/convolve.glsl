@@ -9,8 +9,14 @@ uniform int u_n;
 uniform int u_kernel;        // 8 or 4 neighbours
 uniform float u_damping;     // paper: Dp
 uniform int u_spongeWidth;   // cells; 0 for the reflecting border
+uniform uint u_zeroBits;     // always 0: see exact()
 uniform vec4 u_sponge[64];   // spongeProfile()[d] (the friction b) for d < u_spongeWidth
 out vec4 o_state;
+
+// NOTE: GLSL ES 3.00 has no `precise`, and shader compilers (Mesa's among them) reassociate
+// float additions. Passing a partial sum through an integer XOR with a uniform they cannot
+// see through pins the order that height_field.cpp uses, so both paths round alike.
+float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
 float h(int x, int y) { return texelFetch(u_state, ivec2(x, y), 0).r; }
 
@@ -30,11 +36,14 @@ void main() {
   vec2 here = texelFetch(u_state, p, 0).rg;
   float temp;  // equation (1)
   // NOTE: the sums keep height_field.cpp's order exactly (sum8 / sum4) so they round alike.
-  if (u_kernel == 8)
-    temp = 0.25 * (((h(l, u) + h(p.x, u)) + h(r, u)) + (h(l, p.y) + h(r, p.y)) +
-                   ((h(l, d) + h(p.x, d)) + h(r, d)));
-  else
-    temp = 0.5 * ((h(p.x, u) + h(p.x, d)) + (h(l, p.y) + h(r, p.y)));
+  if (u_kernel == 8) {
+    float up = exact(exact(h(l, u) + h(p.x, u)) + h(r, u));
+    float mid = exact(h(l, p.y) + h(r, p.y));
+    float dn = exact(exact(h(l, d) + h(p.x, d)) + h(r, d));
+    temp = 0.25 * exact(exact(up + mid) + dn);
+  } else {
+    temp = 0.5 * exact(exact(h(p.x, u) + h(p.x, d)) + exact(h(l, p.y) + h(r, p.y)));
+  }
   float b = spongeAt(p.y) * spongeAt(p.x);
   float next = u_damping * (b * temp - (2.0 * b - 1.0) * here.g);  // equation (2)
   o_state = vec4(next, here.r, 0.0, 0.0);

@@ -88,6 +88,7 @@ void GpuWater::capture(const std::vector<CaptureDisk>& disks) {
   p.use();
   glUniform1f(p.uniform("u_size"), size_);
   glUniform1f(p.uniform("u_spacing"), size_ / static_cast<float>(n_ - 1));
+  glUniform1ui(p.uniform("u_zeroBits"), 0u);
   // NOTE: every disc copies the same h[t], so splitting the list over passes is exact.
   for (size_t first = 0; first < disks.size(); first += kDisksPerPass) {
     size_t count = std::min(disks.size() - first, static_cast<size_t>(kDisksPerPass));
@@ -125,6 +126,7 @@ void GpuWater::imprint(const std::vector<Imprint>& imprints) {
   glUniform1f(p.uniform("u_size"), size_);
   glUniform1f(p.uniform("u_spacing"), size_ / static_cast<float>(n_ - 1));
   glUniform1i(p.uniform("u_count"), static_cast<GLint>(list.size()));
+  glUniform1ui(p.uniform("u_zeroBits"), 0u);
   glUniform4fv(p.uniform("u_imprints"), static_cast<GLsizei>(list.size() * 2), packed.data());
   drawInto(impl_->nextState(), impl_->vertexArray);  // Table 1, steps 4 and 6
   impl_->cur = 1 - impl_->cur;
@@ -150,6 +152,7 @@ void GpuWater::convolve(const StepOptions& o) {
   glUniform1i(p.uniform("u_kernel"), o.kernel == Kernel::Eight ? 8 : 4);
   glUniform1f(p.uniform("u_damping"), o.damping);  // paper: Dp
   glUniform1i(p.uniform("u_spongeWidth"), impl_->spongeWidth);
+  glUniform1ui(p.uniform("u_zeroBits"), 0u);
   glUniform4fv(p.uniform("u_sponge"), kSpongeSlots / 4, impl_->sponge.data());
   drawInto(impl_->nextState(), impl_->vertexArray);  // Table 1, step 8
   impl_->cur = 1 - impl_->cur;

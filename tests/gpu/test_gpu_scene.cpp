@@ -1,0 +1,83 @@
+// Equivalence of the two backends on the paper's experiments (section V): the same Params
+// and bodies drive a Scene on CpuWater and one on GpuWater; h[t] must agree to float32
+// rounding, 1e-5 of the field's peak, for each filter, each border, cannon and fish.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "core/scene.h"
+#include "gpu/gpu_water.h"
+#include "gpu_test_env.h"
+
+namespace sumyeon::test {
+namespace {
+
+struct Case {
+  Scenario scenario;
+  const char* kernel;    // "4" | "8"
+  const char* boundary;  // "reflect" | "absorb"
+};
+
+std::string caseName(const Case& c) {
+  return std::string(scenarioName(c.scenario)) + "_k" + c.kernel + "_" + c.boundary;
+}
+
+Params paramsFor(const Case& c) {
+  Params p;
+  EXPECT_EQ(p.set(ParamId::Grid, 128), "");
+  EXPECT_EQ(p.setText(ParamId::Kernel, c.kernel), "");
+  EXPECT_EQ(p.setText(ParamId::Boundary, c.boundary), "");
+  applyScenarioPreset(p, c.scenario);  // cannon: AF 0, Dp 0.95; fish: AF -0.3, Dp 0.90
+  return p;
+}
+
+void startBodies(Scene& scene, Scenario s) {
+  if (s == Scenario::Cannon) scene.fire();
+  else scene.jumpFish(fishFrom(scene.params(), 0.0f, 0.0f, 0.0f));
+}
+
+class SceneEquivalence : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SceneEquivalence, GpuMatchesCpu) {
+  SUMYEON_REQUIRE_GL();
+  const Case c = GetParam();
+  Params p = paramsFor(c);
+  auto gpuWater = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+  ASSERT_TRUE(gpuWater->ok()) << gpuWater->error();
+  Scene cpu(p, std::make_unique<CpuWater>(p.grid(), p.size()));
+  Scene gpu(p, std::move(gpuWater));
+  startBodies(cpu, c.scenario);
+  startBodies(gpu, c.scenario);
+  double worst = 0.0, peak = 0.0;
+  std::vector<float> hc, hg;
+  for (int k = 0; k < 200; ++k) {
+    cpu.step();
+    gpu.step();
+    if (k % 20 != 19) continue;
+    cpu.heights(hc);
+    gpu.heights(hg);
+    double stepPeak = maxAbs(hc);
+    if (stepPeak > 0.0) worst = std::max(worst, maxAbsDiff(hc, hg) / stepPeak);
+    peak = std::max(peak, stepPeak);
+  }
+  ASSERT_FALSE(cpu.history().empty());
+  ASSERT_TRUE(cpu.history()[0].firstImpact.has_value()) << "the body never met the water";
+  int impact = cpu.history()[0].firstImpact->step;
+  ASSERT_TRUE(gpu.history()[0].firstImpact.has_value());
+  EXPECT_EQ(gpu.history()[0].firstImpact->step, impact);
+  std::printf("[ measured ] %s: impact step %d, peak |h| %.6g m, max |cpu - gpu| / peak %.3g\n",
+              caseName(c).c_str(), impact, peak, worst);
+  EXPECT_GT(peak, 1e-3) << "the field stayed flat: nothing was compared";
+  EXPECT_LE(worst, kRelativeTolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Presets, SceneEquivalence,
+    ::testing::Values(Case{Scenario::Cannon, "8", "reflect"}, Case{Scenario::Cannon, "8", "absorb"},
+                      Case{Scenario::Cannon, "4", "reflect"}, Case{Scenario::Cannon, "4", "absorb"},
+                      Case{Scenario::Fish, "8", "reflect"}, Case{Scenario::Fish, "8", "absorb"},
+                      Case{Scenario::Fish, "4", "reflect"}, Case{Scenario::Fish, "4", "absorb"}),
+    [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
+
+}  // namespace
+}  // namespace sumyeon::test
