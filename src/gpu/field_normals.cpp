@@ -28,6 +28,17 @@ std::string FieldNormals::compute(GLuint heightTexture, int n, float spacing) {
   return "";
 }
 
+void FieldNormals::read(std::vector<unsigned char>& rgba) const {
+  rgba.assign(static_cast<size_t>(target_.width) * target_.height * 4, 0);
+  if (!target_.framebuffer) return;
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, target_.width, target_.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+}
+
 void FieldNormals::abandonGlObjects() {
   program_.abandon();
   abandonTarget(target_);

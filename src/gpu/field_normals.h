@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gpu/gl_program.h"
 #include "gpu/gpu_targets.h"
@@ -20,6 +21,8 @@ class FieldNormals {
   // vertices) into texture(): RGBA8, xyz = normal * 0.5 + 0.5. Returns "" or the error.
   std::string compute(GLuint heightTexture, int n, float spacing);
   GLuint texture() const { return target_.texture; }
+  // The last result read back, n * n * 4 bytes (tests, debugging; stalls the pipeline).
+  void read(std::vector<unsigned char>& rgba) const;
 
   void abandonGlObjects();  // after a context loss; compute() rebuilds on its next call
   void release();

@@ -202,6 +202,7 @@ void GpuWater::writeState(const FieldState& s) {
 
 GLuint GpuWater::stateTexture() const { return impl_->state[impl_->cur].texture; }
 GLuint GpuWater::normalTexture() const { return impl_->normals.texture(); }
+const FieldNormals& GpuWater::normals() const { return impl_->normals; }
 
 void GpuWater::updateNormals() {
   if (!ok()) return;

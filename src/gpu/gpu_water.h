@@ -21,6 +21,8 @@
 
 namespace sumyeon {
 
+class FieldNormals;
+
 class GpuWater final : public WaterBackend {
  public:
   // Needs a current GL ES 3.0 / WebGL2 context. Check ok() / error() after construction.
@@ -44,6 +46,8 @@ class GpuWater final : public WaterBackend {
   GLuint stateTexture() const;
   GLuint normalTexture() const;
   void updateNormals();
+  // The normals pass itself (e.g. to read its result back).
+  const FieldNormals& normals() const;
 
   // A lost context took every GL object: forget them without deleting, then rebuild.
   // rebuild() makes programs and targets anew with the water at rest (false + error() on

@@ -1,0 +1,200 @@
+// The GPU water's state: readback and upload round trips, a lost context rebuilt from a
+// snapshot, the normals pass on either backend's texture, precision support, bad input.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "core/scene.h"
+#include "gpu/field_normals.h"
+#include "gpu/field_uploader.h"
+#include "gpu/gpu_pass.h"
+#include "gpu/gpu_water.h"
+#include "gpu_test_env.h"
+
+namespace sumyeon::test {
+namespace {
+
+constexpr int kN = 64;
+constexpr float kSize = 20.0f;
+
+TEST(GpuState, WriteThenReadIsExact) {
+  SUMYEON_REQUIRE_GL();
+  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+  ASSERT_TRUE(gpu.ok()) << gpu.error();
+  FieldState s = bumpyState(kN, kSize);
+  gpu.writeState(s);
+  FieldState r = gpu.readState();
+  ASSERT_EQ(r.n, kN);
+  EXPECT_EQ(maxAbsDiff(s.current, r.current), 0.0);
+  EXPECT_EQ(maxAbsDiff(s.previous, r.previous), 0.0);
+  EXPECT_EQ(maxAbsDiff(s.fixHeight, r.fixHeight), 0.0);
+  std::vector<float> h;
+  gpu.readHeights(h);
+  EXPECT_EQ(maxAbsDiff(s.current, h), 0.0);
+}
+
+TEST(GpuState, WriteOfAnotherGridResizes) {
+  SUMYEON_REQUIRE_GL();
+  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+  FieldState s = bumpyState(40, kSize);
+  gpu.writeState(s);
+  ASSERT_TRUE(gpu.ok()) << gpu.error();
+  EXPECT_EQ(gpu.n(), 40);
+  EXPECT_EQ(maxAbsDiff(s.current, gpu.readState().current), 0.0);
+}
+
+TEST(GpuState, BadInputIsRefusedWithAMessage) {
+  SUMYEON_REQUIRE_GL();
+  GpuWater tiny(1, kSize, GpuPrecision::Float32);
+  EXPECT_FALSE(tiny.ok());
+  EXPECT_NE(tiny.error().find("grid"), std::string::npos) << tiny.error();
+  tiny.convolve(StepOptions{});  // must not crash
+  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+  FieldState bad = bumpyState(kN, kSize);
+  bad.previous.pop_back();
+  gpu.writeState(bad);
+  EXPECT_FALSE(gpu.ok());
+  EXPECT_NE(gpu.error().find("writeState"), std::string::npos) << gpu.error();
+  FieldUploader up;
+  EXPECT_NE(up.upload(std::vector<float>(10, 0.0f), 4), "");
+}
+
+// A lost context mid-flight: forget the GL objects, rebuild, restore the last snapshot;
+// the water and the fish in the air go on exactly as if nothing had happened.
+TEST(GpuState, AbandonRebuildWriteStateContinuesIdentically) {
+  SUMYEON_REQUIRE_GL();
+  Params p;
+  ASSERT_EQ(p.set(ParamId::Grid, 96), "");
+  applyScenarioPreset(p, Scenario::Fish);
+  ASSERT_EQ(p.set(ParamId::Damping, 0.99), "");  // long-lived waves, so there is much to compare
+  auto water = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+  GpuWater* gpuWater = water.get();
+  Scene cpu(p), gpu(p, std::move(water));
+  cpu.jumpFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+  gpu.jumpFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+  for (int k = 0; k < 40; ++k) { cpu.step(); gpu.step(); }
+  ASSERT_EQ(gpu.history()[0].contacts, 1);  // the fish is in the air: it left, not yet back
+  ASSERT_FALSE(gpu.history()[0].touching);
+  FieldState snapshot = gpu.water().readState();
+  // NOTE: a real loss deletes the objects itself; here they leak, which is the point.
+  gpuWater->abandonGlObjects();
+  ASSERT_TRUE(gpuWater->rebuild()) << gpuWater->error();
+  EXPECT_EQ(maxAbs(gpuWater->readState().current), 0.0);  // rebuilt at rest
+  gpuWater->writeState(snapshot);
+  for (int k = 0; k < 120; ++k) { cpu.step(); gpu.step(); }
+  std::vector<float> hc, hg;
+  cpu.heights(hc);
+  gpu.heights(hg);
+  std::printf("[ measured ] after rebuild: peak %.6g, max |cpu - gpu| %.3g, fish contacts %d\n",
+              maxAbs(hc), maxAbsDiff(hc, hg), gpu.history()[0].contacts);
+  EXPECT_GT(maxAbs(hc), 1e-3);
+  EXPECT_LE(maxAbsDiff(hc, hg), kRelativeTolerance * maxAbs(hc));
+  EXPECT_EQ(gpu.history()[0].contacts, cpu.history()[0].contacts);
+  EXPECT_GE(cpu.history()[0].contacts, 2);  // it came back down after the loss
+}
+
+// The normal (x, z) the normals pass encodes, from the CPU field: central differences.
+glm::vec3 expectedNormal(const std::vector<float>& h, int n, float spacing, int col, int row) {
+  auto at = [&](int c, int r) { return h[static_cast<size_t>(r) * n + c]; };
+  int l = std::max(col - 1, 0), r = std::min(col + 1, n - 1);
+  int u = std::max(row - 1, 0), d = std::min(row + 1, n - 1);
+  float dx = (at(r, row) - at(l, row)) / ((r - l) * spacing);
+  float dz = (at(col, d) - at(col, u)) / ((d - u) * spacing);
+  return glm::normalize(glm::vec3(-dx, 1.0f, -dz));
+}
+
+TEST(Normals, GpuAndUploadedCpuFieldGiveTheSameNormals) {
+  SUMYEON_REQUIRE_GL();
+  const float spacing = kSize / (kN - 1);
+  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+  FieldState s = bumpyState(kN, kSize);
+  for (float& v : s.current) v *= 8.0f;  // steeper, so the normals lean visibly
+  gpu.writeState(s);
+  gpu.updateNormals();
+  ASSERT_TRUE(gpu.ok()) << gpu.error();
+  std::vector<unsigned char> fromGpu, fromCpu;
+  gpu.normals().read(fromGpu);
+  FieldUploader uploader;
+  ASSERT_EQ(uploader.upload(s.current, kN), "");
+  FieldNormals cpuNormals;
+  ASSERT_EQ(cpuNormals.compute(uploader.texture(), kN, spacing), "");
+  cpuNormals.read(fromCpu);
+  ASSERT_EQ(fromGpu.size(), static_cast<size_t>(kN) * kN * 4);
+  EXPECT_EQ(fromGpu, fromCpu);
+  double worst = 0.0, lean = 0.0;
+  for (int row = 0; row < kN; ++row)
+    for (int col = 0; col < kN; ++col) {
+      glm::vec3 e = expectedNormal(s.current, kN, spacing, col, row);
+      const unsigned char* px = &fromGpu[(static_cast<size_t>(row) * kN + col) * 4];
+      glm::vec3 got = glm::vec3(px[0], px[1], px[2]) / 255.0f * 2.0f - 1.0f;
+      worst = std::max(worst, static_cast<double>(glm::length(got - e)));
+      lean = std::max(lean, static_cast<double>(1.0f - e.y));
+    }
+  std::printf("[ measured ] normals: largest lean 1 - n.y %.3g, max |gpu - cpu formula| %.3g\n",
+              lean, worst);
+  EXPECT_GT(lean, 0.01);
+  EXPECT_LT(worst, 2.0 * 2.0 / 255.0 * std::sqrt(3.0));  // RGBA8 rounding
+}
+
+TEST(Support, Float32TargetsOnThisContext) {
+  SUMYEON_REQUIRE_GL();
+  GpuSupport s = detectGpuSupport();
+  std::printf("[ measured ] GL_RENDERER %s; %s\n", s.renderer.c_str(), s.reason.c_str());
+  EXPECT_FALSE(s.renderer.empty());
+  EXPECT_TRUE(s.float32) << s.reason;
+  EXPECT_FALSE(s.reason.empty());
+}
+
+TEST(Support, HalfFloatTargetsRunTheSameSteps) {
+  SUMYEON_REQUIRE_GL();
+  if (!detectGpuSupport().float16) FAIL() << "RG16F render targets are not complete here";
+  GpuWater half(kN, kSize, GpuPrecision::Float16);
+  ASSERT_TRUE(half.ok()) << half.error();
+  CpuWater cpu(kN, kSize);
+  FieldState s = bumpyState(kN, kSize);
+  cpu.writeState(s);
+  half.writeState(s);
+  for (int k = 0; k < 60; ++k) { cpu.convolve(StepOptions{}); half.convolve(StepOptions{}); }
+  std::vector<float> hc, hh;
+  cpu.readHeights(hc);
+  half.readHeights(hh);
+  double rel = maxAbsDiff(hc, hh) / maxAbs(hc);
+  std::printf("[ measured ] RG16F after 60 steps: max |cpu - half| / peak %.3g\n", rel);
+  EXPECT_GT(rel, 0.0);    // it really is half precision
+  EXPECT_LT(rel, 0.05);   // and still the same wave
+}
+
+TEST(Passes, RestoreTheCallersGlState) {
+  SUMYEON_REQUIRE_GL();
+  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+  RenderTarget mine;
+  ASSERT_EQ(createTarget(mine, 8, 8, GL_RGBA8, GL_RGBA, nullptr), "");
+  glBindFramebuffer(GL_FRAMEBUFFER, mine.framebuffer);
+  glViewport(1, 2, 3, 4);
+  glEnable(GL_BLEND);
+  gpu.convolve(StepOptions{});
+  gpu.imprint({{0.0f, 0.0f, 0.0f, 1.0f, -1.0f, 0.0f}});
+  gpu.updateNormals();
+  GLint fb = 0, vp[4] = {0, 0, 0, 0};
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fb);
+  glGetIntegerv(GL_VIEWPORT, vp);
+  EXPECT_EQ(static_cast<GLuint>(fb), mine.framebuffer);
+  EXPECT_EQ(vp[0], 1); EXPECT_EQ(vp[1], 2); EXPECT_EQ(vp[2], 3); EXPECT_EQ(vp[3], 4);
+  EXPECT_TRUE(glIsEnabled(GL_BLEND));
+  glDisable(GL_BLEND);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  destroyTarget(mine);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(Bench, PassesTakeMeasurableTime) {
+  SUMYEON_REQUIRE_GL();
+  GpuWater gpu(128, kSize, GpuPrecision::Float32);
+  double conv = gpu.benchmarkPass(false, 5), copy = gpu.benchmarkPass(true, 5);
+  std::printf("[ measured ] 128^2 on this context: convolve %.4f ms, copy %.4f ms\n", conv, copy);
+  EXPECT_GT(conv, 0.0);
+  EXPECT_GT(copy, 0.0);
+}
+
+}  // namespace
+}  // namespace sumyeon::test
