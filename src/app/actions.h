@@ -1,0 +1,30 @@
+// The playground's one-off actions with optional overrides (fire a shot, make the fish jump,
+// drop a sphere), validated like parameters: a message naming the key and its range, or "".
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/bodies.h"
+#include "core/params.h"
+
+namespace sumyeon {
+
+using Overrides = std::vector<std::pair<std::string, double>>;
+
+// Keys: elevation, azimuth, force, radius, density (the parameters of the same names).
+std::string shotWith(const Params& params, const Overrides& overrides, ShotSpec& out);
+// Keys: x, z (metres, on the water), heading (degrees from +z toward +x), speed, angle.
+std::string fishWith(const Params& params, const Overrides& overrides, FishSpec& out);
+// Keys: x, z (metres, on the water), radius (m), height (m above rest), density.
+std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out);
+
+// Where the fish leaps unless told: off-centre, heading west, across the default view.
+constexpr float kFishDefaultX = 0.16f;  // fraction of the side
+constexpr float kFishDefaultZ = 0.12f;
+constexpr float kFishDefaultHeading = -90.0f;
+constexpr float kDropDefaultRadius = 0.3f;
+constexpr float kDropDefaultHeight = 2.0f;
+
+}  // namespace sumyeon

@@ -1,0 +1,163 @@
+// The playground's frame, parameters, input and context-loss recovery (see app.h).
+#include "app/app.h"
+
+#include <cmath>
+
+#ifdef SUMYEON_HAVE_GPU
+#include "gpu/gpu_water.h"
+#endif
+
+namespace sumyeon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+#ifdef SUMYEON_HAVE_GPU
+constexpr bool kGpuBuilt = true;
+#else
+constexpr bool kGpuBuilt = false;
+#endif
+// NOTE: issue 4 asks for a state at most one second old after a lost context: half of it.
+constexpr int kSnapshotSteps = 30;
+
+double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+void smooth(double& average, double sample) {
+  average = average == 0.0 ? sample : 0.9 * average + 0.1 * sample;
+}
+
+}  // namespace
+
+App::App(const Params& params, const GlCaps& caps) : caps_(caps) {
+  makeScene(params);
+  if (caps_.webgl2) error_ = renderer_.build();
+  camera_.frame(params.size());
+}
+
+App::~App() = default;
+
+void App::makeScene(const Params& params) {
+  choice_ = chooseBackend(params.backend(), caps_, kGpuBuilt);
+  gpu_ = nullptr;
+  std::unique_ptr<WaterBackend> water;
+#ifdef SUMYEON_HAVE_GPU
+  if (choice_.backend == Backend::Gpu) {
+    auto precision = choice_.halfFloat ? GpuPrecision::Float16 : GpuPrecision::Float32;
+    auto gpu = std::make_unique<GpuWater>(params.grid(), params.size(), precision);
+    if (gpu->ok()) {
+      gpu_ = gpu.get();
+      water = std::move(gpu);
+    } else {
+      choice_ = {Backend::Cpu, false, "cpu: the GPU path failed to start: " + gpu->error()};
+    }
+  }
+#endif
+  scene_ = std::make_unique<Scene>(params, std::move(water));
+  snapshotStep_ = -1;
+  takeSnapshot();
+}
+
+void App::setParams(const Params& next) {
+  bool newBackend = next.backend() != params().backend();
+  bool newSize = next.size() != params().size();
+  if (newBackend) makeScene(next);
+  else scene_->setParams(next);
+  if (newSize) camera_.frame(next.size());
+}
+
+void App::simulate(double seconds) {
+  auto t0 = Clock::now();
+  int steps = paused_ ? 0 : scene_->advanceFrame(seconds);
+  if (syncTiming_) glFinish();
+  double elapsed = ms(t0, Clock::now());
+  smooth(stats_.simMs, elapsed);
+  if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
+  if (gpu_ && scene_->steps() - snapshotStep_ >= kSnapshotSteps) takeSnapshot();
+}
+
+void App::frame(double seconds, int width, int height) {
+  if (lost_) return;
+  auto t0 = Clock::now();
+  simulate(seconds);
+  if (!caps_.webgl2) return;  // no context: the water runs, nothing is drawn
+  auto t1 = Clock::now();
+  width_ = std::max(width, 1);
+  height_ = std::max(height, 1);
+  FrameView view;
+  float aspect = static_cast<float>(width_) / static_cast<float>(height_);
+  view.view = camera_.view();
+  view.projection = camera_.projection(aspect);
+  view.viewProj = view.projection * view.view;
+  view.eye = camera_.eye();
+  view.width = width_;
+  view.height = height_;
+  renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
+  if (syncTiming_) glFinish();
+  auto t2 = Clock::now();
+  smooth(stats_.drawMs, ms(t1, t2));
+  smooth(stats_.frameMs, ms(t0, t2));
+  if (seconds > 0.0) smooth(stats_.fps, 1.0 / seconds);
+}
+
+GLuint App::heightTexture() {
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) return gpu_->stateTexture();  // r = h[t], never read back for drawing
+#endif
+  scene_->heights(upload_);
+  renderer_.water().uploadHeights(upload_, params().grid());
+  return renderer_.water().uploadedTexture();
+}
+
+void App::step(int n) {
+  for (int i = 0; i < n; ++i) scene_->step();
+  if (gpu_ && n > 0) takeSnapshot();
+}
+
+void App::reset() {
+  scene_->reset();
+  snapshotStep_ = -1;
+  takeSnapshot();
+}
+
+void App::takeSnapshot() {
+  // The CPU backend's field lives in memory a lost context cannot take.
+  if (!gpu_) return;
+  snapshot_ = gpu_->readState();
+  snapshotStep_ = scene_->steps();
+}
+
+AppStats App::stats() const {
+  AppStats s = stats_;
+  s.backend = choice_.backend == Backend::Gpu ? (choice_.halfFloat ? "gpu-half" : "gpu") : "cpu";
+  s.reason = choice_.reason;
+  s.renderer = caps_.renderer;
+  s.grid = params().grid();
+  s.steps = scene_->steps();
+  s.bodies = static_cast<int>(scene_->bodies().size());
+  s.paused = paused_;
+  return s;
+}
+
+Trajectory App::predictedShot() const {
+  return predictShot(shotFrom(params()), params().size(), params().dt());
+}
+
+void App::contextLost() { lost_ = true; }
+
+std::string App::contextRestored() {
+  renderer_.abandon();
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) {
+    gpu_->abandonGlObjects();
+    if (!gpu_->rebuild()) return "the GPU water could not be rebuilt: " + gpu_->error();
+    // The water goes on from the last snapshot; the bodies never left the core.
+    if (snapshot_.n == params().grid()) gpu_->writeState(snapshot_);
+  }
+#endif
+  lost_ = false;
+  return renderer_.build();
+}
+
+}  // namespace sumyeon

@@ -1,0 +1,91 @@
+// The playground: a Scene on the chosen backend, its renderer, the orbit camera and the
+// pointer input, and the snapshot that survives a lost GL context. The native window and the
+// web page both drive it through frame().
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/backend_choice.h"
+#include "core/scene.h"
+#include "render/camera.h"
+#include "render/scene_renderer.h"
+
+namespace sumyeon {
+
+class GpuWater;
+
+struct AppStats {
+  std::string backend, reason, renderer;
+  int grid = 0, steps = 0, bodies = 0;
+  double stepMs = 0, simMs = 0, drawMs = 0, frameMs = 0, fps = 0;  // moving averages
+  bool paused = false;
+};
+
+class App {
+ public:
+  // Needs a current GL ES 3.0 / WebGL2 context; check error() after construction.
+  App(const Params& params, const GlCaps& caps);
+  ~App();
+
+  const std::string& error() const { return error_; }
+  // One displayed frame: `seconds` since the last one goes to the fixed-step clock, then the
+  // scene is drawn into a width x height pixel viewport.
+  void frame(double seconds, int width, int height);
+
+  const Params& params() const { return scene_->params(); }
+  // `next` must be valid (Params::set and checkConsistency); a new backend restarts the water.
+  void setParams(const Params& next);
+  void fire(const ShotSpec& shot) { scene_->fire(shot); }
+  void jumpFish(const FishSpec& fish) { scene_->jumpFish(fish); }
+  void drop(const SphereDropSpec& drop) { scene_->dropSphere(drop); }
+  void step(int n);
+  void setPaused(bool paused) { paused_ = paused; }
+  void reset();
+  void heights(std::vector<float>& out) { scene_->heights(out); }
+  AppStats stats() const;
+  Trajectory predictedShot() const;
+  DrawOptions& drawOptions() { return draw_; }
+  // NOTE: for benchmarks: waits for the GPU after simulating and after drawing, so the
+  // timings split the frame truthfully (it stalls the pipeline; off by default).
+  void setSyncTiming(bool on) { syncTiming_ = on; }
+
+  // Pointers in viewport fractions (0..1 from the top-left). A press and release that barely
+  // moved is a click: it drops a sphere where it meets the water (returns true).
+  void pointerDown(int id, float u, float v);
+  void pointerMove(int id, float u, float v);
+  bool pointerUp(int id, float u, float v);
+  void wheel(float delta);
+  bool waterPoint(float u, float v, float& x, float& z) const;
+
+  void contextLost();
+  std::string contextRestored();
+
+ private:
+  void makeScene(const Params& params);
+  void simulate(double seconds);
+  void takeSnapshot();
+  GLuint heightTexture();
+
+  GlCaps caps_;
+  BackendChoice choice_;
+  std::unique_ptr<Scene> scene_;
+  GpuWater* gpu_ = nullptr;  // the scene's water when it runs on the GPU
+  SceneRenderer renderer_;
+  OrbitCamera camera_;
+  DrawOptions draw_;
+  std::string error_;
+  FieldState snapshot_;
+  int snapshotStep_ = -1;
+  std::vector<float> upload_;
+  struct Pointer { float u, v, startU, startV; };
+  std::map<int, Pointer> pointers_;
+  bool dragged_ = false, paused_ = false, lost_ = false, syncTiming_ = false;
+  int width_ = 1, height_ = 1;
+  AppStats stats_;
+};
+
+}  // namespace sumyeon

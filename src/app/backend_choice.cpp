@@ -1,0 +1,33 @@
+// The backend decision (see backend_choice.h).
+#include "app/backend_choice.h"
+
+namespace sumyeon {
+
+BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt) {
+  BackendChoice c;
+  if (requested == Backend::Cpu) {
+    c.reason = "cpu: asked for (backend=cpu)";
+    return c;
+  }
+  std::string asked = requested == Backend::Gpu ? "backend=gpu asked for, but " : "";
+  if (!caps.webgl2) {
+    c.reason = "cpu: " + asked + "there is no WebGL2 context";
+  } else if (!gpuBuilt) {
+    c.reason = "cpu: " + asked + "this build has no GPU path";
+  } else if (caps.floatTargets) {
+    c.backend = Backend::Gpu;
+    c.reason = requested == Backend::Gpu ? "gpu: asked for (backend=gpu), 32-bit float targets"
+                                         : "gpu: auto, WebGL2 with 32-bit float render targets";
+  } else if (caps.halfFloatTargets) {
+    c.backend = Backend::Gpu;
+    c.halfFloat = true;
+    c.reason = "gpu (half float): no 32-bit float render targets (EXT_color_buffer_float), "
+               "16-bit ones (EXT_color_buffer_half_float) used";
+  } else {
+    c.reason = "cpu: " + asked + "no float render targets (neither EXT_color_buffer_float "
+               "nor EXT_color_buffer_half_float)";
+  }
+  return c;
+}
+
+}  // namespace sumyeon

@@ -1,0 +1,27 @@
+// Conversions between JavaScript values and the core's data for the embind glue: parameter
+// objects in and out (validated all-or-nothing), action overrides, stats, the spec table.
+#pragma once
+
+#include <emscripten/val.h>
+
+#include <string>
+
+#include "app/actions.h"
+#include "app/app.h"
+
+namespace sumyeon {
+
+// Sets every key of `values` on a copy of `params`, then checks consistency; on success the
+// copy replaces `params`, on error `params` is unchanged and the message names the key.
+std::string applyValues(Params& params, const emscripten::val& values);
+// The message applyValues() would give on the defaults, or "": for options before a start.
+std::string checkValues(emscripten::val values);
+emscripten::val valuesOf(const Params& params);
+// Numbers only; undefined or null gives no overrides.
+std::string overridesOf(const emscripten::val& values, Overrides& out);
+emscripten::val statsOf(const AppStats& stats);
+emscripten::val shotLineOf(const Trajectory& shot, const Params& params);
+// The parameter table: name, unit, min, max, default, integer, choices, help.
+emscripten::val paramSpecsValue();
+
+}  // namespace sumyeon

@@ -1,0 +1,57 @@
+// Orbit camera (see camera.h).
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace sumyeon {
+namespace {
+constexpr float kPi = 3.14159265f;
+// NOTE: the water is drawn from above only; below 5 degrees the grazing view shows the edge.
+constexpr float kMinPitch = 5.0f * kPi / 180.0f;
+constexpr float kMaxPitch = 85.0f * kPi / 180.0f;
+}  // namespace
+
+void OrbitCamera::frame(float size) {
+  // Behind the cannon (south wall, -z) and a little to its left, looking across the water.
+  yaw = kPi + 0.42f;
+  pitch = 0.50f;
+  distance = 1.12f * size;
+  target = {0.0f, -0.08f * size, 0.06f * size};
+  minDistance_ = 0.12f * size;
+  maxDistance_ = 4.0f * size;
+}
+
+void OrbitCamera::orbit(float dx, float dy) {
+  yaw -= dx * kPi;
+  pitch = std::clamp(pitch + dy * kPi * 0.5f, kMinPitch, kMaxPitch);
+}
+
+void OrbitCamera::zoom(float factor) {
+  if (!(factor > 0.0f)) return;
+  distance = std::clamp(distance * factor, minDistance_, maxDistance_);
+}
+
+glm::vec3 OrbitCamera::eye() const {
+  glm::vec3 offset(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  return target + distance * offset;
+}
+
+glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 1, 0)); }
+
+glm::mat4 OrbitCamera::projection(float aspect) const {
+  return glm::perspective(glm::radians(45.0f), std::max(aspect, 0.01f), 0.05f, 60.0f * maxDistance_ / 4.0f);
+}
+
+Ray OrbitCamera::rayThrough(float u, float v, float aspect) const {
+  glm::mat4 inverse = glm::inverse(projection(aspect) * view());
+  glm::vec2 ndc(2.0f * u - 1.0f, 1.0f - 2.0f * v);
+  glm::vec4 nearPoint = inverse * glm::vec4(ndc, -1.0f, 1.0f);
+  glm::vec4 farPoint = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+  glm::vec3 a = glm::vec3(nearPoint) / nearPoint.w, b = glm::vec3(farPoint) / farPoint.w;
+  return {a, glm::normalize(b - a)};
+}
+
+}  // namespace sumyeon

@@ -1,0 +1,162 @@
+// The frame's draw order and the solids (see scene_renderer.h).
+#include "render/scene_renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "core/fish_mesh.h"
+#include "render/mesh_shapes.h"
+
+namespace sumyeon {
+namespace {
+
+enum Pattern { kPlain = 0, kGround = 1, kFish = 2 };
+const glm::vec3 kIron(0.16f, 0.17f, 0.19f), kBronze(0.45f, 0.32f, 0.16f), kFishBack(0.16f, 0.26f, 0.34f);
+
+// Body frame of a direction: columns right, up, forward (+z of the cannon's meshes).
+glm::mat4 alongDirection(const glm::vec3& at, const glm::vec3& forward) {
+  glm::vec3 f = glm::normalize(forward);
+  glm::vec3 right = glm::normalize(glm::cross(glm::vec3(0, 1, 0), f));
+  glm::vec3 up = glm::cross(f, right);
+  glm::mat4 m(1.0f);
+  m[0] = glm::vec4(right, 0.0f);
+  m[1] = glm::vec4(up, 0.0f);
+  m[2] = glm::vec4(f, 0.0f);
+  m[3] = glm::vec4(at, 1.0f);
+  return m;
+}
+
+}  // namespace
+
+std::string SceneRenderer::build() {
+  std::string error = sky_.build("render_sky_vs", "render_sky_fs");
+  if (error.empty()) error = solid_.build("render_mesh_vs", "render_mesh_fs");
+  if (error.empty()) error = water_.build();
+  if (error.empty()) error = lines_.build();
+  if (!error.empty()) return error;
+  glGenVertexArrays(1, &emptyVao_);
+  // Barrel: a tapered tube from the breech (behind the pivot) to the muzzle.
+  MeshData barrel = makeCylinder(0.19f, 0.13f, kBarrelLength + 0.35f, 24);
+  MeshData muzzle = makeCylinder(0.17f, 0.17f, 0.08f, 24);
+  for (glm::vec3& p : muzzle.positions) p.z += kBarrelLength + 0.27f;
+  appendMesh(barrel, muzzle);
+  barrel_.upload(barrel);
+  base_.upload(makeCylinder(0.55f, 0.48f, 0.22f, 32));
+  cheek_.upload(makeBox({-0.06f, -0.42f, -0.25f}, {0.06f, 0.05f, 0.25f}));
+  sphere_.upload(toMeshData(makeSphereMesh(14, 24)));
+  fish_.upload(toMeshData(makeFishMesh()));
+  poolSize_ = 0.0f;
+  return "";
+}
+
+void SceneRenderer::drawSky(const FrameView& view) const {
+  sky_.use();
+  glm::mat4 inverse = glm::inverse(view.viewProj);
+  glUniformMatrix4fv(sky_.uniform("u_inverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverse));
+  glUniform3fv(sky_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(emptyVao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthMask(GL_TRUE);
+}
+
+void SceneRenderer::drawSolid(const GpuMesh& mesh, const glm::mat4& model, const glm::vec3& color,
+                              int pattern, float shine) const {
+  glUniformMatrix4fv(solid_.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model));
+  glUniform3fv(solid_.uniform("u_color"), 1, glm::value_ptr(color));
+  glUniform1i(solid_.uniform("u_pattern"), pattern);
+  glUniform1f(solid_.uniform("u_shine"), shine);
+  mesh.draw();
+}
+
+void SceneRenderer::drawCannon(const Params& params) const {
+  float size = params.size();
+  glm::vec3 pivot = cannonPivot(size);
+  glm::vec3 aim = shotDirection(static_cast<float>(params.value(ParamId::Elevation)),
+                                static_cast<float>(params.value(ParamId::Azimuth)));
+  glm::vec3 level = glm::normalize(glm::vec3(aim.x, 0.0f, aim.z));
+  // The turntable turns with the steering angle; the barrel also tilts with the launch angle.
+  glm::vec3 floor(pivot.x, kPlatformHeight, pivot.z);
+  glm::mat4 table = alongDirection(floor, level) * glm::rotate(glm::mat4(1.0f), -1.5707963f, {1, 0, 0});
+  drawSolid(base_, table, kBronze, kPlain, 0.4f);
+  glm::mat4 yoke = alongDirection(pivot, level);
+  for (float side : {-0.26f, 0.26f})
+    drawSolid(cheek_, glm::translate(yoke, {side, 0.0f, 0.0f}), kBronze, kPlain, 0.4f);
+  glm::mat4 barrel = glm::translate(alongDirection(pivot, aim), {0.0f, 0.0f, -0.35f});
+  drawSolid(barrel_, barrel, kIron, kPlain, 0.6f);
+}
+
+void SceneRenderer::drawBodies(const std::vector<Body>& bodies) const {
+  for (const Body& b : bodies) {
+    glm::mat4 at = glm::translate(glm::mat4(1.0f), b.position);
+    if (b.kind == BodyKind::Fish) {
+      drawSolid(fish_, at * glm::mat4(b.orientation()), kFishBack, kFish, 0.5f);
+      continue;
+    }
+    float r = b.spheres.front().radius;
+    glm::vec3 color = b.kind == BodyKind::Shell ? kIron : glm::vec3(0.75f, 0.22f, 0.12f);
+    drawSolid(sphere_, glm::scale(at, glm::vec3(r)), color, kPlain, 0.7f);
+  }
+}
+
+void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heightTexture,
+                         const Trajectory& shot, const DrawOptions& options) {
+  const Params& params = scene.params();
+  if (poolSize_ != params.size()) {
+    pool_.upload(makePool(params.size()));
+    poolSize_ = params.size();
+  }
+  water_.setField(params.grid(), params.size());
+  glViewport(0, 0, view.width, view.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_BLEND);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  drawSky(view);
+
+  solid_.use();
+  glUniformMatrix4fv(solid_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
+  glUniform3fv(solid_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
+  glUniform3fv(solid_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  glUniform1f(solid_.uniform("u_halfSize"), 0.5f * params.size());
+  drawSolid(pool_, glm::mat4(1.0f), glm::vec3(0.6f), kGround, 0.05f);
+  drawCannon(params);
+  drawBodies(scene.bodies());
+
+  water_.draw(view, heightTexture);
+
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  if (options.showTrajectory)
+    lines_.drawTrajectory(view, shot, static_cast<float>(params.value(ParamId::Radius)));
+  if (options.showSpheres) {
+    // NOTE: drawn through the water: the spheres matter most where they cut the surface.
+    glDisable(GL_DEPTH_TEST);
+    lines_.drawSpheres(view, scene.bodies());
+    glEnable(GL_DEPTH_TEST);
+  }
+  glDisable(GL_BLEND);
+}
+
+void SceneRenderer::release() {
+  sky_.release();
+  solid_.release();
+  for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->release();
+  if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
+  emptyVao_ = 0;
+  water_.release();
+  lines_.release();
+}
+
+void SceneRenderer::abandon() {
+  sky_.abandon();
+  solid_.abandon();
+  for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->abandon();
+  emptyVao_ = 0;
+  water_.abandon();
+  lines_.abandon();
+  poolSize_ = 0.0f;
+}
+
+}  // namespace sumyeon

@@ -1,0 +1,50 @@
+// The whole frame: sky, deck and pool, cannon, bodies, water, then the debug lines. Reads the
+// core's plain data (the scene's parameters and bodies, the predicted shot) and a height
+// texture; owns every GL object it draws with.
+#pragma once
+
+#include <string>
+
+#include "core/scene.h"
+#include "render/line_renderer.h"
+#include "render/water_renderer.h"
+
+namespace sumyeon {
+
+struct DrawOptions {
+  bool showSpheres = false;     // the bounding-sphere wireframes (Figure 9)
+  bool showTrajectory = true;   // the predicted shot and its landing ring
+};
+
+class SceneRenderer {
+ public:
+  SceneRenderer() = default;
+  ~SceneRenderer() { release(); }
+
+  // Builds every program and mesh; "" or the first error.
+  std::string build();
+  WaterRenderer& water() { return water_; }
+  void draw(const FrameView& view, const Scene& scene, GLuint heightTexture,
+            const Trajectory& shot, const DrawOptions& options);
+
+  void release();
+  // A lost context took every GL object: forget them, then build() again.
+  void abandon();
+
+ private:
+  void drawSky(const FrameView& view) const;
+  void drawSolid(const GpuMesh& mesh, const glm::mat4& model, const glm::vec3& color,
+                 int pattern, float shine) const;
+  void drawCannon(const Params& params) const;
+  void drawBodies(const std::vector<Body>& bodies) const;
+
+  GlProgram sky_, solid_;
+  GpuMesh pool_, barrel_, base_, sphere_, fish_, cheek_;
+  GLuint emptyVao_ = 0;
+  WaterRenderer water_;
+  LineRenderer lines_;
+  float poolSize_ = 0.0f;
+  FrameView frame_;
+};
+
+}  // namespace sumyeon

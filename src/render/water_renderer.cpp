@@ -1,0 +1,51 @@
+// The water's draw (see water_renderer.h).
+#include "render/water_renderer.h"
+
+#include <algorithm>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/mesh_shapes.h"
+
+namespace sumyeon {
+
+std::string WaterRenderer::build() { return program_.build("render_water_vs", "render_water_fs"); }
+
+void WaterRenderer::setField(int n, float size) {
+  size_ = size;
+  int cells = std::min(n - 1, kMaxMeshCells);
+  if (cells == meshCells_ && !grid_.empty()) return;
+  grid_.upload(makeGrid(cells));
+  meshCells_ = cells;
+}
+
+void WaterRenderer::draw(const FrameView& view, GLuint heightTexture) const {
+  if (!program_.id() || !heightTexture) return;
+  program_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, heightTexture);
+  glUniform1i(program_.uniform("u_height"), 0);
+  glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
+  glUniform1f(program_.uniform("u_size"), size_);
+  glUniform1f(program_.uniform("u_depth"), kPoolDepth);
+  glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
+  glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  grid_.draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void WaterRenderer::release() {
+  uploader_.release();
+  program_.release();
+  grid_.release();
+  meshCells_ = 0;
+}
+
+void WaterRenderer::abandon() {
+  uploader_.abandonGlObjects();
+  program_.abandon();
+  grid_.abandon();
+  meshCells_ = 0;
+}
+
+}  // namespace sumyeon

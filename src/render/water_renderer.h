@@ -1,0 +1,41 @@
+// Draws the water: the grid displaced by a height texture (r = h[t]) and shaded by
+// render_water_*.glsl. The texture comes from the GPU backend, or from uploadHeights() for
+// the CPU backend.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gpu/field_uploader.h"
+#include "gpu/gl_program.h"
+#include "render/frame_view.h"
+#include "render/gpu_mesh.h"
+
+namespace sumyeon {
+
+class WaterRenderer {
+ public:
+  WaterRenderer() = default;
+  ~WaterRenderer() { release(); }
+
+  std::string build();
+  // The mesh follows the field up to kMaxMeshCells; a finer field is sampled bilinearly.
+  void setField(int n, float size);
+  // The CPU backend's h[t] (n * n, row-major) into this renderer's own R32F texture.
+  void uploadHeights(const std::vector<float>& heights, int n) { uploader_.upload(heights, n); }
+  GLuint uploadedTexture() const { return uploader_.texture(); }
+  void draw(const FrameView& view, GLuint heightTexture) const;
+
+  void release();
+  void abandon();
+
+ private:
+  static constexpr int kMaxMeshCells = 511;
+  GlProgram program_;
+  GpuMesh grid_;
+  FieldUploader uploader_;
+  int meshCells_ = 0;
+  float size_ = 1.0f;
+};
+
+}  // namespace sumyeon

@@ -1,0 +1,52 @@
+// Shared by the browser tests: headless Chromium (Debian's, through playwright-core) on
+// SwiftShader, the page opened from file://, console messages collected, and small helpers
+// that read the water through the public API.
+import { chromium } from 'playwright-core';
+import { mkdirSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+export const pageUrl = pathToFileURL(path.join(repo, 'build/web/index.html')).href;
+export const artifacts = path.join(repo, 'build/test-artifacts');
+mkdirSync(artifacts, { recursive: true });
+
+const chromiumArgs = [
+  '--no-sandbox', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+];
+
+export async function launch() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium', headless: true, args: chromiumArgs,
+  });
+}
+
+// Opens the playground (query: e.g. '?backend=cpu&grid=64'); resolves once window.playground
+// exists or the page reported why it could not start. `console` collects every message.
+export async function openPage(browser, query = '', options = {}) {
+  const context = await browser.newContext({ viewport: options.viewport || { width: 1000, height: 640 } });
+  const page = await context.newPage();
+  const console = [];
+  page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
+  page.on('pageerror', (e) => console.push({ type: 'error', text: 'pageerror: ' + e.message }));
+  if (options.init) await page.addInitScript(options.init);
+  await page.goto(pageUrl + query);
+  await page.waitForFunction(() => window.playground || window.playgroundError, null, { timeout: 60000 });
+  return { page, context, console };
+}
+
+// Console messages that count against the page: errors anywhere, warnings of our own.
+export function problems(console) {
+  return console.filter((m) => m.type === 'error' || m.type === 'warning');
+}
+
+// The field's statistics, computed in the page from heights().
+export async function fieldStats(page) {
+  return page.evaluate(() => {
+    const h = window.playground.heights();
+    let min = Infinity, max = -Infinity, sum2 = 0, bad = 0;
+    for (const v of h) { if (!Number.isFinite(v)) bad++; min = Math.min(min, v); max = Math.max(max, v); sum2 += v * v; }
+    return { n: h.length, min, max, rms: Math.sqrt(sum2 / h.length), bad };
+  });
+}
