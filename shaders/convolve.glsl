@@ -45,6 +45,6 @@ void main() {
     temp = 0.5 * exact(exact(h(p.x, u) + h(p.x, d)) + exact(h(l, p.y) + h(r, p.y)));
   }
   float b = spongeAt(p.y) * spongeAt(p.x);
-  float next = u_damping * (b * temp - (2.0 * b - 1.0) * here.g);  // equation (2)
+  float next = u_damping * (exact(b * temp) - exact((2.0 * b - 1.0) * here.g));  // equation (2)
   o_state = vec4(next, here.r, 0.0, 0.0);
 }

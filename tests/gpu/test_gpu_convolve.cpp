@@ -13,6 +13,8 @@ struct Case {
   const char* name;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class ConvolvePass : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ConvolvePass, MatchesCpuStepByStep) {

@@ -22,6 +22,9 @@ std::string caseName(const Case& c) {
   return std::string(scenarioName(c.scenario)) + "_k" + c.kernel + "_" + c.boundary;
 }
 
+// gtest prints the parameter in the test's CTest name: make it words, not bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << caseName(c); }
+
 Params paramsFor(const Case& c) {
   Params p;
   EXPECT_EQ(p.set(ParamId::Grid, 128), "");
