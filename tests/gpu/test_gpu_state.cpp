@@ -5,8 +5,10 @@
 #include <memory>
 
 #include "core/scene.h"
+#include "gpu/backend_choice.h"
 #include "gpu/field_normals.h"
 #include "gpu/field_uploader.h"
+#include "gpu/gl_program.h"
 #include "gpu/gpu_pass.h"
 #include "gpu/gpu_water.h"
 #include "gpu_test_env.h"
@@ -145,6 +147,20 @@ TEST(Support, Float32TargetsOnThisContext) {
   EXPECT_FALSE(s.reason.empty());
 }
 
+TEST(Support, ChooseBackendSaysWhichAndWhy) {
+  SUMYEON_REQUIRE_GL();
+  BackendChoice automatic = chooseBackend(Backend::Auto, true);
+  EXPECT_EQ(automatic.backend, Backend::Gpu);
+  EXPECT_EQ(automatic.precision, GpuPrecision::Float32);
+  EXPECT_NE(automatic.reason.find("RG32F"), std::string::npos) << automatic.reason;
+  BackendChoice cpu = chooseBackend(Backend::Cpu, true);
+  EXPECT_EQ(cpu.backend, Backend::Cpu);
+  BackendChoice noGl = chooseBackend(Backend::Gpu, false);
+  EXPECT_EQ(noGl.backend, Backend::Cpu);
+  EXPECT_NE(noGl.reason.find("WebGL2"), std::string::npos) << noGl.reason;
+  std::printf("[ measured ] auto -> %s\n", automatic.reason.c_str());
+}
+
 TEST(Support, HalfFloatTargetsRunTheSameSteps) {
   SUMYEON_REQUIRE_GL();
   if (!detectGpuSupport().float16) FAIL() << "RG16F render targets are not complete here";
@@ -162,6 +178,15 @@ TEST(Support, HalfFloatTargetsRunTheSameSteps) {
   std::printf("[ measured ] RG16F after 60 steps: max |cpu - half| / peak %.3g\n", rel);
   EXPECT_GT(rel, 0.0);    // it really is half precision
   EXPECT_LT(rel, 0.05);   // and still the same wave
+}
+
+TEST(Programs, MissingShaderIsNamedInTheError) {
+  SUMYEON_REQUIRE_GL();
+  GlProgram program;
+  std::string e = program.build("fullscreen", "no_such_shader");
+  EXPECT_NE(e.find("no_such_shader"), std::string::npos) << e;
+  EXPECT_EQ(program.id(), 0u);
+  EXPECT_NE(shaderSource("convolve"), nullptr);  // embedded at build time
 }
 
 TEST(Passes, RestoreTheCallersGlState) {
