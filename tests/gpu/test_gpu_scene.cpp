@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/scene.h"
+#include "gpu/gpu_equivalence.h"
 #include "gpu/gpu_water.h"
 #include "gpu_test_env.h"
 
@@ -81,6 +82,31 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Scenario::Fish, "8", "reflect"}, Case{Scenario::Fish, "8", "absorb"},
                       Case{Scenario::Fish, "4", "reflect"}, Case{Scenario::Fish, "4", "absorb"}),
     [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
+
+}  // namespace
+}  // namespace sumyeon::test
+
+namespace sumyeon::test {
+namespace {
+
+// The helper the web glue calls for the browser suite gives the numbers the tests above see.
+TEST(CompareBackends, ReportsTheSameCriterionForTheBrowserSuite) {
+  SUMYEON_REQUIRE_GL();
+  Params p;
+  ASSERT_EQ(p.set(ParamId::Grid, 128), "");
+  applyScenarioPreset(p, Scenario::Cannon);
+  EquivalenceResult cannon = compareBackends(p, Scenario::Cannon, 160);
+  EquivalenceResult dent = compareBackends(p, Scenario::None, 100);
+  std::printf("[ measured ] compareBackends cannon %s\n[ measured ] compareBackends dent %s\n",
+              toJson(cannon).c_str(), toJson(dent).c_str());
+  EXPECT_EQ(cannon.error, "");
+  EXPECT_EQ(cannon.impactStep, 70);
+  EXPECT_GT(cannon.peak, 1e-3);
+  EXPECT_LE(cannon.relative, kRelativeTolerance);
+  EXPECT_GT(dent.peak, 1e-3);
+  EXPECT_LE(dent.relative, kRelativeTolerance);
+  EXPECT_EQ(dent.impactStep, -1);
+}
 
 }  // namespace
 }  // namespace sumyeon::test
