@@ -7,17 +7,14 @@ uniform vec3 u_eye;
 uniform vec3 u_sun;    // unit vector toward the sun
 uniform float u_size;  // side of the pool, metres
 uniform float u_depth; // floor below the rest level, metres
+uniform sampler2D u_skyMap;
 
 out vec4 o_color;
 
-// NOTE: the same sky as render_sky_fs.glsl; keep the two in step.
-vec3 sky(vec3 d) {
-  vec3 horizon = vec3(0.74, 0.84, 0.93), zenith = vec3(0.12, 0.34, 0.74);
-  vec3 c = mix(horizon, zenith, pow(max(d.y, 0.0), 0.5));
-  float s = max(dot(d, u_sun), 0.0);
-  c += vec3(1.0, 0.86, 0.62) * (0.30 * pow(s, 12.0) + 60.0 * pow(s, 1500.0));
-  return d.y < 0.0 ? mix(horizon, vec3(0.42, 0.46, 0.40), min(-d.y * 3.0, 1.0)) : c;
-}
+// NOTE: the same mapping as render_sky_fs.glsl and render_skymap_fs.glsl.
+vec2 skyUv(vec3 d) { return vec2(atan(d.x, d.z) / 6.2831853 + 0.5, asin(clamp(d.y, -1.0, 1.0)) / 3.1415927 + 0.5); }
+
+vec3 sky(vec3 d) { return texture(u_skyMap, skyUv(d)).rgb; }
 
 // Square tiles of side `scale` with darker grout between them.
 vec3 tiles(vec2 p, float scale) {
@@ -48,19 +45,19 @@ void main() {
   vec3 view = normalize(v_world - u_eye);
   if (dot(n, view) > 0.0) n = -n;  // grazing views of a steep crater wall
   float cosine = max(dot(-view, n), 0.0);
-  float fresnel = 0.02 + 0.98 * pow(1.0 - cosine, 5.0);
+  float fresnel = 0.02 + 0.98 * pow(1.0 - cosine, 5.0);  // Schlick, water F0 = 0.02
 
   vec3 reflected = sky(reflect(view, n));
   float travel;
   vec3 floorColor = poolColor(v_world, refract(view, n, 1.0 / 1.333), travel);
   // Light through water loses red first: the pool looks teal, deeper looks darker.
-  vec3 absorb = exp(-travel * vec3(0.36, 0.075, 0.055));
-  vec3 deep = vec3(0.02, 0.16, 0.22);
+  vec3 absorb = exp(-travel * vec3(0.42, 0.11, 0.08));
+  vec3 deep = vec3(0.015, 0.12, 0.17);
   vec3 refracted = floorColor * absorb * (0.55 + 0.45 * max(u_sun.y, 0.0)) + deep * (1.0 - absorb);
 
   vec3 color = mix(refracted, reflected, fresnel);
   float glint = max(dot(reflect(view, n), u_sun), 0.0);
-  color += vec3(1.0, 0.9, 0.7) * (2.5 * pow(glint, 900.0) + 0.12 * pow(glint, 60.0));
-  color = 1.0 - exp(-1.15 * color);   // soft tone map
-  o_color = vec4(pow(color, vec3(1.0 / 1.6)), 1.0);
+  color += vec3(1.0, 0.9, 0.7) * (3.0 * pow(glint, 1200.0) + 0.04 * pow(glint, 150.0));
+  color = 1.0 - exp(-1.2 * color);   // soft tone map
+  o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
 }

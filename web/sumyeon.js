@@ -79,6 +79,15 @@
       throw new Error('Sumyeon: sumyeon-wasm.js must be loaded before sumyeon.js');
     }
     const { canvas, created } = resolveCanvas(target);
+    try {
+      return await start(canvas, created, options);
+    } catch (error) {
+      if (created) canvas.remove();  // a failed start leaves the page as it was
+      throw error;
+    }
+  }
+
+  async function start(canvas, created, options) {
     if (!canvas.id) canvas.id = 'sumyeon-canvas-' + ++canvasCount;
     const module = await global.SumyeonWasm({ canvas });
     const { specs, values, messages } = gatherValues(module, options);
@@ -88,6 +97,7 @@
     const error = core.start(values, probe ? probe.renderer : '');
     if (error) {
       core.delete();
+      if (note) note.remove();
       throw new Error('Sumyeon: ' + error);
     }
     return new Playground({ module, core, canvas, created, specs, messages, note, options });
@@ -173,6 +183,23 @@
     onChange(fn) { this._listeners.add(fn); return () => this._listeners.delete(fn); }
     /** Waits for the GPU after simulating and after drawing, so stats() splits time truly. */
     syncTiming(on) { this._live().setSyncTiming(Boolean(on)); }
+    /**
+     * Times the GPU backend's convolution pass against a pass-through copy over the same
+     * targets at the current grid: {convolveMs, copyMs, ratio} per pass. Changes the water
+     * (it is reset after); throws on the cpu backend.
+     */
+    benchmark(iterations) {
+      if (iterations === undefined) iterations = 50;
+      if (!Number.isInteger(iterations) || iterations < 1 || iterations > 10000) {
+        throw new RangeError("benchmark: '" + iterations + "' is out of range: an integer in [1, 10000]");
+      }
+      const core = this._live();
+      const copyMs = core.benchmarkPass(true, iterations);
+      const convolveMs = core.benchmarkPass(false, iterations);
+      core.reset();
+      if (copyMs < 0 || convolveMs < 0) throw new Error('benchmark: the GPU backend is not in use (' + this.stats().reason + ')');
+      return { convolveMs, copyMs, ratio: convolveMs / copyMs };
+    }
     /** Stops the loop and frees the core, its GL objects and the canvas it made. */
     destroy() {
       if (!this._core) return;

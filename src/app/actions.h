@@ -21,8 +21,8 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out);
 
 // Where the fish leaps unless told: off-centre, heading west, across the default view.
-constexpr float kFishDefaultX = 0.16f;  // fraction of the side
-constexpr float kFishDefaultZ = 0.12f;
+constexpr float kFishDefaultX = 0.10f;  // fraction of the side
+constexpr float kFishDefaultZ = -0.12f;
 constexpr float kFishDefaultHeading = -90.0f;
 constexpr float kDropDefaultRadius = 0.3f;
 constexpr float kDropDefaultHeight = 2.0f;

@@ -144,6 +144,15 @@ Trajectory App::predictedShot() const {
   return predictShot(shotFrom(params()), params().size(), params().dt());
 }
 
+double App::benchmarkPass(bool copy, int iterations) {
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_ && !lost_) return gpu_->benchmarkPass(copy, iterations);
+#endif
+  (void)copy;
+  (void)iterations;
+  return -1.0;
+}
+
 void App::contextLost() { lost_ = true; }
 
 std::string App::contextRestored() {

@@ -52,6 +52,9 @@ class App {
   // NOTE: for benchmarks: waits for the GPU after simulating and after drawing, so the
   // timings split the frame truthfully (it stalls the pipeline; off by default).
   void setSyncTiming(bool on) { syncTiming_ = on; }
+  // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
+  // -1 on the CPU backend. Leaves the field changed: reset() after.
+  double benchmarkPass(bool copy, int iterations);
 
   // Pointers in viewport fractions (0..1 from the top-left). A press and release that barely
   // moved is a click: it drops a sphere where it meets the water (returns true).

@@ -108,6 +108,7 @@ class WebPlayground {
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
   }
   void setSyncTiming(bool on) { app_->setSyncTiming(on); }
+  double benchmarkPass(bool copy, int iterations) { return app_->benchmarkPass(copy, iterations); }
   void pointerDown(int id, float u, float v) { app_->pointerDown(id, u, v); }
   void pointerMove(int id, float u, float v) { app_->pointerMove(id, u, v); }
   bool pointerUp(int id, float u, float v) { return app_->pointerUp(id, u, v); }
@@ -195,6 +196,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("shotLine", &WebPlayground::shotLine)
       .function("setDrawOption", &WebPlayground::setDrawOption)
       .function("setSyncTiming", &WebPlayground::setSyncTiming)
+      .function("benchmarkPass", &WebPlayground::benchmarkPass)
       .function("pointerDown", &WebPlayground::pointerDown)
       .function("pointerMove", &WebPlayground::pointerMove)
       .function("pointerUp", &WebPlayground::pointerUp)

@@ -16,10 +16,10 @@ constexpr float kMaxPitch = 85.0f * kPi / 180.0f;
 
 void OrbitCamera::frame(float size) {
   // Behind the cannon (south wall, -z) and a little to its left, looking across the water.
-  yaw = kPi + 0.42f;
-  pitch = 0.50f;
-  distance = 1.12f * size;
-  target = {0.0f, -0.08f * size, 0.06f * size};
+  yaw = kPi + 0.55f;
+  pitch = 0.40f;
+  distance = 0.92f * size;
+  target = {0.04f * size, -0.04f * size, 0.0f};
   minDistance_ = 0.12f * size;
   maxDistance_ = 4.0f * size;
 }

@@ -8,8 +8,8 @@ namespace sumyeon {
 struct FrameView {
   glm::mat4 view{1.0f}, projection{1.0f}, viewProj{1.0f};
   glm::vec3 eye{0.0f};
-  // Low in the north-west, opposite the default camera, so the glint lies on the water.
-  glm::vec3 sun = glm::normalize(glm::vec3(-0.38f, 0.42f, 0.82f));
+  // Low in the north, ahead of the default camera, so its glint lies on the water.
+  glm::vec3 sun = glm::normalize(glm::vec3(0.22f, 0.30f, 0.93f));
   int width = 1, height = 1;  // pixels
 };
 

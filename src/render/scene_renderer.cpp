@@ -10,6 +10,7 @@
 namespace sumyeon {
 namespace {
 
+constexpr int kSkyMapWidth = 1024, kSkyMapHeight = 512;
 enum Pattern { kPlain = 0, kGround = 1, kFish = 2 };
 const glm::vec3 kIron(0.16f, 0.17f, 0.19f), kBronze(0.45f, 0.32f, 0.16f), kFishBack(0.16f, 0.26f, 0.34f);
 
@@ -30,11 +31,13 @@ glm::mat4 alongDirection(const glm::vec3& at, const glm::vec3& forward) {
 
 std::string SceneRenderer::build() {
   std::string error = sky_.build("render_sky_vs", "render_sky_fs");
+  if (error.empty()) error = skyMapper_.build("render_sky_vs", "render_skymap_fs");
   if (error.empty()) error = solid_.build("render_mesh_vs", "render_mesh_fs");
   if (error.empty()) error = water_.build();
   if (error.empty()) error = lines_.build();
   if (!error.empty()) return error;
   glGenVertexArrays(1, &emptyVao_);
+  if (std::string e = buildSkyMap(FrameView{}); !e.empty()) return e;
   // Barrel: a tapered tube from the breech (behind the pivot) to the muzzle.
   MeshData barrel = makeCylinder(0.19f, 0.13f, kBarrelLength + 0.35f, 24);
   MeshData muzzle = makeCylinder(0.17f, 0.17f, 0.08f, 24);
@@ -49,8 +52,40 @@ std::string SceneRenderer::build() {
   return "";
 }
 
+std::string SceneRenderer::buildSkyMap(const FrameView& view) {
+  glGenTextures(1, &skyMap_.texture);
+  glBindTexture(GL_TEXTURE_2D, skyMap_.texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, kSkyMapWidth, kSkyMapHeight, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);  // azimuth wraps around
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenFramebuffers(1, &skyMap_.framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, skyMap_.framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, skyMap_.texture, 0);
+  bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  if (complete) {
+    glViewport(0, 0, kSkyMapWidth, kSkyMapHeight);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    skyMapper_.use();
+    glUniform3fv(skyMapper_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  skyMap_.width = kSkyMapWidth;
+  skyMap_.height = kSkyMapHeight;
+  return complete ? "" : "the sky map's framebuffer is incomplete";
+}
+
 void SceneRenderer::drawSky(const FrameView& view) const {
   sky_.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, skyMap_.texture);
+  glUniform1i(sky_.uniform("u_skyMap"), 0);
   glm::mat4 inverse = glm::inverse(view.viewProj);
   glUniformMatrix4fv(sky_.uniform("u_inverseViewProj"), 1, GL_FALSE, glm::value_ptr(inverse));
   glUniform3fv(sky_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
@@ -124,7 +159,7 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   drawCannon(params);
   drawBodies(scene.bodies());
 
-  water_.draw(view, heightTexture);
+  water_.draw(view, heightTexture, skyMap_.texture);
 
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -141,6 +176,8 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
 
 void SceneRenderer::release() {
   sky_.release();
+  skyMapper_.release();
+  destroyTarget(skyMap_);
   solid_.release();
   for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->release();
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
@@ -151,6 +188,8 @@ void SceneRenderer::release() {
 
 void SceneRenderer::abandon() {
   sky_.abandon();
+  skyMapper_.abandon();
+  abandonTarget(skyMap_);
   solid_.abandon();
   for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->abandon();
   emptyVao_ = 0;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/scene.h"
+#include "gpu/gpu_targets.h"
 #include "render/line_renderer.h"
 #include "render/water_renderer.h"
 
@@ -32,13 +33,15 @@ class SceneRenderer {
   void abandon();
 
  private:
+  std::string buildSkyMap(const FrameView& view);
   void drawSky(const FrameView& view) const;
   void drawSolid(const GpuMesh& mesh, const glm::mat4& model, const glm::vec3& color,
                  int pattern, float shine) const;
   void drawCannon(const Params& params) const;
   void drawBodies(const std::vector<Body>& bodies) const;
 
-  GlProgram sky_, solid_;
+  GlProgram sky_, skyMapper_, solid_;
+  RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
   GpuMesh pool_, barrel_, base_, sphere_, fish_, cheek_;
   GLuint emptyVao_ = 0;
   WaterRenderer water_;

@@ -19,18 +19,23 @@ void WaterRenderer::setField(int n, float size) {
   meshCells_ = cells;
 }
 
-void WaterRenderer::draw(const FrameView& view, GLuint heightTexture) const {
+void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint skyMap) const {
   if (!program_.id() || !heightTexture) return;
   program_.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, heightTexture);
   glUniform1i(program_.uniform("u_height"), 0);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, skyMap);
+  glUniform1i(program_.uniform("u_skyMap"), 1);
   glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
   glUniform1f(program_.uniform("u_size"), size_);
   glUniform1f(program_.uniform("u_depth"), kPoolDepth);
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
   grid_.draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 

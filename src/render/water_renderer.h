@@ -24,7 +24,7 @@ class WaterRenderer {
   // The CPU backend's h[t] (n * n, row-major) into this renderer's own R32F texture.
   void uploadHeights(const std::vector<float>& heights, int n) { uploader_.upload(heights, n); }
   GLuint uploadedTexture() const { return uploader_.texture(); }
-  void draw(const FrameView& view, GLuint heightTexture) const;
+  void draw(const FrameView& view, GLuint heightTexture, GLuint skyMap) const;
 
   void release();
   void abandon();
