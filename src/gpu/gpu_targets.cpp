@@ -3,6 +3,10 @@
 
 #include <cstdio>
 
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
+
 namespace sumyeon {
 namespace {
 
@@ -109,7 +113,20 @@ void readPixel(const RenderTarget& t, float rgba[4]) {
 GLenum stateFormat(GpuPrecision p) { return p == GpuPrecision::Float32 ? GL_RG32F : GL_RG16F; }
 GLenum fixFormat(GpuPrecision p) { return p == GpuPrecision::Float32 ? GL_R32F : GL_R16F; }
 
-std::string glRendererString() { return stringOf(GL_RENDERER); }
+std::string glRendererString() {
+#ifdef __EMSCRIPTEN__
+  // NOTE: WebGL masks GL_RENDERER ("WebKit WebGL"); WEBGL_debug_renderer_info's unmasked
+  // string names the real device (e.g. SwiftShader) where the browser allows it.
+  constexpr GLenum kUnmaskedRenderer = 0x9246;
+  std::string unmasked;
+  if (emscripten_webgl_enable_extension(emscripten_webgl_get_current_context(),
+                                        "WEBGL_debug_renderer_info"))
+    unmasked = stringOf(kUnmaskedRenderer);
+  while (glGetError() != GL_NO_ERROR) {}
+  if (!unmasked.empty()) return unmasked;
+#endif
+  return stringOf(GL_RENDERER);
+}
 std::string glVersionString() { return stringOf(GL_VERSION); }
 
 GpuSupport detectGpuSupport() {
