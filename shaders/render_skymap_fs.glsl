@@ -32,7 +32,7 @@ void main() {
   vec3 horizon = vec3(0.78, 0.86, 0.94), zenith = vec3(0.10, 0.30, 0.70);
   vec3 c = mix(horizon, zenith, pow(max(d.y, 0.0), 0.55));
   float s = max(dot(d, u_sun), 0.0);
-  c += vec3(1.0, 0.85, 0.6) * (0.30 * pow(s, 10.0) + 0.10 * pow(s, 80.0));
+  c += vec3(1.0, 0.85, 0.6) * (0.16 * pow(s, 24.0) + 0.10 * pow(s, 200.0));
   if (d.y > 0.0) {
     // Clouds on a plane above: the projection squeezes them toward the horizon.
     vec2 p = d.xz / (d.y + 0.08) * 0.9;

@@ -9,7 +9,7 @@ struct FrameView {
   glm::mat4 view{1.0f}, projection{1.0f}, viewProj{1.0f};
   glm::vec3 eye{0.0f};
   // Low in the north, ahead of the default camera, so its glint lies on the water.
-  glm::vec3 sun = glm::normalize(glm::vec3(0.22f, 0.30f, 0.93f));
+  glm::vec3 sun = glm::normalize(glm::vec3(0.28f, 0.48f, 0.83f));
   int width = 1, height = 1;  // pixels
 };
 

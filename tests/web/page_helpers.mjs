@@ -36,9 +36,12 @@ export async function openPage(browser, query = '', options = {}) {
   return { page, context, console };
 }
 
-// Console messages that count against the page: errors anywhere, warnings of our own.
+// Console messages that count against the page: every error, and every warning except
+// Chromium's own performance note when a readback (heights(), the context-loss snapshot)
+// waits for the GPU, which it prints once per page and which is not the project's.
 export function problems(console) {
-  return console.filter((m) => m.type === 'error' || m.type === 'warning');
+  const browserNote = (m) => m.type === 'warning' && /^\[\.WebGL-[0-9a-fx]+\]GL Driver Message \(OpenGL, Performance, GL_CLOSE_PATH_NV, High\): GPU stall due to ReadPixels/.test(m.text);
+  return console.filter((m) => (m.type === 'error' || m.type === 'warning') && !browserNote(m));
 }
 
 // The field's statistics, computed in the page from heights().
