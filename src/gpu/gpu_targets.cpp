@@ -129,7 +129,17 @@ std::string glRendererString() {
 }
 std::string glVersionString() { return stringOf(GL_VERSION); }
 
+void enableFloatTargets() {
+#ifdef __EMSCRIPTEN__
+  EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx = emscripten_webgl_get_current_context();
+  if (ctx <= 0) return;
+  emscripten_webgl_enable_extension(ctx, "EXT_color_buffer_float");
+  emscripten_webgl_enable_extension(ctx, "EXT_color_buffer_half_float");
+#endif
+}
+
 GpuSupport detectGpuSupport() {
+  enableFloatTargets();
   GpuSupport s;
   s.renderer = glRendererString();
   if (s.renderer.empty()) { s.reason = "no current GL context"; return s; }

@@ -44,6 +44,11 @@ struct GpuSupport {
 };
 GpuSupport detectGpuSupport();
 
+// WebGL2: enables EXT_color_buffer_float / EXT_color_buffer_half_float on the current
+// context. NOTE: a restored WebGL context has lost its extensions: call this again after
+// webglcontextrestored (GpuWater::rebuild and detectGpuSupport do). Natively a no-op.
+void enableFloatTargets();
+
 // The GL_RENDERER and GL_VERSION strings of the current context ("" without one).
 std::string glRendererString();
 std::string glVersionString();

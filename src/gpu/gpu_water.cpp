@@ -53,6 +53,7 @@ bool GpuWater::rebuild() {
     error_ = "GpuWater: needs a grid of at least 2 and a size > 0";
     return false;
   }
+  enableFloatTargets();  // again after a context loss: a restored context has none
   for (int i = 0; i < 4; ++i) {
     std::string e = impl_->program(i).build("fullscreen", kPrograms[i]);
     if (!e.empty()) { error_ = "GpuWater: " + e; return false; }
