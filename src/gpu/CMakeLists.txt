@@ -14,7 +14,6 @@ add_custom_command(
   VERBATIM)
 
 add_library(sumyeon_gpu STATIC
-  backend_choice.cpp
   field_normals.cpp
   field_uploader.cpp
   gl_program.cpp

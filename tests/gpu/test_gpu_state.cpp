@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "core/scene.h"
-#include "gpu/backend_choice.h"
 #include "gpu/field_normals.h"
 #include "gpu/field_uploader.h"
 #include "gpu/gl_program.h"
@@ -145,20 +144,6 @@ TEST(Support, Float32TargetsOnThisContext) {
   EXPECT_FALSE(s.renderer.empty());
   EXPECT_TRUE(s.float32) << s.reason;
   EXPECT_FALSE(s.reason.empty());
-}
-
-TEST(Support, ChooseBackendSaysWhichAndWhy) {
-  SUMYEON_REQUIRE_GL();
-  BackendChoice automatic = chooseBackend(Backend::Auto, true);
-  EXPECT_EQ(automatic.backend, Backend::Gpu);
-  EXPECT_EQ(automatic.precision, GpuPrecision::Float32);
-  EXPECT_NE(automatic.reason.find("RG32F"), std::string::npos) << automatic.reason;
-  BackendChoice cpu = chooseBackend(Backend::Cpu, true);
-  EXPECT_EQ(cpu.backend, Backend::Cpu);
-  BackendChoice noGl = chooseBackend(Backend::Gpu, false);
-  EXPECT_EQ(noGl.backend, Backend::Cpu);
-  EXPECT_NE(noGl.reason.find("WebGL2"), std::string::npos) << noGl.reason;
-  std::printf("[ measured ] auto -> %s\n", automatic.reason.c_str());
 }
 
 TEST(Support, HalfFloatTargetsRunTheSameSteps) {
