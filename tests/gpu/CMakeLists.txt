@@ -11,3 +11,8 @@ add_executable(gpu_tests
   test_gpu_state.cpp)
 target_link_libraries(gpu_tests PRIVATE sumyeon_tools sumyeon_gpu_headless GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
+
+# water-sim --backend gpu natively against cpu, and the WASM build's refusal of gpu.
+add_test(NAME water_sim_backend_gpu COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_backend_test.sh
+  $<TARGET_FILE:water-sim> ${SUMYEON_WEB_BUILD}/water-sim.js)
+set_tests_properties(water_sim_backend_gpu PROPERTIES LABELS gpu)
