@@ -10,6 +10,9 @@
 // h[t]): one target per step carries both time levels, so the swap is one index flip. The
 // capture pass (Table 1, step 1) writes fixHeight; the imprint pass (steps 4, 6) rewrites
 // both levels under the spheres. Texel (col, row) is vertex (col, row), row along world z.
+// Exactness: every pass fetches with texelFetch and keeps the core's operation order, with
+// the sponge's friction taken from spongeProfile() itself, so on Mesa llvmpipe and Chromium's
+// SwiftShader h[t] is bit-identical to CpuWater's (measured; tests/gpu).
 #pragma once
 
 #include <string>

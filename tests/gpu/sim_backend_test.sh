@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# water-sim --backend gpu (issue 4 item 4): natively the GPU path gives the CPU's field (the
-# same --hash on llvmpipe, where the passes round as the core does; else within 1e-5 of the
-# peak through --out); the WASM water-sim refuses gpu with exit code 2 and names the choices.
+# water-sim --backend gpu (issue 4 item 4): natively the GPU path gives the CPU's field,
+# fields compared through --out: within 1e-5 of the peak (on llvmpipe they are bit-identical);
+# the WASM water-sim refuses gpu with exit code 2 and names the choices.
 # usage: sim_backend_test.sh <native water-sim> <wasm water-sim.js>   (needs a display: xvfb-run)
 set -u
 native=$1
