@@ -5,7 +5,7 @@ uniform sampler2D u_fix;     // r = fixHeight
 uniform float u_size;        // L, metres
 uniform float u_spacing;     // L / (N - 1), computed on the CPU
 uniform int u_count;
-uniform uint u_zeroBits;       // always 0: see exact()
+uniform uint u_zeroBits;      // always 0: see exact()
 uniform vec4 u_disks[16];    // x, z, radius, unused
 out vec4 o_fix;
 

@@ -7,7 +7,7 @@ uniform sampler2D u_fix;       // r = fixHeight
 uniform float u_size;          // L, metres
 uniform float u_spacing;       // L / (N - 1), computed on the CPU
 uniform int u_count;
-uniform uint u_zeroBits;       // always 0: see exact()
+uniform uint u_zeroBits;        // always 0: see exact()
 uniform vec4 u_imprints[128];  // per imprint: (x, y, z, r), (mode, AF, unused, unused)
 out vec4 o_state;
 
