@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config libgtest-dev libglm-dev libglfw3-dev libgles-dev
-  libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth)
+  libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
