@@ -6,14 +6,15 @@ native=$1
 wasm=$2
 [ -x "$native" ] || { echo "FAIL: no native water-sim at $native"; exit 1; }
 [ -f "$wasm" ] || { echo "FAIL: no WASM water-sim at $wasm (build the web preset first)"; exit 1; }
-zero=$("$native" --grid 64 --hash)  # the hash of a field at rest
 passes=0
 fails=0
 while read -r args; do
   [ -z "$args" ] && continue
   a=$("$native" $args --hash)
   b=$(node "$wasm" $args --hash)
-  if [ "$a" = "$b" ] && [ -n "$a" ] && [ "$a" != "$zero" ]; then
+  # The same command stopped at step 0: the run must have changed the field since.
+  start=$("$native" $(echo "$args" | sed -E 's/--steps [0-9]+/--steps 0/') --hash)
+  if [ "$a" = "$b" ] && [ -n "$a" ] && [ "$a" != "$start" ]; then
     echo "same   $a  $args"
     passes=$((passes + 1))
   else

@@ -66,7 +66,10 @@ TEST(Cannon, ShellDigsACraterThatRisesIntoAColumn) {
   }
   std::printf("cannon preset: crater depth %.3f m = %.2f r at step %d; column %.3f m = %.2f r "
               "at step %d\n", -lowest, -lowest / r, lowestStep, highest, highest / r, highestStep);
-  EXPECT_GT(-lowest, 0.5f * r);    // a crater at least half the shell's radius deep
+  // The lower hemisphere carved while the shell goes under, then one convolution step:
+  // 1.59 r measured for the default shot.
+  EXPECT_GT(-lowest, 1.3f * r);
+  EXPECT_LT(-lowest, 1.9f * r);
   EXPECT_GT(highestStep, lowestStep);
   EXPECT_GT(highest, 0.1f * r);    // then the same point stands above rest: the column
 }
@@ -106,11 +109,20 @@ TEST(Cannon, ObliqueShotsDisturbanceMovesOnAlongTheAzimuth) {
     EXPECT_GT(along, 0.2f);  // ahead along the shot by more than two cells
     EXPECT_LT(across, 0.5f * along);
   }
+  // NOTE: the shift comes from the oblique carve (the shell dents the water along its path
+  // until it is under); a vertical drop at the same place gives none.
+  Params p = cannonPreset();
+  Scene s(p);
+  s.dropSphere({0.0f, 0.0f, 0.25f, 2.0f, 1500.0f});
+  runToImpact(s, 0);
+  for (int k = 0; k < 30; ++k) s.step();
+  EXPECT_LT(glm::length(centroid(s)), 0.02f);
 }
 
 struct DropRun {
-  float peak;
-  int settle;
+  float peak;     // largest |h| anywhere
+  float recover;  // steps from the deepest crater until the impact point is back halfway to
+                  // rest (linearly interpolated between steps)
 };
 
 DropRun dropWithAf(float af) {
@@ -121,26 +133,32 @@ DropRun dropWithAf(float af) {
   Scene s(p);
   s.dropSphere({0.0f, 0.0f, 0.4f, 1.5f, 1500.0f});
   std::vector<float> h;
-  DropRun r{0.0f, 0};
-  for (int k = 0; k < 600; ++k) {
+  DropRun r{0.0f, -1.0f};
+  float deepest = 0.0f, last = 0.0f;
+  int deepestStep = 0;
+  for (int k = 0; k < 300; ++k) {
     s.step();
     s.heights(h);
-    float m = maxAbs(h);
-    r.peak = std::max(r.peak, m);
-    if (m > 1e-3f) r.settle = s.steps();  // the last step with a visible disturbance
+    r.peak = std::max(r.peak, maxAbs(h));
+    float v = heightAt(h, p, 0.0f, 0.0f);
+    if (v < deepest) { deepest = v; deepestStep = s.steps(); }
+    else if (r.recover < 0.0f && deepestStep > 0 && v >= 0.5f * deepest)
+      r.recover = static_cast<float>(s.steps() - 1 - deepestStep) + (0.5f * deepest - last) / (v - last);
+    last = v;
   }
   return r;
 }
 
-TEST(Drop, PeakGrowsWithAfAndSettlingShrinksAsAfFalls) {
+TEST(Drop, PeakGrowsWithAfAndRecoveryShrinksAsAfFalls) {
   DropRun neg = dropWithAf(-0.3f), zero = dropWithAf(0.0f), pos = dropWithAf(0.3f);
-  std::printf("vertical drop, r 0.4 m from 1.5 m: AF -0.3 peak %.3f settle %d; AF 0 peak %.3f "
-              "settle %d; AF 0.3 peak %.3f settle %d\n", neg.peak, neg.settle, zero.peak,
-              zero.settle, pos.peak, pos.settle);
-  EXPECT_LT(neg.peak, zero.peak);
-  EXPECT_LT(zero.peak, pos.peak);
-  EXPECT_LT(neg.settle, zero.settle);
-  EXPECT_LT(zero.settle, pos.settle);
+  std::printf("vertical drop, r 0.4 m from 1.5 m: AF -0.3 peak %.3f, back halfway in %.2f steps; "
+              "AF 0 peak %.3f, %.2f; AF 0.3 peak %.3f, %.2f\n", neg.peak, neg.recover, zero.peak,
+              zero.recover, pos.peak, pos.recover);
+  EXPECT_LT(neg.peak, 0.95f * zero.peak);
+  EXPECT_LT(zero.peak, 0.95f * pos.peak);
+  ASSERT_GT(neg.recover, 0.0f);
+  EXPECT_LT(neg.recover, 0.9f * zero.recover);
+  EXPECT_LT(zero.recover, 0.9f * pos.recover);
 }
 
 TEST(TableOne, ASubmergedSphereChangesNothing) {

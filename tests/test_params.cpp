@@ -116,17 +116,39 @@ TEST(SimCli, BadArgumentsNameTheFlagAndRange) {
       {{"--af-mode", "auto"}, "--af-mode: 'auto' is not one of fixed|physical"},
       {{"--elevation", "95"}, "--elevation: '95' is out of range [0, 89] deg"},
       {{"--radius", "0"}, "--radius: '0' is out of range [0.05, 1] m"},
-      {{"--drop-sphere", "0,0,0,1"}, "--drop-sphere: radius R must be in (0, 2] m"},
+      {{"--drop-sphere", "0,0,0,1"}, "--drop-sphere: radius R must be in [0.05, 2] m"},
       {{"--fish", "0"}, "--fish: expected X,Z (metres)"},
       {{"--png-step", "5", "--steps", "2", "--png", "x.png"}, "--png-step: 5 is out of range"},
       {{"--grid", "32", "--sponge", "16"}, "--sponge: '16' is out of range: at most grid/4 = 8"},
       {{"--frobnicate"}, "unknown flag '--frobnicate'"},
+      {{"--csv", ""}, "--csv: needs a value, got ''"},
+      {{"--drop", "0,0,0.1,0.01"}, "--drop: radius R must be in [0.0784314, 10] m"},
+      {{"--drop-sphere", "0,0,0.001,1"}, "--drop-sphere: radius R must be in [0.05, 2] m"},
+      {{"--density", "500"}, "--density: '500' is out of range [1100, 20000] kg/m^3"},
       {{"--dp"}, "--dp: missing value"},
   };
   for (const Case& c : cases) {
     std::string e = parseError(c.args);
     EXPECT_EQ(e.rfind(c.expect, 0), 0u) << "got: " << e << "\nwanted: " << c.expect;
   }
+}
+
+TEST(SimCli, FishFlagImpliesTheFishScenario) {
+  std::vector<const char*> args = {"water-sim", "--fish", "2,1"};
+  SimOptions o;
+  std::string e;
+  ASSERT_TRUE(parseSimArgs(3, args.data(), o, e)) << e;
+  EXPECT_EQ(o.scenario, Scenario::Fish);
+  EXPECT_FLOAT_EQ(o.params.accelFactor(), -0.3f);
+  EXPECT_FLOAT_EQ(o.fishX, 2.0f);
+}
+
+TEST(Params, ReflectingBorderIgnoresTheSponge) {
+  Params p;
+  ASSERT_EQ(p.set(ParamId::Grid, 32), "");
+  EXPECT_FALSE(p.checkConsistency().empty());  // absorb with a 16-cell band on 32 cells
+  ASSERT_EQ(p.setText(ParamId::Boundary, "reflect"), "");
+  EXPECT_EQ(p.checkConsistency(), "");
 }
 
 TEST(SimCli, ScenarioPresetsYieldToExplicitFlags) {

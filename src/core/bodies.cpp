@@ -48,8 +48,8 @@ int substepsFor(const Body& b, double dt) {
   // NOTE: a sub-step moves at most a quarter of the smallest radius, so the swept spheres
   // overlap and a fast shell cannot tunnel through the surface between two steps.
   double travel = glm::length(b.velocity) * dt + kGravity * dt * dt;
-  int n = static_cast<int>(std::ceil(travel / (0.25 * minRadius(b))));
-  return std::clamp(n, 1, 512);
+  double n = std::ceil(travel / (0.25 * minRadius(b)));
+  return static_cast<int>(std::clamp(n, 1.0, 512.0));
 }
 
 // The sphere cuts the rest level somewhere over the square of water.
@@ -140,7 +140,7 @@ Body makeShell(const ShotSpec& shot, float size) {
   b.mass = sphereMass(shot.radius, shot.density);
   glm::vec3 dir = shotDirection(shot.elevationDeg, shot.azimuthDeg);
   b.position = cannonPivot(size) + dir * kBarrelLength;
-  b.velocity = dir * (shot.force / b.mass);  // the force is an impulse: v0 = J / m
+  b.velocity = dir * std::min(shot.force / b.mass, kMaxLaunchSpeed);  // impulse: v0 = J / m
   b.heading = static_cast<float>(det::radians(shot.azimuthDeg));
   return b;
 }

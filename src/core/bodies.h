@@ -17,6 +17,9 @@ constexpr float kGravity = 9.81f;        // m/s^2
 constexpr float kWaterDensity = 1000.0f; // kg/m^3
 constexpr float kDragCoefficient = 0.47f;// a sphere's Cd
 constexpr float kFishMass = 4.0f;        // kg (a 1 m fish)
+// The cannon's muzzle speed is v0 = J / m up to this cap, so the sweep (sub-steps of a
+// quarter radius, at most kMaxImprints imprints a step) always covers a shell's path.
+constexpr float kMaxLaunchSpeed = 60.0f; // m/s
 
 enum class BodyKind { Shell, Fish, Sphere };
 
@@ -94,7 +97,8 @@ Trajectory predictShot(const ShotSpec& shot, float size, double dt);
 float contactAccelFactor(const Params& params, const Body& body);
 
 // Moves one body by dt (sub-stepped so no sphere jumps the surface) and appends what it
-// does to the water. `step` is the index of the step, for the impact record.
+// does to the water. `step` numbers the step being computed (1 = the first), for the impact
+// record: the field after step `step` is the first to show the body's touch.
 void advanceBody(Body& body, double dt, const Params& params, float spacing, int step,
                  StepPlan& plan);
 

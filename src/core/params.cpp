@@ -36,9 +36,9 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
     {P::Force, "force", "force", "N s", 850, 10, 5000, false, nullptr,
      "launch impulse J; the shell leaves at v0 = J / mass"},
     {P::Radius, "radius", "radius", "m", 0.25, 0.05, 1, false, nullptr, "shell radius"},
-    {P::Density, "density", "density", "kg/m^3", 1500, 100, 20000, false, nullptr,
-     "shell density; mass = density * 4/3 pi r^3"},
-    {P::FishSpeed, "fishSpeed", "fish-speed", "m/s", 5.5, 0.5, 15, false, nullptr,
+    {P::Density, "density", "density", "kg/m^3", 1500, 1100, 20000, false, nullptr,
+     "shell density (heavier than water, so it sinks); mass = density * 4/3 pi r^3"},
+    {P::FishSpeed, "fishSpeed", "fish-speed", "m/s", 6, 0.5, 15, false, nullptr,
      "speed at which the fish leaves its start point"},
     {P::FishAngle, "fishAngle", "fish-angle", "deg", 60, 10, 85, false, nullptr,
      "fish leap angle above the horizon"},
@@ -142,9 +142,11 @@ std::string Params::setText(ParamId id, std::string_view text) {
 }
 
 std::string Params::checkConsistency() const {
-  if (sponge() * 4 > grid())
+  // The band is used by the absorbing border only; it must leave the middle of the grid free.
+  if (boundary() == Boundary::Absorb && sponge() * 4 > grid())
     return "sponge: '" + formatNumber(sponge()) + "' is out of range: at most grid/4 = " +
-           formatNumber(grid() / 4) + " cells for grid " + formatNumber(grid());
+           formatNumber(grid() / 4) + " cells for grid " + formatNumber(grid()) +
+           " with boundary absorb (lower sponge or raise grid)";
   return "";
 }
 

@@ -37,7 +37,8 @@ Scene::Scene(const Params& params, std::unique_ptr<WaterBackend> backend)
 void Scene::step() {
   StepPlan plan;
   float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
-  for (Body& b : bodies_) advanceBody(b, params_.dt(), params_, spacing, steps_, plan);
+  // Bodies record impacts by the number this step will have once done (CSV rows, --png-step).
+  for (Body& b : bodies_) advanceBody(b, params_.dt(), params_, spacing, steps_ + 1, plan);
   limitImprints(plan.imprints);
   water_->capture(plan.captures);   // Table 1, step 1
   water_->imprint(plan.imprints);   // steps 3-6

@@ -33,7 +33,8 @@ bool parseList(const std::string& text, size_t count, std::vector<float>& out) {
 struct Parser {
   SimOptions& o;
   std::string& error;
-  float half = 0.0f;  // L/2, known once the params are final
+  float half = 0.0f;     // L/2, known once the params are final
+  float spacing = 0.0f;  // L/(N-1)
 
   bool fail(const std::string& message) {
     error = message;
@@ -59,6 +60,12 @@ struct Parser {
     s << "--" << flag << ": " << what << " must be in (0, " << max << "] m, got " << v;
     return fail(s.str());
   }
+  bool between(const std::string& flag, const char* what, float v, float min, float max) {
+    if (v >= min && v <= max) return true;
+    std::ostringstream s;
+    s << "--" << flag << ": " << what << " must be in [" << min << ", " << max << "] m, got " << v;
+    return fail(s.str());
+  }
   bool integer(const std::string& flag, const std::string& v, int lo, int hi, int& out) {
     double d;
     if (!parseNumber(v, d) || d != std::floor(d) || d < lo || d > hi)
@@ -81,7 +88,8 @@ struct Parser {
     std::vector<float> f;
     if (flag == "drop") {
       if (!point(flag, v, "X,Z,A,R (metres)", 4, f)) return false;
-      if (!positive(flag, "depth A", f[2], 10.0f) || !positive(flag, "radius R", f[3], half))
+      // NOTE: a dent narrower than a cell would fall between the vertices.
+      if (!positive(flag, "depth A", f[2], 10.0f) || !between(flag, "radius R", f[3], spacing, half))
         return false;
       o.dents.push_back({f[0], f[1], f[2], f[3]});
     } else if (flag == "probe") {
@@ -89,7 +97,7 @@ struct Parser {
       o.probes.push_back({f[0], f[1]});
     } else if (flag == "drop-sphere") {
       if (!point(flag, v, "X,Z,R,H (metres)", 4, f)) return false;
-      if (!positive(flag, "radius R", f[2], 2.0f) || !positive(flag, "height H", f[3], 100.0f))
+      if (!between(flag, "radius R", f[2], 0.05f, 2.0f) || !positive(flag, "height H", f[3], 100.0f))
         return false;
       float density = static_cast<float>(o.params.value(ParamId::Density));
       o.sphereDrop = SphereDropSpec{f[0], f[1], f[2], f[3], density};
@@ -130,6 +138,7 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
       return p.fail("unknown flag '" + arg + "' (see --help)");
     if (i + 1 >= argc) return p.fail(arg + ": missing value");
     std::string v = argv[++i];
+    if (v.empty()) return p.fail(arg + ": needs a value, got ''");
     if (param) paramFlags.emplace_back(*param, v);
     else if (isLate(flag)) late.emplace_back(flag, v);
     else if (flag == "steps") { if (!p.integer(flag, v, 0, kMaxSteps, o.steps)) return false; }
@@ -147,6 +156,9 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     else if (flag == "out") o.out = v;
     else if (flag == "png") o.png = v;
   }
+  // --fish without --scenario means the fish scenario (its preset included).
+  for (auto& [flag, v] : late)
+    if (flag == "fish" && o.scenario == Scenario::None) o.scenario = Scenario::Fish;
   // Scenario presets first, so that flags given explicitly win over them.
   applyScenarioPreset(o.params, o.scenario);
   for (auto& [id, v] : paramFlags) {
@@ -156,6 +168,7 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   std::string consistency = o.params.checkConsistency();
   if (!consistency.empty()) return p.fail(withFlagNames(consistency));
   p.half = 0.5f * o.params.size();
+  p.spacing = o.params.size() / static_cast<float>(o.params.grid() - 1);
   for (auto& [flag, v] : late)
     if (!p.late(flag, v)) return false;
   for (int k : o.pngSteps)
