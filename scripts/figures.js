@@ -82,6 +82,6 @@ strip(run('cannon', cannonArgs, [59, 67, 85, 110]), path.join(outDir, 'cannon.pn
   {x: 64, y: 64, size: 128}, 2);
 // The paper's fish preset (AF -0.3, Dp 0.90): the leap out of the water, then the dive.
 const fishArgs = ['--scenario', 'fish', '--size', '10', '--grid', '256', '--steps', '80'];
-strip(run('fish', fishArgs, [14, 48, 56, 80]), path.join(outDir, 'fish.png'),
+strip(run('fish', fishArgs, [12, 40, 56, 80]), path.join(outDir, 'fish.png'),
   {x: 72, y: 36, size: 128}, 2);
 fs.rmSync(tmp, {recursive: true});
