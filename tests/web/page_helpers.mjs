@@ -22,15 +22,28 @@ export async function launch() {
   });
 }
 
+// NOTE: a failed assertion skips a test's own close(); closeLeftovers() (afterEach) stops
+// its page, or its animation loop would slow every test after it.
+const openContexts = new Set();
+export async function closeLeftovers() {
+  for (const context of [...openContexts]) await context.close();
+}
+
 // Opens the playground (query: e.g. '?backend=cpu&grid=64'); resolves once window.playground
 // exists or the page reported why it could not start. `console` collects every message.
 export async function openPage(browser, query = '', options = {}) {
   const context = await browser.newContext({ viewport: options.viewport || { width: 1000, height: 640 } });
+  openContexts.add(context);
+  context.on('close', () => openContexts.delete(context));
   const page = await context.newPage();
   const console = [];
   page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
   page.on('pageerror', (e) => console.push({ type: 'error', text: 'pageerror: ' + e.message }));
-  if (options.init) await page.addInitScript(options.init);
+  // init: a function run before the page's scripts, or [function, argument].
+  if (options.init) {
+    const [fn, arg] = Array.isArray(options.init) ? options.init : [options.init, undefined];
+    await page.addInitScript(fn, arg);
+  }
   await page.goto(pageUrl + query);
   await page.waitForFunction(() => window.playground || window.playgroundError, null, { timeout: 60000 });
   return { page, context, console };

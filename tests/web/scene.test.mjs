@@ -1,14 +1,15 @@
 // Issue 5 item 5: the paper's experiments through the page. Fire digs a dent near the
 // predicted landing point, the fish jump disturbs the water, the presets set AF and Dp, and
 // a screenshot of the scene is saved and is not blank.
-import { test, before, after } from 'node:test';
+import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { launch, openPage, problems, artifacts } from './page_helpers.mjs';
+import { launch, openPage, problems, artifacts, closeLeftovers } from './page_helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
+afterEach(closeLeftovers);
 after(async () => { await browser.close(); });
 
 test('Fire digs a crater near the predicted landing point (cannon preset, cpu, grid 128)', async () => {

@@ -1,0 +1,108 @@
+// Issue 4 item 6: a lost WebGL context (WEBGL_lose_context) is restored without reloading:
+// programs and textures are rebuilt, the water continues from a state at most one second old,
+// and the bodies in flight go on. Checked against the cpu backend step by step.
+import { test, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, problems, closeLeftovers } from './page_helpers.mjs';
+
+let browser;
+before(async () => { browser = await launch(); });
+afterEach(closeLeftovers);
+after(async () => { await browser.close(); });
+
+// Loses the canvas's context and gets it back, waiting for both events.
+async function loseAndRestore(page) {
+  return page.evaluate(async () => {
+    const canvas = window.playground.canvas, gl = canvas.getContext('webgl2');
+    const ext = gl.getExtension('WEBGL_lose_context');
+    const event = (type) => new Promise((resolve) => canvas.addEventListener(type, resolve, { once: true }));
+    const lost = event('webglcontextlost');
+    ext.loseContext();
+    await lost;
+    const wasLost = gl.isContextLost();
+    // NOTE: Chromium ignores a restore asked for too soon after the loss was delivered.
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    const restored = event('webglcontextrestored');
+    ext.restoreContext();
+    await restored;
+    await new Promise((resolve) => setTimeout(resolve, 100));
+    return { wasLost, isLost: gl.isContextLost() };
+  });
+}
+
+// Chromium's own notes about the context the test took away; not the project's.
+const browserNotes = (list) => problems(list).filter((m) => !/^WebGL: CONTEXT_LOST_WEBGL/.test(m.text));
+
+function maxDiff(a, b) {
+  let d = 0, peak = 0;
+  for (let i = 0; i < a.length; ++i) { d = Math.max(d, Math.abs(a[i] - b[i])); peak = Math.max(peak, Math.abs(b[i])); }
+  return { d, peak };
+}
+
+test('a shell in flight goes on after a context loss; the field matches the cpu run', async () => {
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
+  await page.evaluate(() => { const p = window.playground; p.pause(); p.reset(); p.fire(); p.step(25); });
+  assert.equal(await page.evaluate(() => window.playground.stats().bodies), 1, 'the shell is in flight');
+  const ctx = await loseAndRestore(page);
+  assert.deepEqual(ctx, { wasLost: true, isLost: false });
+  const gpu = await page.evaluate(() => {
+    const p = window.playground;
+    p.step(60);
+    return { h: Array.from(p.heights()), s: p.stats() };
+  });
+  assert.equal(gpu.s.backend, 'gpu');
+  assert.equal(gpu.s.steps, 85);
+  const cpu = await page.evaluate(() => {
+    const p = window.playground;
+    p.set({ backend: 'cpu' });
+    p.fire();
+    p.step(85);
+    return Array.from(p.heights());
+  });
+  const { d, peak } = maxDiff(gpu.h, cpu);
+  assert.ok(peak > 0.01, `the shell hit the water after the restore (peak ${peak} m)`);
+  assert.ok(d <= 1e-5 * peak, `gpu after restore vs cpu: max diff ${d} for peak ${peak}`);
+  assert.deepEqual(browserNotes(console), []);
+  await page.context().close();
+});
+
+test('while running, the water continues from a snapshot at most one second old, and draws', async () => {
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const run = await page.evaluate(async () => {
+    const p = window.playground;
+    p.pause();
+    p.drop({ x: 1, z: -1, radius: 0.4 });
+    p.resume();
+    while (p.stats().steps < 140) await new Promise((r) => setTimeout(r, 50));
+    p.pause();
+    return { steps: p.stats().steps, dt: p.get().dt };
+  });
+  await loseAndRestore(page);
+  const restored = await page.evaluate(() => Array.from(window.playground.heights()));
+  // The cpu backend from the same start, step by step: which step does the restored field match?
+  const match = await page.evaluate(({ restored, steps }) => {
+    const p = window.playground;
+    p.set({ backend: 'cpu' });
+    p.drop({ x: 1, z: -1, radius: 0.4 });
+    let best = { err: Infinity, at: -1 };
+    for (let k = 1; k <= steps; ++k) {
+      p.step(1);
+      const h = p.heights();
+      let d = 0, peak = 0;
+      for (let i = 0; i < h.length; ++i) { d = Math.max(d, Math.abs(h[i] - restored[i])); peak = Math.max(peak, Math.abs(h[i])); }
+      if (d / peak < best.err) best = { err: d / peak, at: k };
+    }
+    return best;
+  }, { restored, steps: run.steps });
+  const age = (run.steps - match.at) * run.dt;
+  assert.ok(match.err <= 1e-5, `the restored field is a state of the run (relative diff ${match.err})`);
+  assert.ok(age >= 0 && age <= 1.0, `snapshot age ${age.toFixed(3)} s (step ${match.at} of ${run.steps})`);
+  // Programs and textures were rebuilt: the view draws again.
+  await page.evaluate(() => { window.playground.set({ backend: 'gpu' }); window.playground.resume(); });
+  await page.waitForFunction(() => window.playground.stats().steps > 30);
+  const shot = await page.locator('#view').screenshot();
+  assert.ok(shot.length > 20000, 'the restored view is drawn');
+  assert.deepEqual(browserNotes(console), []);
+  await page.context().close();
+});

@@ -1,0 +1,87 @@
+// Issue 4 item 6 and issue 5's URL options: the page keeps running and says why, in words,
+// when a URL value is bad, when there is no WebGL2, and when float render targets are
+// missing (32-bit: half float if it works, else the cpu backend).
+import { test, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, problems, closeLeftovers } from './page_helpers.mjs';
+
+let browser;
+before(async () => { browser = await launch(); });
+afterEach(closeLeftovers);
+after(async () => { await browser.close(); });
+
+// Runs in the page before its scripts: hides the named WebGL extensions from every context.
+function hideExtensions(names) {
+  const proto = WebGL2RenderingContext.prototype;
+  const getExtension = proto.getExtension, getSupported = proto.getSupportedExtensions;
+  proto.getExtension = function (name) { return names.includes(name) ? null : getExtension.call(this, name); };
+  proto.getSupportedExtensions = function () { return (getSupported.call(this) || []).filter((n) => !names.includes(n)); };
+}
+
+test('bad URL values: a visible message names the parameter and its range, defaults are used', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=3&dp=abc&kernel=8');
+  const text = await page.textContent('#messages');
+  assert.match(text, /grid: '3' is out of range \[8, 4096\]/);
+  assert.match(text, /dp: 'abc' is out of range \[0, 1\]/);
+  const r = await page.evaluate(() => ({ g: window.playground.get(), s: window.playground.stats() }));
+  assert.equal(r.g.grid, 256, 'grid keeps its default');
+  assert.equal(r.g.dp, 0.99, 'dp keeps its default');
+  assert.equal(r.s.backend, 'cpu', 'the good values still apply');
+  await page.waitForFunction(() => window.playground.stats().steps > 10);
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
+test('no WebGL2: the page says so where the canvas would be and the water still runs', async () => {
+  const init = () => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, attrs) {
+      return type === 'webgl2' ? null : getContext.call(this, type, attrs);
+    };
+  };
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8', { init });
+  const note = page.locator('.stage .sumyeon-message');
+  assert.ok(await note.isVisible());
+  assert.match(await note.textContent(), /no WebGL2/);
+  assert.equal(await page.locator('#view').isVisible(), false);
+  await page.evaluate(() => window.playground.drop({ x: 0, z: 0, radius: 0.4 }));
+  await page.waitForFunction(() => window.playground.stats().steps > 90);
+  const r = await page.evaluate(() => ({ s: window.playground.stats(), peak: Math.max(...window.playground.heights().map(Math.abs)) }));
+  assert.equal(r.s.backend, 'cpu');
+  assert.match(r.s.reason, /no WebGL2/);
+  assert.ok(r.peak > 1e-3, `the water runs (peak ${r.peak} m)`);
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
+test('no 32-bit float targets: half float where it works, the reason shown', async () => {
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8', { init: [hideExtensions, ['EXT_color_buffer_float']] });
+  const r = await page.evaluate(() => ({
+    s: window.playground.stats(),
+    halfOffered: document.createElement('canvas').getContext('webgl2').getSupportedExtensions().includes('EXT_color_buffer_half_float'),
+  }));
+  if (r.halfOffered) {
+    assert.equal(r.s.backend, 'gpu-half');
+    assert.match(r.s.reason, /half float/);
+  } else {
+    assert.equal(r.s.backend, 'cpu');
+    assert.match(r.s.reason, /no float render targets/);
+  }
+  await page.evaluate(() => { window.playground.pause(); window.playground.drop({ x: 0, z: 0, radius: 0.4 }); window.playground.step(90); });
+  const peak = await page.evaluate(() => Math.max(...window.playground.heights().map(Math.abs)));
+  assert.ok(peak > 1e-3 && Number.isFinite(peak), `the water runs (peak ${peak} m)`);
+  assert.match(await page.textContent('#readouts'), new RegExp(r.s.backend));
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
+test('no float targets at all: the cpu backend, with the reason in the readouts', async () => {
+  const hidden = ['EXT_color_buffer_float', 'EXT_color_buffer_half_float'];
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8', { init: [hideExtensions, hidden] });
+  const s = await page.evaluate(() => window.playground.stats());
+  assert.equal(s.backend, 'cpu');
+  assert.match(s.reason, /no float render targets/);
+  await page.waitForFunction(() => /no float render targets/.test(document.getElementById('readouts').textContent));
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
