@@ -4,10 +4,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Tools count as present when their command is on PATH (Node.js may come from elsewhere than
+# Debian, and Debian's npm would conflict with it); libraries are asked of dpkg.
+declare -A commands=([cmake]=cmake [ninja-build]=ninja [g++]=g++ [pkg-config]=pkg-config
+  [emscripten]=emcc [nodejs]=node [npm]=npm [chromium]=chromium [xvfb]=xvfb-run
+  [xauth]=xauth [python3]=python3)
 packages=(cmake ninja-build g++ pkg-config libgtest-dev libglm-dev libglfw3-dev libgles-dev
   libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth python3)
 missing=()
 for p in "${packages[@]}"; do
+  if [ -n "${commands[$p]:-}" ] && command -v "${commands[$p]}" >/dev/null 2>&1; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then
