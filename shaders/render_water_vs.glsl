@@ -5,6 +5,7 @@ layout(location = 0) in vec3 a_position;  // (u, 0, v)
 uniform sampler2D u_height;  // r = h[t], one texel per field vertex, row = z, column = x
 uniform mat4 u_viewProj;
 uniform float u_size;        // side of the square, metres
+uniform int u_meshCells;     // cells per side of this grid mesh
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -27,10 +28,21 @@ float heightAt(vec2 uv) {
 
 void main() {
   vec2 uv = a_position.xz;
-  float du = 1.0 / float(textureSize(u_height, 0).x - 1);
-  float dx = heightAt(uv + vec2(du, 0.0)) - heightAt(uv - vec2(du, 0.0));
-  float dz = heightAt(uv + vec2(0.0, du)) - heightAt(uv - vec2(0.0, du));
+  int n = textureSize(u_height, 0).x;
+  float du = 1.0 / float(n - 1);
+  float h, dx, dz;
+  if (u_meshCells == n - 1) {
+    // One vertex per texel: five fetches (a software rasteriser feels every one).
+    ivec2 p = ivec2(round(uv * float(n - 1)));
+    h = texelHeight(p);
+    dx = texelHeight(p + ivec2(1, 0)) - texelHeight(p - ivec2(1, 0));
+    dz = texelHeight(p + ivec2(0, 1)) - texelHeight(p - ivec2(0, 1));
+  } else {
+    h = heightAt(uv);
+    dx = heightAt(uv + vec2(du, 0.0)) - heightAt(uv - vec2(du, 0.0));
+    dz = heightAt(uv + vec2(0.0, du)) - heightAt(uv - vec2(0.0, du));
+  }
   v_normal = normalize(vec3(-dx, 2.0 * u_size * du, -dz));
-  v_world = vec3((uv.x - 0.5) * u_size, heightAt(uv), (uv.y - 0.5) * u_size);
+  v_world = vec3((uv.x - 0.5) * u_size, h, (uv.y - 0.5) * u_size);
   gl_Position = u_viewProj * vec4(v_world, 1.0);
 }

@@ -1,1 +1,70 @@
-// placeholder
+// The browser benchmarks, for a person (open bench.html) and for `npm run bench` (which
+// reads window.benchResult): the GPU convolution pass against a pass-through copy over the
+// same targets at 256, 512 and 1024, and the frame time split into simulation and drawing
+// at grid 256 and 512 on both backends. The renderer string goes with the figures.
+(function () {
+  'use strict';
+  const out = document.getElementById('out');
+  const stage = document.querySelector('.stage');
+  const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+  const lines = [];
+  const print = (text) => { lines.push(text); out.textContent = lines.join('\n'); };
+
+  // A fresh canvas for each run: a canvas keeps its first WebGL context for good.
+  function freshCanvas() {
+    stage.querySelectorAll('canvas').forEach((c) => c.remove());
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('aria-label', 'Benchmark view');
+    stage.appendChild(canvas);
+    return canvas;
+  }
+
+  async function gpuStep(results) {
+    const p = await Sumyeon.create(freshCanvas(), { backend: 'gpu', grid: 256, paused: true });
+    results.renderer = p.stats().renderer;
+    print('renderer: ' + results.renderer);
+    print('GPU step vs pass-through copy (ms per pass)');
+    for (const grid of [256, 512, 1024]) {
+      p.set({ grid });
+      const r = p.benchmark(grid >= 1024 ? 20 : 50);
+      const row = { grid, convolveMs: r.convolveMs, copyMs: r.copyMs, ratio: r.ratio,
+        mcellsPerS: (grid * grid) / (r.convolveMs * 1000) };
+      results.gpuStep.push(row);
+      print(`  ${grid}: convolve ${r.convolveMs.toFixed(3)}  copy ${r.copyMs.toFixed(3)}  ratio ${r.ratio.toFixed(2)}  (${row.mcellsPerS.toFixed(0)} Mcells/s)`);
+    }
+    p.destroy();
+  }
+
+  async function frameBudget(results, backend, grid) {
+    const p = await Sumyeon.create(freshCanvas(), { backend, grid });
+    p.syncTiming(true);  // waits for the GPU after each half, so the split is true
+    p.fire();
+    p.jumpFish();
+    await sleep(1500);
+    const samples = [];
+    for (let i = 0; i < 12; ++i) { await sleep(250); samples.push(p.stats()); }
+    const mean = (key) => samples.reduce((sum, s) => sum + s[key], 0) / samples.length;
+    const row = { backend: p.stats().backend, grid, simMs: mean('simMs'), drawMs: mean('drawMs'),
+      frameMs: mean('frameMs'), stepMs: mean('stepMs'), fps: mean('fps') };
+    results.frame.push(row);
+    print(`  ${row.backend} ${grid}: sim ${row.simMs.toFixed(2)}  draw ${row.drawMs.toFixed(2)}  frame ${row.frameMs.toFixed(2)} ms` +
+      `  (${row.stepMs.toFixed(3)} ms/step, ${row.fps.toFixed(1)} fps)`);
+    p.destroy();
+  }
+
+  async function main() {
+    const results = { renderer: '', userAgent: navigator.userAgent, gpuStep: [], frame: [],
+      canvas: { width: stage.clientWidth, height: stage.clientHeight, dpr: devicePixelRatio } };
+    try {
+      await gpuStep(results);
+      print('Frame time, simulation and drawing (ms per frame, GPU waited for)');
+      for (const grid of [256, 512]) for (const backend of ['gpu', 'cpu']) await frameBudget(results, backend, grid);
+    } catch (error) {
+      results.error = String(error.message || error);
+      print('error: ' + results.error);
+    }
+    window.benchResult = results;
+  }
+
+  main();
+})();

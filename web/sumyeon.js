@@ -20,12 +20,9 @@
     return { canvas, created: true };
   }
 
-  // The WebGL2 context the core will draw with (emscripten gets this same one), and the
-  // GPU's name; null where the browser has no WebGL2.
-  function probeWebGL2(canvas) {
-    const gl = canvas.getContext('webgl2', {
-      alpha: false, antialias: true, depth: true, stencil: false, premultipliedAlpha: false,
-    });
+  // The GPU's name, from a throwaway context; null where the browser has no WebGL2.
+  function probeRenderer() {
+    const gl = document.createElement('canvas').getContext('webgl2');
     if (!gl) return null;
     let renderer = gl.getParameter(gl.RENDERER);
     // NOTE: browsers that mask RENDERER still answer through the debug extension.
@@ -33,7 +30,18 @@
       const info = gl.getExtension('WEBGL_debug_renderer_info');
       if (info) renderer = gl.getParameter(info.UNMASKED_RENDERER_WEBGL);
     }
-    return { gl, renderer: String(renderer || 'unknown') };
+    const lose = gl.getExtension('WEBGL_lose_context');
+    if (lose) lose.loseContext();  // frees it now rather than at garbage collection
+    return String(renderer || 'unknown');
+  }
+
+  // The WebGL2 context the core will draw with (emscripten gets this same one). A software
+  // rasteriser (SwiftShader, llvmpipe) draws without multisampling: 4x MSAA costs it 4x.
+  function makeContext(canvas, renderer) {
+    const software = /SwiftShader|llvmpipe|softpipe|Software/i.test(renderer);
+    return canvas.getContext('webgl2', {
+      alpha: false, antialias: !software, depth: true, stencil: false, premultipliedAlpha: false,
+    });
   }
 
   // Words where the canvas would be, when there is nothing to draw with.
@@ -91,10 +99,11 @@
     if (!canvas.id) canvas.id = 'sumyeon-canvas-' + ++canvasCount;
     const module = await global.SumyeonWasm({ canvas });
     const { specs, values, messages } = gatherValues(module, options);
-    const probe = probeWebGL2(canvas);
-    const note = probe ? null : showNoWebGL2(canvas);
+    const renderer = probeRenderer();
+    const gl = renderer && makeContext(canvas, renderer);
+    const note = gl ? null : showNoWebGL2(canvas);
     const core = new module.WebPlayground('#' + CSS.escape(canvas.id));
-    const error = core.start(values, probe ? probe.renderer : '');
+    const error = core.start(values, gl ? renderer : '');
     if (error) {
       core.delete();
       if (note) note.remove();

@@ -20,6 +20,17 @@ constexpr bool kGpuBuilt = false;
 // NOTE: issue 4 asks for a state at most one second old after a lost context: half of it.
 constexpr int kSnapshotSteps = 30;
 
+// Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
+// implementations may return from at once; a one-pixel readback cannot.
+void waitForGpu() {
+  GLint framebuffer = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  unsigned char pixel[4];
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
+}
+
 double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
@@ -70,7 +81,7 @@ void App::setParams(const Params& next) {
 void App::simulate(double seconds) {
   auto t0 = Clock::now();
   int steps = paused_ ? 0 : scene_->advanceFrame(seconds);
-  if (syncTiming_) glFinish();
+  if (syncTiming_) waitForGpu();
   double elapsed = ms(t0, Clock::now());
   smooth(stats_.simMs, elapsed);
   if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
@@ -94,7 +105,7 @@ void App::frame(double seconds, int width, int height) {
   view.width = width_;
   view.height = height_;
   renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
-  if (syncTiming_) glFinish();
+  if (syncTiming_) waitForGpu();
   auto t2 = Clock::now();
   smooth(stats_.drawMs, ms(t1, t2));
   smooth(stats_.frameMs, ms(t0, t2));

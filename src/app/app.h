@@ -49,8 +49,8 @@ class App {
   AppStats stats() const;
   Trajectory predictedShot() const;
   DrawOptions& drawOptions() { return draw_; }
-  // NOTE: for benchmarks: waits for the GPU after simulating and after drawing, so the
-  // timings split the frame truthfully (it stalls the pipeline; off by default).
+  // NOTE: for benchmarks: waits for the GPU (a one-pixel readback) after simulating and
+  // after drawing, so the timings split the frame truthfully; it stalls the pipeline.
   void setSyncTiming(bool on) { syncTiming_ = on; }
   // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
   // -1 on the CPU backend. Leaves the field changed: reset() after.

@@ -1,4 +1,4 @@
-// The frame's draw order and the solids (see scene_renderer.h).
+// The frame's draw order (solids, water, sky, lines) and the solids (see scene_renderer.h).
 #include "render/scene_renderer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -148,7 +148,6 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   glDepthFunc(GL_LEQUAL);
   glDisable(GL_BLEND);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  drawSky(view);
 
   solid_.use();
   glUniformMatrix4fv(solid_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
@@ -160,6 +159,9 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   drawBodies(scene.bodies());
 
   water_.draw(view, heightTexture, skyMap_.texture);
+  // NOTE: the sky last, at the far plane: the depth test skips every pixel already covered,
+  // which a software rasteriser (SwiftShader, llvmpipe) feels most.
+  drawSky(view);
 
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
