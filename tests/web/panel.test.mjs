@@ -60,7 +60,9 @@ test('the sliders of the paper\'s parameters set their values', async () => {
 test('a bad typed value is refused with a visible message naming the parameter and range', async () => {
   const cases = [['dp', 'abc', /dp.*\[0, 1\]/], ['dp', '1.5', /dp.*\[0, 1\]/],
     ['elevation', '-5', /elevation.*\[0, 89\]/], ['force', '', /force.*\[10, 5000\]/],
-    ['sponge', '40', /sponge/]];
+    ['sponge', '300', /sponge.*\[1, 256\]/], ['sponge', '40', /sponge.*grid\/4/]];
+  await page.selectOption('#p-boundary', 'absorb');  // the sponge must fit the grid only here
+  await page.selectOption('#p-grid', '64');
   for (const [name, text, pattern] of cases) {
     const before = await get(name);
     await page.fill(`#p-${name}`, text);

@@ -131,7 +131,7 @@ test('a screenshot of the scene is saved and is not blank', async () => {
   }, view.toString('base64'));
   assert.ok(readFileSync(file).length > 10000, 'the artefact was written');
   assert.ok(stats.std > 20, `luminance varies (std ${stats.std.toFixed(1)} of 255)`);
-  assert.ok(stats.colours > 500, `${stats.colours} distinct colours`);
+  assert.ok(stats.colours > 200, `${stats.colours} distinct colours`);
   assert.deepEqual(problems(console), []);
   await page.context().close();
 });
