@@ -81,6 +81,7 @@ void App::setParams(const Params& next) {
 void App::simulate(double seconds) {
   auto t0 = Clock::now();
   int steps = paused_ ? 0 : scene_->advanceFrame(seconds);
+  renderer_.splash().update(scene_->bodies(), paused_ ? 0.0f : static_cast<float>(seconds));
   if (syncTiming_) waitForGpu();
   double elapsed = ms(t0, Clock::now());
   smooth(stats_.simMs, elapsed);
@@ -128,6 +129,7 @@ void App::step(int n) {
 
 void App::reset() {
   scene_->reset();
+  renderer_.splash().clear();
   snapshotStep_ = -1;
   takeSnapshot();
 }

@@ -8,5 +8,6 @@ add_library(sumyeon_render STATIC
   line_renderer.cpp
   mesh_shapes.cpp
   scene_renderer.cpp
+  splash.cpp
   water_renderer.cpp)
 target_link_libraries(sumyeon_render PUBLIC sumyeon_core sumyeon_gpu)

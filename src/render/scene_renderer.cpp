@@ -35,6 +35,7 @@ std::string SceneRenderer::build() {
   if (error.empty()) error = solid_.build("render_mesh_vs", "render_mesh_fs");
   if (error.empty()) error = water_.build();
   if (error.empty()) error = lines_.build();
+  if (error.empty()) error = splash_.build();
   if (!error.empty()) return error;
   glGenVertexArrays(1, &emptyVao_);
   if (std::string e = buildSkyMap(FrameView{}); !e.empty()) return e;
@@ -165,6 +166,9 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
 
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  splash_.draw(view);
+  glDepthMask(GL_TRUE);
   if (options.showTrajectory)
     lines_.drawTrajectory(view, shot, static_cast<float>(params.value(ParamId::Radius)));
   if (options.showSpheres) {
@@ -186,6 +190,7 @@ void SceneRenderer::release() {
   emptyVao_ = 0;
   water_.release();
   lines_.release();
+  splash_.release();
 }
 
 void SceneRenderer::abandon() {
@@ -197,6 +202,7 @@ void SceneRenderer::abandon() {
   emptyVao_ = 0;
   water_.abandon();
   lines_.abandon();
+  splash_.abandon();
   poolSize_ = 0.0f;
 }
 

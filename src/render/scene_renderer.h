@@ -8,6 +8,7 @@
 #include "core/scene.h"
 #include "gpu/gpu_targets.h"
 #include "render/line_renderer.h"
+#include "render/splash.h"
 #include "render/water_renderer.h"
 
 namespace sumyeon {
@@ -25,6 +26,7 @@ class SceneRenderer {
   // Builds every program and mesh; "" or the first error.
   std::string build();
   WaterRenderer& water() { return water_; }
+  Splash& splash() { return splash_; }
   void draw(const FrameView& view, const Scene& scene, GLuint heightTexture,
             const Trajectory& shot, const DrawOptions& options);
 
@@ -46,6 +48,7 @@ class SceneRenderer {
   GLuint emptyVao_ = 0;
   WaterRenderer water_;
   LineRenderer lines_;
+  Splash splash_;
   float poolSize_ = 0.0f;
   FrameView frame_;
 };
