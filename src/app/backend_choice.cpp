@@ -16,8 +16,8 @@ BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt
     c.reason = "cpu: " + asked + "this build has no GPU path";
   } else if (caps.floatTargets) {
     c.backend = Backend::Gpu;
-    c.reason = requested == Backend::Gpu ? "gpu: asked for (backend=gpu), 32-bit float targets"
-                                         : "gpu: auto, WebGL2 with 32-bit float render targets";
+    c.reason = requested == Backend::Gpu ? "gpu: asked for (backend=gpu), 32-bit float render targets work"
+                                         : "gpu: auto, 32-bit float render targets work";
   } else if (caps.halfFloatTargets) {
     c.backend = Backend::Gpu;
     c.halfFloat = true;

@@ -2,7 +2,10 @@
 // console error, and a click on the water changes the field.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, problems, fieldStats } from './page_helpers.mjs';
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import path from 'node:path';
+import { launch, openPage, problems, fieldStats, repo } from './page_helpers.mjs';
 
 test('page opens from file://, a click on the water disturbs the field, no console errors', async () => {
   const browser = await launch();
@@ -32,5 +35,49 @@ test('page opens from file://, a click on the water disturbs the field, no conso
     assert.deepEqual(problems(console), []);
   } finally {
     await browser.close();
+  }
+});
+
+test('the same page from a static HTTP server: no console errors; a drag turns, not drops', async () => {
+  const root = path.join(repo, 'build/web');
+  const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
+  const server = createServer(async (req, res) => {
+    try {
+      const file = path.join(root, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
+      const body = await readFile(file.endsWith(path.sep) ? path.join(file, 'index.html') : file);
+      res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
+      res.end(body);
+    } catch {
+      res.writeHead(404);
+      res.end();
+    }
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const browser = await launch();
+  try {
+    const context = await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: 2 });
+    const page = await context.newPage();
+    const console = [];
+    page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
+    page.on('pageerror', (e) => console.push({ type: 'error', text: e.message }));
+    await page.goto(`http://127.0.0.1:${server.address().port}/index.html?backend=cpu&grid=64&sponge=8`);
+    await page.waitForFunction(() => window.playground && window.playground.stats().steps > 5);
+    // The drawing buffer follows the element's size times devicePixelRatio.
+    const size = await page.evaluate(() => {
+      const c = window.playground.canvas;
+      return { w: c.width, h: c.height, cw: c.clientWidth, ch: c.clientHeight, dpr: devicePixelRatio };
+    });
+    assert.equal(size.dpr, 2);
+    assert.ok(Math.abs(size.w - size.cw * 2) <= 1 && Math.abs(size.h - size.ch * 2) <= 1, JSON.stringify(size));
+    const box = await page.locator('#view').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 150, box.y + box.height / 2 + 20, { steps: 8 });
+    await page.mouse.up();
+    assert.equal(await page.evaluate(() => window.playground.stats().bodies), 0, 'a drag drops nothing');
+    assert.deepEqual(problems(console), []);
+  } finally {
+    await browser.close();
+    server.close();
   }
 });
