@@ -57,7 +57,7 @@ void main() {
 
   vec3 color = mix(refracted, reflected, fresnel);
   float glint = max(dot(reflect(view, n), u_sun), 0.0);
-  color += vec3(1.0, 0.9, 0.7) * (4.0 * pow(glint, 3000.0) + 0.03 * pow(glint, 400.0));
+  color += vec3(1.0, 0.9, 0.7) * (8.0 * pow(glint, 20000.0) + 0.03 * pow(glint, 800.0));
   color = 1.0 - exp(-1.2 * color);   // soft tone map
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
 }

@@ -19,7 +19,10 @@
     const p = playground.get(), line = playground.shotLine(), h = playground.heights();
     const n = p.grid, size = p.size, az = p.azimuth * Math.PI / 180;
     const dir = [Math.sin(az), Math.cos(az)], start = [line.start[0], line.start[2]];
-    const samples = 240, reach = size * 1.5, points = [];
+    // The line runs from the cannon to where it leaves the square.
+    const exit = (o, d) => (d > 1e-6 ? (size / 2 - o) / d : d < -1e-6 ? (-size / 2 - o) / d : Infinity);
+    const reach = Math.max(1, Math.min(exit(start[0], dir[0]), exit(start[1], dir[1])));
+    const samples = 240, points = [];
     let peak = 0;
     for (let k = 0; k <= samples; ++k) {
       const t = (k / samples) * reach, y = sample(h, n, size, start[0] + dir[0] * t, start[1] + dir[1] * t);
@@ -32,7 +35,13 @@
   }
 
   function render(canvas, points, reach, landingT) {
-    const ctx = canvas.getContext('2d'), w = canvas.width, hgt = canvas.height, mid = hgt / 2;
+    // The drawing buffer follows the element's size and devicePixelRatio, like the view.
+    const dpr = window.devicePixelRatio || 1;
+    const cw = Math.max(1, Math.round(canvas.clientWidth * dpr)), ch = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width !== cw || canvas.height !== ch) { canvas.width = cw; canvas.height = ch; }
+    const ctx = canvas.getContext('2d');
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const w = cw / dpr, hgt = ch / dpr, mid = hgt / 2;
     ctx.clearRect(0, 0, w, hgt);
     ctx.strokeStyle = 'rgba(255,255,255,0.25)';
     ctx.beginPath(); ctx.moveTo(0, mid); ctx.lineTo(w, mid); ctx.stroke();
@@ -54,7 +63,8 @@
     ctx.fillStyle = 'rgba(255,255,255,0.7)';
     ctx.font = '11px system-ui, sans-serif';
     ctx.fillText('±' + scale.toFixed(2) + ' m', 4, 12);
-    ctx.fillText('distance from the cannon →', w - 150, hgt - 4);
+    const label = reach.toFixed(0) + ' m from the cannon →';
+    ctx.fillText(label, w - ctx.measureText(label).width - 4, hgt - 4);
   }
 
   global.SumyeonSection = { draw };
