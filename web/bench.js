@@ -43,12 +43,20 @@
     await sleep(1500);
     const samples = [];
     for (let i = 0; i < 12; ++i) { await sleep(250); samples.push(p.stats()); }
-    const mean = (key) => samples.reduce((sum, s) => sum + s[key], 0) / samples.length;
-    const row = { backend: p.stats().backend, grid, simMs: mean('simMs'), drawMs: mean('drawMs'),
-      frameMs: mean('frameMs'), stepMs: mean('stepMs'), fps: mean('fps') };
+    const mean = (list, key) => list.reduce((sum, s) => sum + s[key], 0) / list.length;
+    // The cost of one wait with nothing to wait for: the paused frame's "simulation".
+    p.pause();
+    await sleep(600);
+    const idle = [];
+    for (let i = 0; i < 6; ++i) { await sleep(150); idle.push(p.stats()); }
+    const waitMs = mean(idle, 'simMs');
+    const row = { backend: p.stats().backend, grid, simMs: mean(samples, 'simMs') - waitMs,
+      drawMs: mean(samples, 'drawMs') - waitMs, frameMs: mean(samples, 'frameMs') - 2 * waitMs,
+      stepMs: mean(samples, 'stepMs'),
+      fps: mean(samples, 'fps'), waitMs };
     results.frame.push(row);
     print(`  ${row.backend} ${grid}: sim ${row.simMs.toFixed(2)}  draw ${row.drawMs.toFixed(2)}  frame ${row.frameMs.toFixed(2)} ms` +
-      `  (${row.stepMs.toFixed(3)} ms/step, ${row.fps.toFixed(1)} fps)`);
+      `  (${row.fps.toFixed(1)} fps; each GPU wait ${waitMs.toFixed(1)} ms, taken out)`);
     p.destroy();
   }
 
