@@ -90,10 +90,11 @@ void App::simulate(double seconds) {
 }
 
 void App::frame(double seconds, int width, int height) {
-  if (lost_) return;
+  // NOTE: with the context lost the GPU water is frozen at its snapshot; CPU water runs on.
+  if (lost_ && gpu_) return;
   auto t0 = Clock::now();
   simulate(seconds);
-  if (!caps_.webgl2) return;  // no context: the water runs, nothing is drawn
+  if (!caps_.webgl2 || lost_) return;  // nothing to draw with: the water runs, unseen
   auto t1 = Clock::now();
   width_ = std::max(width, 1);
   height_ = std::max(height, 1);
@@ -123,8 +124,14 @@ GLuint App::heightTexture() {
 }
 
 void App::step(int n) {
+  if (lost_ && gpu_) return;  // the GPU water waits for its context to come back
   for (int i = 0; i < n; ++i) scene_->step();
   if (gpu_ && n > 0) takeSnapshot();
+}
+
+void App::heights(std::vector<float>& out) {
+  if (lost_ && gpu_) out = snapshot_.current;
+  else scene_->heights(out);
 }
 
 void App::reset() {

@@ -45,7 +45,8 @@ class App {
   void step(int n);
   void setPaused(bool paused) { paused_ = paused; }
   void reset();
-  void heights(std::vector<float>& out) { scene_->heights(out); }
+  // h[t]; while a lost context holds the GPU water, its last snapshot.
+  void heights(std::vector<float>& out);
   AppStats stats() const;
   Trajectory predictedShot() const;
   DrawOptions& drawOptions() { return draw_; }

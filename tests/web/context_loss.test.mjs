@@ -106,3 +106,19 @@ test('while running, the water continues from a snapshot at most one second old,
   assert.deepEqual(browserNotes(console), []);
   await page.context().close();
 });
+
+test('cpu backend: the view is rebuilt after a context loss and the water never stops', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64&sponge=8');
+  await page.evaluate(() => { const p = window.playground; p.pause(); p.drop({ x: 0, z: 0, radius: 0.4 }); p.step(60); });
+  const before = await page.evaluate(() => Array.from(window.playground.heights()));
+  await loseAndRestore(page);
+  const after = await page.evaluate(() => Array.from(window.playground.heights()));
+  assert.equal(maxDiff(after, before).d, 0, 'the CPU field is untouched by the loss');
+  await page.evaluate(() => window.playground.resume());
+  await page.waitForFunction(() => window.playground.stats().steps > 90);
+  const s = await page.evaluate(() => window.playground.stats());
+  assert.equal(s.backend, 'cpu');
+  assert.ok(s.drawMs > 0, 'frames are drawn again');
+  assert.deepEqual(browserNotes(console), []);
+  await page.context().close();
+});
