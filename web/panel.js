@@ -94,29 +94,15 @@
     return el('fieldset', { class: 'group' }, [el('legend', { text: title }), ...children]);
   }
 
-  function attach(playground, panel, readouts) {
-    const specs = new Map(playground.specs().map((s) => [s.name, s]));
-    const controls = [];
-    const refreshAll = () => {
-      const values = playground.get();
-      for (const c of controls) c.refresh(values[c.dataset.param]);
-    };
-    const make = (name) => { const c = control(playground, specs.get(name), refreshAll); controls.push(c); return c; };
+  // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
+  function buildGroups(playground, make, refreshAll, names) {
     const shown = ['elevation', 'azimuth', 'force', 'radius', 'af', 'dp', 'kernel', 'boundary', 'grid', 'backend'];
     const pause = button('Pause', () => {
       if (playground.stats().paused) playground.resume(); else playground.pause();
     }, { id: 'pause', 'aria-pressed': 'false' });
-    const syncPause = () => {
-      const paused = playground.stats().paused;
-      pause.textContent = paused ? 'Resume' : 'Pause';
-      pause.setAttribute('aria-pressed', String(paused));
-    };
     const section = el('canvas', { class: 'section', id: 'section', width: 300, height: 120,
       role: 'img', 'aria-label': 'Height of the water along the line of the shot' });
-
-    panel.append(
-      el('h1', { text: 'Sumyeon' }, []),
-      el('p', { class: 'lede', text: 'Water surface by height-field convolution and bounding spheres. Drag to turn, wheel or pinch to zoom, click the water to drop a sphere.' }),
+    const groups = [
       group('Cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'),
         el('div', { class: 'buttons' }, [
           button('Fire (Space)', () => playground.fire(), { id: 'fire', class: 'primary' }),
@@ -129,8 +115,28 @@
         checkbox('spheres', 'Bounding spheres', false, (on) => playground.view({ spheres: on })),
         checkbox('trajectory', 'Predicted trajectory', true, (on) => playground.view({ trajectory: on }))]),
       group('Cross-section along the shot', [section]),
-      group('More parameters', [...specs.keys()].filter((k) => !shown.includes(k)).map(make), true));
+      group('More parameters', names.filter((k) => !shown.includes(k)).map(make), true),
+    ];
+    return { groups, pause, section };
+  }
 
+  function attach(playground, panel, readouts) {
+    const specs = new Map(playground.specs().map((s) => [s.name, s]));
+    const controls = [];
+    const refreshAll = () => {
+      const values = playground.get();
+      for (const c of controls) c.refresh(values[c.dataset.param]);
+    };
+    const make = (name) => { const c = control(playground, specs.get(name), refreshAll); controls.push(c); return c; };
+    const { groups, pause, section } = buildGroups(playground, make, refreshAll, [...specs.keys()]);
+    panel.append(el('h1', { text: 'Sumyeon' }), el('p', { class: 'lede', text: 'Water surface by ' +
+      'height-field convolution and bounding spheres. Drag to turn, wheel or pinch to zoom, click the water to drop a sphere.' }),
+      ...groups);
+    const syncPause = () => {
+      const paused = playground.stats().paused;
+      pause.textContent = paused ? 'Resume' : 'Pause';
+      pause.setAttribute('aria-pressed', String(paused));
+    };
     document.addEventListener('keydown', (e) => {
       const typing = /^(INPUT|SELECT|TEXTAREA|BUTTON|SUMMARY)$/.test(e.target.tagName);
       if (e.code === 'Space' && !typing) { e.preventDefault(); playground.fire(); }

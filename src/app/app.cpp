@@ -1,6 +1,7 @@
 // The playground's frame, parameters, input and context-loss recovery (see app.h).
 #include "app/app.h"
 
+#include <chrono>
 #include <cmath>
 
 #ifdef SUMYEON_HAVE_GPU

@@ -3,7 +3,6 @@
 // web page both drive it through frame().
 #pragma once
 
-#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
