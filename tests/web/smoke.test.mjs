@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { launch, openPage, problems, fieldStats, repo } from './page_helpers.mjs';
+import { launch, openPage, problems, fieldStats, repo, pageUrl } from './page_helpers.mjs';
 
 test('page opens from file://, a click on the water disturbs the field, no console errors', async () => {
   const browser = await launch();
@@ -79,5 +79,24 @@ test('the same page from a static HTTP server: no console errors; a drag turns, 
   } finally {
     await browser.close();
     server.close();
+  }
+});
+
+test('touch works: a tap on the water drops a sphere', async () => {
+  const browser = await launch();
+  try {
+    const context = await browser.newContext({ viewport: { width: 800, height: 600 }, hasTouch: true, isMobile: true });
+    const page = await context.newPage();
+    const console = [];
+    page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
+    await page.goto(pageUrl + '?backend=cpu&grid=64&sponge=8');
+    await page.waitForFunction(() => window.playground && window.playground.stats().steps > 2);
+    await page.evaluate(() => window.playground.pause());
+    const box = await page.locator('#view').boundingBox();
+    await page.touchscreen.tap(box.x + box.width / 2, box.y + box.height / 2);
+    assert.equal(await page.evaluate(() => window.playground.stats().bodies), 1, 'the tap dropped a sphere');
+    assert.deepEqual(problems(console), []);
+  } finally {
+    await browser.close();
   }
 });
