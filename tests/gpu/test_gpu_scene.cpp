@@ -100,7 +100,12 @@ TEST(CompareBackends, ReportsTheSameCriterionForTheBrowserSuite) {
   std::printf("[ measured ] compareBackends cannon %s\n[ measured ] compareBackends dent %s\n",
               toJson(cannon).c_str(), toJson(dent).c_str());
   EXPECT_EQ(cannon.error, "");
-  EXPECT_EQ(cannon.impactStep, 70);
+  // The impact it reports is the CPU scene's own.
+  Scene reference(p);
+  reference.fire();
+  for (int k = 0; k < 160; ++k) reference.step();
+  ASSERT_TRUE(reference.history()[0].firstImpact.has_value());
+  EXPECT_EQ(cannon.impactStep, reference.history()[0].firstImpact->step);
   EXPECT_GT(cannon.peak, 1e-3);
   EXPECT_LE(cannon.relative, kRelativeTolerance);
   EXPECT_GT(dent.peak, 1e-3);
