@@ -60,7 +60,13 @@
       const select = el('select', { id, 'aria-describedby': id + '-error', onchange: () => apply(select.value, select) },
         choices.map((c) => el('option', { value: c, text: spec.name === 'grid' ? c + ' x ' + c : c })));
       wrap.appendChild(select);
-      wrap.refresh = (v) => { if (document.activeElement !== select) select.value = String(v); };
+      wrap.refresh = (v) => {
+        // A grid set through the API or the URL may be none of the offered sizes: offer it too.
+        if (![...select.options].some((o) => o.value === String(v))) {
+          select.appendChild(el('option', { value: String(v), text: spec.name === 'grid' ? v + ' x ' + v : String(v) }));
+        }
+        if (document.activeElement !== select) select.value = String(v);
+      };
     } else {
       const step = STEPS[spec.name] || (spec.max - spec.min) / 200;
       const range = el('input', { type: 'range', min: spec.min, max: spec.max, step, id: id + '-range',
