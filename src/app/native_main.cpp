@@ -1,15 +1,19 @@
 // The native glue: a GLFW window with an OpenGL ES 3.0 context (EGL) and a while loop, keys
 // and mouse fed to the App. Mirrors web_main.cpp: both only create a context and call
-// App::frame(). Usage: sumyeon-app [--name value ...] with the parameters' API names.
+// App::frame(). Usage: sumyeon-app [--name value ...] [--fire] [--fish] [--frames N]
+// [--screenshot FILE.png], parameters by their API names.
 #include <GLFW/glfw3.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 #include <string>
 
 #include "app/actions.h"
 #include "app/app.h"
 #include "gpu/gpu_targets.h"
+#include "tools/png_writer.h"
 
 using namespace sumyeon;
 
@@ -19,6 +23,13 @@ struct State {
   App* app = nullptr;
   GLFWwindow* window = nullptr;
   bool paused = false;
+};
+
+// What the command line asks for besides parameters.
+struct Script {
+  int frames = -1;  // -1: until the window closes
+  bool fire = false, fish = false;
+  std::string screenshot;
 };
 State state;
 
@@ -63,26 +74,44 @@ void onMove(GLFWwindow*, double, double) {
 
 void onScroll(GLFWwindow*, double, double dy) { state.app->wheel(static_cast<float>(-dy * 100.0)); }
 
-// --name value pairs through the one parameter set; "" or the message.
-std::string parseArgs(int argc, char** argv, Params& params, int& frames) {
-  for (int i = 1; i < argc; i += 2) {
+// --name value pairs through the one parameter set, and the script flags; "" or the message.
+std::string parseArgs(int argc, char** argv, Params& params, Script& script) {
+  for (int i = 1; i < argc; ++i) {
     std::string key = argv[i];
+    if (key == "--fire") { script.fire = true; continue; }
+    if (key == "--fish") { script.fish = true; continue; }
     if (key.rfind("--", 0) != 0 || i + 1 >= argc) return key + ": expected --name value";
+    std::string value = argv[++i];
     key = key.substr(2);
-    if (key == "frames") { frames = std::atoi(argv[i + 1]); continue; }  // for scripted runs
+    if (key == "frames") { script.frames = std::atoi(value.c_str()); continue; }
+    if (key == "screenshot") { script.screenshot = value; continue; }
     auto id = findParam(key);
     if (!id) return "--" + key + ": not a parameter";
-    if (std::string e = params.setText(*id, argv[i + 1]); !e.empty()) return withFlagNames(e);
+    if (std::string e = params.setText(*id, value); !e.empty()) return withFlagNames(e);
   }
   return params.checkConsistency();
+}
+
+// The window's last frame as a PNG (rows flipped: GL reads bottom-up).
+bool saveScreenshot(const std::string& path, int width, int height) {
+  std::vector<uint8_t> rgba(static_cast<size_t>(width) * height * 4), rgb;
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  rgb.reserve(static_cast<size_t>(width) * height * 3);
+  for (int row = height - 1; row >= 0; --row)
+    for (int col = 0; col < width; ++col) {
+      const uint8_t* p = &rgba[(static_cast<size_t>(row) * width + col) * 4];
+      rgb.insert(rgb.end(), {p[0], p[1], p[2]});
+    }
+  return writePng(path, width, height, rgb);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   Params params;
-  int frames = -1;
-  if (std::string e = parseArgs(argc, argv, params, frames); !e.empty()) {
+  Script script;
+  if (std::string e = parseArgs(argc, argv, params, script); !e.empty()) {
     std::fprintf(stderr, "sumyeon-app: %s\n", e.c_str());
     return 2;
   }
@@ -110,15 +139,20 @@ int main(int argc, char** argv) {
     glfwSetCursorPosCallback(state.window, onMove);
     glfwSetScrollCallback(state.window, onScroll);
     std::printf("sumyeon-app: %s on %s\n", app.stats().reason.c_str(), caps.renderer.c_str());
+    if (script.fire) app.fire(shotFrom(app.params()));
+    if (script.fish) onKey(state.window, GLFW_KEY_F, 0, GLFW_PRESS, 0);
     auto last = std::chrono::steady_clock::now();
-    for (int frame = 0; !glfwWindowShouldClose(state.window) && frame != frames; ++frame) {
+    int width = 1, height = 1;
+    for (int frame = 0; !glfwWindowShouldClose(state.window) && frame != script.frames; ++frame) {
       glfwPollEvents();
       auto now = std::chrono::steady_clock::now();
       double seconds = std::chrono::duration<double>(now - last).count();
       last = now;
-      int width = 1, height = 1;
       glfwGetFramebufferSize(state.window, &width, &height);
       app.frame(seconds, width, height);
+      bool last = frame + 1 == script.frames;
+      if (last && !script.screenshot.empty() && !saveScreenshot(script.screenshot, width, height))
+        std::fprintf(stderr, "sumyeon-app: could not write %s\n", script.screenshot.c_str());
       glfwSwapBuffers(state.window);
     }
     AppStats s = app.stats();
