@@ -18,8 +18,9 @@ constexpr bool kGpuBuilt = true;
 #else
 constexpr bool kGpuBuilt = false;
 #endif
-// NOTE: issue 4 asks for a state at most one second old after a lost context: half of it.
-constexpr int kSnapshotSteps = 30;
+// NOTE: issue 4 asks for a state at most one second old after a lost context: a snapshot
+// every half second of wall time, whatever dt, so its cost stays two readbacks a second.
+constexpr double kSnapshotSeconds = 0.5;
 
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
 // implementations may return from at once; a one-pixel readback cannot.
@@ -87,7 +88,8 @@ void App::simulate(double seconds) {
   double elapsed = ms(t0, Clock::now());
   smooth(stats_.simMs, elapsed);
   if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
-  if (gpu_ && scene_->steps() - snapshotStep_ >= kSnapshotSteps) takeSnapshot();
+  double sinceSnapshot = std::chrono::duration<double>(Clock::now() - snapshotTime_).count();
+  if (gpu_ && scene_->steps() != snapshotStep_ && sinceSnapshot >= kSnapshotSeconds) takeSnapshot();
 }
 
 void App::frame(double seconds, int width, int height) {
@@ -147,6 +149,7 @@ void App::takeSnapshot() {
   if (!gpu_) return;
   snapshot_ = gpu_->readState();
   snapshotStep_ = scene_->steps();
+  snapshotTime_ = Clock::now();
 }
 
 AppStats App::stats() const {

@@ -3,6 +3,7 @@
 // web page both drive it through frame().
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -83,6 +84,7 @@ class App {
   std::string error_;
   FieldState snapshot_;
   int snapshotStep_ = -1;
+  std::chrono::steady_clock::time_point snapshotTime_;
   std::vector<float> upload_;
   struct Pointer { float u, v, startU, startV; };
   std::map<int, Pointer> pointers_;
