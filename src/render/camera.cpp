@@ -42,7 +42,11 @@ glm::vec3 OrbitCamera::eye() const {
 glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 1, 0)); }
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
-  return glm::perspective(glm::radians(45.0f), std::max(aspect, 0.01f), 0.05f, 60.0f * maxDistance_ / 4.0f);
+  aspect = std::max(aspect, 0.01f);
+  // NOTE: a tall viewport (a phone held upright) widens the vertical angle so the width still
+  // takes in what a 4:3 view would: the cannon stays in the picture.
+  float tanHalf = std::tan(glm::radians(22.5f)) * std::max(1.0f, 1.33f / aspect);
+  return glm::perspective(2.0f * std::atan(tanHalf), aspect, 0.05f, 60.0f * maxDistance_ / 4.0f);
 }
 
 Ray OrbitCamera::rayThrough(float u, float v, float aspect) const {
