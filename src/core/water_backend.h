@@ -15,6 +15,13 @@ namespace sumyeon {
 struct FieldState {
   int n = 0;
   std::vector<float> current, previous, fixHeight;
+
+  // All three fields of an n x n grid at rest.
+  static FieldState atRest(int n) {
+    size_t cells = static_cast<size_t>(n) * n;
+    return FieldState{n, std::vector<float>(cells, 0.0f), std::vector<float>(cells, 0.0f),
+                      std::vector<float>(cells, 0.0f)};
+  }
 };
 
 class WaterBackend {

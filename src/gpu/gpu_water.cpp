@@ -165,12 +165,8 @@ void GpuWater::readHeights(std::vector<float>& out) {
 }
 
 FieldState GpuWater::readState() {
-  FieldState s;
-  s.n = n_;
-  size_t cells = static_cast<size_t>(n_) * n_;
-  s.current.assign(cells, 0.0f);
-  s.previous.assign(cells, 0.0f);
-  s.fixHeight.assign(cells, 0.0f);
+  FieldState s = FieldState::atRest(n_);
+  size_t cells = s.current.size();
   if (!ok()) return s;
   std::vector<float> rg;
   readTarget(impl_->curState(), 2, rg);

@@ -42,12 +42,7 @@ inline double maxAbsDiff(const std::vector<float>& a, const std::vector<float>& 
 
 // A smooth, non-trivial start: a few bumps and a ripple, distinct in h[t] and h[t-1].
 inline FieldState bumpyState(int n, float size) {
-  FieldState s;
-  s.n = n;
-  size_t cells = static_cast<size_t>(n) * n;
-  s.current.assign(cells, 0.0f);
-  s.previous.assign(cells, 0.0f);
-  s.fixHeight.assign(cells, 0.0f);
+  FieldState s = FieldState::atRest(n);
   float spacing = size / static_cast<float>(n - 1);
   for (int row = 0; row < n; ++row)
     for (int col = 0; col < n; ++col) {
