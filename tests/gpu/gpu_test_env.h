@@ -18,7 +18,7 @@ inline HeadlessGl& testGl() {
   return gl;
 }
 
-// NOTE: no GTEST_SKIP here: CI must provide a context (xvfb-run + Mesa), else this fails.
+// NOTE: this never skips: CI must provide a context (xvfb-run + Mesa), else the test fails.
 #define SUMYEON_REQUIRE_GL()                                                              \
   ASSERT_TRUE(::sumyeon::test::testGl().ok())                                             \
       << "no GL ES 3.0 context for the GPU tests: " << ::sumyeon::test::testGl().error()
