@@ -1,50 +1,81 @@
-// Table 1, steps 3, 4 and 6 for the bounding spheres meeting the water this step, exactly as
-// sphere_contact.cpp applyImprints: for a vertex under a sphere, s = sqrt(r^2 - d^2);
-// a dent (mode -1) puts y = cy - s where y < fixHeight, a bulge (+1) y = cy + s where
-// y > fixHeight; the deepest dent wins, else the highest bulge, in list order.
+// Table 1, steps 3, 4 and 6 (first half) for the bounding spheres meeting the water this
+// step, exactly as sphere_contact.cpp applyImprints: for a vertex at distance rho from a
+// sphere's centre, s = sqrt(max(r^2 - rho^2, 0)) and coverage a (1, or smooth over the soft
+// edge); a dent (mode -1) takes y = cy - s where y < fixHeight, a bulge (+1) y = cy + s where
+// y > fixHeight, and h[t] becomes h + a (y - h); the deepest dent wins, else the highest
+// bulge, in list order. Output (imprint_prev.glsl finishes equation (3)):
+//   r = the new h[t], g = the old h[t-1],
+//   b = (1 + AF) p for the rest-based forms, or the final h[t-1] for `offset`,
+//   a = 0 untouched, 1 rest-based (h[t-1] = (S h[t]) / 2 - b), 2 final (h[t-1] = b).
 uniform sampler2D u_state;     // r = h[t], g = h[t-1]
 uniform sampler2D u_fix;       // r = fixHeight
 uniform float u_size;          // L, metres
 uniform float u_spacing;       // L / (N - 1), computed on the CPU
+uniform float u_invSoft;       // 1 / soft edge width (metres); 0 for a hard edge
+uniform int u_form;            // AfForm: 0 offset, 1 push, 2 body, 3 share
 uniform int u_count;
-uniform uint u_zeroBits;        // always 0: see exact()
-uniform vec4 u_imprints[128];  // per imprint: (x, y, z, r), (mode, AF, unused, unused)
-out vec4 o_state;
+uniform uint u_zeroBits;       // always 0: see exact()
+// per imprint: (x, y, z, r), (mode, AF, travel, rIn), (rIn^2, rOut^2, 1/(rOut^2 - rIn^2), 0)
+uniform vec4 u_imprints[192];
+out vec4 o_aux;
 
 // NOTE: no `precise` in GLSL ES 3.00: a value passed through an integer XOR with a uniform
 // the compiler cannot see through is never fused into a multiply-add nor reassociated, so
 // every product and sum below rounds as in sphere_contact.cpp.
 float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
+float coverage(float u) {
+  if (!(u > 0.0)) return 0.0;
+  if (u >= 1.0) return 1.0;
+  return exact(exact(u * u) * exact(3.0 - exact(2.0 * u)));
+}
+
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec2 state = texelFetch(u_state, p, 0).rg;
   float fix = texelFetch(u_fix, p, 0).r;
+  float before = state.r;
   float wx = -0.5 * u_size + exact(float(p.x) * u_spacing);
   float wz = -0.5 * u_size + exact(float(p.y) * u_spacing);
   bool dent = false, bulge = false;
-  float dentY = 0.0, dentAf = 0.0, bulgeY = 0.0, bulgeAf = 0.0;
+  vec3 dentW = vec3(0.0), bulgeW = vec3(0.0);  // value, AF, coverage * travel
   for (int k = 0; k < u_count; ++k) {
-    vec4 sphere = u_imprints[2 * k];
-    vec2 modeAf = u_imprints[2 * k + 1].xy;
+    vec4 sphere = u_imprints[3 * k];
+    vec4 more = u_imprints[3 * k + 1];
+    vec4 band = u_imprints[3 * k + 2];
     float dx = wx - sphere.x, dz = wz - sphere.z;
     float d2 = exact(dx * dx) + exact(dz * dz);
+    if (!(d2 < band.x)) continue;
     float r2 = exact(sphere.w * sphere.w);
-    if (!(d2 < r2)) continue;
-    float s = sqrt(exact(r2 - d2));
+    float s = sqrt(max(exact(r2 - d2), 0.0));
+    float a = u_invSoft > 0.0 ? coverage(exact(exact(more.w - sqrt(d2)) * u_invSoft)) : 1.0;
     // Table 1, step 3: the sphere's surface meets fixHeight at this vertex.
-    if (modeAf.x < 0.0) {
+    if (more.x < 0.0) {
       float y = sphere.y - s;
-      if (y < fix && (!dent || y < dentY)) { dent = true; dentY = y; dentAf = modeAf.y; }
+      float v = a >= 1.0 ? y : before + exact(a * exact(y - before));
+      if (y < fix && (!dent || v < dentW.x)) { dent = true; dentW = vec3(v, more.y, exact(a * more.z)); }
     } else {
       float y = sphere.y + s;
-      if (y > fix && (!bulge || y > bulgeY)) { bulge = true; bulgeY = y; bulgeAf = modeAf.y; }
+      float v = a >= 1.0 ? y : before + exact(a * exact(y - before));
+      if (y > fix && (!bulge || v > bulgeW.x)) { bulge = true; bulgeW = vec3(v, more.y, exact(a * more.z)); }
     }
   }
-  if (!dent && !bulge) { o_state = vec4(state, 0.0, 0.0); return; }
-  float y = dent ? dentY : bulgeY;
-  float af = dent ? dentAf : bulgeAf;
-  // Table 1, step 4: h[t] takes the sphere's shape; step 6, equation (3):
-  // h[t-1] = h[t] - AF * (h[t] - fixHeight).
-  o_state = vec4(y, y - exact(af * exact(y - fix)), 0.0, 0.0);
+  if (!dent && !bulge) { o_aux = vec4(state, 0.0, 0.0); return; }
+  vec3 w = dent ? dentW : bulgeW;
+  float y = w.x, af = w.y;
+  // Table 1, step 4: h[t] takes the sphere's shape; step 6, equation (3) (sphere_contact.h).
+  if (u_form == 0) {
+    o_aux = vec4(y, state.g, y - exact(af * exact(y - fix)), 2.0);
+    return;
+  }
+  float push = 0.0;
+  if (u_form == 1) {
+    push = exact(y - before);
+  } else if (u_form == 2) {
+    float depth = abs(exact(y - fix));
+    push = clamp(w.z, -depth, depth);
+  } else {
+    push = exact(0.5 * exact(y - fix));
+  }
+  o_aux = vec4(y, state.g, exact(exact(1.0 + af) * push), 1.0);
 }

@@ -70,8 +70,8 @@ CaptureDisk captureFor(const Body& b, float spacing) {
 }
 
 // Emits the Table 1 work of the body at its current position.
-void emitContacts(Body& b, const Params& params, float spacing, int step, StepPlan& plan,
-                  bool& touchingNow) {
+void emitContacts(Body& b, const Params& params, float spacing, double dt, int step,
+                  StepPlan& plan, bool& touchingNow) {
   for (size_t i = 0; i < b.spheres.size(); ++i) {
     glm::vec3 c = b.sphereCentre(i);
     float r = b.spheres[i].radius;
@@ -86,7 +86,8 @@ void emitContacts(Body& b, const Params& params, float spacing, int step, StepPl
     }
     touchingNow = true;
     float mode = b.velocity.y < 0.0f ? -1.0f : 1.0f;  // down: lower part; up: upper part
-    plan.imprints.push_back({c.x, c.y, c.z, r, mode, b.accelFactor});
+    float travel = static_cast<float>(b.velocity.y * dt);  // form `body` of equation (3)
+    plan.imprints.push_back({c.x, c.y, c.z, r, mode, b.accelFactor, travel});
   }
 }
 
@@ -176,7 +177,7 @@ Body makeSphereDrop(const SphereDropSpec& d) {
 ShotSpec shotFrom(const Params& p) {
   auto f = [&](ParamId id) { return static_cast<float>(p.value(id)); };
   return {f(ParamId::Elevation), f(ParamId::Azimuth), f(ParamId::Force), f(ParamId::Radius),
-          f(ParamId::Density)};
+          static_cast<float>(p.shellDensity())};
 }
 
 FishSpec fishFrom(const Params& p, float x, float z, float headingDeg) {
@@ -204,9 +205,13 @@ Trajectory predictShot(const ShotSpec& shot, float size, double dt) {
 
 float contactAccelFactor(const Params& p, const Body& b) {
   if (p.afMode() == AfMode::Fixed) return p.accelFactor();
-  // Table 1, step 5: "AF is proportional to the weight and the speed" of the body.
-  float af = p.afCoeff() * b.mass * glm::length(b.velocity);
-  return std::clamp(af, -1.0f, 1.0f);
+  // Table 1, step 5: AF grows with "the weight and the speed" of the body, through its
+  // momentum at contact, on a log scale so that the paper's two experiments both fit:
+  // the 98 kg shell at 10.4 m/s (1030 kg m/s) gets about 0, the 4 kg fish at 5 m/s about -0.3.
+  double momentum = static_cast<double>(b.mass) * glm::length(b.velocity);
+  if (!(momentum > 0.0)) return -1.0f;
+  double af = p.afCoeff() * det::log(momentum / p.afRef());
+  return static_cast<float>(std::clamp(af, -1.0, 1.0));
 }
 
 void advanceBody(Body& b, double dt, const Params& params, float spacing, int step,
@@ -215,10 +220,10 @@ void advanceBody(Body& b, double dt, const Params& params, float spacing, int st
   bool touchingNow = false;
   int n = substepsFor(b, dt);
   float h = static_cast<float>(dt / n);
-  emitContacts(b, params, spacing, step, plan, touchingNow);
+  emitContacts(b, params, spacing, dt, step, plan, touchingNow);
   for (int k = 0; k < n; ++k) {
     integrate(b, h);  // Table 1, step 7, swept in sub-steps
-    emitContacts(b, params, spacing, step, plan, touchingNow);
+    emitContacts(b, params, spacing, dt, step, plan, touchingNow);
   }
   b.touching = touchingNow;
   retireIfDone(b, static_cast<float>(params.size()));

@@ -53,6 +53,22 @@ inline double atan2(double y, double x) {
   return y < 0 ? -a : a;
 }
 
+// ln(x) for x > 0: x = m 2^e with m in [0.75, 1.5), then ln m = 2 atanh((m-1)/(m+1)) by
+// its series (|t| < 0.2, so 14 terms reach double precision).
+inline double log(double x) {
+  if (!(x > 0.0)) return -1e308;
+  const double ln2 = 0.69314718055994530942;
+  int e = 0;
+  while (x >= 1.5) { x *= 0.5; ++e; }
+  while (x < 0.75) { x *= 2.0; --e; }
+  double t = (x - 1.0) / (x + 1.0), t2 = t * t, term = t, sum = t;
+  for (int n = 1; n <= 14; ++n) {
+    term *= t2;
+    sum += term / (2.0 * n + 1.0);
+  }
+  return 2.0 * sum + e * ln2;
+}
+
 inline double radians(double degrees) { return degrees * (kPi / 180.0); }
 
 }  // namespace sumyeon::det

@@ -27,8 +27,16 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "paper: AF, the acceleration factor of equation (3) in fixed mode"},
     {P::AfMode, "afMode", "af-mode", "", 0, 0, 1, true, "fixed|physical",
      "AF as given (fixed) or from mass and speed at contact (physical)"},
-    {P::AfCoeff, "afCoeff", "af-coeff", "1/(kg m/s)", 0.0005, 0, 1, false, nullptr,
-     "physical AF = afCoeff * mass * speed, clamped to [-1, 1]"},
+    {P::AfCoeff, "afCoeff", "af-coeff", "", 0.075, 0, 1, false, nullptr,
+     "physical AF = afCoeff * ln(mass * speed / afRef), clamped to [-1, 1]"},
+    {P::AfRef, "afRef", "af-ref", "kg m/s", 1000, 1, 1000000, false, nullptr,
+     "physical AF: the momentum at contact whose AF is 0 (the paper's shell)"},
+    {P::AfForm, "afForm", "af-form", "", 2, 0, 3, true, "offset|push|body|share",
+     "equation (3): how h[t-1] changes under a sphere (offset: the rejected first form)"},
+    {P::Softness, "softness", "softness", "cells", 3, 0, 4, false, nullptr,
+     "width of the smooth edge of a sphere's footprint (0 = the hard per-vertex edge)"},
+    {P::Volume, "volume", "volume", "", 0, 0, 1, true, "keep|free",
+     "keep: what a sphere pushes aside goes to a rim around it; free: it is lost"},
     {P::Elevation, "elevation", "elevation", "deg", 30, 0, 89, false, nullptr,
      "cannon launch angle above the horizon"},
     {P::Azimuth, "azimuth", "azimuth", "deg", 0, -80, 80, false, nullptr,
@@ -38,6 +46,8 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
     {P::Radius, "radius", "radius", "m", 0.25, 0.05, 1, false, nullptr, "shell radius"},
     {P::Density, "density", "density", "kg/m^3", 1500, 1100, 20000, false, nullptr,
      "shell density (heavier than water, so it sinks); mass = density * 4/3 pi r^3"},
+    {P::Material, "material", "material", "", 0, 0, 5, true, "custom|brick|stone|iron|steel|lead",
+     "shell material: custom uses density; brick 1900, stone 2600, iron 7200, steel 7850, lead 11340 kg/m^3"},
     {P::FishSpeed, "fishSpeed", "fish-speed", "m/s", 6, 0.5, 15, false, nullptr,
      "speed at which the fish leaves its start point"},
     {P::FishAngle, "fishAngle", "fish-angle", "deg", 60, 10, 85, false, nullptr,
@@ -148,6 +158,11 @@ std::string Params::checkConsistency() const {
            formatNumber(grid() / 4) + " cells for grid " + formatNumber(grid()) +
            " with boundary absorb (lower sponge or raise grid)";
   return "";
+}
+
+double Params::shellDensity() const {
+  double d = kMaterialDensity[choice(ParamId::Material)];
+  return d > 0 ? d : value(ParamId::Density);
 }
 
 std::string Params::text(ParamId id) const {

@@ -19,12 +19,17 @@ enum class ParamId {
   Sponge,          // absorbing band width, cells
   AccelFactor,     // paper: AF (fixed mode)
   AfMode,          // fixed | physical
-  AfCoeff,         // physical AF = afCoeff * mass * speed
+  AfCoeff,         // physical AF = afCoeff * ln(mass * speed / afRef)
+  AfRef,           // physical AF: the momentum whose AF is 0
+  AfForm,          // equation (3): offset | push | body | share
+  Softness,        // imprint edge width, cells (0 = hard)
+  Volume,          // keep | free: the rim that keeps the water's volume
   Elevation,       // cannon launch angle, degrees above the horizon
   Azimuth,         // cannon steering angle, degrees from +z toward +x
   Force,           // launch impulse, N s  (v0 = force / mass)
   Radius,          // shell radius, metres
   Density,         // shell density, kg/m^3 (mass = density * 4/3 pi r^3)
+  Material,        // custom (density above) | a named material with its density
   FishSpeed,       // fish leap speed, m/s
   FishAngle,       // fish leap angle, degrees above the horizon
   StepsPerFrame,   // fixed-step clock cap
@@ -56,6 +61,10 @@ enum class Kernel { Four, Eight };
 enum class Boundary { Reflect, Absorb };
 enum class AfMode { Fixed, Physical };
 enum class Backend { Auto, Gpu, Cpu };
+enum class AfForm;  // sphere_contact.h
+// Shell materials (the `material` choice); kMaterialDensity[i] in kg/m^3, 0 for custom.
+enum class Material { Custom, Brick, Stone, Iron, Steel, Lead };
+constexpr double kMaterialDensity[] = {0, 1900, 2600, 7200, 7850, 11340};
 
 // A complete, always valid set of values. set*() leave it unchanged on error and return a
 // message that names the parameter and its range; they return "" on success.
@@ -82,6 +91,13 @@ class Params {
   float accelFactor() const { return static_cast<float>(value(ParamId::AccelFactor)); }
   AfMode afMode() const { return static_cast<AfMode>(choice(ParamId::AfMode)); }
   float afCoeff() const { return static_cast<float>(value(ParamId::AfCoeff)); }
+  float afRef() const { return static_cast<float>(value(ParamId::AfRef)); }
+  AfForm afForm() const { return static_cast<AfForm>(choice(ParamId::AfForm)); }
+  float softness() const { return static_cast<float>(value(ParamId::Softness)); }
+  bool keepVolume() const { return choice(ParamId::Volume) == 0; }
+  Material material() const { return static_cast<Material>(choice(ParamId::Material)); }
+  // The shell density: the material's, or the `density` parameter for custom.
+  double shellDensity() const;
   int stepsPerFrame() const { return static_cast<int>(value(ParamId::StepsPerFrame)); }
   Backend backend() const { return static_cast<Backend>(choice(ParamId::Backend)); }
 

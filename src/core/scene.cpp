@@ -8,6 +8,15 @@
 
 namespace sumyeon {
 
+ImprintOptions imprintOptionsFrom(const Params& p) {
+  ImprintOptions o;
+  o.form = p.afForm();
+  o.kernel = p.kernel();
+  o.softness = p.softness();
+  o.keepVolume = p.keepVolume();
+  return o;
+}
+
 void applyScenarioPreset(Params& p, Scenario s) {
   if (s == Scenario::Cannon) {
     p.set(ParamId::AccelFactor, 0.0);
@@ -41,7 +50,7 @@ void Scene::step() {
   for (Body& b : bodies_) advanceBody(b, params_.dt(), params_, spacing, steps_ + 1, plan);
   limitImprints(plan.imprints);
   water_->capture(plan.captures);   // Table 1, step 1
-  water_->imprint(plan.imprints);   // steps 3-6
+  water_->imprint(plan.imprints, imprintOptionsFrom(params_));   // steps 3-6
   water_->convolve(stepOptionsFrom(params_));  // step 8
   for (const Body& b : bodies_) history_[static_cast<size_t>(b.id)] = b;
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),

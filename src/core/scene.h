@@ -18,6 +18,8 @@ enum class Scenario { None, Drop, Cannon, Fish };
 // The paper's presets (section V): cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90.
 void applyScenarioPreset(Params& params, Scenario scenario);
 const char* scenarioName(Scenario scenario);
+// The imprint's choices (equation (3)'s form, the soft edge, the rim) from the parameters.
+ImprintOptions imprintOptionsFrom(const Params& params);
 
 class Scene {
  public:

@@ -22,12 +22,53 @@ CellRange cellsNear(const HeightField& f, float x, float z, float radius) {
   return {lo(x), hi(x), lo(z), hi(z)};
 }
 
-// Squared horizontal distance from vertex (col, row) to (x, z), computed the way the shader
-// computes it (world position = -L/2 + index * spacing).
-inline float dist2(const HeightField& f, int col, int row, float x, float z) {
-  float dx = f.worldX(col) - x, dz = f.worldZ(row) - z;
+CellBox boxNear(int n, float size, float x, float z, float radius) {
+  float h = size / static_cast<float>(n - 1), half = 0.5f * size;
+  auto lo = [&](float v) { return std::max(0, static_cast<int>(std::floor((v - radius + half) / h))); };
+  auto hi = [&](float v) { return std::min(n - 1, static_cast<int>(std::ceil((v + radius + half) / h))); };
+  CellBox b;
+  b.c0 = lo(x); b.c1 = hi(x); b.r0 = lo(z); b.r1 = hi(z);
+  return b;
+}
+
+void grow(CellBox& into, const CellBox& b) {
+  if (b.empty()) return;
+  if (into.empty()) { into = b; return; }
+  into.c0 = std::min(into.c0, b.c0); into.c1 = std::max(into.c1, b.c1);
+  into.r0 = std::min(into.r0, b.r0); into.r1 = std::max(into.r1, b.r1);
+}
+
+// Squared horizontal distance from vertex (col, row) to (x, z), computed the way the shaders
+// compute it (world position = -L/2 + index * spacing).
+inline float dist2(float wx, float wz, float x, float z) {
+  float dx = wx - x, dz = wz - z;
   return dx * dx + dz * dz;
 }
+
+inline float worldAt(int index, float size, float spacing) {
+  return -0.5f * size + static_cast<float>(index) * spacing;
+}
+
+// The rim weight of a vertex (sphere_contact.h): the largest 16 (q (1 - q))^2 over the
+// imprints whose band holds it, times, for every imprint, the smooth mask that is 0 inside
+// its footprint and 1 from a quarter of its band outward (so a swept path's rims never cut
+// sharply at a neighbour's footprint).
+float rimWeightAt(float wx, float wz, const std::vector<Imprint>& imprints,
+                  const std::vector<ImprintGeometry>& geometry) {
+  float w = 0.0f, mask = 1.0f;
+  for (size_t k = 0; k < imprints.size(); ++k) {
+    const ImprintGeometry& g = geometry[k];
+    float d2 = dist2(wx, wz, imprints[k].x, imprints[k].z);
+    if (!(d2 < g.rOut2)) continue;
+    float q = (d2 - g.rIn2) * g.invBand;
+    if (!(q > 0.0f)) return 0.0f;
+    float b = q * (1.0f - q);
+    w = std::max(w, 16.0f * (b * b));
+    mask = mask * smoothCoverage(4.0f * q);
+  }
+  return w * mask;
+}
+
 
 }  // namespace
 
@@ -38,55 +79,160 @@ void applyCaptures(const HeightField& field, std::vector<float>& fix,
     CellRange cr = cellsNear(field, d.x, d.z, d.radius);
     for (int row = cr.r0; row <= cr.r1; ++row)
       for (int col = cr.c0; col <= cr.c1; ++col)
-        if (dist2(field, col, row, d.x, d.z) <= d.radius * d.radius)
+        if (dist2(field.worldX(col), field.worldZ(row), d.x, d.z) <= d.radius * d.radius)
           fix[static_cast<size_t>(row) * n + col] = field.at(col, row);
   }
 }
 
+ImprintGeometry imprintGeometry(const Imprint& m, float spacing, float halfSoft) {
+  ImprintGeometry g;
+  g.rIn = m.radius + halfSoft;
+  float rOut = g.rIn + std::max(2.0f * m.radius, 8.0f * spacing);
+  g.rIn2 = g.rIn * g.rIn;
+  g.rOut2 = rOut * rOut;
+  g.invBand = 1.0f / (g.rOut2 - g.rIn2);
+  return g;
+}
+
+ImprintPlan planImprints(const std::vector<Imprint>& imprints, int n, float size,
+                         const ImprintOptions& o) {
+  ImprintPlan plan;
+  plan.spacing = size / static_cast<float>(n - 1);
+  plan.halfSoft = 0.5f * o.softness * plan.spacing;
+  plan.invSoft = plan.halfSoft > 0.0f ? 1.0f / (2.0f * plan.halfSoft) : 0.0f;
+  for (const Imprint& m : imprints) {
+    ImprintGeometry g = imprintGeometry(m, plan.spacing, plan.halfSoft);
+    plan.geometry.push_back(g);
+    grow(plan.footprints, boxNear(n, size, m.x, m.z, g.rIn));
+    if (o.keepVolume) grow(plan.rims, boxNear(n, size, m.x, m.z, std::sqrt(g.rOut2)));
+  }
+  if (!o.keepVolume) return plan;
+  // W in double: the rim pass scales by dC / W, so the rim's total is -dC to float rounding.
+  double sum = 0.0;
+  const CellBox& b = plan.rims;
+  for (int row = b.r0; row <= b.r1; ++row)
+    for (int col = b.c0; col <= b.c1; ++col)
+      sum += rimWeightAt(worldAt(col, size, plan.spacing), worldAt(row, size, plan.spacing), imprints,
+                         plan.geometry);
+  plan.rimWeight = sum;
+  return plan;
+}
+
 void applyImprints(HeightField& field, const std::vector<float>& fix,
-                   const std::vector<Imprint>& imprints, std::vector<float>& scratch) {
+                   const std::vector<Imprint>& imprints, std::vector<float>& scratch,
+                   const ImprintOptions& o) {
   if (imprints.empty()) return;
   const int n = field.n();
-  const size_t cells = static_cast<size_t>(n) * n;
-  // scratch holds, per vertex: dent y, dent AF, bulge y, bulge AF.
+  const float size = field.size();
+  ImprintPlan plan = planImprints(imprints, n, size, o);
+  const CellBox& box = plan.footprints;
+  if (box.empty()) return;
+  const int bw = box.c1 - box.c0 + 1;
+  const size_t boxCells = static_cast<size_t>(box.cells());
+  // scratch: per box vertex a dent Winner then a bulge Winner (8 floats).
   const float inf = std::numeric_limits<float>::infinity();
-  if (scratch.size() != cells * 4) {
-    scratch.assign(cells * 4, 0.0f);
-    for (size_t i = 0; i < cells; ++i) { scratch[i * 4] = inf; scratch[i * 4 + 2] = -inf; }
+  scratch.resize(boxCells * 8);
+  for (size_t i = 0; i < boxCells; ++i) {
+    float* w = &scratch[i * 8];
+    w[0] = inf; w[1] = w[2] = w[3] = 0.0f;
+    w[4] = -inf; w[5] = w[6] = w[7] = 0.0f;
   }
-  std::vector<size_t> touched;
-  for (const Imprint& im : imprints) {
-    CellRange cr = cellsNear(field, im.x, im.z, im.radius);
-    for (int row = cr.r0; row <= cr.r1; ++row)
-      for (int col = cr.c0; col <= cr.c1; ++col) {
-        float d2 = dist2(field, col, row, im.x, im.z);
-        if (!(d2 < im.radius * im.radius)) continue;
+  // NOTE: with a bulge and a dent at one vertex the dent wins, as in the paper's union.
+  std::vector<float>& cur = field.current();
+  std::vector<float>& prev = field.previous();
+  const bool soft = plan.halfSoft > 0.0f;
+  for (size_t k = 0; k < imprints.size(); ++k) {
+    const Imprint& im = imprints[k];
+    const ImprintGeometry& g = plan.geometry[k];
+    CellBox cb = boxNear(n, size, im.x, im.z, g.rIn);
+    float r2 = im.radius * im.radius;
+    for (int row = cb.r0; row <= cb.r1; ++row)
+      for (int col = cb.c0; col <= cb.c1; ++col) {
+        float d2 = dist2(worldAt(col, size, plan.spacing), worldAt(row, size, plan.spacing), im.x, im.z);
+        if (!(d2 < g.rIn2)) continue;
         size_t i = static_cast<size_t>(row) * n + col;
-        float s = std::sqrt(im.radius * im.radius - d2);
-        float* w = &scratch[i * 4];
-        bool fresh = w[0] == inf && w[2] == -inf;
+        float s = std::sqrt(std::max(r2 - d2, 0.0f));
+        float a = soft ? smoothCoverage((g.rIn - std::sqrt(d2)) * plan.invSoft) : 1.0f;
+        float* w = &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
         // Table 1, step 3: the sphere's surface meets fixHeight at this vertex.
         if (im.mode < 0.0f) {
           float y = im.y - s;
-          if (y < fix[i] && y < w[0]) { w[0] = y; w[1] = im.accelFactor; }
+          float v = a >= 1.0f ? y : cur[i] + a * (y - cur[i]);
+          if (y < fix[i] && v < w[0]) { w[0] = v; w[1] = im.accelFactor; w[2] = a * im.travel; }
         } else {
           float y = im.y + s;
-          if (y > fix[i] && y > w[2]) { w[2] = y; w[3] = im.accelFactor; }
+          float v = a >= 1.0f ? y : cur[i] + a * (y - cur[i]);
+          if (y > fix[i] && v > w[4]) { w[4] = v; w[5] = im.accelFactor; w[6] = a * im.travel; }
         }
-        if (fresh && (w[0] != inf || w[2] != -inf)) touched.push_back(i);
       }
   }
-  std::vector<float>& cur = field.current();
-  std::vector<float>& prev = field.previous();
-  for (size_t i : touched) {
-    float* w = &scratch[i * 4];
-    bool dent = w[0] != inf;
-    float y = dent ? w[0] : w[2];
-    float af = dent ? w[1] : w[3];
-    cur[i] = y;                          // Table 1, step 4: h[t] takes the sphere's shape
-    prev[i] = y - af * (y - fix[i]);     // step 6, equation (3)
-    w[0] = inf; w[1] = 0.0f; w[2] = -inf; w[3] = 0.0f;
+  // Step 4: h[t] takes the sphere's shape; the winner's slot keeps the height it replaced.
+  for (int row = box.r0; row <= box.r1; ++row)
+    for (int col = box.c0; col <= box.c1; ++col) {
+      float* w = &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
+      bool dent = w[0] != inf;
+      if (!dent && w[4] == -inf) continue;
+      if (!dent) std::copy(w + 4, w + 8, w);  // the bulge wins: its slot moves to the front
+      size_t i = static_cast<size_t>(row) * n + col;
+      w[4] = cur[i];
+      w[5] = 1.0f;  // marks a changed vertex
+      cur[i] = w[0];
+    }
+  // Step 6, equation (3), and the sums of the changes for the rim: every box vertex, each row
+  // left to right, then the rows bottom to top (imprint_rows.glsl, imprint_total.glsl).
+  float dC = 0.0f, dP = 0.0f;
+  for (int row = box.r0; row <= box.r1; ++row) {
+    float rowC = 0.0f, rowP = 0.0f;
+    for (int col = box.c0; col <= box.c1; ++col) {
+      const float* w = &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
+      size_t i = static_cast<size_t>(row) * n + col;
+      if (w[5] != 1.0f) {
+        rowC += cur[i] - cur[i];  // +0, as the shader adds for an unchanged vertex
+        rowP += prev[i] - prev[i];
+        continue;
+      }
+      float y = w[0], af = w[1], before = w[4];
+      float p = 0.0f;
+      if (o.form == AfForm::Offset) {
+        p = y - af * (y - fix[i]);
+      } else {
+        // h[t-1] = (S h[t]) / 2 is the water at rest at time t (h[t+1] = h[t-1]): the wave
+        // energy is least there for this h[t]. The form's push is added, scaled by (1 + AF).
+        float push = 0.0f;
+        switch (o.form) {
+          case AfForm::Offset: break;
+          case AfForm::Push: push = y - before; break;
+          case AfForm::Body: {
+            // Never more than the dent's own depth a step (a 60 m/s shell moves 1 m a step).
+            float depth = std::fabs(y - fix[i]);
+            push = std::clamp(w[2], -depth, depth);
+            break;
+          }
+          case AfForm::Share: push = 0.5f * (y - fix[i]); break;
+        }
+        p = 0.5f * convolveAt(cur.data(), n, col, row, o.kernel) - (1.0f + af) * push;
+      }
+      rowC += y - before;
+      rowP += p - prev[i];
+      prev[i] = p;
+    }
+    dC += rowC;
+    dP += rowP;
   }
+  if (!o.keepVolume || !(plan.rimWeight > 0.0)) return;
+  // What the sphere pushed aside (and the vertical momentum it gave) goes to the rim.
+  float invWeight = static_cast<float>(1.0 / plan.rimWeight);
+  float kC = -(dC * invWeight), kP = -(dP * invWeight);
+  const CellBox& rb = plan.rims;
+  for (int row = rb.r0; row <= rb.r1; ++row)
+    for (int col = rb.c0; col <= rb.c1; ++col) {
+      float w = rimWeightAt(worldAt(col, size, plan.spacing), worldAt(row, size, plan.spacing),
+                            imprints, plan.geometry);
+      if (!(w > 0.0f)) continue;
+      size_t i = static_cast<size_t>(row) * n + col;
+      cur[i] += kC * w;
+      prev[i] += kP * w;
+    }
 }
 
 }  // namespace sumyeon

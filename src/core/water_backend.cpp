@@ -13,8 +13,8 @@ void CpuWater::reset(int n, float size) {
 
 void CpuWater::capture(const std::vector<CaptureDisk>& disks) { applyCaptures(field_, fix_, disks); }
 
-void CpuWater::imprint(const std::vector<Imprint>& imprints) {
-  applyImprints(field_, fix_, imprints, scratch_);
+void CpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options) {
+  applyImprints(field_, fix_, imprints, scratch_, options);
 }
 
 FieldState CpuWater::readState() {

@@ -30,7 +30,8 @@ class WaterBackend {
   virtual const char* name() const = 0;
   virtual void reset(int n, float size) = 0;                          // all fields to rest
   virtual void capture(const std::vector<CaptureDisk>& disks) = 0;    // Table 1, step 1
-  virtual void imprint(const std::vector<Imprint>& imprints) = 0;     // steps 4 and 6
+  virtual void imprint(const std::vector<Imprint>& imprints,
+                       const ImprintOptions& options = {}) = 0;         // steps 4 and 6
   virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
   virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
   virtual FieldState readState() = 0;
@@ -44,7 +45,7 @@ class CpuWater final : public WaterBackend {
   const char* name() const override { return "cpu"; }
   void reset(int n, float size) override;
   void capture(const std::vector<CaptureDisk>& disks) override;
-  void imprint(const std::vector<Imprint>& imprints) override;
+  void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
   FieldState readState() override;

@@ -112,6 +112,7 @@ void readPixel(const RenderTarget& t, float rgba[4]) {
 
 GLenum stateFormat(GpuPrecision p) { return p == GpuPrecision::Float32 ? GL_RG32F : GL_RG16F; }
 GLenum fixFormat(GpuPrecision p) { return p == GpuPrecision::Float32 ? GL_R32F : GL_R16F; }
+GLenum auxFormat(GpuPrecision p) { return p == GpuPrecision::Float32 ? GL_RGBA32F : GL_RGBA16F; }
 
 std::string glRendererString() {
 #ifdef __EMSCRIPTEN__

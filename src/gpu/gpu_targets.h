@@ -34,6 +34,8 @@ void readPixel(const RenderTarget& target, float rgba[4]);
 // Texture formats for the water state (2 channels: h[t], h[t-1]) and fixHeight (1 channel).
 GLenum stateFormat(GpuPrecision precision);
 GLenum fixFormat(GpuPrecision precision);
+// Four channels: the imprint's working texels and the rim's sums.
+GLenum auxFormat(GpuPrecision precision);
 
 // Which float render targets work in the current context (framebuffer completeness of a
 // small RG32F, then RG16F target), and the words a front end shows for its choice.

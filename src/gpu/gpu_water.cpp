@@ -15,14 +15,22 @@ namespace {
 
 constexpr int kSpongeSlots = 256;    // u_sponge[64] vec4 in convolve.glsl; >= the max sponge
 constexpr int kDisksPerPass = 16;    // u_disks[16] in capture.glsl
-constexpr const char* kPrograms[] = {"convolve", "capture", "imprint", "copy"};
+constexpr int kProgramCount = 8;
+constexpr const char* kPrograms[kProgramCount] = {"convolve", "capture", "imprint", "copy",
+                                                  "imprint_prev", "imprint_rows",
+                                                  "imprint_total", "imprint_rim"};
+constexpr int kImprintSlots = 3;     // vec4s per imprint in u_imprints[192] (imprint.glsl)
 
 }  // namespace
 
 struct GpuWater::Impl {
   RenderTarget state[2], fix[2];
+  RenderTarget aux, rows, total;  // the imprint's working texels, the rim's row and total sums
   int cur = 0, fixCur = 0;
-  GlProgram convolve, capture, imprint, copy;
+  GlProgram programs[kProgramCount];
+  GlProgram &convolve = programs[0], &capture = programs[1], &imprint = programs[2],
+            &copy = programs[3], &imprintPrev = programs[4], &imprintRows = programs[5],
+            &imprintTotal = programs[6], &imprintRim = programs[7];
   FieldNormals normals;
   GLuint vertexArray = 0;
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
@@ -30,7 +38,8 @@ struct GpuWater::Impl {
   StepOptions spongeFor{};
   int spongeForN = -1;
 
-  GlProgram& program(int i) { return i == 0 ? convolve : i == 1 ? capture : i == 2 ? imprint : copy; }
+  GlProgram& program(int i) { return programs[i]; }
+  RenderTarget* targets[7] = {&state[0], &state[1], &fix[0], &fix[1], &aux, &rows, &total};
   RenderTarget& curState() { return state[cur]; }
   RenderTarget& nextState() { return state[1 - cur]; }
 };
@@ -41,8 +50,8 @@ GpuWater::GpuWater(int n, float size, GpuPrecision precision)
 }
 
 GpuWater::~GpuWater() {
-  for (int i = 0; i < 4; ++i) impl_->program(i).release();
-  for (int i = 0; i < 2; ++i) { destroyTarget(impl_->state[i]); destroyTarget(impl_->fix[i]); }
+  for (int i = 0; i < kProgramCount; ++i) impl_->program(i).release();
+  for (RenderTarget* t : impl_->targets) destroyTarget(*t);
   if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
   delete impl_;
 }
@@ -54,7 +63,7 @@ bool GpuWater::rebuild() {
     return false;
   }
   enableFloatTargets();  // again after a context loss: a restored context has none
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kProgramCount; ++i) {
     std::string e = impl_->program(i).build("fullscreen", kPrograms[i]);
     if (!e.empty()) { error_ = "GpuWater: " + e; return false; }
   }
@@ -64,8 +73,8 @@ bool GpuWater::rebuild() {
 }
 
 void GpuWater::abandonGlObjects() {
-  for (int i = 0; i < 4; ++i) impl_->program(i).abandon();
-  for (int i = 0; i < 2; ++i) { abandonTarget(impl_->state[i]); abandonTarget(impl_->fix[i]); }
+  for (int i = 0; i < kProgramCount; ++i) impl_->program(i).abandon();
+  for (RenderTarget* t : impl_->targets) abandonTarget(*t);
   impl_->normals.abandonGlObjects();
   impl_->vertexArray = 0;
 }
@@ -80,6 +89,10 @@ void GpuWater::reset(int n, float size) {
     if (e.empty()) e = createTarget(impl_->fix[i], n, n, fixFormat(precision_), GL_RED, nullptr);
     if (!e.empty()) { error_ = std::string("GpuWater: ") + what + " float target: " + e; return; }
   }
+  std::string e = createTarget(impl_->aux, n, n, auxFormat(precision_), GL_RGBA, nullptr);
+  if (e.empty()) e = createTarget(impl_->rows, 1, n, auxFormat(precision_), GL_RGBA, nullptr);
+  if (e.empty()) e = createTarget(impl_->total, 1, 1, auxFormat(precision_), GL_RGBA, nullptr);
+  if (!e.empty()) error_ = std::string("GpuWater: ") + what + " float target: " + e;
 }
 
 void GpuWater::capture(const std::vector<CaptureDisk>& disks) {
@@ -107,30 +120,87 @@ void GpuWater::capture(const std::vector<CaptureDisk>& disks) {
   }
 }
 
-void GpuWater::imprint(const std::vector<Imprint>& imprints) {
+void GpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options) {
   if (!ok() || imprints.empty()) return;
   // NOTE: the deepest-dent rule needs every sphere in one pass; the Scene already keeps at
   // most kMaxImprints (limitImprints); a longer list is cut the same way here.
   std::vector<Imprint> list = imprints;
   limitImprints(list);
-  std::vector<float> packed(list.size() * 8, 0.0f);
+  // The same plan as the CPU's: geometry, footprint box and rim weight from the same floats.
+  ImprintPlan plan = planImprints(list, n_, size_, options);
+  if (plan.footprints.empty()) return;
+  std::vector<float> packed(list.size() * kImprintSlots * 4, 0.0f);
   for (size_t k = 0; k < list.size(); ++k) {
     const Imprint& m = list[k];
-    float* v = &packed[k * 8];
-    v[0] = m.x; v[1] = m.y; v[2] = m.z; v[3] = m.radius; v[4] = m.mode; v[5] = m.accelFactor;
+    const ImprintGeometry& g = plan.geometry[k];
+    float* v = &packed[k * kImprintSlots * 4];
+    v[0] = m.x; v[1] = m.y; v[2] = m.z; v[3] = m.radius;
+    v[4] = m.mode; v[5] = m.accelFactor; v[6] = m.travel; v[7] = g.rIn;
+    v[8] = g.rIn2; v[9] = g.rOut2; v[10] = g.invBand;
   }
+  const GLsizei slots = static_cast<GLsizei>(list.size() * kImprintSlots);
+  Impl& im = *impl_;
   PassScope scope;
-  GlProgram& p = impl_->imprint;
-  p.use();
-  bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
-  bindTexture(p.uniform("u_fix"), 1, impl_->fix[impl_->fixCur].texture);
-  glUniform1f(p.uniform("u_size"), size_);
-  glUniform1f(p.uniform("u_spacing"), size_ / static_cast<float>(n_ - 1));
-  glUniform1i(p.uniform("u_count"), static_cast<GLint>(list.size()));
-  glUniform1ui(p.uniform("u_zeroBits"), 0u);
-  glUniform4fv(p.uniform("u_imprints"), static_cast<GLsizei>(list.size() * 2), packed.data());
-  drawInto(impl_->nextState(), impl_->vertexArray);  // Table 1, steps 4 and 6
-  impl_->cur = 1 - impl_->cur;
+  RenderTarget& before = im.curState();
+  {  // Table 1, steps 3 and 4, and the first half of step 6: into the working texels.
+    GlProgram& p = im.imprint;
+    p.use();
+    bindTexture(p.uniform("u_state"), 0, before.texture);
+    bindTexture(p.uniform("u_fix"), 1, im.fix[im.fixCur].texture);
+    glUniform1f(p.uniform("u_size"), size_);
+    glUniform1f(p.uniform("u_spacing"), plan.spacing);
+    glUniform1f(p.uniform("u_invSoft"), plan.invSoft);
+    glUniform1i(p.uniform("u_form"), static_cast<GLint>(options.form));
+    glUniform1i(p.uniform("u_count"), static_cast<GLint>(list.size()));
+    glUniform1ui(p.uniform("u_zeroBits"), 0u);
+    glUniform4fv(p.uniform("u_imprints"), slots, packed.data());
+    drawInto(im.aux, im.vertexArray);
+  }
+  {  // Step 6: equation (3)'s h[t-1] from the rest state of the new h[t].
+    GlProgram& p = im.imprintPrev;
+    p.use();
+    bindTexture(p.uniform("u_aux"), 0, im.aux.texture);
+    glUniform1i(p.uniform("u_n"), n_);
+    glUniform1i(p.uniform("u_kernel"), options.kernel == Kernel::Eight ? 8 : 4);
+    glUniform1ui(p.uniform("u_zeroBits"), 0u);
+    drawInto(im.nextState(), im.vertexArray);
+  }
+  if (!options.keepVolume || !(plan.rimWeight > 0.0)) {
+    im.cur = 1 - im.cur;
+    return;
+  }
+  const CellBox& box = plan.footprints;
+  {  // The changes' sums: one fragment a row of the footprint box, then one for the rows.
+    GlProgram& p = im.imprintRows;
+    p.use();
+    bindTexture(p.uniform("u_before"), 0, before.texture);
+    bindTexture(p.uniform("u_after"), 1, im.nextState().texture);
+    glUniform4i(p.uniform("u_box"), box.c0, box.c1, box.r0, box.r1);
+    glUniform1ui(p.uniform("u_zeroBits"), 0u);
+    glBindFramebuffer(GL_FRAMEBUFFER, im.rows.framebuffer);
+    glViewport(0, 0, 1, box.r1 - box.r0 + 1);
+    glBindVertexArray(im.vertexArray);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    GlProgram& t = im.imprintTotal;
+    t.use();
+    bindTexture(t.uniform("u_rows"), 0, im.rows.texture);
+    glUniform1i(t.uniform("u_count"), box.r1 - box.r0 + 1);
+    glUniform1ui(t.uniform("u_zeroBits"), 0u);
+    drawInto(im.total, im.vertexArray);
+  }
+  {  // The rim: back into the state the imprint started from.
+    GlProgram& p = im.imprintRim;
+    p.use();
+    bindTexture(p.uniform("u_state"), 0, im.nextState().texture);
+    bindTexture(p.uniform("u_total"), 1, im.total.texture);
+    glUniform1f(p.uniform("u_size"), size_);
+    glUniform1f(p.uniform("u_spacing"), plan.spacing);
+    glUniform1f(p.uniform("u_invWeight"), static_cast<float>(1.0 / plan.rimWeight));
+    glUniform1i(p.uniform("u_count"), static_cast<GLint>(list.size()));
+    glUniform1ui(p.uniform("u_zeroBits"), 0u);
+    glUniform4fv(p.uniform("u_imprints"), slots, packed.data());
+    drawInto(before, im.vertexArray);
+  }
 }
 
 void GpuWater::convolve(const StepOptions& o) {

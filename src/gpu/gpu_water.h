@@ -38,7 +38,7 @@ class GpuWater final : public WaterBackend {
   const char* name() const override { return "gpu"; }
   void reset(int n, float size) override;
   void capture(const std::vector<CaptureDisk>& disks) override;
-  void imprint(const std::vector<Imprint>& imprints) override;
+  void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override;
   void readHeights(std::vector<float>& out) override;
   FieldState readState() override;

@@ -26,3 +26,7 @@ if(EMSCRIPTEN)
       -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sEXIT_RUNTIME=1)
   endforeach()
 endif()
+
+# water-study: the measurements behind the README's table of equation (3)'s forms.
+add_executable(water-study water_study.cpp)
+target_link_libraries(water-study PRIVATE sumyeon_core)

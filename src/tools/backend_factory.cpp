@@ -24,7 +24,7 @@ class HeadlessGpuWater final : public WaterBackend {
   const char* name() const override { return water_->name(); }
   void reset(int n, float size) override { water_->reset(n, size); }
   void capture(const std::vector<CaptureDisk>& d) override { water_->capture(d); }
-  void imprint(const std::vector<Imprint>& i) override { water_->imprint(i); }
+  void imprint(const std::vector<Imprint>& i, const ImprintOptions& o) override { water_->imprint(i, o); }
   void convolve(const StepOptions& o) override { water_->convolve(o); }
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
   FieldState readState() override { return water_->readState(); }

@@ -88,7 +88,7 @@ TEST(GpuState, AbandonRebuildWriteStateContinuesIdentically) {
   gpu.heights(hg);
   std::printf("[ measured ] after rebuild: peak %.6g, max |cpu - gpu| %.3g, fish contacts %d\n",
               maxAbs(hc), maxAbsDiff(hc, hg), gpu.history()[0].contacts);
-  EXPECT_GT(maxAbs(hc), 1e-3);
+  EXPECT_GT(maxAbs(hc), 2e-4);
   EXPECT_LE(maxAbsDiff(hc, hg), kRelativeTolerance * maxAbs(hc));
   EXPECT_EQ(gpu.history()[0].contacts, cpu.history()[0].contacts);
   EXPECT_GE(cpu.history()[0].contacts, 2);  // it came back down after the loss

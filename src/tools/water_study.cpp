@@ -1,0 +1,192 @@
+// water-study: measures each form of equation (3) against the paper's claims (PAPER.md
+// section 3, conditions 1-4) and prints the README's table. Every number comes from runs of
+// the core's Scene: energy once the body stops touching, the Figure 5 t+1 departure, the
+// time the impact point takes to come back near rest, the crater depth, the speckle ratio.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+
+using namespace sumyeon;
+
+namespace {
+
+struct Case {
+  const char* name;
+  Scenario scenario;
+  float radius;     // drop: sphere radius; cannon: shell radius
+  float elevation;  // cannon
+};
+
+struct Result {
+  double energy = 0;      // wave energy the step after the body last touched the water
+  float crater = 0;       // deepest h at the impact point, in radii (positive)
+  float departure = 0;    // |h - fix| at the impact point the step after the body went under
+  int recover = -1;       // steps from the first touch until the impact point has settled
+  float halfway = -1;     // steps from the deepest point until it is back halfway to rest
+  double speckle = 0;     // grid-scale share of the energy at the speckle step
+  double meanLevel = 0;   // mean of h at the end
+};
+
+// Share of the energy of h minus its 3x3 mean (the measure of grid-scale noise).
+double speckleRatio(const std::vector<float>& h, int n) {
+  double num = 0, den = 0;
+  for (int r = 1; r < n - 1; ++r)
+    for (int c = 1; c < n - 1; ++c) {
+      double m = 0;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) m += h[static_cast<size_t>(r + dr) * n + c + dc];
+      m /= 9.0;
+      double v = h[static_cast<size_t>(r) * n + c];
+      num += (v - m) * (v - m);
+      den += v * v;
+    }
+  return den > 0 ? num / den : 0;
+}
+
+float at(const std::vector<float>& h, const Params& p, float x, float z) {
+  int n = p.grid();
+  float sp = p.size() / static_cast<float>(n - 1);
+  int c = std::min(n - 1, std::max(0, static_cast<int>(std::lround((x + 0.5f * p.size()) / sp))));
+  int r = std::min(n - 1, std::max(0, static_cast<int>(std::lround((z + 0.5f * p.size()) / sp))));
+  return h[static_cast<size_t>(r) * n + c];
+}
+
+Result run(const Case& c, Params p, int speckleStep, int steps, float settle) {
+  if (c.scenario == Scenario::Cannon) {
+    p.set(ParamId::Radius, c.radius);
+    p.set(ParamId::Elevation, c.elevation);
+  }
+  Scene s(p);
+  int id = 0;
+  if (c.scenario == Scenario::Cannon) id = s.fire();
+  else if (c.scenario == Scenario::Fish) id = s.jumpFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+  else id = s.dropSphere({0.0f, 0.0f, c.radius, 2.0f, 1500.0f});
+  Result res;
+  std::vector<float> h;
+  bool wasTouching = false, released = false;
+  float ix = 0, iz = 0, deepest = 0, last = 0;
+  int deepestStep = -1, touches = 0, firstStep = -1;
+  float r = c.scenario == Scenario::Fish ? 0.12f : c.radius;
+  for (int k = 0; k < steps; ++k) {
+    s.step();
+    const Body& b = s.history()[static_cast<size_t>(id)];
+    bool touching = b.alive && b.touching;
+    if (b.firstImpact && touches == 0) { ix = b.position.x; iz = b.position.z; }
+    if (touching && !wasTouching) ++touches;
+    s.heights(h);
+    if (touching && c.scenario != Scenario::Fish) { ix = b.position.x; iz = b.position.z; }
+    if (wasTouching && !touching) {
+      // The step after the body's last touch: its energy (the fish: after its dive).
+      res.energy = waveEnergy(s.water().readState().current, s.water().readState().previous,
+                              p.grid(), p.kernel());
+      if (!released) res.departure = std::fabs(at(h, p, ix, iz));
+      released = true;
+    }
+    if (touches > 0 && c.scenario != Scenario::Fish) {
+      float v = at(h, p, ix, iz);
+      if (v < deepest) { deepest = v; deepestStep = k; res.halfway = -1; }
+      else if (res.halfway < 0 && v >= 0.5f * deepest)
+        res.halfway = static_cast<float>(k - 1 - deepestStep) + (0.5f * deepest - last) / (v - last);
+      last = v;
+      // The last step the impact point is further than `settle` from rest, counted from the
+      // body's first touch: with less energy it settles sooner.
+      if (std::fabs(v) > settle) res.recover = k - firstStep;
+    }
+    if (touches > 0 && firstStep < 0) firstStep = k;
+    if (k + 1 == speckleStep) res.speckle = speckleRatio(h, p.grid());
+    wasTouching = touching;
+  }
+  res.crater = -deepest / r;
+  double sum = 0;
+  for (float v : h) sum += v;
+  res.meanLevel = sum / static_cast<double>(h.size());
+  return res;
+}
+
+bool parseForm(const char* s, Params& p) { return p.setText(ParamId::AfForm, s).empty(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> forms = {"offset", "push", "body", "share"};
+  float softness = 3.0f;
+  int grid = 256;
+  std::string volume = "keep";
+  bool speckleOnly = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--forms") && i + 1 < argc) {
+      forms.clear();
+      std::string all = argv[++i];
+      size_t pos = 0;
+      while (pos <= all.size()) {
+        size_t e = all.find(',', pos);
+        if (e == std::string::npos) e = all.size();
+        forms.push_back(all.substr(pos, e - pos));
+        pos = e + 1;
+      }
+    } else if (!std::strcmp(argv[i], "--softness") && i + 1 < argc) softness = std::stof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc) grid = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--volume") && i + 1 < argc) volume = argv[++i];
+    else if (!std::strcmp(argv[i], "--speckle")) speckleOnly = true;
+    else {
+      std::fprintf(stderr, "usage: water-study [--forms a,b] [--softness C] [--grid N] [--volume keep|free] [--speckle]\n");
+      return 2;
+    }
+  }
+  const Case cases[] = {{"drop r 0.25", Scenario::Drop, 0.25f, 0},
+                        {"drop r 0.5", Scenario::Drop, 0.5f, 0},
+                        {"cannon 30 deg", Scenario::Cannon, 0.25f, 30},
+                        {"cannon 50 deg", Scenario::Cannon, 0.25f, 50},
+                        {"fish", Scenario::Fish, 0, 0}};
+  const float afs[] = {-0.5f, -0.3f, 0.0f, 0.3f, 0.5f};
+  for (const std::string& form : forms) {
+    Params base;
+    base.set(ParamId::Grid, grid);
+    base.set(ParamId::Softness, softness);
+    if (!parseForm(form.c_str(), base) || !base.setText(ParamId::Volume, volume).empty()) {
+      std::fprintf(stderr, "water-study: bad form or volume\n");
+      return 2;
+    }
+    std::printf("form %s (softness %.1f, volume %s, grid %d)\n", form.c_str(), softness, volume.c_str(), grid);
+    if (!speckleOnly)
+      std::printf("| case | E(-0.5) | E(-0.3) | E(0) | E(+0.3) | E(+0.5) | rising | t+1 dep. -0.3/0/+0.3 (m) | settled after -0.3/0/+0.3 (steps) | back halfway -0.3/0/+0.3 (steps) | crater at AF 0 (r) |\n");
+    for (const Case& c : cases) {
+      Params p = base;
+      bool fish = c.scenario == Scenario::Fish;
+      applyScenarioPreset(p, fish ? Scenario::Fish : Scenario::Cannon);
+      if (speckleOnly) {
+        if (c.scenario == Scenario::Drop) continue;
+        Result r0 = run(c, p, fish ? 80 : 110, fish ? 81 : 111, 0.0f);
+        std::printf("  speckle %s: %.4f\n", c.name, r0.speckle);
+        continue;
+      }
+      // Energy at Dp = 1, where (1)-(2) conserve it: "once the body stops touching" is then
+      // one number. The settling time runs at the preset's Dp.
+      Params pe = p;
+      pe.set(ParamId::Damping, 1.0);
+      float settle = 0.05f * (fish ? 0.1f : c.radius);
+      Result res[5];
+      for (int a = 0; a < 5; ++a) {
+        pe.set(ParamId::AccelFactor, afs[a]);
+        res[a].energy = run(c, pe, 0, 300, settle).energy;
+      }
+      for (int a = 0; a < 5; ++a) {
+        p.set(ParamId::AccelFactor, afs[a]);
+        double e = res[a].energy;
+        res[a] = run(c, p, 0, 300, settle);
+        res[a].energy = e;
+      }
+      bool rising = true;
+      for (int a = 1; a < 5; ++a) rising = rising && res[a].energy > res[a - 1].energy;
+      std::printf("| %s | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %.3f / %.3f / %.3f | %d / %d / %d | %.2f / %.2f / %.2f | %.2f |\n", c.name,
+                  res[0].energy, res[1].energy, res[2].energy, res[3].energy, res[4].energy,
+                  rising ? "yes" : "NO", res[1].departure, res[2].departure, res[3].departure,
+                  res[1].recover, res[2].recover, res[3].recover, res[1].halfway, res[2].halfway, res[3].halfway, fish ? 0.0f : res[2].crater);
+    }
+  }
+  return 0;
+}
