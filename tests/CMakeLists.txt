@@ -3,7 +3,8 @@ include(GoogleTest)
 add_executable(core_tests
   test_params.cpp
   test_height_field.cpp
-  test_bodies.cpp)
+  test_bodies.cpp
+  test_af.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

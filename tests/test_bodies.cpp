@@ -66,10 +66,11 @@ TEST(Cannon, ShellDigsACraterThatRisesIntoAColumn) {
   }
   std::printf("cannon preset: crater depth %.3f m = %.2f r at step %d; column %.3f m = %.2f r "
               "at step %d\n", -lowest, -lowest / r, lowestStep, highest, highest / r, highestStep);
-  // The lower hemisphere carved while the shell goes under, then one convolution step:
-  // 1.59 r measured for the default shot.
+  // The lower hemisphere carved while the shell goes under, then the water moving on with
+  // the shell (equation (3), form body): 2.10 r measured for the default shot; PAPER.md
+  // section 3, condition 4: a few radii at most.
   EXPECT_GT(-lowest, 1.3f * r);
-  EXPECT_LT(-lowest, 1.9f * r);
+  EXPECT_LT(-lowest, 3.0f * r);
   EXPECT_GT(highestStep, lowestStep);
   EXPECT_GT(highest, 0.1f * r);    // then the same point stands above rest: the column
 }
@@ -119,47 +120,7 @@ TEST(Cannon, ObliqueShotsDisturbanceMovesOnAlongTheAzimuth) {
   EXPECT_LT(glm::length(centroid(s)), 0.02f);
 }
 
-struct DropRun {
-  float peak;     // largest |h| anywhere
-  float recover;  // steps from the deepest crater until the impact point is back halfway to
-                  // rest (linearly interpolated between steps)
-};
-
-DropRun dropWithAf(float af) {
-  Params p;
-  p.set(ParamId::AccelFactor, af);
-  p.set(ParamId::Damping, 0.95);
-  p.set(ParamId::Grid, 128);
-  Scene s(p);
-  s.dropSphere({0.0f, 0.0f, 0.4f, 1.5f, 1500.0f});
-  std::vector<float> h;
-  DropRun r{0.0f, -1.0f};
-  float deepest = 0.0f, last = 0.0f;
-  int deepestStep = 0;
-  for (int k = 0; k < 300; ++k) {
-    s.step();
-    s.heights(h);
-    r.peak = std::max(r.peak, maxAbs(h));
-    float v = heightAt(h, p, 0.0f, 0.0f);
-    if (v < deepest) { deepest = v; deepestStep = s.steps(); }
-    else if (r.recover < 0.0f && deepestStep > 0 && v >= 0.5f * deepest)
-      r.recover = static_cast<float>(s.steps() - 1 - deepestStep) + (0.5f * deepest - last) / (v - last);
-    last = v;
-  }
-  return r;
-}
-
-TEST(Drop, PeakGrowsWithAfAndRecoveryShrinksAsAfFalls) {
-  DropRun neg = dropWithAf(-0.3f), zero = dropWithAf(0.0f), pos = dropWithAf(0.3f);
-  std::printf("vertical drop, r 0.4 m from 1.5 m: AF -0.3 peak %.3f, back halfway in %.2f steps; "
-              "AF 0 peak %.3f, %.2f; AF 0.3 peak %.3f, %.2f\n", neg.peak, neg.recover, zero.peak,
-              zero.recover, pos.peak, pos.recover);
-  EXPECT_LT(neg.peak, 0.95f * zero.peak);
-  EXPECT_LT(zero.peak, 0.95f * pos.peak);
-  ASSERT_GT(neg.recover, 0.0f);
-  EXPECT_LT(neg.recover, 0.9f * zero.recover);
-  EXPECT_LT(zero.recover, 0.9f * pos.recover);
-}
+// AF's effect on a vertical drop (Figure 5) is measured in test_af.cpp.
 
 TEST(TableOne, ASubmergedSphereChangesNothing) {
   // Run A as is; run B removes the body at the step it is wholly under the water (step 2).
@@ -279,21 +240,6 @@ TEST(TableOne, ABodyThatNeverReachesTheWaterChangesNothing) {
   s.heights(h);
   EXPECT_EQ(maxAbs(h), 0.0f);
   EXPECT_FALSE(s.history()[static_cast<size_t>(id)].firstImpact.has_value());
-}
-
-TEST(Af, PhysicalModeGrowsWithMassAndSpeed) {
-  Params p;
-  p.setText(ParamId::AfMode, "physical");
-  Body light = makeShell(shotFrom(p), p.size()), heavy = light;
-  heavy.mass *= 2.0f;
-  float a = contactAccelFactor(p, light), b = contactAccelFactor(p, heavy);
-  EXPECT_GT(a, 0.0f);
-  EXPECT_NEAR(b, 2.0f * a, 1e-6f);
-  heavy.velocity *= 1000.0f;
-  EXPECT_EQ(contactAccelFactor(p, heavy), 1.0f);  // clamped to the AF range
-  p.setText(ParamId::AfMode, "fixed");
-  p.set(ParamId::AccelFactor, -0.3);
-  EXPECT_FLOAT_EQ(contactAccelFactor(p, heavy), -0.3f);
 }
 
 }  // namespace

@@ -42,32 +42,45 @@ TEST(CapturePass, MatchesApplyCapturesOverSeveralPasses) {
 }
 
 std::vector<Imprint> mixedImprints() {
-  // Overlapping dents and bulges with different AF, in the order the scene would list them.
+  // Overlapping dents and bulges with different AF and travel, in the order the scene would
+  // list them.
   return {
-      {1.0f, -0.1f, -2.0f, 0.8f, -1.0f, 0.0f},   {1.3f, -0.25f, -2.2f, 0.6f, -1.0f, -0.3f},
-      {-3.0f, 0.05f, 3.0f, 1.2f, 1.0f, 0.4f},    {-3.4f, 0.2f, 3.1f, 0.9f, 1.0f, -0.3f},
-      {-3.2f, -0.05f, 2.8f, 0.5f, -1.0f, 0.2f},  {9.8f, 0.0f, 9.8f, 0.7f, -1.0f, 0.0f},
-      {5.0f, 0.4f, -5.0f, 0.3f, 1.0f, 0.0f}};     // the last one floats above: no effect
+      {1.0f, -0.1f, -2.0f, 0.8f, -1.0f, 0.0f, -0.08f},   {1.3f, -0.25f, -2.2f, 0.6f, -1.0f, -0.3f, -0.08f},
+      {-3.0f, 0.05f, 3.0f, 1.2f, 1.0f, 0.4f, 0.05f},     {-3.4f, 0.2f, 3.1f, 0.9f, 1.0f, -0.3f, 0.05f},
+      {-3.2f, -0.05f, 2.8f, 0.5f, -1.0f, 0.2f, -0.02f},  {9.8f, 0.0f, 9.8f, 0.7f, -1.0f, 0.0f, -0.1f},
+      {5.0f, 0.4f, -5.0f, 0.3f, 1.0f, 0.0f, 0.1f}};       // the last one floats above: no effect
 }
 
-TEST(ImprintPass, MatchesApplyImprints) {
+TEST(ImprintPass, MatchesApplyImprintsForEveryFormEdgeAndRim) {
   SUMYEON_REQUIRE_GL();
-  CpuWater cpu(kN, kSize);
-  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
-  ASSERT_TRUE(gpu.ok()) << gpu.error();
-  FieldState start = bumpyState(kN, kSize);
-  cpu.writeState(start);
-  gpu.writeState(start);
-  cpu.imprint(mixedImprints());
-  gpu.imprint(mixedImprints());
-  FieldState c = cpu.readState(), g = gpu.readState();
-  int changed = cellsChanged(start.current, c.current);
-  double dCur = maxAbsDiff(c.current, g.current), dPrev = maxAbsDiff(c.previous, g.previous);
-  std::printf("[ measured ] imprint: %d cells reshaped, max |cpu - gpu| h[t] %.3g, h[t-1] %.3g\n",
-              changed, dCur, dPrev);
-  EXPECT_GT(changed, 100);
-  EXPECT_LE(dCur, kRelativeTolerance * maxAbs(c.current));
-  EXPECT_LE(dPrev, kRelativeTolerance * maxAbs(c.previous));
+  const char* forms[] = {"offset", "push", "body", "share"};
+  for (int form = 0; form < 4; ++form)
+    for (Kernel kernel : {Kernel::Four, Kernel::Eight})
+      for (float softness : {0.0f, 3.0f})
+        for (bool keep : {false, true}) {
+          CpuWater cpu(kN, kSize);
+          GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+          ASSERT_TRUE(gpu.ok()) << gpu.error();
+          FieldState start = bumpyState(kN, kSize);
+          cpu.writeState(start);
+          gpu.writeState(start);
+          ImprintOptions o;
+          o.form = static_cast<AfForm>(form);
+          o.kernel = kernel;
+          o.softness = softness;
+          o.keepVolume = keep;
+          cpu.imprint(mixedImprints(), o);
+          gpu.imprint(mixedImprints(), o);
+          FieldState c = cpu.readState(), g = gpu.readState();
+          int changed = cellsChanged(start.current, c.current);
+          double dCur = maxAbsDiff(c.current, g.current), dPrev = maxAbsDiff(c.previous, g.previous);
+          std::printf("[ measured ] imprint %s k%d soft %.0f %s: %d cells changed, max |cpu - gpu| "
+                      "h[t] %.3g, h[t-1] %.3g\n", forms[form], kernel == Kernel::Eight ? 8 : 4,
+                      softness, keep ? "keep" : "free", changed, dCur, dPrev);
+          EXPECT_GT(changed, keep ? 300 : 100);
+          EXPECT_LE(dCur, kRelativeTolerance * maxAbs(c.current));
+          EXPECT_LE(dPrev, kRelativeTolerance * maxAbs(c.previous));
+        }
 }
 
 TEST(ImprintPass, FullUniformArrayOfImprints) {
@@ -80,9 +93,12 @@ TEST(ImprintPass, FullUniformArrayOfImprints) {
   gpu.writeState(start);
   std::vector<Imprint> many;  // kMaxImprints swept spheres along a line, as a fast shell makes
   for (int k = 0; k < kMaxImprints; ++k)
-    many.push_back({-8.0f + 0.25f * k, -0.1f - 0.002f * k, 1.0f, 0.4f, -1.0f, 0.1f});
-  cpu.imprint(many);
-  gpu.imprint(many);
+    many.push_back({-8.0f + 0.25f * k, -0.1f - 0.002f * k, 1.0f, 0.4f, -1.0f, 0.1f, -0.3f});
+  ImprintOptions o;  // the playground's defaults: form body, soft edge, rim
+  o.softness = 3.0f;
+  o.keepVolume = true;
+  cpu.imprint(many, o);
+  gpu.imprint(many, o);
   FieldState c = cpu.readState(), g = gpu.readState();
   EXPECT_GT(cellsChanged(start.current, c.current), 300);
   EXPECT_LE(maxAbsDiff(c.current, g.current), kRelativeTolerance * maxAbs(c.current));
