@@ -84,4 +84,67 @@ strip(run('cannon', cannonArgs, [59, 67, 85, 110]), path.join(outDir, 'cannon.pn
 const fishArgs = ['--scenario', 'fish', '--size', '10', '--grid', '256', '--steps', '80'];
 strip(run('fish', fishArgs, [12, 40, 56, 80]), path.join(outDir, 'fish.png'),
   {x: 72, y: 36, size: 128}, 2);
+
+// Figure 5: a sphere (r 0.5 m) falls vertically from 2 m; AF -0.3 (blue), 0 (black), +0.3
+// (red). Left: the surface along x through the impact point at t+1, the step after the
+// sphere went under (x from -2 to 2 m, heights from -1.2 to +0.6 m, grey: rest level).
+// Right: the wave energy over 150 steps (Dp 0.95), each curve scaled to the largest.
+function figure5(out) {
+  const afs = [-0.3, 0, 0.3], colours = [[40, 90, 220], [20, 20, 20], [220, 50, 40]];
+  const base = ['--drop-sphere', '0,0,0.5,2', '--size', '10', '--grid', '256', '--dp', '0.95'];
+  const runs = afs.map((af, i) => {
+    const csv = path.join(tmp, `fig5-${i}.csv`);
+    execFileSync(sim, [...base, '--af', String(af), '--steps', '150', '--csv', csv]);
+    const rows = fs.readFileSync(csv, 'utf8').trim().split('\n');
+    const head = rows[0].split(',');
+    const energy = [], touching = [];
+    for (const row of rows.slice(1)) {
+      const v = row.split(',');
+      energy.push(Number(v[head.indexOf('energy')]));
+      touching.push(Number(v[head.indexOf('b0_touching')]));
+    }
+    const release = touching.lastIndexOf(1) + 1;  // CSV row k is step k: t+1 is the row after
+    const bin = path.join(tmp, `fig5-${i}.bin`);
+    execFileSync(sim, [...base, '--af', String(af), '--steps', String(release), '--out', bin]);
+    const f = new Float32Array(fs.readFileSync(bin).buffer.slice(0));
+    const n = 256, row = 127;  // z = -0.02 m, the vertex row nearest the impact point
+    return {energy, release, profile: Array.from({length: n}, (_, c) => f[row * n + c])};
+  });
+  const w = 900, h = 320, rgb = Buffer.alloc(w * h * 3, 255);
+  const dot = (x, y, c) => {
+    for (let dy = -1; dy <= 1; dy++)
+      for (let dx = -1; dx <= 1; dx++) {
+        const px = Math.round(x) + dx, py = Math.round(y) + dy;
+        if (px >= 0 && px < w && py >= 0 && py < h) Buffer.from(c).copy(rgb, (py * w + px) * 3);
+      }
+  };
+  const line = (x0, y0, x1, y1, c) => {
+    const k = Math.max(1, Math.ceil(Math.hypot(x1 - x0, y1 - y0)));
+    for (let i = 0; i <= k; i++) dot(x0 + (x1 - x0) * i / k, y0 + (y1 - y0) * i / k, c);
+  };
+  const grey = [190, 190, 190];
+  // Left panel: x in [-2, 2] m over pixels 20..430, height [-1.2, 0.6] over 300..20.
+  const px = (x) => 20 + (x + 2) / 4 * 410, py = (y) => 20 + (0.6 - y) / 1.8 * 280;
+  line(px(-2), py(0), px(2), py(0), grey);
+  line(px(0), py(-1.2), px(0), py(0.6), grey);
+  // Right panel: steps 0..150 over 470..880, energy 0..max over 300..20.
+  const emax = Math.max(...runs.flatMap((r) => r.energy));
+  const ex = (k) => 470 + k / 150 * 410, ey = (e) => 300 - e / emax * 280;
+  line(ex(0), ey(0), ex(150), ey(0), grey);
+  line(ex(0), ey(0), ex(0), ey(emax), grey);
+  runs.forEach((r, i) => {
+    const spacing = 10 / 255;
+    for (let c = 1; c < 256; c++) {
+      const x0 = -5 + (c - 1) * spacing, x1 = -5 + c * spacing;
+      if (x0 < -2 || x1 > 2) continue;
+      line(px(x0), py(r.profile[c - 1]), px(x1), py(r.profile[c]), colours[i]);
+    }
+    for (let k = 1; k < r.energy.length; k++) line(ex(k - 1), ey(r.energy[k - 1]), ex(k), ey(r.energy[k]), colours[i]);
+    console.log(`figure 5: AF ${afs[i]}: t+1 is step ${r.release}, depth at the impact point ` +
+      `${r.profile[127].toFixed(3)} m, largest energy ${Math.max(...r.energy).toFixed(3)}`);
+  });
+  writePng(out, w, h, rgb);
+  console.log(`wrote ${path.relative(process.cwd(), out)}`);
+}
+figure5(path.join(outDir, 'figure5.png'));
 fs.rmSync(tmp, {recursive: true});

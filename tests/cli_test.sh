@@ -27,6 +27,25 @@ check "--kernel choice" bad "--kernel: '6' is not one of 4|8" --kernel 6
 check "--probe outside" bad "--probe: x and z must be in [-10, 10] m" --probe 11,0
 check "--force too big" bad "--force: '9000' is out of range [10, 5000] N s" --force 9000
 check "unknown flag" bad "unknown flag '--wind'" --wind 3
+check "--af-form choice" bad "--af-form: 'sum' is not one of offset|push|body|share" --af-form sum
+check "--material choice" bad "--material: 'wood' is not one of custom|brick|stone|iron|steel|lead" --material wood
+check "--softness range" bad "--softness: '9' is out of range [0, 4] cells" --softness 9
+check "--volume choice" bad "--volume: 'on' is not one of keep|free" --volume on
+
+# Equation (3) through the CLI (PAPER.md section 3): a vertical drop at Dp 1 leaves more wave
+# energy the larger AF (form body); the rejected form offset has its least at AF 0.
+energy() {  # energy <args...>: the CSV energy column's last value
+  "${sim[@]}" --grid 64 --size 10 --dp 1 --drop-sphere 0,0,0.4,1.5 --steps 60 --csv "$tmp/e.csv" "$@" >/dev/null &&
+    tail -1 "$tmp/e.csv" | cut -d, -f6
+}
+eneg=$(energy --af -0.3); ezero=$(energy --af 0); epos=$(energy --af 0.3)
+check "body: energy rises with AF ($eneg < $ezero < $epos)" awk -v a="$eneg" -v b="$ezero" -v c="$epos" 'BEGIN {exit !(a + 0 > 0 && a < b && b < c)}'
+oneg=$(energy --af -0.3 --af-form offset); ozero=$(energy --af 0 --af-form offset)
+check "offset: AF -0.3 makes more energy than AF 0 ($oneg > $ozero)" awk -v a="$oneg" -v b="$ozero" 'BEGIN {exit !(a > b)}'
+# A lead shell is heavier than a brick one of the same size: the same impulse gives it less speed.
+"${sim[@]}" --grid 64 --scenario cannon --material lead --force 2500 --steps 200 --json >"$tmp/lead.json"
+"${sim[@]}" --grid 64 --scenario cannon --material brick --force 2500 --steps 200 --json >"$tmp/brick.json"
+check "materials change where the shell lands" test "$(cat "$tmp/lead.json")" != "$(cat "$tmp/brick.json")"
 
 n=48
 "${sim[@]}" --grid $n --size 10 --sponge 8 --steps 30 --drop 0,0,0.2,1 --probe 0,0 --probe 2,1 \

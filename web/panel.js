@@ -9,11 +9,12 @@
     af: 'AF', dp: 'Dp', kernel: 'Filter', boundary: 'Border', grid: 'Grid size', backend: 'Backend',
     size: 'Water size', dt: 'Time step', sponge: 'Sponge width', afMode: 'AF mode',
     afCoeff: 'AF coefficient', density: 'Shell density', fishSpeed: 'Fish speed',
-    fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame',
+    fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
+    afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
   };
   const STEPS = {
     elevation: 0.5, azimuth: 0.5, force: 5, radius: 0.01, af: 0.01, dp: 0.001, size: 1,
-    dt: 0.0001, sponge: 1, afCoeff: 0.0001, density: 10, fishSpeed: 0.1, fishAngle: 1, stepsPerFrame: 1,
+    dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1, fishAngle: 1, stepsPerFrame: 1,
   };
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
   const PRESETS = [
@@ -102,18 +103,19 @@
 
   // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
   function buildGroups(playground, make, refreshAll, names) {
-    const shown = ['elevation', 'azimuth', 'force', 'radius', 'af', 'dp', 'kernel', 'boundary', 'grid', 'backend'];
+    const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
+      'kernel', 'boundary', 'grid', 'backend'];
     const pause = button('Pause', () => {
       if (playground.stats().paused) playground.resume(); else playground.pause();
     }, { id: 'pause', 'aria-pressed': 'false' });
     const section = el('canvas', { class: 'section', id: 'section', width: 300, height: 120,
       role: 'img', 'aria-label': 'Height of the water along the line of the shot' });
     const groups = [
-      group('Cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'),
+      group('Cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'), make('material'),
         el('div', { class: 'buttons' }, [
           button('Fire (Space)', () => playground.fire(), { id: 'fire', class: 'primary' }),
           button('Fish jump', () => playground.jumpFish(), { id: 'fish' })])]),
-      group('Water', [make('af'), make('dp'), el('div', { class: 'buttons' },
+      group('Water', [make('af'), make('afMode'), make('afForm'), make('dp'), el('div', { class: 'buttons' },
         PRESETS.map((p, i) => button(p.label, () => { playground.set(p.values); refreshAll(); }, { id: 'preset-' + i })))]),
       group('Simulation', [make('kernel'), make('boundary'), make('grid'), make('backend'),
         el('div', { class: 'buttons' }, [pause, button('Step', () => playground.step(1), { id: 'step' }),

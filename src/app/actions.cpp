@@ -67,7 +67,7 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out) {
   float half = 0.5f * params.size();
   out = {0.0f, 0.0f, kDropDefaultRadius, kDropDefaultHeight,
-         static_cast<float>(params.value(ParamId::Density))};
+         static_cast<float>(params.shellDensity())};
   for (const auto& [key, v] : overrides) {
     std::string e;
     if (key == "x" || key == "z") e = inRange(key, v, -half, half, "m");

@@ -28,5 +28,7 @@ if(EMSCRIPTEN)
 endif()
 
 # water-study: the measurements behind the README's table of equation (3)'s forms.
-add_executable(water-study water_study.cpp)
-target_link_libraries(water-study PRIVATE sumyeon_core)
+if(NOT EMSCRIPTEN)
+  add_executable(water-study water_study.cpp)
+  target_link_libraries(water-study PRIVATE sumyeon_core)
+endif()

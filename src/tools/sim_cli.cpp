@@ -99,7 +99,7 @@ struct Parser {
       if (!point(flag, v, "X,Z,R,H (metres)", 4, f)) return false;
       if (!between(flag, "radius R", f[2], 0.05f, 2.0f) || !positive(flag, "height H", f[3], 100.0f))
         return false;
-      float density = static_cast<float>(o.params.value(ParamId::Density));
+      float density = static_cast<float>(o.params.shellDensity());
       o.sphereDrop = SphereDropSpec{f[0], f[1], f[2], f[3], density};
     } else if (flag == "fish") {
       if (!point(flag, v, "X,Z (metres)", 2, f)) return false;

@@ -38,7 +38,7 @@ void startBodies(Scene& scene, const SimOptions& o) {
     scene.jumpFish(fishFrom(scene.params(), o.fishX, o.fishZ, o.fishHeading));
   if (o.sphereDrop) scene.dropSphere(*o.sphereDrop);
   else if (o.scenario == Scenario::Drop)
-    scene.dropSphere({0.0f, 0.0f, 0.3f, 2.0f, static_cast<float>(scene.params().value(ParamId::Density))});
+    scene.dropSphere({0.0f, 0.0f, 0.3f, 2.0f, static_cast<float>(scene.params().shellDensity())});
 }
 
 class CsvLog {
