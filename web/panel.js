@@ -1,29 +1,62 @@
 // The control panel and the readouts, generated from the core's parameter table and driven
 // only through the public API (web/sumyeon.js): sliders with number fields and units, the
-// actions, the paper's presets, the choices, and a cross-section of the water.
+// actions, the paper's presets, the choices, a cross-section of the water, and sharing
+// (link, embed code, PNG, a recorded clip, fullscreen). In English or Korean (`lang`).
+//
+// `SumyeonPanel.attach(playground, panelElement, readoutsElement, options)` returns a handle
+// whose destroy() removes everything it added; ids are unique per panel, so two panels
+// share a page. options: {lang: 'en'|'ko', mode: 'full'|'compact', embedUrl}.
 (function (global) {
   'use strict';
 
-  const LABELS = {
-    elevation: 'Launch angle', azimuth: 'Steering angle', force: 'Force', radius: 'Shell size',
-    af: 'AF', dp: 'Dp', kernel: 'Filter', boundary: 'Border', grid: 'Grid size', backend: 'Backend',
-    size: 'Water size', dt: 'Time step', sponge: 'Sponge width', afMode: 'AF mode',
-    afCoeff: 'AF coefficient', density: 'Shell density', fishSpeed: 'Fish speed',
-    fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
-    afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
+  const TEXT = {
+    en: {
+      elevation: 'Launch angle', azimuth: 'Steering angle', force: 'Force', radius: 'Shell size',
+      af: 'AF', dp: 'Dp', kernel: 'Filter', boundary: 'Border', grid: 'Grid size', backend: 'Backend',
+      size: 'Water size', dt: 'Time step', sponge: 'Sponge width', afMode: 'AF mode',
+      afCoeff: 'AF coefficient', density: 'Shell density', fishSpeed: 'Fish speed',
+      fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
+      afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
+      cannon: 'Cannon', water: 'Water', simulation: 'Simulation', section: 'Cross-section along the shot',
+      more: 'More parameters', share: 'Share', fire: 'Fire (Space)', fish: 'Fish jump', pause: 'Pause',
+      resume: 'Resume', step: 'Step', reset: 'Reset', spheres: 'Bounding spheres', trajectory: 'Predicted trajectory',
+      presetCannon: 'Paper: cannon (AF 0, Dp 0.95)', presetFish: 'Paper: fish (AF -0.3, Dp 0.90)',
+      copyLink: 'Copy link', copyEmbed: 'Copy embed code', savePng: 'Save PNG', record: 'Record clip',
+      stop: 'Stop', fullscreen: 'Fullscreen', copied: 'Copied', recording: 'Recording', title: 'Sumyeon',
+      lede: 'Water surface by height-field convolution and bounding spheres. Drag to turn, wheel or ' +
+        'pinch to zoom, click the water to drop a sphere; with the view focused, Space fires, F makes the fish jump.',
+      sectionLabel: 'Height of the water along the line of the shot', dismiss: 'Dismiss',
+    },
+    ko: {
+      elevation: '발사각', azimuth: '조준 방위각', force: '힘', radius: '포탄 크기',
+      af: 'AF', dp: 'Dp', kernel: '필터', boundary: '경계', grid: '격자 크기', backend: '백엔드',
+      size: '수면 크기', dt: '시간 간격', sponge: '흡수층 폭', afMode: 'AF 방식',
+      afCoeff: 'AF 계수', density: '포탄 밀도', fishSpeed: '물고기 속도',
+      fishAngle: '물고기 도약각', stepsPerFrame: '프레임당 스텝', afForm: '식 (3)의 형태',
+      afRef: 'AF 0 운동량', softness: '자국 가장자리', volume: '수량 보존', material: '포탄 재질',
+      cannon: '대포', water: '수면', simulation: '시뮬레이션', section: '발사 방향 단면',
+      more: '추가 매개변수', share: '공유', fire: '발사 (Space)', fish: '물고기 점프', pause: '일시정지',
+      resume: '계속', step: '한 스텝', reset: '초기화', spheres: '경계 구', trajectory: '예상 궤적',
+      presetCannon: '논문: 대포 (AF 0, Dp 0.95)', presetFish: '논문: 물고기 (AF -0.3, Dp 0.90)',
+      copyLink: '링크 복사', copyEmbed: '임베드 코드 복사', savePng: 'PNG 저장', record: '영상 녹화',
+      stop: '정지', fullscreen: '전체 화면', copied: '복사됨', recording: '녹화 중', title: '수면 (Sumyeon)',
+      lede: '높이장 선형 합성곱과 경계 구로 그린 수면. 드래그로 회전, 휠이나 핀치로 확대, 물을 클릭하면 ' +
+        '구가 떨어집니다. 화면에 초점이 있을 때 Space는 발사, F는 물고기 점프.',
+      sectionLabel: '발사 방향을 따라 본 수면의 높이', dismiss: '닫기',
+    },
   };
   const STEPS = {
     elevation: 0.5, azimuth: 0.5, force: 5, radius: 0.01, af: 0.01, dp: 0.001, size: 1,
-    dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1, fishAngle: 1, stepsPerFrame: 1,
+    dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1,
+    fishAngle: 1, stepsPerFrame: 1,
   };
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
-  const PRESETS = [
-    { label: 'Paper: cannon (AF 0, Dp 0.95)', values: { af: 0, dp: 0.95, afMode: 'fixed' } },
-    { label: 'Paper: fish (AF -0.3, Dp 0.90)', values: { af: -0.3, dp: 0.9, afMode: 'fixed' } },
-  ];
+  const PRESET_LABELS = { cannon: 'presetCannon', fish: 'presetFish' };  // values: the core's
 
-  function el(tag, attrs, children) {
-    const node = document.createElement(tag);
+  function textFor(lang) { return TEXT[lang] || TEXT.en; }
+
+  function el(doc, tag, attrs, children) {
+    const node = doc.createElement(tag);
     for (const [key, value] of Object.entries(attrs || {})) {
       if (key === 'text') node.textContent = value;
       else if (key.startsWith('on')) node.addEventListener(key.slice(2), value);
@@ -37,147 +70,242 @@
     return typeof value === 'number' ? String(Number(value.toPrecision(6))) : String(value);
   }
 
-  // One parameter: a slider, a number field and its unit, or a choice list; and its message.
-  function control(playground, spec, refreshAll) {
-    const id = 'p-' + spec.name;
-    const error = el('div', { class: 'error', role: 'alert', id: id + '-error' });
-    error.hidden = true;
-    const apply = (value, field) => {
-      try {
-        playground.set({ [spec.name]: value });
-        error.hidden = true;
-        if (field) field.removeAttribute('aria-invalid');
-        refreshAll();
-      } catch (e) {
-        error.textContent = e.message;
-        error.hidden = false;
-        if (field) field.setAttribute('aria-invalid', 'true');
-      }
-    };
-    const label = el('label', { for: id, text: LABELS[spec.name] || spec.name, title: spec.help });
-    const wrap = el('div', { class: 'control', 'data-param': spec.name }, [label]);
-    if (spec.choices || spec.name === 'grid') {
-      const choices = spec.choices || GRID_CHOICES.map(String);
-      const select = el('select', { id, 'aria-describedby': id + '-error', onchange: () => apply(select.value, select) },
-        choices.map((c) => el('option', { value: c, text: spec.name === 'grid' ? c + ' x ' + c : c })));
-      wrap.appendChild(select);
-      wrap.refresh = (v) => {
-        // A grid set through the API or the URL may be none of the offered sizes: offer it too.
-        if (![...select.options].some((o) => o.value === String(v))) {
-          select.appendChild(el('option', { value: String(v), text: spec.name === 'grid' ? v + ' x ' + v : String(v) }));
-        }
-        if (document.activeElement !== select) select.value = String(v);
-      };
-    } else {
-      const step = STEPS[spec.name] || (spec.max - spec.min) / 200;
-      const range = el('input', { type: 'range', min: spec.min, max: spec.max, step, id: id + '-range',
-        'aria-label': (LABELS[spec.name] || spec.name) + ' slider', oninput: () => apply(Number(range.value), field) });
-      const field = el('input', { type: 'text', inputmode: 'decimal', id, class: 'number',
-        'aria-describedby': id + '-error', onchange: () => apply(field.value.trim(), field) });
-      const unit = el('span', { class: 'unit', text: spec.unit || '' });
-      wrap.appendChild(el('div', { class: 'row' }, [range, field, unit]));
-      wrap.refresh = (v) => {
-        range.value = v;
-        if (document.activeElement !== field && field.getAttribute('aria-invalid') !== 'true') field.value = format(v);
-      };
+  // A file the browser saves (the PNG, the clip).
+  function download(doc, blob, name) {
+    const a = doc.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+  }
+
+  async function copyText(text) {
+    if (global.navigator && navigator.clipboard && navigator.clipboard.writeText) {
+      try { await navigator.clipboard.writeText(text); return true; } catch (e) { /* below */ }
     }
-    wrap.appendChild(error);
-    return wrap;
+    return false;
   }
 
-  function button(text, onclick, attrs) {
-    return el('button', Object.assign({ type: 'button', text, onclick }, attrs || {}));
+  class Panel {
+    constructor(playground, panel, readouts, options) {
+      this.playground = playground;
+      this.panel = panel;
+      this.doc = panel.ownerDocument;
+      this.t = textFor(options.lang);
+      this.mode = options.mode === 'compact' ? 'compact' : 'full';
+      this.embedUrl = options.embedUrl;
+      global.__sumyeonPanels = (global.__sumyeonPanels || 0) + 1;
+      // NOTE: the first panel on a page keeps plain ids (pages and tests address them); the
+      // others get a prefix, so two panels never clash.
+      this.prefix = global.__sumyeonPanels === 1 ? '' : 's' + global.__sumyeonPanels + '-';
+      this.controls = [];
+      this.added = [];
+      this.specs = new Map(playground.specs().map((s) => [s.name, s]));
+      this.build();
+      this.offChange = playground.onChange(() => { this.refreshAll(); this.syncPause(); });
+      this.refreshAll();
+      this.startReadouts(readouts);
+    }
+
+    id(name) { return this.prefix + name; }
+    e(tag, attrs, children) { return el(this.doc, tag, attrs, children); }
+
+    refreshAll() {
+      const values = this.playground.get();
+      for (const c of this.controls) c.refresh(values[c.dataset.param]);
+    }
+
+    // One parameter: a slider, a number field and its unit, or a choice list; and its message.
+    control(name) {
+      const spec = this.specs.get(name), t = this.t, playground = this.playground;
+      const id = this.id('p-' + spec.name);
+      const error = this.e('div', { class: 'error', role: 'alert', id: id + '-error' });
+      error.hidden = true;
+      const apply = (value, field) => {
+        try {
+          playground.set({ [spec.name]: value });
+          error.hidden = true;
+          if (field) field.removeAttribute('aria-invalid');
+          this.refreshAll();
+        } catch (err) {
+          error.textContent = err.message;
+          error.hidden = false;
+          if (field) field.setAttribute('aria-invalid', 'true');
+        }
+      };
+      const labelText = t[spec.name] || spec.name;
+      const label = this.e('label', { for: id, text: labelText, title: spec.help });
+      const wrap = this.e('div', { class: 'control', 'data-param': spec.name }, [label]);
+      if (spec.choices || spec.name === 'grid') {
+        const choices = spec.choices || GRID_CHOICES.map(String);
+        const text = (c) => (spec.name === 'grid' ? c + ' x ' + c : String(c));
+        const select = this.e('select', { id, 'aria-describedby': id + '-error', onchange: () => apply(select.value, select) },
+          choices.map((c) => this.e('option', { value: c, text: text(c) })));
+        wrap.appendChild(select);
+        wrap.refresh = (v) => {
+          // A grid set through the API or the URL may be none of the offered sizes: offer it too.
+          if (![...select.options].some((o) => o.value === String(v))) select.appendChild(this.e('option', { value: String(v), text: text(v) }));
+          if (this.doc.activeElement !== select) select.value = String(v);
+        };
+      } else {
+        const step = STEPS[spec.name] || (spec.max - spec.min) / 200;
+        const range = this.e('input', { type: 'range', min: spec.min, max: spec.max, step, id: id + '-range',
+          'aria-label': labelText + ' slider', oninput: () => apply(Number(range.value), field) });
+        const field = this.e('input', { type: 'text', inputmode: 'decimal', id, class: 'number',
+          'aria-describedby': id + '-error', onchange: () => apply(field.value.trim(), field) });
+        const unit = this.e('span', { class: 'unit', text: spec.unit || '' });
+        wrap.appendChild(this.e('div', { class: 'row' }, [range, field, unit]));
+        wrap.refresh = (v) => {
+          range.value = v;
+          if (this.doc.activeElement !== field && field.getAttribute('aria-invalid') !== 'true') field.value = format(v);
+        };
+      }
+      wrap.appendChild(error);
+      this.controls.push(wrap);
+      return wrap;
+    }
+
+    button(key, onclick, attrs) {
+      return this.e('button', Object.assign({ type: 'button', text: this.t[key] || key, onclick }, attrs || {}));
+    }
+    checkbox(key, checked, onchange) {
+      const input = this.e('input', { type: 'checkbox', id: this.id(key) });
+      input.checked = checked;
+      input.addEventListener('change', () => onchange(input.checked));
+      return this.e('div', { class: 'check' }, [input, this.e('label', { for: this.id(key), text: this.t[key] })]);
+    }
+    group(key, children, collapsed) {
+      const title = this.t[key];
+      if (collapsed) return this.e('details', { class: 'group' }, [this.e('summary', { text: title }), ...children]);
+      return this.e('fieldset', { class: 'group' }, [this.e('legend', { text: title }), ...children]);
+    }
+
+    // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
+    build() {
+      const p = this.playground, t = this.t, make = (name) => this.control(name);
+      const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
+        'kernel', 'boundary', 'grid', 'backend'];
+      this.pauseButton = this.button('pause', () => { if (p.stats().paused) p.resume(); else p.pause(); },
+        { id: this.id('pause'), 'aria-pressed': 'false' });
+      this.section = this.e('canvas', { class: 'section', id: this.id('section'), width: 300, height: 120,
+        role: 'img', 'aria-label': t.sectionLabel });
+      const actions = this.e('div', { class: 'buttons' }, [
+        this.button('fire', () => p.fire(), { id: this.id('fire'), class: 'primary' }),
+        this.button('fish', () => p.jumpFish(), { id: this.id('fish') })]);
+      const presets = this.e('div', { class: 'buttons' }, p.presets().map((preset, i) =>
+        this.button(PRESET_LABELS[preset.name] || preset.name, () => { p.set(preset.values); this.refreshAll(); },
+          { id: this.id('preset-' + i) })));
+      const groups = this.mode === 'compact'
+        ? [this.group('cannon', [make('elevation'), make('azimuth'), make('force'), actions]),
+          this.group('water', [make('af'), make('dp'), presets]), this.shareGroup()]
+        : [this.group('cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'), make('material'), actions]),
+          this.group('water', [make('af'), make('afMode'), make('afForm'), make('dp'), presets]),
+          this.group('simulation', [make('kernel'), make('boundary'), make('grid'), make('backend'),
+            this.e('div', { class: 'buttons' }, [this.pauseButton, this.button('step', () => p.step(1), { id: this.id('step') }),
+              this.button('reset', () => p.reset(), { id: this.id('reset') })]),
+            this.checkbox('spheres', false, (on) => p.view({ spheres: on })),
+            this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))]),
+          this.group('section', [this.section]),
+          this.shareGroup(),
+          this.group('more', [...this.specs.keys()].filter((k) => !shown.includes(k)).map(make), true)];
+      const nodes = [this.e('h1', { text: t.title }), this.e('p', { class: 'lede', text: t.lede }), ...groups];
+      this.panel.append(...nodes);
+      this.added.push(...nodes);
+    }
+
+    // Link, embed code, PNG, clip, fullscreen.
+    shareGroup() {
+      const p = this.playground, t = this.t, doc = this.doc;
+      const status = this.e('div', { class: 'share-status', id: this.id('share-status'), 'aria-live': 'polite' });
+      const say = (text) => { status.textContent = text; };
+      const link = this.e('input', { type: 'text', readonly: '', class: 'share-text', id: this.id('share-text'),
+        'aria-label': t.copyLink });
+      const offer = async (text) => {
+        link.value = text;
+        link.select();
+        say((await copyText(text)) ? t.copied : '');
+      };
+      let recording = null, timer = null;
+      const recordButton = this.button('record', () => {
+        if (recording) { recording.stop(); return; }
+        try { recording = p.record(); } catch (err) { say(err.message); return; }
+        recordButton.textContent = t.stop;
+        recordButton.setAttribute('aria-pressed', 'true');
+        timer = setInterval(() => say(t.recording + ' ' + recording.elapsed().toFixed(1) + ' s'), 200);
+        recording.done.then((blob) => {
+          clearInterval(timer);
+          recording = null;
+          recordButton.textContent = t.record;
+          recordButton.setAttribute('aria-pressed', 'false');
+          say('WebM ' + (blob.size / 1024).toFixed(0) + ' kB');
+          download(doc, blob, 'sumyeon.webm');
+        });
+      }, { id: this.id('record'), 'aria-pressed': 'false' });
+      this.stopRecording = () => { if (recording) recording.stop(); clearInterval(timer); };
+      const buttons = [
+        this.button('copyLink', () => offer(p.shareLink()), { id: this.id('copy-link') }),
+        this.button('copyEmbed', () => offer(p.embedSnippet(this.embedUrl)), { id: this.id('copy-embed') }),
+        this.button('savePng', () => p.savePNG().then((b) => download(doc, b, 'sumyeon.png'), (err) => say(err.message)),
+          { id: this.id('save-png') }),
+        recordButton];
+      const canvas = p.canvas;
+      if (doc.fullscreenEnabled && canvas.requestFullscreen) {
+        const target = canvas.closest('.stage, .sumyeon-embed') || canvas;
+        buttons.push(this.button('fullscreen', () => target.requestFullscreen().catch((err) => say(err.message)),
+          { id: this.id('fullscreen') }));
+      }
+      return this.group('share', [this.e('div', { class: 'buttons' }, buttons), link, status]);
+    }
+
+    syncPause() {
+      const paused = this.playground.stats().paused;
+      this.pauseButton.textContent = paused ? this.t.resume : this.t.pause;
+      this.pauseButton.setAttribute('aria-pressed', String(paused));
+    }
+
+    startReadouts(readouts) {
+      const p = this.playground;
+      const tick = () => {
+        if (this.stopped) return;
+        let s;
+        try { s = p.stats(); } catch (err) { this.stopped = true; return; }
+        if (readouts) {
+          readouts.textContent = [
+            format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
+            'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms',
+            s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
+            s.contextNote || s.reason, s.renderer].join('\n');
+        }
+        if (global.SumyeonSection && this.mode === 'full' && s.context === 'running') global.SumyeonSection.draw(this.section, p);
+        this.timer = setTimeout(tick, 200);
+      };
+      tick();
+    }
+
+    destroy() {
+      this.stopped = true;
+      clearTimeout(this.timer);
+      if (this.stopRecording) this.stopRecording();
+      this.offChange();
+      for (const node of this.added) node.remove();
+      this.added = [];
+      this.controls = [];
+    }
   }
 
-  function checkbox(id, text, checked, onchange) {
-    const input = el('input', { type: 'checkbox', id });
-    input.checked = checked;
-    input.addEventListener('change', () => onchange(input.checked));
-    return el('div', { class: 'check' }, [input, el('label', { for: id, text })]);
+  function attach(playground, panel, readouts, options) {
+    return new Panel(playground, panel, readouts, options || {});
   }
 
-  function group(title, children, collapsed) {
-    if (collapsed) return el('details', { class: 'group' }, [el('summary', { text: title }), ...children]);
-    return el('fieldset', { class: 'group' }, [el('legend', { text: title }), ...children]);
-  }
-
-  // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
-  function buildGroups(playground, make, refreshAll, names) {
-    const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
-      'kernel', 'boundary', 'grid', 'backend'];
-    const pause = button('Pause', () => {
-      if (playground.stats().paused) playground.resume(); else playground.pause();
-    }, { id: 'pause', 'aria-pressed': 'false' });
-    const section = el('canvas', { class: 'section', id: 'section', width: 300, height: 120,
-      role: 'img', 'aria-label': 'Height of the water along the line of the shot' });
-    const groups = [
-      group('Cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'), make('material'),
-        el('div', { class: 'buttons' }, [
-          button('Fire (Space)', () => playground.fire(), { id: 'fire', class: 'primary' }),
-          button('Fish jump', () => playground.jumpFish(), { id: 'fish' })])]),
-      group('Water', [make('af'), make('afMode'), make('afForm'), make('dp'), el('div', { class: 'buttons' },
-        PRESETS.map((p, i) => button(p.label, () => { playground.set(p.values); refreshAll(); }, { id: 'preset-' + i })))]),
-      group('Simulation', [make('kernel'), make('boundary'), make('grid'), make('backend'),
-        el('div', { class: 'buttons' }, [pause, button('Step', () => playground.step(1), { id: 'step' }),
-          button('Reset', () => playground.reset(), { id: 'reset' })]),
-        checkbox('spheres', 'Bounding spheres', false, (on) => playground.view({ spheres: on })),
-        checkbox('trajectory', 'Predicted trajectory', true, (on) => playground.view({ trajectory: on }))]),
-      group('Cross-section along the shot', [section]),
-      group('More parameters', names.filter((k) => !shown.includes(k)).map(make), true),
-    ];
-    return { groups, pause, section };
-  }
-
-  function attach(playground, panel, readouts) {
-    const specs = new Map(playground.specs().map((s) => [s.name, s]));
-    const controls = [];
-    const refreshAll = () => {
-      const values = playground.get();
-      for (const c of controls) c.refresh(values[c.dataset.param]);
-    };
-    const make = (name) => { const c = control(playground, specs.get(name), refreshAll); controls.push(c); return c; };
-    const { groups, pause, section } = buildGroups(playground, make, refreshAll, [...specs.keys()]);
-    panel.append(el('h1', { text: 'Sumyeon' }), el('p', { class: 'lede', text: 'Water surface by ' +
-      'height-field convolution and bounding spheres. Drag to turn, wheel or pinch to zoom, click the water to drop a sphere.' }),
-      ...groups);
-    const syncPause = () => {
-      const paused = playground.stats().paused;
-      pause.textContent = paused ? 'Resume' : 'Pause';
-      pause.setAttribute('aria-pressed', String(paused));
-    };
-    document.addEventListener('keydown', (e) => {
-      const typing = /^(INPUT|SELECT|TEXTAREA|BUTTON|SUMMARY)$/.test(e.target.tagName);
-      if (e.code === 'Space' && !typing) { e.preventDefault(); playground.fire(); }
-    });
-    playground.onChange(() => { refreshAll(); syncPause(); });
-    refreshAll();
-    startReadouts(playground, readouts, section);
-  }
-
-  function startReadouts(playground, readouts, section) {
-    let stopped = false;
-    const tick = () => {
-      if (stopped) return;
-      let s;
-      try { s = playground.stats(); } catch (e) { stopped = true; return; }
-      readouts.textContent = [
-        format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
-        'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms',
-        s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
-        s.reason, s.renderer].join('\n');
-      if (global.SumyeonSection) global.SumyeonSection.draw(section, playground);
-      setTimeout(tick, 200);
-    };
-    tick();
-  }
-
-  function showMessage(container, text, isError) {
-    const close = el('button', { type: 'button', class: 'close', 'aria-label': 'Dismiss', text: '×' });
-    const note = el('div', { class: isError ? 'message error' : 'message', role: 'alert' },
-      [el('span', { text }), close]);
+  function showMessage(container, text, isError, lang) {
+    const doc = container.ownerDocument;
+    const close = el(doc, 'button', { type: 'button', class: 'close', 'aria-label': textFor(lang).dismiss, text: '×' });
+    const note = el(doc, 'div', { class: isError ? 'message error' : 'message', role: 'alert' },
+      [el(doc, 'span', { text }), close]);
     close.addEventListener('click', () => note.remove());
     container.appendChild(note);
+    return note;
   }
 
-  global.SumyeonPanel = { attach, showMessage };
+  global.SumyeonPanel = { attach, showMessage, text: TEXT };
 })(window);

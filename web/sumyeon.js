@@ -1,28 +1,107 @@
 // Sumyeon's JavaScript API (a classic script, so the page opens from file://): one function,
 // `await Sumyeon.create(canvasOrElement, options)`, which loads the WASM core
-// (sumyeon-wasm.js, loaded before this file) and returns a Playground. The panel, embedding
-// pages and the browser tests all use this API and nothing else.
+// (sumyeon-wasm.js, loaded before this file) and returns a Playground. The panel, the embed
+// and lecture pages and the browser tests all use this API and nothing else.
+//
+// A playground is a good guest on someone else's page: it owns its canvas (passed, never
+// looked up by id), its listeners, its frame loop and its core's memory, and destroy()
+// gives all of them back. Any number of playgrounds, and of copies of these scripts, live
+// on one page; they share one registry (window.__sumyeonRegistry) that refuses a second
+// playground on a canvas and shares out the browser's WebGL contexts: a playground scrolled
+// out of view or in a hidden tab pauses and gives its context back, showing its last frame.
 (function (global) {
   'use strict';
 
-  let canvasCount = 0;
+  const VERSION = '0.2.0';
+  // NOTE: Chromium keeps at most 16 WebGL contexts a page and silently drops the oldest
+  // beyond; the registry keeps its playgrounds under this many, leaving the page some.
+  const CONTEXT_BUDGET = 12;
+  const FIRE_INTERVAL_MS = 250;  // a held Space fires at most four shells a second
+
+  const registry = global.__sumyeonRegistry || (global.__sumyeonRegistry = {
+    canvases: new WeakMap(),  // canvas -> playground (or 'starting')
+    instances: new Set(),     // live playgrounds, all copies of the scripts
+    budget: CONTEXT_BUDGET,
+  });
+
+  // A value as an error message shows it: what it is and what type.
+  function describe(v) {
+    if (typeof v === 'bigint') return v + 'n (a bigint)';
+    if (Array.isArray(v)) return '[' + v.map(String).join(', ') + '] (an array)';
+    if (v === null) return 'null';
+    if (typeof v === 'object') return 'an object';
+    if (typeof v === 'string') return "'" + v + "' (a string)";
+    return String(v) + ' (a ' + typeof v + ')';
+  }
+  function messageOf(e) { return String((e && e.message) || e); }
+
+  // Reads every own key of `obj` once, in JavaScript, so that a getter or a toString that
+  // throws does so here and never inside the core (where it would leak the WASM stack).
+  function readObject(obj, what) {
+    if (obj === null || typeof obj !== 'object' || Array.isArray(obj)) {
+      throw new TypeError(what + ': expected an object, got ' + describe(obj));
+    }
+    const out = {};
+    for (const key of Object.keys(obj)) {
+      let v;
+      try { v = obj[key]; } catch (e) { throw new RangeError(key + ': reading the value threw: ' + messageOf(e)); }
+      out[key] = v;
+    }
+    return out;
+  }
+
+  // Parameters take numbers or strings (a choice's label, or a number as text).
+  function plainParams(obj, specs, what) {
+    const values = readObject(obj, what);
+    for (const [key, v] of Object.entries(values)) {
+      if (typeof v === 'number' || typeof v === 'string') continue;
+      const spec = specs.find((s) => s.name === key);
+      const range = spec ? '; valid: ' + spec.range + (spec.unit && !spec.choices ? ' ' + spec.unit : '') : '';
+      throw new RangeError(key + ': ' + describe(v) + ' is not a number or a string' + range);
+    }
+    return values;
+  }
+
+  // Action options take numbers only.
+  function plainNumbers(obj, what) {
+    if (obj === undefined || obj === null) return null;
+    const values = readObject(obj, what);
+    for (const [key, v] of Object.entries(values)) {
+      if (typeof v !== 'number') throw new RangeError(key + ': ' + describe(v) + ' is not a number');
+    }
+    return values;
+  }
+
+  const VIEW_KEYS = ['spheres', 'trajectory'];
+  function plainView(view) {
+    if (view === undefined) return {};
+    const values = readObject(view, 'view');
+    for (const key of Object.keys(values)) {
+      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + key + "' is not spheres or trajectory");
+      values[key] = Boolean(values[key]);
+    }
+    return values;
+  }
 
   // A canvas to draw into: the one given, or a new one filling the element given.
   function resolveCanvas(target) {
-    const element = typeof target === 'string' ? document.querySelector(target) : target;
-    if (!(element instanceof Element)) {
-      throw new TypeError('Sumyeon.create: expected a canvas, an element or a selector');
+    let element = target;
+    if (typeof target === 'string') {
+      if (typeof document === 'undefined') throw new TypeError('Sumyeon.create: no document to find ' + target + ' in');
+      element = document.querySelector(target);
     }
-    if (element instanceof HTMLCanvasElement) return { canvas: element, created: false };
-    const canvas = document.createElement('canvas');
+    if (!element || typeof element !== 'object' || element.nodeType !== 1) {
+      throw new TypeError('Sumyeon.create: expected a canvas, an element or a selector, got ' + describe(target));
+    }
+    if (element.tagName === 'CANVAS') return { canvas: element, created: false };
+    const canvas = element.ownerDocument.createElement('canvas');
     canvas.className = 'sumyeon-canvas';
-    element.appendChild(canvas);
-    return { canvas, created: true };
+    return { canvas, created: true, host: element };
   }
 
   // The GPU's name, from a throwaway context; null where the browser has no WebGL2.
-  function probeRenderer() {
-    const gl = document.createElement('canvas').getContext('webgl2');
+  function probeRenderer(doc) {
+    const gl = doc.createElement('canvas').getContext('webgl2');
     if (!gl) return null;
     let renderer = gl.getParameter(gl.RENDERER);
     // NOTE: browsers that mask RENDERER still answer through the debug extension.
@@ -45,36 +124,97 @@
   }
 
   // Words where the canvas would be, when there is nothing to draw with.
-  function showNoWebGL2(canvas) {
-    const note = document.createElement('div');
+  function showNote(canvas, text) {
+    const note = canvas.ownerDocument.createElement('div');
     note.className = 'sumyeon-message';
     note.setAttribute('role', 'alert');
-    note.textContent = 'This browser offers no WebGL2, so the 3D view of the water cannot be ' +
-      'drawn. The simulation still runs on the CPU: the readouts and the API keep working.';
-    canvas.style.display = 'none';
+    note.textContent = text;
     canvas.insertAdjacentElement('afterend', note);
     return note;
   }
 
-  // Parameter values from explicit options (strict) and from a URL query (lenient: a bad
-  // value is left out with a message naming it, the rest still apply).
-  function gatherValues(module, options) {
-    const specs = toArray(module.paramSpecs());
-    const names = new Set(specs.map((s) => s.name));
-    let values = Object.assign({}, options.params || {});
-    for (const key of Object.keys(options)) if (names.has(key)) values[key] = options[key];
-    const strict = module.checkValues(values);
+  // Parameter values: the URL query's (lenient: a bad value is left out with a message naming
+  // it), then the embedder's explicit options on top (strict: a bad one rejects create()).
+  // Decisions about the query do not depend on the order of its keys.
+  function gatherValues(module, options, specs) {
+    const names = specs.map((s) => s.name);
+    const explicit = {};
+    const given = Object.assign({}, options.params ? readObject(options.params, 'params') : {});
+    for (const key of Object.keys(options)) if (names.includes(key)) given[key] = options[key];
+    Object.assign(explicit, plainParams(given, specs, 'options'));
+    const strict = module.checkValues(explicit);
     if (strict) throw new RangeError(strict);
     const messages = [];
-    const query = new URLSearchParams(options.query || '');
-    for (const [key, text] of query) {
-      if (!names.has(key)) continue;  // other query keys belong to the page
-      const trial = Object.assign({}, values, { [key]: text });
-      const error = module.checkValues(trial);
-      if (error) messages.push('URL: ' + error + '; the default is used');
-      else values = trial;
+    const query = {};
+    for (const [key, text] of new URLSearchParams(options.query || '')) {
+      if (!names.includes(key)) continue;  // other query keys belong to the page
+      if (key in explicit) { messages.push('URL: ' + key + ' is set by the page; the URL value is not used'); continue; }
+      query[key] = text;  // a repeated key: the last one
     }
-    return { specs, values, messages };
+    // Each value against its own range alone, then the rest together; if they conflict
+    // (the sponge must fit the grid), they are dropped in the table's order until they fit.
+    for (const key of Object.keys(query)) {
+      const error = module.checkValue(key, query[key]);
+      if (error) { messages.push('URL: ' + error + '; the default is used'); delete query[key]; }
+    }
+    let error = module.checkValues(Object.assign({}, query, explicit));
+    for (const key of names) {
+      if (!error) break;
+      if (!(key in query)) continue;
+      messages.push('URL: ' + key + "='" + query[key] + "' is left out: " + error);
+      delete query[key];
+      error = module.checkValues(Object.assign({}, query, explicit));
+    }
+    return { values: Object.assign({}, query, explicit), messages };
+  }
+
+  // cam=yaw,pitch,distance (degrees, degrees, metres) from a query, as shareLink() writes it.
+  function cameraFromQuery(query, messages) {
+    const text = new URLSearchParams(query || '').get('cam');
+    if (text === null) return null;
+    const v = text.split(',').map(Number);
+    if (v.length !== 3 || !v.every(Number.isFinite)) {
+      messages.push("URL: cam '" + text + "' is not yaw,pitch,distance (three numbers); the default view is used");
+      return null;
+    }
+    return { yaw: v[0], pitch: v[1], distance: v[2] };
+  }
+
+  // One compiled WebAssembly.Module per copy of sumyeon-wasm.js, shared by all its
+  // playgrounds: a new playground then instantiates in milliseconds instead of decoding and
+  // compiling the embedded binary again (0.6-1 s each on a laptop CPU). NOTE: the embedded
+  // binary reaches WebAssembly.instantiate as bytes only; the first start catches it there.
+  const compiled = registry.compiled || (registry.compiled = new WeakMap());
+  async function instantiateCore(factory, canvas) {
+    const cached = compiled.get(factory);
+    if (cached) {
+      const module = await cached;
+      return factory({ canvas, instantiateWasm(imports, receive) {
+        WebAssembly.instantiate(module, imports).then((instance) => receive(instance, module));
+        return {};
+      } });
+    }
+    const original = WebAssembly.instantiate;
+    let resolveModule;
+    compiled.set(factory, new Promise((resolve) => { resolveModule = resolve; }));
+    WebAssembly.instantiate = function (source, imports) {
+      if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)) {
+        WebAssembly.instantiate = original;
+        return WebAssembly.compile(source).then((module) => {
+          resolveModule(module);
+          return original.call(WebAssembly, module, imports).then((instance) => ({ module, instance }));
+        });
+      }
+      return original.apply(WebAssembly, arguments);
+    };
+    try {
+      return await factory({ canvas });
+    } catch (error) {
+      compiled.delete(factory);
+      throw error;
+    } finally {
+      WebAssembly.instantiate = original;
+    }
   }
 
   function toArray(list) {
@@ -82,67 +222,101 @@
   }
 
   async function create(target, options) {
-    options = options || {};
+    options = options === undefined ? {} : readObject(options, 'Sumyeon.create options');
+    const view = plainView(options.view);  // checked before anything starts
+    if (options.camera !== undefined) plainNumbers(options.camera, 'camera');
     if (typeof global.SumyeonWasm !== 'function') {
       throw new Error('Sumyeon: sumyeon-wasm.js must be loaded before sumyeon.js');
     }
-    const { canvas, created } = resolveCanvas(target);
+    const found = resolveCanvas(target);
+    const { canvas } = found;
+    if (registry.canvases.has(canvas)) {
+      throw new Error('Sumyeon.create: this canvas already has a playground; destroy() it first');
+    }
+    registry.canvases.set(canvas, 'starting');
+    if (found.created) found.host.appendChild(canvas);
+    let module = null, core = null, note = null;
     try {
-      return await start(canvas, created, options);
+      module = await instantiateCore(global.SumyeonWasm, canvas);
+      const specs = toArray(module.paramSpecs());
+      const { values, messages } = gatherValues(module, options, specs);
+      makeRoom(null);
+      const renderer = probeRenderer(canvas.ownerDocument);
+      const gl = renderer && makeContext(canvas, renderer);
+      if (!gl) {
+        canvas.style.display = 'none';
+        note = showNote(canvas, 'This browser offers no WebGL2, so the 3D view of the water cannot be ' +
+          'drawn. The simulation still runs on the CPU: the readouts and the API keep working.');
+      }
+      core = new module.WebPlayground();
+      const error = core.start(values, gl ? renderer : '');
+      if (error) throw new Error('Sumyeon: ' + error);
+      const playground = new Playground({ module, core, canvas, created: found.created, specs, messages, note,
+        options, view, gl });
+      registry.canvases.set(canvas, playground);
+      return playground;
     } catch (error) {
-      if (created) canvas.remove();  // a failed start leaves the page as it was
+      // A failed start leaves the page as it was: no core, no canvas it made, no note.
+      if (core) { try { core.destroy(); core.delete(); } catch (e) { /* already gone */ } }
+      if (note) note.remove();
+      if (found.created) canvas.remove();
+      else canvas.style.display = '';
+      registry.canvases.delete(canvas);
       throw error;
     }
   }
 
-  async function start(canvas, created, options) {
-    if (!canvas.id) canvas.id = 'sumyeon-canvas-' + ++canvasCount;
-    const module = await global.SumyeonWasm({ canvas });
-    const { specs, values, messages } = gatherValues(module, options);
-    const renderer = probeRenderer();
-    const gl = renderer && makeContext(canvas, renderer);
-    const note = gl ? null : showNoWebGL2(canvas);
-    const core = new module.WebPlayground('#' + CSS.escape(canvas.id));
-    const error = core.start(values, gl ? renderer : '');
-    if (error) {
-      core.delete();
-      if (note) note.remove();
-      throw new Error('Sumyeon: ' + error);
-    }
-    return new Playground({ module, core, canvas, created, specs, messages, note, options });
+  // Contexts in use by live playgrounds; before a new one is made, an unseen playground gives
+  // its context back (the least recently seen first).
+  function activeCount() {
+    let n = 0;
+    for (const p of registry.instances) if (p._holdsContext()) n++;
+    return n;
   }
-
-  // Pointer input (mouse, touch, pen) on the canvas goes to the core's orbit camera.
-  function attachPointer(canvas, core) {
-    const where = (e) => {
-      const r = canvas.getBoundingClientRect();
-      return [(e.clientX - r.left) / Math.max(r.width, 1), (e.clientY - r.top) / Math.max(r.height, 1)];
-    };
-    const handlers = {
-      pointerdown: (e) => { canvas.setPointerCapture(e.pointerId); core.pointerDown(e.pointerId, ...where(e)); },
-      pointermove: (e) => core.pointerMove(e.pointerId, ...where(e)),
-      pointerup: (e) => core.pointerUp(e.pointerId, ...where(e)),
-      pointercancel: (e) => core.pointerUp(e.pointerId, -1, -1),
-      wheel: (e) => { e.preventDefault(); core.wheel(e.deltaY * (e.deltaMode === 1 ? 30 : 1)); },
-    };
-    for (const [type, fn] of Object.entries(handlers)) {
-      canvas.addEventListener(type, fn, type === 'wheel' ? { passive: false } : undefined);
+  function makeRoom(except) {
+    while (activeCount() >= registry.budget) {
+      let victim = null;
+      for (const p of registry.instances) {
+        if (p === except || !p._holdsContext() || p._visible) continue;
+        if (!victim || p._seenAt < victim._seenAt) victim = p;
+      }
+      if (!victim) return false;
+      victim._suspend('unseen');
     }
-    canvas.style.touchAction = 'none';
-    return () => { for (const [type, fn] of Object.entries(handlers)) canvas.removeEventListener(type, fn); };
+    return true;
+  }
+  function offerRoom() {
+    for (const p of registry.instances) if (p._wantsContext()) p._resume();
   }
 
   class Playground {
     constructor(parts) {
       this._core = parts.core;
       this._parts = parts;
+      this._canvas = parts.canvas;
       this._listeners = new Set();
-      this._detach = attachPointer(parts.canvas, parts.core);
+      this._domListeners = [];
+      this._visible = true;
+      this._seenAt = performance.now();
+      this._state = parts.gl ? 'running' : 'no-webgl';  // running | suspended | waiting | lost | no-webgl
+      this._contextNote = '';
+      this._still = null;
+      this._lastFire = -Infinity;
+      this._lastTime = 0;
+      this._frameHooks = new Set();
       /** Messages about options that were left out (bad URL values), for the page to show. */
       this.messages = parts.messages;
       this.canvas = parts.canvas;
-      this.view(Object.assign({ spheres: false, trajectory: true }, parts.options.view || {}));
+      this._loseExt = parts.gl ? parts.gl.getExtension('WEBGL_lose_context') : null;
+      this._attachInput();
+      this._attachVisibility();
+      registry.instances.add(this);
+      this.view(Object.assign({ spheres: false, trajectory: true }, parts.view));
+      const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
+      if (cam) this.setCamera(cam);
       if (parts.options.paused) this.pause();
+      this._loop = this._loop.bind(this);
+      this._raf = requestAnimationFrame(this._loop);
     }
 
     /** The parameter table: [{name, unit, min, max, default, integer, choices, help, range}]. */
@@ -152,20 +326,29 @@
     /** Sets some parameters, all or none: a bad one throws a RangeError naming it and its range. */
     set(params) {
       if (params === null || typeof params !== 'object') throw new TypeError('set: expected an object of parameters');
-      this._check(this._live().set(params));
+      const values = plainParams(params, this._parts.specs, 'set');
+      this._check(this._live().set(values));
       this._changed();
     }
     /** Fires a shell with the current launch parameters, or with those given ({elevation, ...}). */
-    fire(shot) { this._check(this._live().fire(shot === undefined ? null : shot)); }
+    fire(shot) { const v = plainNumbers(shot, 'fire'); this._check(this._live().fire(v)); }
     /** The fish leaps ({x, z, heading, speed, angle}, all optional). */
-    jumpFish(opts) { this._check(this._live().jumpFish(opts === undefined ? null : opts)); }
+    jumpFish(opts) { const v = plainNumbers(opts, 'jumpFish'); this._check(this._live().jumpFish(v)); }
     /** Drops a sphere at ({x, z, radius, height, density}; x and z in metres on the water). */
-    drop(opts) { this._check(this._live().drop(opts === undefined ? null : opts)); }
+    drop(opts) { const v = plainNumbers(opts, 'drop'); this._check(this._live().drop(v)); }
+    /** A smooth cosine dent started from rest ({x, z, depth, radius} in metres; all optional). */
+    dent(opts) { const v = plainNumbers(opts, 'dent'); this._check(this._live().dent(v)); }
+    /** The live bodies: [{id, kind, x, y, z, vx, vy, vz, touching, contacts, spheres, accelFactor}]. */
+    bodies() { return toArray(this._live().bodies()).map((b) => Object.assign({}, b)); }
+    /** The wave energy that equations (1)-(2) conserve at Dp = 1 (README, Energy), now. */
+    energy() { return this._live().energy(); }
+    /** The paper's presets from the core: [{name: 'cannon' | 'fish', values: {af, dp, afMode}}]. */
+    presets() { return toArray(this._parts.module.presets()).map((p) => ({ name: p.name, values: Object.assign({}, p.values) })); }
     /** Runs n fixed steps now, paused or not. */
     step(n) {
       if (n === undefined) n = 1;
       if (!Number.isInteger(n) || n < 0 || n > 100000) {
-        throw new RangeError("step: '" + n + "' is out of range: an integer in [0, 100000]");
+        throw new RangeError("step: '" + String(n) + "' is out of range: an integer in [0, 100000]");
       }
       this._live().step(n);
     }
@@ -174,22 +357,49 @@
     reset() { this._live().reset(); this._changed(); }
     /** A copy of h[t]: grid x grid floats, row-major (row = z, column = x), metres from rest. */
     heights() { return new Float32Array(this._live().heights()); }
-    /** {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps, paused}. */
-    stats() { return this._live().stats(); }
+    /**
+     * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
+     * paused, context, contextNote}: context is running | suspended | waiting | lost | no-webgl.
+     */
+    stats() {
+      const s = this._live().stats();
+      s.context = this._state;
+      s.contextNote = this._contextNote;
+      return s;
+    }
     /** The predicted shot: {start: [x, y, z], landing: {x, z} or null}. */
     shotLine() { return this._live().shotLine(); }
+    /** The orbit camera: {yaw, pitch, distance} in degrees, degrees and metres. */
+    camera() {
+      const c = this._live().camera();
+      const deg = 180 / Math.PI;
+      return { yaw: c.yaw * deg, pitch: c.pitch * deg, distance: c.distance };
+    }
+    /** Places the camera ({yaw, pitch, distance}, any of them; clamped to their ranges). */
+    setCamera(c) {
+      const v = plainNumbers(c, 'setCamera') || {};
+      for (const key of Object.keys(v)) {
+        if (!['yaw', 'pitch', 'distance'].includes(key)) throw new RangeError("setCamera: '" + key + "' is not yaw, pitch or distance");
+        if (!Number.isFinite(v[key])) throw new RangeError('setCamera: ' + key + " '" + v[key] + "' is not a finite number");
+      }
+      const now = this.camera(), rad = Math.PI / 180;
+      this._live().setCamera((v.yaw ?? now.yaw) * rad, (v.pitch ?? now.pitch) * rad, v.distance ?? now.distance);
+      this._changed();
+    }
     /** What is drawn besides the scene: {spheres: bool, trajectory: bool}. */
     view(options) {
-      for (const key of Object.keys(options || {})) {
-        if (key !== 'spheres' && key !== 'trajectory') throw new RangeError("view: '" + key + "' is not spheres or trajectory");
-        this._live().setDrawOption(key, Boolean(options[key]));
-        this._view = Object.assign({}, this._view, { [key]: Boolean(options[key]) });
+      const values = plainView(options);
+      for (const key of Object.keys(values)) {
+        this._live().setDrawOption(key, values[key]);
+        this._view = Object.assign({}, this._view, { [key]: values[key] });
       }
       this._changed();
       return Object.assign({}, this._view);
     }
     /** Calls fn() after every change made through this API (the panel refreshes with it). */
     onChange(fn) { this._listeners.add(fn); return () => this._listeners.delete(fn); }
+    /** Calls fn(playground) after every drawn frame (recorders and plots); returns an off(). */
+    onFrame(fn) { this._frameHooks.add(fn); return () => this._frameHooks.delete(fn); }
     /** Waits for the GPU after simulating and after drawing, so stats() splits time truly. */
     syncTiming(on) { this._live().setSyncTiming(Boolean(on)); }
     /**
@@ -200,7 +410,7 @@
     benchmark(iterations) {
       if (iterations === undefined) iterations = 50;
       if (!Number.isInteger(iterations) || iterations < 1 || iterations > 10000) {
-        throw new RangeError("benchmark: '" + iterations + "' is out of range: an integer in [1, 10000]");
+        throw new RangeError("benchmark: '" + String(iterations) + "' is out of range: an integer in [1, 10000]");
       }
       const core = this._live();
       const copyMs = core.benchmarkPass(true, iterations);
@@ -209,16 +419,232 @@
       if (copyMs < 0 || convolveMs < 0) throw new Error('benchmark: the GPU backend is not in use (' + this.stats().reason + ')');
       return { convolveMs, copyMs, ratio: convolveMs / copyMs };
     }
-    /** Stops the loop and frees the core, its GL objects and the canvas it made. */
+    /**
+     * A link that restores this setup: `base` (default: this page's address without its
+     * query) with every parameter that differs from its default and the camera (`cam=yaw,
+     * pitch,distance`) as query values.
+     */
+    shareLink(base) {
+      const url = new URL(base || (typeof location !== 'undefined' ? location.href : 'embed.html'), typeof location !== 'undefined' ? location.href : undefined);
+      const query = new URLSearchParams(url.search);
+      const values = this.get();
+      for (const spec of this._parts.specs) {
+        query.delete(spec.name);
+        if (String(values[spec.name]) !== String(spec.default)) query.set(spec.name, String(values[spec.name]));
+      }
+      const c = this.camera();
+      query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
+      url.search = query.toString();
+      return url.href;
+    }
+    /** An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup. */
+    embedSnippet(embedUrl, title) {
+      const base = embedUrl || new URL('embed.html', typeof location !== 'undefined' ? location.href : 'file:///').href;
+      const src = this.shareLink(base);
+      const esc = (t) => String(t).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+      return '<iframe src="' + esc(src) + '" title="' + esc(title || 'Sumyeon water surface playground') +
+        '" width="800" height="500" loading="lazy" allow="fullscreen" style="border:0"></iframe>';
+    }
+    /** The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. */
+    savePNG() {
+      this._live();
+      return new Promise((resolve, reject) => {
+        const off = this.onFrame(() => {
+          off();
+          this._canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
+        });
+        if (this._state !== 'running') { off(); reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); }
+      });
+    }
+    /**
+     * Records the view as WebM through MediaRecorder: returns {stop(), elapsed(), done} where
+     * done is a Promise of the Blob; `seconds` (optional) stops it by itself.
+     */
+    record(options) {
+      this._live();
+      const o = plainNumbers(options, 'record') || {};
+      if (typeof MediaRecorder !== 'function' || !this._canvas.captureStream) throw new Error('record: this browser cannot record a canvas');
+      if (o.seconds !== undefined && !(o.seconds > 0 && o.seconds <= 600)) throw new RangeError("record: seconds '" + o.seconds + "' is out of range (0, 600]");
+      const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
+      if (!type) throw new Error('record: this browser records no WebM');
+      const stream = this._canvas.captureStream(30);
+      const recorder = new MediaRecorder(stream, { mimeType: type });
+      const chunks = [];
+      const started = performance.now();
+      recorder.ondataavailable = (e) => { if (e.data && e.data.size) chunks.push(e.data); };
+      const done = new Promise((resolve) => {
+        recorder.onstop = () => { for (const t of stream.getTracks()) t.stop(); resolve(new Blob(chunks, { type: 'video/webm' })); };
+      });
+      recorder.start(250);
+      let timer = null;
+      const stop = () => { if (timer) clearTimeout(timer); if (recorder.state !== 'inactive') recorder.stop(); return done; };
+      if (o.seconds) timer = setTimeout(stop, o.seconds * 1000);
+      this._recorders = (this._recorders || new Set()).add(stop);
+      return { stop, done, elapsed: () => (performance.now() - started) / 1000, get recording() { return recorder.state === 'recording'; } };
+    }
+    /** Stops the loop, removes every listener, frees the core, its GL objects and its canvas. */
     destroy() {
       if (!this._core) return;
-      this._detach();
-      this._core.destroy();
-      this._core.delete();
+      cancelAnimationFrame(this._raf);
+      for (const [target, type, fn, opts] of this._domListeners) target.removeEventListener(type, fn, opts);
+      this._domListeners = [];
+      if (this._observer) this._observer.disconnect();
+      for (const stop of this._recorders || []) stop();
+      const core = this._core;
       this._core = null;
+      core.destroy();
+      core.delete();
+      if (this._still) this._still.remove();
       if (this._parts.note) this._parts.note.remove();
-      if (this._parts.created) this._parts.canvas.remove();
+      if (this._parts.created) this._canvas.remove();
+      else this._canvas.style.display = '';
       this._listeners.clear();
+      this._frameHooks.clear();
+      registry.instances.delete(this);
+      registry.canvases.delete(this._canvas);
+      offerRoom();
+    }
+
+    // ---- the frame loop, owned here and cancelled by destroy() ----
+    _loop(timeMs) {
+      if (!this._core) return;
+      this._raf = requestAnimationFrame(this._loop);
+      const seconds = this._lastTime > 0 ? (timeMs - this._lastTime) / 1000 : 0;
+      this._lastTime = timeMs;
+      if (this._state === 'suspended' || this._state === 'waiting') return;
+      const [w, h] = this._fitCanvas();
+      this._core.frame(Math.min(seconds, 0.25), w, h);
+      if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
+      for (const fn of this._frameHooks) { try { fn(this); } catch (e) { this._frameHooks.delete(fn); } }
+    }
+    // The drawing buffer follows the canvas's CSS size times devicePixelRatio.
+    _fitCanvas() {
+      const c = this._canvas;
+      const dpr = global.devicePixelRatio || 1;
+      const w = Math.max(1, Math.round((c.clientWidth || 300) * dpr));
+      const h = Math.max(1, Math.round((c.clientHeight || 150) * dpr));
+      if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+      return [w, h];
+    }
+
+    // ---- input: pointer on the canvas; keys only while the canvas has focus ----
+    _on(target, type, fn, opts) {
+      target.addEventListener(type, fn, opts);
+      this._domListeners.push([target, type, fn, opts]);
+    }
+    _attachInput() {
+      const canvas = this._canvas, core = () => this._core;
+      const where = (e) => {
+        const r = canvas.getBoundingClientRect();
+        return [(e.clientX - r.left) / Math.max(r.width, 1), (e.clientY - r.top) / Math.max(r.height, 1)];
+      };
+      this._on(canvas, 'pointerdown', (e) => { canvas.setPointerCapture(e.pointerId); core().pointerDown(e.pointerId, ...where(e)); });
+      this._on(canvas, 'pointermove', (e) => core().pointerMove(e.pointerId, ...where(e)));
+      this._on(canvas, 'pointerup', (e) => core().pointerUp(e.pointerId, ...where(e)));
+      this._on(canvas, 'pointercancel', (e) => core().pointerUp(e.pointerId, -1, -1));
+      this._on(canvas, 'wheel', (e) => { e.preventDefault(); core().wheel(e.deltaY * (e.deltaMode === 1 ? 30 : 1)); }, { passive: false });
+      canvas.style.touchAction = 'none';
+      // NOTE: the canvas takes keyboard focus (with a visible ring, style.css) so its keys act
+      // only for it: Space in a page's editor, input or scrolling is never taken.
+      if (!canvas.hasAttribute('tabindex')) canvas.setAttribute('tabindex', '0');
+      this._on(canvas, 'keydown', (e) => this._key(e));
+      this._on(canvas, 'webglcontextlost', (e) => {
+        e.preventDefault();  // or the browser never restores it
+        core().contextLost();
+        if (this._state === 'running') { this._state = 'lost'; this._contextNote = 'the WebGL context was lost; waiting for it'; }
+      });
+      this._on(canvas, 'webglcontextrestored', () => {
+        const error = core().contextRestored();
+        this._contextNote = error ? 'the view could not be rebuilt: ' + error : '';
+        if (this._state !== 'suspended') this._state = error ? 'lost' : 'running';
+      });
+    }
+    /** Handles a key meant for this playground: Space fires, F makes the fish jump, P pauses. */
+    _key(e) {
+      if (e.altKey || e.ctrlKey || e.metaKey) return;
+      if (e.code === 'Space') {
+        e.preventDefault();
+        const now = performance.now();
+        if (now - this._lastFire < FIRE_INTERVAL_MS) return;
+        this._lastFire = now;
+        this.fire();
+      } else if (e.code === 'KeyF' && !e.repeat) {
+        this.jumpFish();
+      } else if (e.code === 'KeyP' && !e.repeat) {
+        if (this.stats().paused) this.resume(); else this.pause();
+      }
+    }
+
+    // ---- many playgrounds: pause and give the context back when unseen ----
+    _attachVisibility() {
+      const doc = this._canvas.ownerDocument;
+      if (typeof IntersectionObserver === 'function') {
+        this._observer = new IntersectionObserver((entries) => {
+          for (const entry of entries) {
+            if (entry.target === this._canvas || entry.target === this._still) this._setVisible(entry.isIntersecting);
+          }
+        });
+        this._observer.observe(this._canvas);
+      }
+      this._on(doc, 'visibilitychange', () => this._setVisible(this._visible));
+    }
+    _setVisible(visible) {
+      if (!this._core) return;
+      this._visible = visible;
+      const seen = visible && this._canvas.ownerDocument.visibilityState !== 'hidden';
+      if (seen) { this._seenAt = performance.now(); this._resume(); }
+      else if (this._state === 'running') this._suspend(this._canvas.ownerDocument.visibilityState === 'hidden' ? 'hidden tab' : 'out of view');
+    }
+    _holdsContext() { return this._state === 'running' || this._state === 'lost' || this._pendingSuspend; }
+    _wantsContext() {
+      if (!this._core) return false;
+      const seen = this._visible && this._canvas.ownerDocument.visibilityState !== 'hidden';
+      return this._state === 'waiting' || (this._state === 'suspended' && seen);
+    }
+    _suspend(why) {
+      if (this._state !== 'running' || !this._loseExt) return;
+      // The next frame is drawn, copied as a still, then the context is given back.
+      this._pendingSuspend = why;
+      if (why === 'unseen') this._doSuspend(why);
+    }
+    _doSuspend(why) {
+      if (!this._core || this._state !== 'running') return;
+      const c = this._canvas, doc = c.ownerDocument;
+      const still = doc.createElement('canvas');
+      still.className = 'sumyeon-still ' + (c.className || '');
+      still.width = c.width;
+      still.height = c.height;
+      still.style.width = c.clientWidth + 'px';
+      still.style.height = c.clientHeight + 'px';
+      still.setAttribute('aria-label', 'The water, paused (' + why + ')');
+      try { still.getContext('2d').drawImage(c, 0, 0); } catch (e) { /* a blank still */ }
+      this._core.snapshotNow();
+      c.insertAdjacentElement('beforebegin', still);
+      c.style.display = 'none';
+      this._still = still;
+      if (this._observer) this._observer.observe(still);
+      this._state = 'suspended';
+      this._contextNote = 'paused and its WebGL context given back (' + why + ')';
+      this._loseExt.loseContext();
+      offerRoom();
+    }
+    _resume() {
+      if (!this._core || !(this._state === 'suspended' || this._state === 'waiting')) return;
+      if (!makeRoom(this)) {
+        this._state = 'waiting';
+        this._contextNote = 'waiting for a WebGL context: ' + activeCount() + ' playgrounds on this page hold one';
+        return;
+      }
+      this._state = 'running';
+      this._contextNote = '';
+      this._pendingSuspend = null;
+      if (this._still) {
+        if (this._observer) this._observer.unobserve(this._still);
+        this._still.remove();
+        this._still = null;
+      }
+      this._canvas.style.display = '';
+      this._loseExt.restoreContext();  // webglcontextrestored rebuilds the view
     }
 
     _live() {
@@ -229,5 +655,5 @@
     _changed() { for (const fn of this._listeners) fn(this); }
   }
 
-  global.Sumyeon = { create, version: '0.1.0' };
+  global.Sumyeon = { create, version: VERSION, registry };
 })(typeof window !== 'undefined' ? window : globalThis);

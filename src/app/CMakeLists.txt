@@ -11,9 +11,13 @@ if(EMSCRIPTEN)
   # function SumyeonWasm() for classic scripts; web/CMakeLists.txt puts the page beside it.
   add_executable(sumyeon-wasm web_main.cpp web_values.cpp)
   target_link_libraries(sumyeon-wasm PRIVATE sumyeon_app)
+  # NOTE: -sDYNAMIC_EXECUTION=0: embind builds no code with new Function or eval, so the page
+  # runs under script-src 'self' 'wasm-unsafe-eval' (web/README.md, Strict CSP).
   target_link_options(sumyeon-wasm PRIVATE -O3 -msimd128 --bind -sSINGLE_FILE=1 -sMODULARIZE=1
     -sEXPORT_NAME=SumyeonWasm -sENVIRONMENT=web -sALLOW_MEMORY_GROWTH=1
-    -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sFILESYSTEM=0)
+    -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sFILESYSTEM=0 -sDYNAMIC_EXECUTION=0
+    --post-js ${CMAKE_CURRENT_SOURCE_DIR}/web_post.js)
+  set_property(TARGET sumyeon-wasm APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web_post.js)
 else()
   # build/native/sumyeon-app: the desktop window (GLFW over EGL, GL ES 3.0; src/gpu found glfw).
   add_executable(sumyeon-app native_main.cpp)

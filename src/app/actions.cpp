@@ -64,6 +64,25 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
   return "";
 }
 
+std::string dentWith(const Params& params, const Overrides& overrides, DentSpec& out) {
+  float half = 0.5f * params.size();
+  out = DentSpec{};
+  for (const auto& [key, v] : overrides) {
+    std::string e;
+    if (key == "x" || key == "z") e = inRange(key, v, -half, half, "m");
+    else if (key == "depth") e = inRange(key, v, -2.0, 2.0, "m");
+    else if (key == "radius") e = inRange(key, v, 0.02, 5.0, "m");
+    else return unknown(key, "x, z, depth, radius");
+    if (!e.empty()) return e;
+    float f = static_cast<float>(v);
+    if (key == "x") out.x = f;
+    if (key == "z") out.z = f;
+    if (key == "depth") out.depth = f;
+    if (key == "radius") out.radius = f;
+  }
+  return "";
+}
+
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out) {
   float half = 0.5f * params.size();
   out = {0.0f, 0.0f, kDropDefaultRadius, kDropDefaultHeight,

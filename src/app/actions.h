@@ -20,6 +20,13 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 // Keys: x, z (metres, on the water), radius (m), height (m above rest), density.
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out);
 
+// A smooth cosine dent started from rest (the CLI's --drop): keys x, z (m, on the water),
+// depth (m, [-2, 2]; negative raises a bump), radius (m, [0.02, 5]).
+struct DentSpec {
+  float x = 0.0f, z = 0.0f, depth = 0.2f, radius = 0.5f;
+};
+std::string dentWith(const Params& params, const Overrides& overrides, DentSpec& out);
+
 // Where the fish leaps unless told: off-centre, heading west, across the default view.
 constexpr float kFishDefaultX = 0.10f;  // fraction of the side
 constexpr float kFishDefaultZ = -0.12f;

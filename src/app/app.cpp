@@ -137,6 +137,18 @@ void App::heights(std::vector<float>& out) {
   else scene_->heights(out);
 }
 
+void App::dent(float x, float z, float depth, float radius) {
+  if (lost_ && gpu_) return;
+  scene_->addDent(x, z, depth, radius);
+  if (gpu_) takeSnapshot();
+}
+
+double App::energy() {
+  FieldState s = (lost_ && gpu_) ? snapshot_ : scene_->water().readState();
+  if (s.n < 2) return 0.0;
+  return waveEnergy(s.current, s.previous, s.n, params().kernel());
+}
+
 void App::reset() {
   scene_->reset();
   renderer_.splash().clear();
@@ -160,6 +172,10 @@ AppStats App::stats() const {
   s.grid = params().grid();
   s.steps = scene_->steps();
   s.bodies = static_cast<int>(scene_->bodies().size());
+  s.impacts = scene_->impacts();
+  s.impactX = scene_->lastImpact().x;
+  s.impactZ = scene_->lastImpact().z;
+  s.impactStep = scene_->lastImpact().step;
   s.paused = paused_;
   return s;
 }

@@ -20,7 +20,9 @@ class GpuWater;
 
 struct AppStats {
   std::string backend, reason, renderer;
-  int grid = 0, steps = 0, bodies = 0;
+  int grid = 0, steps = 0, bodies = 0, impacts = 0;
+  float impactX = 0, impactZ = 0;
+  int impactStep = 0;
   double stepMs = 0, simMs = 0, drawMs = 0, frameMs = 0, fps = 0;  // moving averages
   bool paused = false;
 };
@@ -42,14 +44,24 @@ class App {
   void fire(const ShotSpec& shot) { scene_->fire(shot); }
   void jumpFish(const FishSpec& fish) { scene_->jumpFish(fish); }
   void drop(const SphereDropSpec& drop) { scene_->dropSphere(drop); }
+  void dent(float x, float z, float depth, float radius);
+  // The wave energy that (1)-(2) conserve at Dp = 1 (README, Energy), of the current state.
+  double energy();
   void step(int n);
   void setPaused(bool paused) { paused_ = paused; }
   void reset();
   // h[t]; while a lost context holds the GPU water, its last snapshot.
   void heights(std::vector<float>& out);
   AppStats stats() const;
+  const std::vector<Body>& bodies() const { return scene_->bodies(); }
   Trajectory predictedShot() const;
   DrawOptions& drawOptions() { return draw_; }
+  const OrbitCamera& camera() const { return camera_; }
+  void setCamera(double yaw, double pitch, double distance) {
+    camera_.place(static_cast<float>(yaw), static_cast<float>(pitch), static_cast<float>(distance));
+  }
+  // Reads the GPU water's state now (a suspended playground gives its context back after).
+  void snapshotNow() { takeSnapshot(); }
   // NOTE: for benchmarks: waits for the GPU (a one-pixel readback) after simulating and
   // after drawing, so the timings split the frame truthfully; it stalls the pipeline.
   void setSyncTiming(bool on) { syncTiming_ = on; }

@@ -1,6 +1,7 @@
-// The web glue: the canvas's WebGL2 context, the requestAnimationFrame loop, context loss,
-// and the embind class that web/sumyeon.js wraps as the public JavaScript API. Mirrors
-// native_main.cpp: both only create a context and call App::frame().
+// The web glue: the canvas's WebGL2 context and the embind class that web/sumyeon.js wraps
+// as the public JavaScript API. Mirrors native_main.cpp: both create a context and call
+// App::frame(). Built with -sDYNAMIC_EXECUTION=0: embind makes no code with new Function,
+// so the page runs under a strict Content-Security-Policy.
 #include <emscripten/bind.h>
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
@@ -27,25 +28,35 @@ void enableExtensions(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx) {
 
 }  // namespace
 
+// One playground's core. It owns no DOM listener and no frame loop: web/sumyeon.js owns
+// those (and removes them on destroy), calls frame() from its own requestAnimationFrame, and
+// forwards the canvas's webglcontextlost / restored events. The canvas is this module
+// instance's Module.canvas, reached through the selector "!canvas" (post_js.js), never
+// looked up in the document by id: two playgrounds, two copies of the scripts or a canvas
+// in shadow DOM each draw into their own canvas.
 class WebPlayground {
  public:
-  explicit WebPlayground(std::string selector) : selector_(std::move(selector)) {}
+  WebPlayground() = default;
   ~WebPlayground() { destroy(); }
 
-  // Creates the context and the App from `options` (parameter values, checked by set() in
-  // JS first). Returns "" or why it could not start; no WebGL2 is not an error (headless).
+  // Creates the context and the App from `options` (plain numbers and strings: sumyeon.js
+  // converts and checks them first). Returns "" or why it could not start; no WebGL2 is not
+  // an error (the water runs on the CPU, unseen).
   std::string start(val options, std::string renderer) {
     Params params;
     if (std::string e = applyValues(params, options); !e.empty()) return e;
-    EmscriptenWebGLContextAttributes attrs;
-    emscripten_webgl_init_context_attributes(&attrs);
-    attrs.majorVersion = 2;
-    attrs.alpha = false;
-    attrs.antialias = true;
-    attrs.premultipliedAlpha = false;
-    ctx_ = emscripten_webgl_create_context(selector_.c_str(), &attrs);
     GlCaps caps;
-    caps.webgl2 = ctx_ > 0;
+    caps.webgl2 = false;
+    if (!renderer.empty()) {
+      EmscriptenWebGLContextAttributes attrs;
+      emscripten_webgl_init_context_attributes(&attrs);
+      attrs.majorVersion = 2;
+      attrs.alpha = false;
+      attrs.antialias = true;
+      attrs.premultipliedAlpha = false;
+      ctx_ = emscripten_webgl_create_context(kCanvas, &attrs);
+      caps.webgl2 = ctx_ > 0;
+    }
     if (caps.webgl2) {
       emscripten_webgl_make_context_current(ctx_);
       enableExtensions(ctx_);
@@ -53,20 +64,28 @@ class WebPlayground {
       caps.floatTargets = support.float32;
       caps.halfFloatTargets = support.float16;
       caps.renderer = renderer.empty() ? support.renderer : renderer;
-      emscripten_set_webglcontextlost_callback(selector_.c_str(), this, true, onLost);
-      emscripten_set_webglcontextrestored_callback(selector_.c_str(), this, true, onRestored);
     }
     app_ = std::make_unique<App>(params, caps);
-    if (!app_->error().empty()) return app_->error();
-    running_ = true;
-    emscripten_request_animation_frame_loop(onFrame, this);
+    if (!app_->error().empty()) {
+      std::string e = app_->error();
+      destroy();
+      return e;
+    }
     return "";
+  }
+
+  // One displayed frame: `seconds` since the last, drawn at width x height pixels.
+  void frame(double seconds, int width, int height) {
+    if (!app_) return;
+    if (ctx_ > 0) emscripten_webgl_make_context_current(ctx_);
+    app_->frame(seconds, width, height);
   }
 
   val get() const { return valuesOf(app_->params()); }
   std::string set(val values) {
     Params next = app_->params();
     if (std::string e = applyValues(next, values); !e.empty()) return e;
+    current();
     app_->setParams(next);
     return "";
   }
@@ -94,83 +113,69 @@ class WebPlayground {
     if (e.empty()) app_->drop(spec);
     return e;
   }
-  void step(int n) { app_->step(n); }
+  std::string dent(val opts) {
+    Overrides given;
+    std::string e = overridesOf(opts, given);
+    DentSpec spec;
+    if (e.empty()) e = dentWith(app_->params(), given, spec);
+    if (!e.empty()) return e;
+    current();
+    app_->dent(spec.x, spec.z, spec.depth, spec.radius);
+    return "";
+  }
+  double energy() { current(); return app_->energy(); }
+  val bodies() const { return bodiesOf(app_->bodies()); }
+  void step(int n) { current(); app_->step(n); }
   void pause(bool paused) { app_->setPaused(paused); }
-  void reset() { app_->reset(); }
+  void reset() { current(); app_->reset(); }
   val heights() {
+    current();
     app_->heights(heights_);
     return val(emscripten::typed_memory_view(heights_.size(), heights_.data()));
   }
   val stats() const { return statsOf(app_->stats()); }
   val shotLine() const { return shotLineOf(app_->predictedShot(), app_->params()); }
+  val camera() const { return cameraOf(app_->camera()); }
+  void setCamera(double yaw, double pitch, double distance) { app_->setCamera(yaw, pitch, distance); }
   void setDrawOption(std::string name, bool on) {
     if (name == "spheres") app_->drawOptions().showSpheres = on;
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
   }
   void setSyncTiming(bool on) { app_->setSyncTiming(on); }
-  double benchmarkPass(bool copy, int iterations) { return app_->benchmarkPass(copy, iterations); }
+  double benchmarkPass(bool copy, int iterations) { current(); return app_->benchmarkPass(copy, iterations); }
   void pointerDown(int id, float u, float v) { app_->pointerDown(id, u, v); }
   void pointerMove(int id, float u, float v) { app_->pointerMove(id, u, v); }
-  bool pointerUp(int id, float u, float v) { return app_->pointerUp(id, u, v); }
+  bool pointerUp(int id, float u, float v) { current(); return app_->pointerUp(id, u, v); }
   void wheel(float delta) { app_->wheel(delta); }
-  std::string restoreError() const { return restoreError_; }
+  // The GPU water's state, read now: a suspended playground gives its context back after it.
+  void snapshotNow() { current(); app_->snapshotNow(); }
+  void contextLost() { app_->contextLost(); }
+  std::string contextRestored() {
+    if (ctx_ <= 0) return "no WebGL2 context";
+    emscripten_webgl_make_context_current(ctx_);
+    enableExtensions(ctx_);
+    return app_->contextRestored();
+  }
+  bool hasContext() const { return ctx_ > 0; }
 
   void destroy() {
-    running_ = false;
     if (ctx_ > 0) {
       emscripten_webgl_make_context_current(ctx_);
-      app_.reset();
+      app_.reset();  // frees the GL objects while their context is current
       emscripten_webgl_destroy_context(ctx_);
       ctx_ = 0;
     }
     app_.reset();
+    std::vector<float>().swap(heights_);
   }
 
  private:
-  static EM_BOOL onFrame(double timeMs, void* user) {
-    auto* self = static_cast<WebPlayground*>(user);
-    if (!self->running_) return EM_FALSE;
-    double seconds = self->lastMs_ > 0.0 ? (timeMs - self->lastMs_) / 1000.0 : 0.0;
-    self->lastMs_ = timeMs;
-    int width = 1, height = 1;
-    self->fitCanvas(width, height);
-    self->app_->frame(seconds, width, height);
-    return EM_TRUE;
-  }
+  static constexpr const char* kCanvas = "!canvas";
+  void current() { if (ctx_ > 0) emscripten_webgl_make_context_current(ctx_); }
 
-  // The canvas's drawing buffer follows its CSS size times devicePixelRatio.
-  void fitCanvas(int& width, int& height) {
-    double cssW = 0, cssH = 0;
-    emscripten_get_element_css_size(selector_.c_str(), &cssW, &cssH);
-    double dpr = emscripten_get_device_pixel_ratio();
-    int w = std::max(1, static_cast<int>(std::lround(cssW * dpr)));
-    int h = std::max(1, static_cast<int>(std::lround(cssH * dpr)));
-    emscripten_get_canvas_element_size(selector_.c_str(), &width, &height);
-    if (w != width || h != height) emscripten_set_canvas_element_size(selector_.c_str(), w, h);
-    width = w;
-    height = h;
-  }
-
-  static EM_BOOL onLost(int, const void*, void* user) {
-    static_cast<WebPlayground*>(user)->app_->contextLost();
-    return EM_TRUE;  // NOTE: preventDefault, or the browser never restores the context
-  }
-
-  static EM_BOOL onRestored(int, const void*, void* user) {
-    auto* self = static_cast<WebPlayground*>(user);
-    emscripten_webgl_make_context_current(self->ctx_);
-    enableExtensions(self->ctx_);
-    self->restoreError_ = self->app_->contextRestored();
-    return EM_TRUE;
-  }
-
-  std::string selector_;
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx_ = 0;
   std::unique_ptr<App> app_;
   std::vector<float> heights_;
-  std::string restoreError_;
-  double lastMs_ = 0.0;
-  bool running_ = false;
 };
 
 }  // namespace sumyeon
@@ -180,8 +185,10 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
   using sumyeon::WebPlayground;
   function("paramSpecs", &sumyeon::paramSpecsValue);
   function("checkValues", &sumyeon::checkValues);
+  function("checkValue", &sumyeon::checkValue);
+  function("presets", &sumyeon::presetsValue);
   class_<WebPlayground>("WebPlayground")
-      .constructor<std::string>()
+      .constructor<>()
       .function("start", &WebPlayground::start)
       .function("get", &WebPlayground::get)
       .function("set", &WebPlayground::set)
@@ -201,6 +208,15 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("pointerMove", &WebPlayground::pointerMove)
       .function("pointerUp", &WebPlayground::pointerUp)
       .function("wheel", &WebPlayground::wheel)
-      .function("restoreError", &WebPlayground::restoreError)
+      .function("frame", &WebPlayground::frame)
+      .function("dent", &WebPlayground::dent)
+      .function("energy", &WebPlayground::energy)
+      .function("bodies", &WebPlayground::bodies)
+      .function("camera", &WebPlayground::camera)
+      .function("setCamera", &WebPlayground::setCamera)
+      .function("snapshotNow", &WebPlayground::snapshotNow)
+      .function("contextLost", &WebPlayground::contextLost)
+      .function("contextRestored", &WebPlayground::contextRestored)
+      .function("hasContext", &WebPlayground::hasContext)
       .function("destroy", &WebPlayground::destroy);
 }

@@ -50,6 +50,11 @@ std::string applyValues(Params& params, const val& values) {
   return "";
 }
 
+std::string checkValue(std::string key, val value) {
+  Params params;
+  return applyOne(params, key, value);
+}
+
 std::string checkValues(val values) {
   Params params;
   return applyValues(params, values);
@@ -92,6 +97,24 @@ val statsOf(const AppStats& s) {
   out.set("frameMs", s.frameMs);
   out.set("fps", s.fps);
   out.set("paused", s.paused);
+  out.set("impacts", s.impacts);
+  if (s.impacts > 0) {
+    val impact = val::object();
+    impact.set("x", s.impactX);
+    impact.set("z", s.impactZ);
+    impact.set("step", s.impactStep);
+    out.set("lastImpact", impact);
+  } else {
+    out.set("lastImpact", val::null());
+  }
+  return out;
+}
+
+val cameraOf(const OrbitCamera& c) {
+  val out = val::object();
+  out.set("yaw", c.yaw);
+  out.set("pitch", c.pitch);
+  out.set("distance", c.distance);
   return out;
 }
 
@@ -108,6 +131,47 @@ val shotLineOf(const Trajectory& shot, const Params& params) {
     out.set("landing", val::null());
   }
   return out;
+}
+
+val bodiesOf(const std::vector<Body>& bodies) {
+  val list = val::array();
+  for (const Body& b : bodies) {
+    val o = val::object();
+    o.set("id", b.id);
+    const char* kind = "sphere";
+    switch (b.kind) {
+      case BodyKind::Shell: kind = "shell"; break;
+      case BodyKind::Fish: kind = "fish"; break;
+      case BodyKind::Sphere: kind = "sphere"; break;
+    }
+    o.set("kind", std::string(kind));
+    o.set("x", b.position.x); o.set("y", b.position.y); o.set("z", b.position.z);
+    o.set("vx", b.velocity.x); o.set("vy", b.velocity.y); o.set("vz", b.velocity.z);
+    o.set("touching", b.touching);
+    o.set("contacts", b.contacts);
+    o.set("spheres", static_cast<int>(b.spheres.size()));
+    o.set("accelFactor", b.accelFactor);
+    list.call<void>("push", o);
+  }
+  return list;
+}
+
+val presetsValue() {
+  val list = val::array();
+  const Params defaults;
+  for (Scenario sc : {Scenario::Cannon, Scenario::Fish}) {
+    Params p;
+    applyScenarioPreset(p, sc);
+    val values = val::object();
+    for (const ParamSpec& s : allParamSpecs())
+      if (p.value(s.id) != defaults.value(s.id)) values.set(s.name, s.choices ? labelValue(p.text(s.id)) : val(p.value(s.id)));
+    values.set("afMode", val(std::string("fixed")));  // the paper's values are fixed AF
+    val preset = val::object();
+    preset.set("name", std::string(scenarioName(sc)));
+    preset.set("values", values);
+    list.call<void>("push", preset);
+  }
+  return list;
 }
 
 val paramSpecsValue() {

@@ -16,10 +16,19 @@ namespace sumyeon {
 std::string applyValues(Params& params, const emscripten::val& values);
 // The message applyValues() would give on the defaults, or "": for options before a start.
 std::string checkValues(emscripten::val values);
+// One value against its own range only (no relation to other values): "" or the message.
+std::string checkValue(std::string key, emscripten::val value);
 emscripten::val valuesOf(const Params& params);
 // Numbers only; undefined or null gives no overrides.
 std::string overridesOf(const emscripten::val& values, Overrides& out);
 emscripten::val statsOf(const AppStats& stats);
+// {yaw, pitch, distance}: radians, radians, metres.
+emscripten::val cameraOf(const OrbitCamera& camera);
+// The live bodies: [{id, kind, x, y, z, vx, vy, vz, touching, contacts, spheres, accelFactor}].
+emscripten::val bodiesOf(const std::vector<Body>& bodies);
+// The paper's presets from the core (applyScenarioPreset): [{name, values}], the values
+// that differ from the defaults.
+emscripten::val presetsValue();
 emscripten::val shotLineOf(const Trajectory& shot, const Params& params);
 // The parameter table: name, unit, min, max, default, integer, choices, help.
 emscripten::val paramSpecsValue();

@@ -47,8 +47,13 @@ void Scene::step() {
   StepPlan plan;
   float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
   // Bodies record impacts by the number this step will have once done (CSV rows, --png-step).
-  for (Body& b : bodies_) advanceBody(b, params_.dt(), params_, spacing, steps_ + 1, plan);
+  for (Body& b : bodies_) {
+    bool before = b.firstImpact.has_value();
+    advanceBody(b, params_.dt(), params_, spacing, steps_ + 1, plan);
+    if (!before && b.firstImpact) { ++impacts_; lastImpact_ = *b.firstImpact; }
+  }
   limitImprints(plan.imprints);
+  if (plan.captures.size() > static_cast<size_t>(kMaxCaptures)) plan.captures.resize(kMaxCaptures);
   water_->capture(plan.captures);   // Table 1, step 1
   water_->imprint(plan.imprints, imprintOptionsFrom(params_));   // steps 3-6
   water_->convolve(stepOptionsFrom(params_));  // step 8
@@ -81,10 +86,17 @@ void Scene::reset() {
   clock_.reset();
   steps_ = 0;
   nextId_ = 0;
+  impacts_ = 0;
+  lastImpact_ = Impact{0.0f, 0.0f, 0};
 }
 
 int Scene::addBody(Body body) {
   body.id = nextId_++;
+  if (bodies_.size() >= static_cast<size_t>(kMaxBodies)) {
+    // The oldest retires (it stays in history() as it was).
+    history_[static_cast<size_t>(bodies_.front().id)].alive = false;
+    bodies_.erase(bodies_.begin());
+  }
   bodies_.push_back(body);
   history_.push_back(body);
   return body.id;

@@ -15,6 +15,11 @@
 namespace sumyeon {
 
 enum class Scenario { None, Drop, Cannon, Fish };
+
+// At most this many bodies live at once: a new one retires the oldest (200,000 fire() calls
+// must not make one step take seconds); and at most this many capture discs act a step.
+constexpr int kMaxBodies = 48;
+constexpr int kMaxCaptures = 64;
 // The paper's presets (section V): cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90.
 void applyScenarioPreset(Params& params, Scenario scenario);
 const char* scenarioName(Scenario scenario);
@@ -57,6 +62,9 @@ class Scene {
   float worldOf(int index) const;
   // Bodies ever created (gone ones included), for reports.
   const std::vector<Body>& history() const { return history_; }
+  // Bodies that have touched the water so far, and the latest first touch (step 0: none).
+  int impacts() const { return impacts_; }
+  const Impact& lastImpact() const { return lastImpact_; }
 
  private:
 
@@ -68,6 +76,8 @@ class Scene {
   StepPlan lastPlan_;
   int steps_ = 0;
   int nextId_ = 0;
+  int impacts_ = 0;
+  Impact lastImpact_{0.0f, 0.0f, 0};
 };
 
 }  // namespace sumyeon

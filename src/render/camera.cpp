@@ -29,6 +29,12 @@ void OrbitCamera::orbit(float dx, float dy) {
   pitch = std::clamp(pitch + dy * kPi * 0.5f, kMinPitch, kMaxPitch);
 }
 
+void OrbitCamera::place(float y, float p, float d) {
+  if (std::isfinite(y)) yaw = std::remainder(y, 2.0f * kPi);
+  if (std::isfinite(p)) pitch = std::clamp(p, kMinPitch, kMaxPitch);
+  if (std::isfinite(d)) distance = std::clamp(d, minDistance_, maxDistance_);
+}
+
 void OrbitCamera::zoom(float factor) {
   if (!(factor > 0.0f)) return;
   distance = std::clamp(distance * factor, minDistance_, maxDistance_);

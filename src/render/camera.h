@@ -19,6 +19,9 @@ class OrbitCamera {
   void orbit(float dx, float dy);
   // factor < 1 moves closer.
   void zoom(float factor);
+  // Sets the orientation (radians) and distance (metres), each clamped to its range (a
+  // shared link restores the view with it).
+  void place(float yawRadians, float pitchRadians, float distanceMetres);
 
   glm::mat4 view() const;
   glm::mat4 projection(float aspect) const;

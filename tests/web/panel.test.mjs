@@ -89,10 +89,14 @@ test('the buttons, the toggles and the Space key act through the API', async () 
   await page.click('#fire');
   await page.click('#fish');
   assert.equal((await stats()).bodies, 2);
+  // Keys act only while the view has focus: Space on the page does nothing.
   await page.locator('body').focus();
   await page.evaluate(() => document.activeElement.blur());
   await page.keyboard.press('Space');
-  assert.equal((await stats()).bodies, 3, 'Space fires');
+  assert.equal((await stats()).bodies, 2, 'Space with the page focused does not fire');
+  await page.focus('#view');
+  await page.keyboard.press('Space');
+  assert.equal((await stats()).bodies, 3, 'Space on the focused view fires');
   await page.check('#spheres');
   assert.equal((await page.evaluate(() => window.playground.view({}))).spheres, true);
   await page.uncheck('#trajectory');

@@ -1,0 +1,100 @@
+// The iframe player (embed.html): one playground filling the frame, a panel or none, the
+// page options below, and the postMessage protocol (version 1) through which the host page
+// drives it. Query options, besides every parameter of the table:
+//   preset=cannon|fish   the paper's values, then one shot or one leap
+//   panel=none|compact|full (default none)   autoplay=1|0 (0: a still with a play button)
+//   lang=en|ko   theme=projector   cam=yaw,pitch,distance
+//   allowOrigins=https://a.example,https://b.example   origins whose messages are obeyed
+// Protocol: a request {type: 'sumyeon:<call>', id, args: [...]} for call in CALLS gets the
+// reply {type: 'sumyeon:result', protocol: 1, id, ok, value | error}, sent to the requesting
+// window and origin only; events {type: 'sumyeon:event', protocol: 1, event, detail} (ready,
+// impact, error) go to the parent, to each allowed origin. Messages from other origins, and
+// anything that is not a request of this protocol, are ignored.
+(function () {
+  'use strict';
+  const PROTOCOL = 1;
+  const CALLS = ['set', 'get', 'fire', 'jumpFish', 'drop', 'step', 'pause', 'resume', 'reset', 'stats',
+    'camera', 'setCamera', 'shareLink', 'energy'];
+  const query = new URLSearchParams(location.search);
+  const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
+  const panelMode = ['none', 'compact', 'full'].includes(query.get('panel')) ? query.get('panel') : 'none';
+  const autoplay = query.get('autoplay') !== '0';
+  const preset = query.get('preset');
+  const allowed = (query.get('allowOrigins') || '').split(',').map((s) => s.trim()).filter(Boolean);
+  document.documentElement.lang = lang;
+  if (query.get('theme') === 'projector') document.body.classList.add('theme-projector');
+  const root = document.getElementById('embed');
+  if (panelMode === 'none') root.classList.add('no-panel');
+  const messages = document.getElementById('messages');
+  const say = (text, error) => SumyeonPanel.showMessage(messages, text, error, lang);
+
+  function post(message) {
+    if (window.parent === window) return;
+    for (const origin of allowed) window.parent.postMessage(Object.assign({ protocol: PROTOCOL }, message), origin);
+  }
+
+  async function start() {
+    const options = { query: location.search };
+    const playground = await Sumyeon.create(document.getElementById('view'), options);
+    window.playground = playground;
+    for (const text of playground.messages) say(text, false);
+    if (preset) {
+      const found = playground.presets().find((p) => p.name === preset);
+      if (!found) say("preset: '" + preset + "' is not one of " + playground.presets().map((p) => p.name).join('|'), false);
+      else {
+        // The query's own values win over the preset's.
+        const values = Object.assign({}, found.values);
+        for (const key of Object.keys(values)) if (query.has(key)) delete values[key];
+        playground.set(values);
+        if (preset === 'fish') playground.jumpFish(); else playground.fire();
+      }
+    }
+    if (panelMode !== 'none') {
+      SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
+        { lang, mode: panelMode, embedUrl: location.href.split('?')[0] });
+    }
+    let impacts = 0;
+    playground.onFrame((p) => {
+      const s = p.stats();
+      if (s.impacts > impacts) { impacts = s.impacts; post({ type: 'sumyeon:event', event: 'impact', detail: s.lastImpact }); }
+    });
+    window.addEventListener('message', (event) => {
+      if (!allowed.includes(event.origin)) return;
+      const m = event.data;
+      if (!m || typeof m !== 'object' || typeof m.type !== 'string' || !m.type.startsWith('sumyeon:')) return;
+      const call = m.type.slice('sumyeon:'.length);
+      if (!CALLS.includes(call)) return;
+      const args = Array.isArray(m.args) ? m.args : [];
+      let reply;
+      try {
+        const value = playground[call](...args);
+        reply = { type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: true, value: value === undefined ? null : value };
+      } catch (error) {
+        reply = { type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: false, error: String(error.message || error) };
+      }
+      try { event.source.postMessage(JSON.parse(JSON.stringify(reply)), event.origin); } catch (e) { /* the host is gone */ }
+    });
+    post({ type: 'sumyeon:event', event: 'ready', detail: { version: Sumyeon.version, grid: playground.stats().grid } });
+    return playground;
+  }
+
+  function fail(error) {
+    const text = String(error.message || error);
+    say(text, true);
+    window.playgroundError = text;
+    post({ type: 'sumyeon:event', event: 'error', detail: { message: text } });
+  }
+
+  if (autoplay) { start().catch(fail); return; }
+  // Click to start: nothing runs (no core, no WebGL context) until the button is pressed.
+  const stage = document.querySelector('.stage');
+  const play = document.createElement('button');
+  play.type = 'button';
+  play.className = 'play-button';
+  play.id = 'play';
+  play.textContent = lang === 'ko' ? '▶ 시작' : '▶ Play';
+  play.setAttribute('aria-label', lang === 'ko' ? '물 시뮬레이션 시작' : 'Start the water simulation');
+  stage.appendChild(play);
+  window.playgroundWaiting = true;
+  play.addEventListener('click', () => { play.remove(); window.playgroundWaiting = false; start().catch(fail); }, { once: true });
+})();

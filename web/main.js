@@ -1,0 +1,21 @@
+// The playground's own page (index.html): the view, the full panel and the readouts. A
+// separate file, not an inline script, so the page runs under a strict Content-Security-
+// Policy. Page options in the query: lang=en|ko, theme=projector.
+(async function () {
+  'use strict';
+  const query = new URLSearchParams(location.search);
+  const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
+  document.documentElement.lang = lang;
+  if (query.get('theme') === 'projector') document.body.classList.add('theme-projector');
+  const messages = document.getElementById('messages');
+  try {
+    const playground = await Sumyeon.create(document.getElementById('view'), { query: location.search });
+    window.playground = playground;
+    for (const text of playground.messages) SumyeonPanel.showMessage(messages, text, false, lang);
+    window.panel = SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
+      { lang, embedUrl: new URL('embed.html', location.href).href });
+  } catch (error) {
+    SumyeonPanel.showMessage(messages, String(error.message || error), true, lang);
+    window.playgroundError = String(error.message || error);
+  }
+})();

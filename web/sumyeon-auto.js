@@ -1,0 +1,112 @@
+// Auto-mount: one script tag, `<script src=".../sumyeon-auto.js"></script>`, turns every
+// `<div data-sumyeon ...>` of the page into a playground. Attributes: data-preset
+// (cannon|fish), data-panel (none|compact|full, default none), data-lang (en|ko),
+// data-theme (projector), data-autoplay (1|0), data-camera ("yaw,pitch,distance") and any
+// parameter of the table as data-<name> (data-grid="128", data-af-mode="physical"). The
+// scripts it needs are loaded from beside it. window.SumyeonAuto.mount(element) mounts one
+// added later; element.sumyeon is its playground (a Promise while it starts).
+(function (global) {
+  'use strict';
+  const script = document.currentScript;
+  const base = new URL('.', script ? script.src : location.href);
+  const NEEDED = [['SumyeonWasm', 'sumyeon-wasm.js'], ['Sumyeon', 'sumyeon.js'],
+    ['SumyeonSection', 'section_plot.js'], ['SumyeonPanel', 'panel.js']];
+  let loading = null;
+
+  function load(src) {
+    return new Promise((resolve, reject) => {
+      const s = document.createElement('script');
+      s.src = new URL(src, base).href;
+      s.onload = resolve;
+      s.onerror = () => reject(new Error('Sumyeon: could not load ' + s.src));
+      document.head.appendChild(s);
+    });
+  }
+  function ready() {
+    if (!loading) {
+      loading = NEEDED.reduce((chain, [name, file]) => chain.then(() => (global[name] ? null : load(file))), Promise.resolve());
+      if (!document.querySelector('link[data-sumyeon-style]') && !global.__sumyeonNoStyle) {
+        const link = document.createElement('link');
+        link.rel = 'stylesheet';
+        link.href = new URL('style.css', base).href;
+        link.setAttribute('data-sumyeon-style', '');
+        document.head.appendChild(link);
+      }
+    }
+    return loading;
+  }
+
+  const PAGE_KEYS = ['sumyeon', 'preset', 'panel', 'lang', 'theme', 'autoplay', 'camera'];
+
+  async function mount(element) {
+    if (element.sumyeon) return element.sumyeon;
+    const started = (async () => {
+      await ready();
+      const d = element.dataset;
+      const lang = d.lang === 'ko' ? 'ko' : 'en';
+      const panelMode = ['compact', 'full'].includes(d.panel) ? d.panel : 'none';
+      element.classList.add('sumyeon-auto', 'panel-' + panelMode);
+      if (d.theme === 'projector') element.classList.add('theme-projector');
+      const stage = document.createElement('div');
+      stage.className = 'stage';
+      const canvas = document.createElement('canvas');
+      canvas.className = 'sumyeon-canvas';
+      canvas.setAttribute('aria-label', 'Water surface; drag to turn, wheel to zoom, click to drop a sphere');
+      const readouts = document.createElement('div');
+      readouts.className = 'readouts';
+      const messages = document.createElement('div');
+      messages.className = 'messages';
+      stage.append(canvas, readouts, messages);
+      const panel = document.createElement('aside');
+      panel.className = 'panel';
+      element.append(stage, panel);
+      const options = {};
+      for (const [key, value] of Object.entries(d)) if (!PAGE_KEYS.includes(key)) options[key] = value;
+      if (d.camera) {
+        const v = d.camera.split(',').map(Number);
+        if (v.length === 3 && v.every(Number.isFinite)) options.camera = { yaw: v[0], pitch: v[1], distance: v[2] };
+      }
+      const begin = async () => {
+        let playground;
+        try {
+          playground = await Sumyeon.create(canvas, options);
+        } catch (error) {
+          SumyeonPanel.showMessage(messages, String(error.message || error), true, lang);
+          throw error;
+        }
+        if (d.preset) {
+          const found = playground.presets().find((p) => p.name === d.preset);
+          if (found) {
+            const values = Object.assign({}, found.values);
+            for (const key of Object.keys(values)) if (key in options) delete values[key];
+            playground.set(values);
+            if (d.preset === 'fish') playground.jumpFish(); else playground.fire();
+          } else {
+            SumyeonPanel.showMessage(messages, "data-preset: '" + d.preset + "' is not one of cannon|fish", false, lang);
+          }
+        }
+        if (panelMode !== 'none') SumyeonPanel.attach(playground, panel, readouts, { lang, mode: panelMode });
+        element.sumyeon = playground;
+        return playground;
+      };
+      if (d.autoplay !== '0') return begin();
+      const play = document.createElement('button');
+      play.type = 'button';
+      play.className = 'play-button';
+      play.textContent = lang === 'ko' ? '▶ 시작' : '▶ Play';
+      stage.appendChild(play);
+      return new Promise((resolve, reject) => {
+        play.addEventListener('click', () => { play.remove(); begin().then(resolve, reject); }, { once: true });
+      });
+    })();
+    element.sumyeon = started;
+    return started;
+  }
+
+  function mountAll() {
+    for (const element of document.querySelectorAll('[data-sumyeon]')) mount(element).catch(() => {});
+  }
+  global.SumyeonAuto = { mount, mountAll, ready };
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', mountAll);
+  else mountAll();
+})(window);
