@@ -10,4 +10,11 @@ foreach(file ${page_files})
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file} VERBATIM)
   list(APPEND copied ${out})
 endforeach()
-add_custom_target(web_page ALL DEPENDS ${copied} sumyeon-wasm)
+# build/web/sumyeon-offline.html: index.html with its scripts and styles inside, one file to
+# download that runs with the network off.
+set(offline ${CMAKE_BINARY_DIR}/sumyeon-offline.html)
+add_custom_command(OUTPUT ${offline}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_BINARY_DIR}/index.html -DOUT=${offline} -DDIR=${CMAKE_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake
+  DEPENDS ${copied} sumyeon-wasm ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake VERBATIM)
+add_custom_target(web_page ALL DEPENDS ${copied} sumyeon-wasm ${offline})

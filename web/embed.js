@@ -28,9 +28,16 @@
   const messages = document.getElementById('messages');
   const say = (text, error) => SumyeonPanel.showMessage(messages, text, error, lang);
 
+  // The host page's origin, where the browser tells it (events go there only if allowed).
+  function parentOrigin() {
+    if (location.ancestorOrigins && location.ancestorOrigins.length) return location.ancestorOrigins[0];
+    try { return new URL(document.referrer).origin; } catch (e) { return null; }
+  }
   function post(message) {
     if (window.parent === window) return;
-    for (const origin of allowed) window.parent.postMessage(Object.assign({ protocol: PROTOCOL }, message), origin);
+    const origin = parentOrigin();
+    if (!origin || !allowed.includes(origin)) return;
+    window.parent.postMessage(Object.assign({ protocol: PROTOCOL }, message), origin);
   }
 
   async function start() {

@@ -194,7 +194,7 @@
         return {};
       } });
     }
-    const original = WebAssembly.instantiate;
+    const original = WebAssembly.instantiate, originalFetch = global.fetch;
     let resolveModule;
     compiled.set(factory, new Promise((resolve) => { resolveModule = resolve; }));
     WebAssembly.instantiate = function (source, imports) {
@@ -207,6 +207,15 @@
       }
       return original.apply(WebAssembly, arguments);
     };
+    // NOTE: the loader first tries fetch() on the embedded data: URL, which a strict CSP
+    // (connect-src 'self') refuses with a console error; refused here at once, it decodes
+    // the embedded binary itself.
+    if (typeof originalFetch === 'function') {
+      global.fetch = function (input, init) {
+        if (typeof input === 'string' && input.startsWith('data:')) return Promise.reject(new TypeError('Sumyeon: the core decodes its own binary'));
+        return originalFetch.call(this, input, init);
+      };
+    }
     try {
       return await factory({ canvas });
     } catch (error) {
@@ -214,6 +223,7 @@
       throw error;
     } finally {
       WebAssembly.instantiate = original;
+      if (typeof originalFetch === 'function') global.fetch = originalFetch;
     }
   }
 
@@ -273,20 +283,37 @@
     for (const p of registry.instances) if (p._holdsContext()) n++;
     return n;
   }
+  // Whether an element is within the viewport now (IntersectionObserver reports later).
+  function onScreen(element) {
+    const view = element.ownerDocument.defaultView;
+    if (element.ownerDocument.visibilityState === 'hidden') return false;
+    const r = element.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0 && element.style.display === 'none') return false;
+    return r.bottom > 0 && r.right > 0 && r.top < view.innerHeight && r.left < view.innerWidth;
+  }
   function makeRoom(except) {
     while (activeCount() >= registry.budget) {
       let victim = null;
       for (const p of registry.instances) {
-        if (p === except || !p._holdsContext() || p._visible) continue;
+        if (p === except || p._state !== 'running' || !p._loseExt || onScreen(p._canvas)) continue;
         if (!victim || p._seenAt < victim._seenAt) victim = p;
       }
       if (!victim) return false;
-      victim._suspend('unseen');
+      victim._doSuspend('unseen');
+      if (victim._state === 'running') return false;  // could not give it back
     }
     return true;
   }
   function offerRoom() {
     for (const p of registry.instances) if (p._wantsContext()) p._resume();
+  }
+  // NOTE: the browser drops the oldest context beyond its limit; such a playground is "lost"
+  // until the page has room again, when it asks for its context back.
+  function reclaimLost() {
+    for (const p of registry.instances) {
+      if (p._state !== 'lost' || !p._loseExt || !onScreen(p._canvas) || activeCount() > registry.budget) continue;
+      try { p._loseExt.restoreContext(); } catch (e) { /* not restorable yet */ }
+    }
   }
 
   class Playground {
@@ -296,7 +323,7 @@
       this._canvas = parts.canvas;
       this._listeners = new Set();
       this._domListeners = [];
-      this._visible = true;
+      this._visible = onScreen(parts.canvas);
       this._seenAt = performance.now();
       this._state = parts.gl ? 'running' : 'no-webgl';  // running | suspended | waiting | lost | no-webgl
       this._contextNote = '';
@@ -315,6 +342,8 @@
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
       if (parts.options.paused) this.pause();
+      // Out of view from the start: the first frame is drawn (for the still), then it pauses.
+      if (!this._visible && this._loseExt) this._pendingSuspend = 'out of view';
       this._loop = this._loop.bind(this);
       this._raf = requestAnimationFrame(this._loop);
     }
@@ -551,7 +580,11 @@
       this._on(canvas, 'webglcontextlost', (e) => {
         e.preventDefault();  // or the browser never restores it
         core().contextLost();
-        if (this._state === 'running') { this._state = 'lost'; this._contextNote = 'the WebGL context was lost; waiting for it'; }
+        if (this._state === 'running') {
+          this._state = 'lost';
+          this._contextNote = 'the WebGL context was lost (the browser may hold too many); waiting for it';
+          setTimeout(reclaimLost, 300);
+        }
       });
       this._on(canvas, 'webglcontextrestored', () => {
         const error = core().contextRestored();
@@ -595,7 +628,7 @@
       if (seen) { this._seenAt = performance.now(); this._resume(); }
       else if (this._state === 'running') this._suspend(this._canvas.ownerDocument.visibilityState === 'hidden' ? 'hidden tab' : 'out of view');
     }
-    _holdsContext() { return this._state === 'running' || this._state === 'lost' || this._pendingSuspend; }
+    _holdsContext() { return this._state === 'running' || this._state === 'lost'; }
     _wantsContext() {
       if (!this._core) return false;
       const seen = this._visible && this._canvas.ownerDocument.visibilityState !== 'hidden';
@@ -608,7 +641,8 @@
       if (why === 'unseen') this._doSuspend(why);
     }
     _doSuspend(why) {
-      if (!this._core || this._state !== 'running') return;
+      this._pendingSuspend = null;
+      if (!this._core || this._state !== 'running' || !this._loseExt) return;
       const c = this._canvas, doc = c.ownerDocument;
       const still = doc.createElement('canvas');
       still.className = 'sumyeon-still ' + (c.className || '');
@@ -627,6 +661,7 @@
       this._contextNote = 'paused and its WebGL context given back (' + why + ')';
       this._loseExt.loseContext();
       offerRoom();
+      setTimeout(reclaimLost, 300);
     }
     _resume() {
       if (!this._core || !(this._state === 'suspended' || this._state === 'waiting')) return;

@@ -2,7 +2,8 @@
 // SwiftShader, the page opened from file://, console messages collected, and small helpers
 // that read the water through the public API.
 import { chromium } from 'playwright-core';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFile } from 'node:fs';
+import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
@@ -65,4 +66,47 @@ export async function fieldStats(page) {
     for (const v of h) { if (!Number.isFinite(v)) bad++; min = Math.min(min, v); max = Math.max(max, v); sum2 += v * v; }
     return { n: h.length, min, max, rms: Math.sqrt(sum2 / h.length), bad };
   });
+}
+
+// The strict Content-Security-Policy the pages are built to run under.
+export const STRICT_CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
+const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
+  '.svg': 'image/svg+xml', '.png': 'image/png' };
+
+// A static server on 127.0.0.1 (a free port): / is build/web, /fixtures/ is tests/web/fixtures.
+// options.csp: send STRICT_CSP with every response. Resolves {url, origin, close()}.
+export function serve(options = {}) {
+  const roots = { '/fixtures/': path.join(repo, 'tests/web/fixtures'), '/': path.join(repo, 'build/web') };
+  const server = http.createServer((req, res) => {
+    const url = decodeURIComponent(req.url.split('?')[0]);
+    const prefix = url.startsWith('/fixtures/') ? '/fixtures/' : '/';
+    const root = roots[prefix];
+    const file = path.join(root, url.slice(prefix.length) || 'index.html');
+    if (!file.startsWith(root)) { res.writeHead(403); res.end(); return; }
+    readFile(file, (err, data) => {
+      if (err) { res.writeHead(404); res.end('not found'); return; }
+      const headers = { 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' };
+      if (options.csp) headers['Content-Security-Policy'] = STRICT_CSP;
+      res.writeHead(200, headers);
+      res.end(data);
+    });
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => {
+    const origin = 'http://127.0.0.1:' + server.address().port;
+    resolve({ origin, url: (p) => origin + p, close: () => new Promise((r) => server.close(r)) });
+  }));
+}
+
+// Opens a URL in a new context; `console` collects every message and page error.
+export async function openUrl(browser, url, options = {}) {
+  const context = await browser.newContext({ viewport: options.viewport || { width: 1000, height: 640 } });
+  openContexts.add(context);
+  context.on('close', () => openContexts.delete(context));
+  const page = await context.newPage();
+  const console = [];
+  page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
+  page.on('pageerror', (e) => console.push({ type: 'error', text: 'pageerror: ' + e.message }));
+  if (options.init) await page.addInitScript(options.init);
+  await page.goto(url);
+  return { page, context, console };
 }
