@@ -663,9 +663,22 @@
       offerRoom();
       setTimeout(reclaimLost, 300);
     }
+    // Words on the still where the view would be: why it is not drawn now.
+    _noteOnStill(text) {
+      if (!this._still) return;
+      const g = this._still.getContext('2d'), w = this._still.width, h = this._still.height;
+      const size = Math.max(12, Math.round(Math.min(w, h) / 14));
+      g.fillStyle = 'rgba(8, 16, 24, 0.72)';
+      g.fillRect(0, h - size * 2.2, w, size * 2.2);
+      g.fillStyle = '#e6eef4';
+      g.font = size + 'px system-ui, sans-serif';
+      g.textBaseline = 'middle';
+      g.fillText(text, size * 0.6, h - size * 1.1, w - size * 1.2);
+    }
     _resume() {
       if (!this._core || !(this._state === 'suspended' || this._state === 'waiting')) return;
       if (!makeRoom(this)) {
+        if (this._state !== 'waiting') this._noteOnStill('Waiting for a WebGL context: this page has many playgrounds');
         this._state = 'waiting';
         this._contextNote = 'waiting for a WebGL context: ' + activeCount() + ' playgrounds on this page hold one';
         return;
