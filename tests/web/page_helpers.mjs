@@ -33,21 +33,9 @@ export async function closeLeftovers() {
 // Opens the playground (query: e.g. '?backend=cpu&grid=64'); resolves once window.playground
 // exists or the page reported why it could not start. `console` collects every message.
 export async function openPage(browser, query = '', options = {}) {
-  const context = await browser.newContext({ viewport: options.viewport || { width: 1000, height: 640 } });
-  openContexts.add(context);
-  context.on('close', () => openContexts.delete(context));
-  const page = await context.newPage();
-  const console = [];
-  page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
-  page.on('pageerror', (e) => console.push({ type: 'error', text: 'pageerror: ' + e.message }));
-  // init: a function run before the page's scripts, or [function, argument].
-  if (options.init) {
-    const [fn, arg] = Array.isArray(options.init) ? options.init : [options.init, undefined];
-    await page.addInitScript(fn, arg);
-  }
-  await page.goto(pageUrl + query);
-  await page.waitForFunction(() => window.playground || window.playgroundError, null, { timeout: 60000 });
-  return { page, context, console };
+  const opened = await openUrl(browser, pageUrl + query, options);
+  await opened.page.waitForFunction(() => window.playground || window.playgroundError, null, { timeout: 60000 });
+  return opened;
 }
 
 // Console messages that count against the page: every error, and every warning except
@@ -97,7 +85,8 @@ export function serve(options = {}) {
   }));
 }
 
-// Opens a URL in a new context; `console` collects every message and page error.
+// Opens a URL in a new context; `console` collects every message and page error. init: a
+// function run before the page's scripts, or [function, argument].
 export async function openUrl(browser, url, options = {}) {
   const context = await browser.newContext({ viewport: options.viewport || { width: 1000, height: 640 } });
   openContexts.add(context);
@@ -106,7 +95,10 @@ export async function openUrl(browser, url, options = {}) {
   const console = [];
   page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
   page.on('pageerror', (e) => console.push({ type: 'error', text: 'pageerror: ' + e.message }));
-  if (options.init) await page.addInitScript(options.init);
+  if (options.init) {
+    const [fn, arg] = Array.isArray(options.init) ? options.init : [options.init, undefined];
+    await page.addInitScript(fn, arg);
+  }
   await page.goto(url);
   return { page, context, console };
 }
