@@ -1,6 +1,7 @@
 # The headless core: C++17 and GLM only. No GL, GLFW or emscripten header may appear here.
 add_library(sumyeon_core STATIC
   bodies.cpp
+  filter.cpp
   fish_mesh.cpp
   height_field.cpp
   params.cpp

@@ -19,9 +19,30 @@ inline float sum4(const float* up, const float* mid, const float* dn, int l, int
   return 0.5f * ((up[x] + dn[x]) + (mid[l] + mid[r]));
 }
 
+// Any 3x3 filter (filter.h): the nine products in row-major order, added one by one left to
+// right (convolve.glsl's general path adds them in this order too).
+inline float sumGeneral(const float* up, const float* mid, const float* dn, int l, int x, int r,
+                        const float* w) {
+  float t = w[0] * up[l];
+  t = t + w[1] * up[x];
+  t = t + w[2] * up[r];
+  t = t + w[3] * mid[l];
+  t = t + w[4] * mid[x];
+  t = t + w[5] * mid[r];
+  t = t + w[6] * dn[l];
+  t = t + w[7] * dn[x];
+  t = t + w[8] * dn[r];
+  return t;
+}
+
+// K is Four, Eight (the presets' fast paths) or Custom (every general filter: iso, custom,
+// iwave), whose weights are w.
 template <Kernel K>
-inline float temp(const float* up, const float* mid, const float* dn, int l, int x, int r) {
-  return K == Kernel::Eight ? sum8(up, mid, dn, l, x, r) : sum4(up, mid, dn, l, x, r);
+inline float temp(const float* up, const float* mid, const float* dn, int l, int x, int r,
+                  const float* w) {
+  if (K == Kernel::Eight) return sum8(up, mid, dn, l, x, r);
+  if (K == Kernel::Four) return sum4(up, mid, dn, l, x, r);
+  return sumGeneral(up, mid, dn, l, x, r, w);
 }
 
 // Equation (2) with the sponge's friction b (1 outside the band, so there it is exactly
@@ -37,17 +58,18 @@ inline float update(float t, float p, float b, float damping) {
 template <Kernel K>
 void withFriction(const float* up, const float* mid, const float* dn, const float* prev,
                   float* out, int from, int to, float damping, float rowFriction,
-                  const float* colFriction) {
+                  const float* colFriction, const float* w) {
   for (int x = from; x < to; ++x)
-    out[x] = update(temp<K>(up, mid, dn, x - 1, x, x + 1), prev[x], rowFriction * colFriction[x],
+    out[x] = update(temp<K>(up, mid, dn, x - 1, x, x + 1, w), prev[x], rowFriction * colFriction[x],
                     damping);
 }
 
 template <Kernel K>
 void plain(const float* up, const float* mid, const float* dn, const float* prev, float* out,
-           int from, int to, float damping) {
+           int from, int to, float damping, const float* w) {
   int x = from;
 #if defined(__wasm_simd128__)
+  if (K != Kernel::Custom) {
   // NOTE: under V8, clang's auto-vectorised form of this loop ran at 850 Mcells/s (grid 512)
   // against 1140 for this hand-written one; same operations, same order, same bits.
   const v128_t dp = wasm_f32x4_splat(damping);
@@ -67,27 +89,29 @@ void plain(const float* up, const float* mid, const float* dn, const float* prev
     }
     wasm_v128_store(out + x, wasm_f32x4_mul(dp, wasm_f32x4_sub(t, at(prev + x))));
   }
+  }
 #endif
-  for (; x < to; ++x) out[x] = damping * (temp<K>(up, mid, dn, x - 1, x, x + 1) - prev[x]);
+  for (; x < to; ++x) out[x] = damping * (temp<K>(up, mid, dn, x - 1, x, x + 1, w) - prev[x]);
 }
 
 template <Kernel K>
 void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
-             int n, float damping, float rowFriction, const float* colFriction, int band) {
+             int n, float damping, float rowFriction, const float* colFriction, int band,
+             const float* w) {
   int lo = std::max(band, 1), hi = std::min(n - band, n - 1);
   if (rowFriction != 1.0f) lo = hi = n - 1;  // a row of the band: friction everywhere
-  withFriction<K>(up, mid, dn, prev, out, 1, lo, damping, rowFriction, colFriction);
-  plain<K>(up, mid, dn, prev, out, lo, hi, damping);
-  withFriction<K>(up, mid, dn, prev, out, std::max(hi, lo), n - 1, damping, rowFriction, colFriction);
+  withFriction<K>(up, mid, dn, prev, out, 1, lo, damping, rowFriction, colFriction, w);
+  plain<K>(up, mid, dn, prev, out, lo, hi, damping, w);
+  withFriction<K>(up, mid, dn, prev, out, std::max(hi, lo), n - 1, damping, rowFriction, colFriction, w);
   // The two border columns clamp their missing neighbour (the reflecting edge).
   int e = n - 1;
-  out[0] = update(temp<K>(up, mid, dn, 0, 0, 1), prev[0], rowFriction * colFriction[0], damping);
-  out[e] = update(temp<K>(up, mid, dn, e - 1, e, e), prev[e], rowFriction * colFriction[e], damping);
+  out[0] = update(temp<K>(up, mid, dn, 0, 0, 1, w), prev[0], rowFriction * colFriction[0], damping);
+  out[e] = update(temp<K>(up, mid, dn, e - 1, e, e, w), prev[e], rowFriction * colFriction[e], damping);
 }
 
 template <Kernel K>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
-             const float* profile) {
+             const float* profile, const float* w) {
   int band = 0;
   while (band < n / 2 && profile[band] != 1.0f) ++band;
   for (int y = 0; y < n; ++y) {
@@ -95,14 +119,14 @@ void stepAll(const float* cur, const float* prev, float* next, int n, float damp
     const float* mid = cur + static_cast<size_t>(y) * n;
     const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
     size_t row = static_cast<size_t>(y) * n;
-    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band);
+    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w);
   }
 }
 
 }  // namespace
 
 StepOptions stepOptionsFrom(const Params& p) {
-  return StepOptions{p.kernel(), p.damping(), p.boundary(), p.sponge()};
+  return StepOptions{p.kernel(), p.damping(), p.boundary(), p.sponge(), p.filterWeights()};
 }
 
 std::vector<float> spongeProfile(int n, const StepOptions& o) {
@@ -132,10 +156,13 @@ void HeightField::step(const StepOptions& o) {
     profileFor_ = o;
     profileValid_ = true;
   }
+  const float* w = o.weights.data();
   if (o.kernel == Kernel::Eight)
-    stepAll<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data());
+    stepAll<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w);
+  else if (o.kernel == Kernel::Four)
+    stepAll<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w);
   else
-    stepAll<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data());
+    stepAll<Kernel::Custom>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w);
   // "Update the height field after all vertices are done": rotate the three buffers.
   std::swap(prev_, cur_);
   std::swap(cur_, next_);
@@ -146,26 +173,30 @@ void HeightField::clear() {
   std::fill(cur_.begin(), cur_.end(), 0.0f);
 }
 
-float convolveAt(const float* f, int n, int col, int row, Kernel kernel) {
+float convolveAt(const float* f, int n, int col, int row, Kernel kernel, const float* w) {
   const float* up = f + static_cast<size_t>(std::max(row - 1, 0)) * n;
   const float* mid = f + static_cast<size_t>(row) * n;
   const float* dn = f + static_cast<size_t>(std::min(row + 1, n - 1)) * n;
   int l = std::max(col - 1, 0), r = std::min(col + 1, n - 1);
-  return kernel == Kernel::Eight ? sum8(up, mid, dn, l, col, r) : sum4(up, mid, dn, l, col, r);
+  if (kernel == Kernel::Eight) return sum8(up, mid, dn, l, col, r);
+  if (kernel == Kernel::Four) return sum4(up, mid, dn, l, col, r);
+  return sumGeneral(up, mid, dn, l, col, r, w);
 }
 
 double waveEnergy(const std::vector<float>& cur, const std::vector<float>& prev, int n,
-                  Kernel kernel) {
+                  Kernel kernel, const float* w) {
   double e = 0.0;
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
       size_t i = static_cast<size_t>(y) * n + x;
       double h = cur[i], hp = prev[i];
-      e += h * h + hp * hp - h * convolveAt(prev.data(), n, x, y, kernel);
+      e += h * h + hp * hp - h * convolveAt(prev.data(), n, x, y, kernel, w);
     }
   return e;
 }
 
-double HeightField::energy(Kernel kernel) const { return waveEnergy(cur_, prev_, n_, kernel); }
+double HeightField::energy(Kernel kernel, const float* w) const {
+  return waveEnergy(cur_, prev_, n_, kernel, w);
+}
 
 }  // namespace sumyeon

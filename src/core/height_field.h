@@ -13,6 +13,8 @@ struct StepOptions {
   float damping = 0.99f;  // paper: Dp
   Boundary boundary = Boundary::Absorb;
   int sponge = 16;        // absorbing band width, cells
+  // C(i,j) for the general kernels (iso, custom, iwave; filter.h); 4 and 8 use their own sums.
+  FilterWeights weights = presetWeights(Kernel::Eight);
 };
 
 StepOptions stepOptionsFrom(const Params& params);
@@ -51,7 +53,8 @@ class HeightField {
 
   // The discretised wave energy that (1)-(2) conserves when Dp = 1 (for a symmetric S):
   //   E = sum h^2 + sum h'^2 - sum h * (S h'),  h = h[t], h' = h[t-1], S = the 3x3 filter.
-  double energy(Kernel kernel) const;
+  // w: the weights, for a general kernel (isGeneral(kernel)); unused by 4 and 8.
+  double energy(Kernel kernel, const float* w = nullptr) const;
 
  private:
   int n_;
@@ -64,9 +67,11 @@ class HeightField {
 
 // The energy above for any pair of fields (used where the fields came from a backend).
 double waveEnergy(const std::vector<float>& cur, const std::vector<float>& prev, int n,
-                  Kernel kernel);
+                  Kernel kernel, const float* w = nullptr);
 
-// Equation (1) at one vertex with a clamped (mirrored-edge) border: temp(x, y).
-float convolveAt(const float* field, int n, int col, int row, Kernel kernel);
+// Equation (1) at one vertex with a clamped (mirrored-edge) border: temp(x, y). A general
+// kernel (iso, custom, iwave) takes its nine weights w (filter.h); 4 and 8 ignore w.
+float convolveAt(const float* field, int n, int col, int row, Kernel kernel,
+                 const float* w = nullptr);
 
 }  // namespace sumyeon

@@ -17,8 +17,25 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
     {P::Dt, "dt", "dt", "s", 1.0 / 60.0, 1e-4, 0.1, false, nullptr, "fixed simulation step"},
     {P::Damping, "dp", "dp", "", 0.99, 0, 1, false, nullptr,
      "paper: Dp, wave lifetime (0 = gone next step, 1 = never dies)"},
-    {P::Kernel, "kernel", "kernel", "", 1, 0, 1, true, "4|8",
-     "3x3 filter C(i,j): 4-neighbour (1/2 on axes) or 8-neighbour (1/4 on all)"},
+    {P::Kernel, "kernel", "kernel", "", 1, 0, 4, true, "4|8|iso|custom|iwave",
+     "3x3 filter C(i,j): 4-neighbour (1/2 on axes), 8-neighbour (1/4 on all), iso "
+     "(2 delta + c^2 L9), custom (the weights w00..w22) or iwave (2 delta - beta G)"},
+    {P::IsoSpeed, "isoSpeed", "iso-speed", "cells/step", 0.7, 0.01, 1, false, nullptr,
+     "kernel iso: the long-wave speed c (stable at Dp 1 up to sqrt(3)/2 = 0.866)"},
+    {P::IwaveGain, "iwaveGain", "iwave-gain", "", 1, 0.01, 2, false, nullptr,
+     "kernel iwave: beta = g dt^2 / dx, the gain of the radius-1 vertical derivative "
+     "(stable at Dp 1 up to 1.244)"},
+    {P::W00, "w00", "w00", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(-1,-1), row z-1, column x-1"},
+    {P::W01, "w01", "w01", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(0,-1), row z-1, column x"},
+    {P::W02, "w02", "w02", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(1,-1), row z-1, column x+1"},
+    {P::W10, "w10", "w10", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(-1,0), row z, column x-1"},
+    {P::W11, "w11", "w11", "", 0, -4, 4, false, nullptr, "kernel custom: C(0,0), the centre"},
+    {P::W12, "w12", "w12", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(1,0), row z, column x+1"},
+    {P::W20, "w20", "w20", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(-1,1), row z+1, column x-1"},
+    {P::W21, "w21", "w21", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(0,1), row z+1, column x"},
+    {P::W22, "w22", "w22", "", 0.25, -4, 4, false, nullptr, "kernel custom: C(1,1), row z+1, column x+1"},
+    {P::AllowUnstable, "allowUnstable", "allow-unstable", "", 0, 0, 1, true, "no|yes",
+     "yes: run a filter the stability check refuses (it is stopped, and reported, once it blows up)"},
     {P::Boundary, "boundary", "boundary", "", 1, 0, 1, true, "reflect|absorb",
      "border: reflect (pool walls) or absorb (open water, sponge band)"},
     {P::Sponge, "sponge", "sponge", "cells", 16, 1, 256, true, nullptr,
@@ -151,7 +168,42 @@ std::string Params::setText(ParamId id, std::string_view text) {
   return set(id, v);
 }
 
+FilterWeights Params::customWeights() const {
+  FilterWeights w{};
+  for (int i = 0; i < 9; ++i) w[static_cast<size_t>(i)] = static_cast<float>(value(static_cast<ParamId>(static_cast<int>(ParamId::W00) + i)));
+  return w;
+}
+
+FilterWeights Params::filterWeights() const {
+  switch (kernel()) {
+    case Kernel::Iso: return isoWeights(value(ParamId::IsoSpeed));
+    case Kernel::Iwave: return iwaveWeights(value(ParamId::IwaveGain));
+    case Kernel::Custom: return customWeights();
+    default: return presetWeights(kernel());
+  }
+}
+
+std::string Params::setWeights(const double* values, size_t count) {
+  if (count != 9)
+    return "weights: expected 9 numbers (row-major C(-1,-1) .. C(1,1)), got " + formatNumber(static_cast<double>(count));
+  Params next = *this;
+  for (int i = 0; i < 9; ++i) {
+    ParamId id = static_cast<ParamId>(static_cast<int>(ParamId::W00) + i);
+    std::string e = next.set(id, values[i]);
+    if (!e.empty()) return "weights: weight " + std::to_string(i) + " (" + e + ")";
+  }
+  *this = next;
+  return "";
+}
+
 std::string Params::checkConsistency() const {
+  // An unstable filter is refused unless asked for (a lecture that shows the blow-up).
+  if (!allowUnstable()) {
+    FilterReport r = filterReport();
+    if (!r.stable)
+      return "kernel: the filter " + text(ParamId::Kernel) + " is unstable: " + r.problem +
+             "; set allowUnstable yes to run it anyway";
+  }
   // The band is used by the absorbing border only; it must leave the middle of the grid free.
   if (boundary() == Boundary::Absorb && sponge() * 4 > grid())
     return "sponge: '" + formatNumber(sponge()) + "' is out of range: at most grid/4 = " +

@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/filter.h"
+
 namespace sumyeon {
 
 enum class ParamId {
@@ -14,7 +16,13 @@ enum class ParamId {
   Size,            // side of the square, metres
   Dt,              // fixed step, seconds
   Damping,         // paper: Dp
-  Kernel,          // 3x3 filter C(i,j): 4- or 8-neighbour
+  Kernel,          // 3x3 filter C(i,j): 4 | 8 | iso | custom | iwave (filter.h)
+  IsoSpeed,        // iso: long-wave speed c, cells per step
+  IwaveGain,       // iwave: beta = g dt^2 / dx, the vertical derivative's gain
+  W00, W01, W02,   // custom: the nine weights C(i,j), row-major (filter.h)
+  W10, W11, W12,
+  W20, W21, W22,
+  AllowUnstable,   // no | yes: run a filter that the stability check finds growing
   Boundary,        // reflect | absorb
   Sponge,          // absorbing band width, cells
   AccelFactor,     // paper: AF (fixed mode)
@@ -57,7 +65,9 @@ std::optional<ParamId> findParam(std::string_view nameOrFlag);
 // "[0, 1]" or "4|8": the valid range as the error messages print it.
 std::string rangeText(const ParamSpec& spec);
 
-enum class Kernel { Four, Eight };
+enum class Kernel { Four, Eight, Iso, Custom, Iwave };
+// The kernels without a fast path of their own: their weights go through the general sum.
+inline bool isGeneral(Kernel k) { return k != Kernel::Four && k != Kernel::Eight; }
 enum class Boundary { Reflect, Absorb };
 enum class AfMode { Fixed, Physical };
 enum class Backend { Auto, Gpu, Cpu };
@@ -86,6 +96,15 @@ class Params {
   double dt() const { return value(ParamId::Dt); }
   float damping() const { return static_cast<float>(value(ParamId::Damping)); }
   Kernel kernel() const { return static_cast<Kernel>(choice(ParamId::Kernel)); }
+  // The current filter's nine weights (the preset's, iso's, iwave's or the custom ones).
+  FilterWeights filterWeights() const;
+  // The custom weights w00..w22 (whatever the kernel).
+  FilterWeights customWeights() const;
+  // Sets the nine custom weights, all or none; the message names the weight (w12, index 5).
+  std::string setWeights(const double* values, size_t count);
+  bool allowUnstable() const { return choice(ParamId::AllowUnstable) == 1; }
+  // The stability and speed of the current filter at the current Dp.
+  FilterReport filterReport() const { return analyzeFilter(filterWeights(), damping()); }
   Boundary boundary() const { return static_cast<Boundary>(choice(ParamId::Boundary)); }
   int sponge() const { return static_cast<int>(value(ParamId::Sponge)); }
   float accelFactor() const { return static_cast<float>(value(ParamId::AccelFactor)); }

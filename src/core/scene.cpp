@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/det_math.h"
 
@@ -12,6 +13,7 @@ ImprintOptions imprintOptionsFrom(const Params& p) {
   ImprintOptions o;
   o.form = p.afForm();
   o.kernel = p.kernel();
+  o.weights = p.filterWeights();
   o.softness = p.softness();
   o.keepVolume = p.keepVolume();
   return o;
@@ -41,9 +43,37 @@ Scene::Scene(const Params& params, std::unique_ptr<WaterBackend> backend)
       water_(backend ? std::move(backend) : std::make_unique<CpuWater>(params.grid(), params.size())),
       clock_(params.dt(), params.stepsPerFrame()) {
   water_->reset(params_.grid(), params_.size());
+  watchFilter();
+}
+
+void Scene::watchFilter() {
+  report_ = params_.filterReport();
+  watch_ = !report_.stable;
+}
+
+void Scene::checkBlowUp() {
+  water_->readHeights(scratch_);
+  float peak = 0.0f;
+  bool finite = true;
+  for (float v : scratch_) {
+    if (!std::isfinite(v)) finite = false;
+    peak = std::max(peak, std::fabs(v));
+  }
+  peaks_.push_back(peak);
+  if (finite && peak <= kBlowUpLimit) return;
+  // The measured growth per step over the last ten steps (or as many as there were).
+  size_t m = std::min<size_t>(10, peaks_.size() - 1);
+  double measured = 0.0;
+  if (m > 0 && peaks_[peaks_.size() - 1 - m] > 0.0f)
+    measured = std::pow(static_cast<double>(peak) / peaks_[peaks_.size() - 1 - m], 1.0 / static_cast<double>(m));
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "stopped at step %d: the peak |h| reached %.3g m; it grew by %.4f per step over the last %d steps (predicted %.4f): ",
+                steps_, static_cast<double>(peak), measured, static_cast<int>(m), report_.growth);
+  stopped_ = buf + report_.problem;
 }
 
 void Scene::step() {
+  if (!stopped_.empty()) return;
   StepPlan plan;
   float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
   // Bodies record impacts by the number this step will have once done (CSV rows, --png-step).
@@ -57,6 +87,7 @@ void Scene::step() {
                 bodies_.end());
   lastPlan_ = std::move(plan);
   ++steps_;
+  if (watch_) checkBlowUp();
 }
 
 int Scene::advanceFrame(double seconds) {
@@ -69,6 +100,7 @@ void Scene::setParams(const Params& next) {
   bool resize = next.grid() != params_.grid() || next.size() != params_.size();
   bool reclock = next.dt() != params_.dt() || next.stepsPerFrame() != params_.stepsPerFrame();
   params_ = next;
+  watchFilter();
   if (reclock) clock_ = FixedClock(params_.dt(), params_.stepsPerFrame());
   if (resize) reset();
 }
@@ -81,6 +113,8 @@ void Scene::reset() {
   clock_.reset();
   steps_ = 0;
   nextId_ = 0;
+  peaks_.clear();
+  stopped_.clear();
 }
 
 int Scene::addBody(Body body) {

@@ -50,6 +50,11 @@ class Scene {
   const Body* body(int id) const;
   const StepPlan& lastPlan() const { return lastPlan_; }
   int steps() const { return steps_; }
+  // An unstable filter run on purpose (allowUnstable) is stopped once the water's peak passes
+  // kBlowUpLimit, before any value overflows: then step() does nothing until reset(), and
+  // this says when, how high, and the growth measured against the predicted one ("" if not).
+  const std::string& stopped() const { return stopped_; }
+  static constexpr float kBlowUpLimit = 1e4f;  // metres (a half-float target holds 65504)
   double time() const { return steps_ * params_.dt(); }
   WaterBackend& water() { return *water_; }
   void heights(std::vector<float>& out) { water_->readHeights(out); }
@@ -68,6 +73,14 @@ class Scene {
   StepPlan lastPlan_;
   int steps_ = 0;
   int nextId_ = 0;
+  // The blow-up watch (only for a filter the stability check finds growing).
+  void watchFilter();
+  void checkBlowUp();
+  FilterReport report_;
+  bool watch_ = false;
+  std::vector<float> peaks_;  // |h| peak after each watched step
+  std::vector<float> scratch_;
+  std::string stopped_;
 };
 
 }  // namespace sumyeon

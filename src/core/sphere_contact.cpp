@@ -210,7 +210,7 @@ void applyImprints(HeightField& field, const std::vector<float>& fix,
           }
           case AfForm::Share: push = 0.5f * (y - fix[i]); break;
         }
-        p = 0.5f * convolveAt(cur.data(), n, col, row, o.kernel) - (1.0f + af) * push;
+        p = 0.5f * convolveAt(cur.data(), n, col, row, o.kernel, o.weights.data()) - (1.0f + af) * push;
       }
       rowC += y - before;
       rowP += p - prev[i];

@@ -46,6 +46,7 @@ enum class AfForm { Offset, Push, Body, Share };
 struct ImprintOptions {
   AfForm form = AfForm::Body;
   Kernel kernel = Kernel::Eight;  // the filter S, for the rest state (S h[t]) / 2
+  FilterWeights weights = presetWeights(Kernel::Eight);  // S's weights for a general kernel
   // Width, in cells, of the smooth edge of a sphere's footprint (0: the hard edge of the
   // paper's per-vertex test). A footprint narrower than the grid can hold is spread over it.
   float softness = 0.0f;

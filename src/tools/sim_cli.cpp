@@ -124,6 +124,7 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   Parser p{o, error};
   std::vector<std::pair<ParamId, std::string>> paramFlags;
   std::vector<std::pair<std::string, std::string>> late;
+  std::optional<std::string> weights;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + arg + "' (see --help)");
@@ -131,9 +132,11 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     if (flag == "help") { o.help = true; return true; }
     if (flag == "hash") { o.hash = true; continue; }
     if (flag == "json") { o.json = true; continue; }
+    if (flag == "filter-report") { o.filterReport = true; continue; }
     auto param = findParam(flag);
     bool known = param || isLate(flag) || flag == "steps" || flag == "csv" || flag == "out" ||
-                 flag == "png" || flag == "png-step" || flag == "scenario" || flag == "fish-heading";
+                 flag == "png" || flag == "png-step" || flag == "scenario" || flag == "fish-heading" ||
+                 flag == "weights";
     if (!known || (param && flag != paramSpec(*param).flag))
       return p.fail("unknown flag '" + arg + "' (see --help)");
     if (i + 1 >= argc) return p.fail(arg + ": missing value");
@@ -152,7 +155,8 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
       if (!parseNumber(v, d) || d < -360 || d > 360)
         return p.fail("--fish-heading: '" + v + "' is out of range [-360, 360] deg");
       o.fishHeading = static_cast<float>(d);
-    } else if (flag == "csv") o.csv = v;
+    } else if (flag == "weights") weights = v;
+    else if (flag == "csv") o.csv = v;
     else if (flag == "out") o.out = v;
     else if (flag == "png") o.png = v;
   }
@@ -161,9 +165,32 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     if (flag == "fish" && o.scenario == Scenario::None) o.scenario = Scenario::Fish;
   // Scenario presets first, so that flags given explicitly win over them.
   applyScenarioPreset(o.params, o.scenario);
+  bool kernelGiven = false;
   for (auto& [id, v] : paramFlags) {
     std::string e = o.params.setText(id, v);
     if (!e.empty()) return p.fail(withFlagNames(e));
+    kernelGiven = kernelGiven || id == ParamId::Kernel;
+  }
+  if (weights) {
+    // --weights c00,c01,...,c22: the custom filter's nine weights, row-major; it implies
+    // --kernel custom.
+    if (kernelGiven && o.params.kernel() != Kernel::Custom)
+      return p.fail("--weights: needs --kernel custom, got --kernel " + o.params.text(ParamId::Kernel));
+    std::vector<double> w;
+    std::stringstream ss(*weights);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      double d;
+      if (!parseNumber(item, d)) {
+        std::string name = paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + std::min<int>(static_cast<int>(w.size()), 8))).name;
+        return p.fail("--weights: weight " + std::to_string(w.size()) + " (" + name + ") '" + item +
+                      "' is not a number in [-4, 4]");
+      }
+      w.push_back(d);
+    }
+    if (weights->back() == ',') return p.fail("--weights: expected 9 comma-separated numbers, got '" + *weights + "'");
+    if (std::string e = o.params.setWeights(w.data(), w.size()); !e.empty()) return p.fail("--" + e);
+    o.params.setText(ParamId::Kernel, "custom");
   }
   std::string consistency = o.params.checkConsistency();
   if (!consistency.empty()) return p.fail(withFlagNames(consistency));
@@ -202,6 +229,9 @@ std::string simUsage() {
        "                          writes FILE-stepK.png at step K\n"
        "  --hash                  print the FNV-1a 64 hash of the final h[t] bytes\n"
        "  --json                  print the bodies' first impact points as JSON\n"
+       "  --weights C00,...,C22   the custom 3x3 filter, nine weights row-major (row z-1 first,\n"
+       "                          columns x-1, x, x+1); implies --kernel custom\n"
+       "  --filter-report         print the filter's stability and wave speeds as JSON\n"
        "parameters:\n";
   for (const ParamSpec& spec : allParamSpecs()) {
     std::string flag = std::string("--") + spec.flag;

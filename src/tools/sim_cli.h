@@ -29,6 +29,7 @@ struct SimOptions {
   std::string csv, out, png;
   std::vector<int> pngSteps;
   bool hash = false, json = false, help = false;
+  bool filterReport = false;  // --filter-report
 };
 
 // Parses argv into options. On a bad argument returns false with a one-line message that

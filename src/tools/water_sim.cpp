@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "core/fnv_hash.h"
@@ -62,7 +63,7 @@ class CsvLog {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d,%.6f,%.9g,%.9g,%.9g,%.9g", scene.steps(), scene.time(), lo,
                   hi, sum / static_cast<double>(s.current.size()),
-                  waveEnergy(s.current, s.previous, s.n, p.kernel()));
+                  waveEnergy(s.current, s.previous, s.n, p.kernel(), p.filterWeights().data()));
     file_ << buf;
     for (const Probe& pr : options_.probes)
       file_ << "," << probeHeight(s.current, s.n, p.size(), pr);
@@ -101,6 +102,28 @@ std::string jsonReport(const Scene& scene, const SimOptions& o, const std::strin
   return j.str();
 }
 
+// --filter-report: the filter's weights, sum, symbol range, growth and wave speeds.
+std::string filterJson(const Params& p) {
+  FilterReport r = p.filterReport();
+  std::ostringstream j;
+  j.precision(9);
+  j << "{\"kernel\":\"" << p.text(ParamId::Kernel) << "\",\"dp\":" << r.damping << ",\"weights\":[";
+  for (size_t i = 0; i < 9; ++i) j << (i ? "," : "") << r.weights[i];
+  j << "],\"sum\":" << r.sum << ",\"symbolMin\":" << r.symbolMin << ",\"symbolMax\":" << r.symbolMax
+    << ",\"growth\":" << r.growth << ",\"growthMode\":[" << r.growthKx << "," << r.growthKy
+    << "],\"stable\":" << (r.stable ? "true" : "false") << ",\"marginal\":" << (r.marginal ? "true" : "false")
+    << ",\"speedAxis\":" << r.speedAxis << ",\"speedDiagonal\":" << r.speedDiagonal << ",\"speeds\":[";
+  const double lengths[] = {2, 3, 4, 6, 8, 12, 16, 32};
+  for (size_t i = 0; i < std::size(lengths); ++i) {
+    WaveSpeed a = waveSpeed(r.weights, r.damping, lengths[i], 0.0);
+    WaveSpeed d = waveSpeed(r.weights, r.damping, lengths[i], 0.7853981633974483);
+    j << (i ? "," : "") << "{\"wavelength\":" << lengths[i] << ",\"axis\":" << a.phase
+      << ",\"diagonal\":" << d.phase << ",\"groupAxis\":" << a.group << ",\"groupDiagonal\":" << d.group << "}";
+  }
+  j << "]}";
+  return j.str();
+}
+
 bool writeFigure(Scene& scene, const SimOptions& o, bool perStep) {
   std::vector<float> h;
   scene.heights(h);
@@ -128,6 +151,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (o.help) { std::cout << simUsage(); return 0; }
+  if (o.filterReport) std::cout << filterJson(o.params) << "\n";
   auto backend = makeToolBackend(o.params.backend(), o.params, error);
   if (!backend) { std::fprintf(stderr, "water-sim: %s\n", error.c_str()); return 2; }
   Scene scene(o.params, std::move(backend));
@@ -141,7 +165,7 @@ int main(int argc, char** argv) {
   }
   bool perStep = !o.pngSteps.empty();
   if (perStep && isPngStep(o, 0) && !writeFigure(scene, o, true)) return 1;
-  for (int k = 0; k < o.steps; ++k) {
+  for (int k = 0; k < o.steps && scene.stopped().empty(); ++k) {
     scene.step();
     if (csv) csv->row(scene);
     if (perStep && isPngStep(o, scene.steps()) && !writeFigure(scene, o, true)) return 1;
@@ -157,5 +181,10 @@ int main(int argc, char** argv) {
   std::string hash = hex16(fnv1a64(h.data(), h.size() * sizeof(float)));
   if (o.hash) std::cout << hash << "\n";
   if (o.json) std::cout << jsonReport(scene, o, hash) << "\n";
+  if (!scene.stopped().empty()) {
+    // --allow-unstable yes: the blow-up was stopped before it overflowed (exit code 3).
+    std::fprintf(stderr, "water-sim: %s\n", scene.stopped().c_str());
+    return 3;
+  }
   return 0;
 }

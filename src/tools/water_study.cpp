@@ -82,7 +82,7 @@ Result run(const Case& c, Params p, int speckleStep, int steps, float settle) {
     if (wasTouching && !touching) {
       // The step after the body's last touch: its energy (the fish: after its dive).
       res.energy = waveEnergy(s.water().readState().current, s.water().readState().previous,
-                              p.grid(), p.kernel());
+                              p.grid(), p.kernel(), p.filterWeights().data());
       if (!released) res.departure = std::fabs(at(h, p, ix, iz));
       released = true;
     }
