@@ -6,7 +6,8 @@
 // ping-pong swap is the "update after all vertices are done" of section III.1.
 uniform sampler2D u_state;
 uniform int u_n;
-uniform int u_kernel;        // 8 or 4 neighbours
+uniform int u_kernel;        // 8 or 4 neighbours, 0 for the general filter u_weights
+uniform float u_weights[9];  // C(i,j) row-major (filter.h), for u_kernel 0
 uniform float u_damping;     // paper: Dp
 uniform int u_spongeWidth;   // cells; 0 for the reflecting border
 uniform uint u_zeroBits;     // always 0: see exact()
@@ -19,6 +20,21 @@ out vec4 o_state;
 float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
 float h(int x, int y) { return texelFetch(u_state, ivec2(x, y), 0).r; }
+
+// Any 3x3 filter (u_kernel 0): the nine products row-major, added one by one left to right,
+// as height_field.cpp's sumGeneral does; each product and partial sum through exact().
+float sumGeneral(int l, int x, int r, int u, int y, int d) {
+  float t = exact(u_weights[0] * h(l, u));
+  t = exact(t + exact(u_weights[1] * h(x, u)));
+  t = exact(t + exact(u_weights[2] * h(r, u)));
+  t = exact(t + exact(u_weights[3] * h(l, y)));
+  t = exact(t + exact(u_weights[4] * h(x, y)));
+  t = exact(t + exact(u_weights[5] * h(r, y)));
+  t = exact(t + exact(u_weights[6] * h(l, d)));
+  t = exact(t + exact(u_weights[7] * h(x, d)));
+  t = exact(t + exact(u_weights[8] * h(r, d)));
+  return t;
+}
 
 // NOTE: the profile values come from the CPU's spongeProfile(), so both paths multiply by
 // the very same floats (no shader-side division or fused multiply-add can differ).
@@ -36,7 +52,9 @@ void main() {
   vec2 here = texelFetch(u_state, p, 0).rg;
   float temp;  // equation (1)
   // NOTE: the sums keep height_field.cpp's order exactly (sum8 / sum4) so they round alike.
-  if (u_kernel == 8) {
+  if (u_kernel == 0) {
+    temp = sumGeneral(l, p.x, r, u, p.y, d);
+  } else if (u_kernel == 8) {
     float up = exact(exact(h(l, u) + h(p.x, u)) + h(r, u));
     float mid = exact(h(l, p.y) + h(r, p.y));
     float dn = exact(exact(h(l, d) + h(p.x, d)) + h(r, d));

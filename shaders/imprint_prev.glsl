@@ -4,12 +4,28 @@
 // In: the imprint's aux texel (r = new h[t], g = old h[t-1], b, a = flag); out: r, g state.
 uniform sampler2D u_aux;
 uniform int u_n;
-uniform int u_kernel;        // 8 or 4 neighbours
+uniform int u_kernel;        // 8 or 4 neighbours, 0 for the general filter u_weights
+uniform float u_weights[9];  // C(i,j) row-major (filter.h), for u_kernel 0
 uniform uint u_zeroBits;     // always 0: see exact()
 out vec4 o_state;
 
 float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 float h(int x, int y) { return texelFetch(u_aux, ivec2(x, y), 0).r; }
+
+// Any 3x3 filter (u_kernel 0): the nine products row-major, added one by one left to right,
+// as height_field.cpp's sumGeneral does; each product and partial sum through exact().
+float sumGeneral(int l, int x, int r, int u, int y, int d) {
+  float t = exact(u_weights[0] * h(l, u));
+  t = exact(t + exact(u_weights[1] * h(x, u)));
+  t = exact(t + exact(u_weights[2] * h(r, u)));
+  t = exact(t + exact(u_weights[3] * h(l, y)));
+  t = exact(t + exact(u_weights[4] * h(x, y)));
+  t = exact(t + exact(u_weights[5] * h(r, y)));
+  t = exact(t + exact(u_weights[6] * h(l, d)));
+  t = exact(t + exact(u_weights[7] * h(x, d)));
+  t = exact(t + exact(u_weights[8] * h(r, d)));
+  return t;
+}
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -19,7 +35,9 @@ void main() {
   int l = max(p.x - 1, 0), r = min(p.x + 1, u_n - 1);
   int u = max(p.y - 1, 0), d = min(p.y + 1, u_n - 1);
   float temp;  // equation (1) on the new h[t], in height_field.cpp's order (sum8 / sum4)
-  if (u_kernel == 8) {
+  if (u_kernel == 0) {
+    temp = sumGeneral(l, p.x, r, u, p.y, d);
+  } else if (u_kernel == 8) {
     float up = exact(exact(h(l, u) + h(p.x, u)) + h(r, u));
     float mid = exact(h(l, p.y) + h(r, p.y));
     float dn = exact(exact(h(l, d) + h(p.x, d)) + h(r, d));

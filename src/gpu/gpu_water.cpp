@@ -13,6 +13,9 @@
 namespace sumyeon {
 namespace {
 
+// The shaders' u_kernel: the presets' fast sums (4, 8), or 0 for the weights u_weights.
+GLint kernelCode(Kernel k) { return k == Kernel::Eight ? 8 : k == Kernel::Four ? 4 : 0; }
+
 constexpr int kSpongeSlots = 256;    // u_sponge[64] vec4 in convolve.glsl; >= the max sponge
 constexpr int kDisksPerPass = 16;    // u_disks[16] in capture.glsl
 constexpr int kProgramCount = 8;
@@ -161,7 +164,8 @@ void GpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOption
     p.use();
     bindTexture(p.uniform("u_aux"), 0, im.aux.texture);
     glUniform1i(p.uniform("u_n"), n_);
-    glUniform1i(p.uniform("u_kernel"), options.kernel == Kernel::Eight ? 8 : 4);
+    glUniform1i(p.uniform("u_kernel"), kernelCode(options.kernel));
+    glUniform1fv(p.uniform("u_weights"), 9, options.weights.data());
     glUniform1ui(p.uniform("u_zeroBits"), 0u);
     drawInto(im.nextState(), im.vertexArray);
   }
@@ -220,7 +224,8 @@ void GpuWater::convolve(const StepOptions& o) {
   p.use();
   bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
   glUniform1i(p.uniform("u_n"), n_);
-  glUniform1i(p.uniform("u_kernel"), o.kernel == Kernel::Eight ? 8 : 4);
+  glUniform1i(p.uniform("u_kernel"), kernelCode(o.kernel));
+  glUniform1fv(p.uniform("u_weights"), 9, o.weights.data());
   glUniform1f(p.uniform("u_damping"), o.damping);  // paper: Dp
   glUniform1i(p.uniform("u_spongeWidth"), impl_->spongeWidth);
   glUniform1ui(p.uniform("u_zeroBits"), 0u);

@@ -55,7 +55,7 @@ TEST(ImprintPass, MatchesApplyImprintsForEveryFormEdgeAndRim) {
   SUMYEON_REQUIRE_GL();
   const char* forms[] = {"offset", "push", "body", "share"};
   for (int form = 0; form < 4; ++form)
-    for (Kernel kernel : {Kernel::Four, Kernel::Eight})
+    for (Kernel kernel : {Kernel::Four, Kernel::Eight, Kernel::Custom})
       for (float softness : {0.0f, 3.0f})
         for (bool keep : {false, true}) {
           CpuWater cpu(kN, kSize);
@@ -67,6 +67,8 @@ TEST(ImprintPass, MatchesApplyImprintsForEveryFormEdgeAndRim) {
           ImprintOptions o;
           o.form = static_cast<AfForm>(form);
           o.kernel = kernel;
+          // The general filter: symmetric only under the half turn, so a swapped index shows.
+          o.weights = FilterWeights{0.1f, 0.3f, 0.2f, 0.35f, 0.1f, 0.35f, 0.2f, 0.3f, 0.1f};
           o.softness = softness;
           o.keepVolume = keep;
           cpu.imprint(mixedImprints(), o);
@@ -75,7 +77,7 @@ TEST(ImprintPass, MatchesApplyImprintsForEveryFormEdgeAndRim) {
           int changed = cellsChanged(start.current, c.current);
           double dCur = maxAbsDiff(c.current, g.current), dPrev = maxAbsDiff(c.previous, g.previous);
           std::printf("[ measured ] imprint %s k%d soft %.0f %s: %d cells changed, max |cpu - gpu| "
-                      "h[t] %.3g, h[t-1] %.3g\n", forms[form], kernel == Kernel::Eight ? 8 : 4,
+                      "h[t] %.3g, h[t-1] %.3g\n", forms[form], kernel == Kernel::Eight ? 8 : kernel == Kernel::Four ? 4 : 0,
                       softness, keep ? "keep" : "free", changed, dCur, dPrev);
           EXPECT_GT(changed, keep ? 300 : 100);
           EXPECT_LE(dCur, kRelativeTolerance * maxAbs(c.current));

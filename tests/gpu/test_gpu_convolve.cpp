@@ -11,6 +11,7 @@ struct Case {
   Kernel kernel;
   Boundary boundary;
   const char* name;
+  FilterWeights weights = presetWeights(Kernel::Eight);
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
@@ -21,7 +22,7 @@ TEST_P(ConvolvePass, MatchesCpuStepByStep) {
   SUMYEON_REQUIRE_GL();
   const int n = 96;
   const float size = 20.0f;
-  StepOptions o{GetParam().kernel, 0.97f, GetParam().boundary, 12};
+  StepOptions o{GetParam().kernel, 0.97f, GetParam().boundary, 12, GetParam().weights};
   CpuWater cpu(n, size);
   GpuWater gpu(n, size, GpuPrecision::Float32);
   ASSERT_TRUE(gpu.ok()) << gpu.error();
@@ -50,7 +51,13 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{Kernel::Eight, Boundary::Reflect, "k8_reflect"},
                       Case{Kernel::Eight, Boundary::Absorb, "k8_absorb"},
                       Case{Kernel::Four, Boundary::Reflect, "k4_reflect"},
-                      Case{Kernel::Four, Boundary::Absorb, "k4_absorb"}),
+                      Case{Kernel::Four, Boundary::Absorb, "k4_absorb"},
+                      Case{Kernel::Iso, Boundary::Reflect, "iso_reflect", isoWeights(0.8)},
+                      Case{Kernel::Iso, Boundary::Absorb, "iso_absorb", isoWeights(0.5)},
+                      Case{Kernel::Iwave, Boundary::Absorb, "iwave_absorb", iwaveWeights(1.0)},
+                      Case{Kernel::Custom, Boundary::Reflect, "custom_reflect",
+                           FilterWeights{0.1f, 0.3f, 0.2f, 0.35f, 0.1f, 0.35f, 0.2f, 0.3f, 0.1f}},
+                      Case{Kernel::Custom, Boundary::Absorb, "custom8_absorb", presetWeights(Kernel::Eight)}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 
 struct Case {
   Scenario scenario;
-  const char* kernel;    // "4" | "8"
+  const char* kernel;    // "4" | "8" | "iso" | "custom" | "iwave"
   const char* boundary;  // "reflect" | "absorb"
 };
 
@@ -30,6 +30,11 @@ Params paramsFor(const Case& c) {
   Params p;
   EXPECT_EQ(p.set(ParamId::Grid, 128), "");
   EXPECT_EQ(p.setText(ParamId::Kernel, c.kernel), "");
+  if (std::string(c.kernel) == "custom") {
+    // A filter symmetric only under the half turn (sum 2; stable at Dp 1).
+    const double w[9] = {0.1, 0.3, 0.2, 0.35, 0.1, 0.35, 0.2, 0.3, 0.1};
+    EXPECT_EQ(p.setWeights(w, 9), "");
+  }
   EXPECT_EQ(p.setText(ParamId::Boundary, c.boundary), "");
   applyScenarioPreset(p, c.scenario);  // cannon: AF 0, Dp 0.95; fish: AF -0.3, Dp 0.90
   return p;
@@ -80,7 +85,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{Scenario::Cannon, "8", "reflect"}, Case{Scenario::Cannon, "8", "absorb"},
                       Case{Scenario::Cannon, "4", "reflect"}, Case{Scenario::Cannon, "4", "absorb"},
                       Case{Scenario::Fish, "8", "reflect"}, Case{Scenario::Fish, "8", "absorb"},
-                      Case{Scenario::Fish, "4", "reflect"}, Case{Scenario::Fish, "4", "absorb"}),
+                      Case{Scenario::Fish, "4", "reflect"}, Case{Scenario::Fish, "4", "absorb"},
+                      Case{Scenario::Cannon, "iso", "absorb"}, Case{Scenario::Fish, "custom", "reflect"},
+                      Case{Scenario::Cannon, "iwave", "reflect"}),
     [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
 
 }  // namespace
