@@ -12,19 +12,13 @@ out vec4 o_state;
 float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 float h(int x, int y) { return texelFetch(u_aux, ivec2(x, y), 0).r; }
 
-// Any 3x3 filter (u_kernel 0): the nine products row-major, added one by one left to right,
-// as height_field.cpp's sumGeneral does; each product and partial sum through exact().
+// Any 3x3 filter (u_kernel 0): each row's three products left to right, then the rows,
+// ((up + mid) + down), as height_field.cpp's sumGeneral; every product and sum through exact().
 float sumGeneral(int l, int x, int r, int u, int y, int d) {
-  float t = exact(u_weights[0] * h(l, u));
-  t = exact(t + exact(u_weights[1] * h(x, u)));
-  t = exact(t + exact(u_weights[2] * h(r, u)));
-  t = exact(t + exact(u_weights[3] * h(l, y)));
-  t = exact(t + exact(u_weights[4] * h(x, y)));
-  t = exact(t + exact(u_weights[5] * h(r, y)));
-  t = exact(t + exact(u_weights[6] * h(l, d)));
-  t = exact(t + exact(u_weights[7] * h(x, d)));
-  t = exact(t + exact(u_weights[8] * h(r, d)));
-  return t;
+  float up = exact(exact(exact(u_weights[0] * h(l, u)) + exact(u_weights[1] * h(x, u))) + exact(u_weights[2] * h(r, u)));
+  float mid = exact(exact(exact(u_weights[3] * h(l, y)) + exact(u_weights[4] * h(x, y))) + exact(u_weights[5] * h(r, y)));
+  float dn = exact(exact(exact(u_weights[6] * h(l, d)) + exact(u_weights[7] * h(x, d))) + exact(u_weights[8] * h(r, d)));
+  return exact(exact(up + mid) + dn);
 }
 
 void main() {

@@ -19,20 +19,16 @@ inline float sum4(const float* up, const float* mid, const float* dn, int l, int
   return 0.5f * ((up[x] + dn[x]) + (mid[l] + mid[r]));
 }
 
-// Any 3x3 filter (filter.h): the nine products in row-major order, added one by one left to
-// right (convolve.glsl's general path adds them in this order too).
+// Any 3x3 filter (filter.h): each row's three products added left to right, then the rows
+// top to bottom, ((up + mid) + down). With the weights of 8 this is sum8 to the bit (a
+// weight of 1/4 scales without rounding, and the centre's 0 adds nothing). convolve.glsl's
+// general path adds in this order too.
 inline float sumGeneral(const float* up, const float* mid, const float* dn, int l, int x, int r,
                         const float* w) {
-  float t = w[0] * up[l];
-  t = t + w[1] * up[x];
-  t = t + w[2] * up[r];
-  t = t + w[3] * mid[l];
-  t = t + w[4] * mid[x];
-  t = t + w[5] * mid[r];
-  t = t + w[6] * dn[l];
-  t = t + w[7] * dn[x];
-  t = t + w[8] * dn[r];
-  return t;
+  float u = (w[0] * up[l] + w[1] * up[x]) + w[2] * up[r];
+  float m = (w[3] * mid[l] + w[4] * mid[x]) + w[5] * mid[r];
+  float d = (w[6] * dn[l] + w[7] * dn[x]) + w[8] * dn[r];
+  return (u + m) + d;
 }
 
 // K is Four, Eight (the presets' fast paths) or Custom (every general filter: iso, custom,
