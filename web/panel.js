@@ -11,10 +11,11 @@
     afCoeff: 'AF coefficient', density: 'Shell density', fishSpeed: 'Fish speed',
     fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
     afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
+    isoSpeed: 'iso speed c', iwaveGain: 'iWave gain', allowUnstable: 'Allow unstable filter',
   };
   const STEPS = {
     elevation: 0.5, azimuth: 0.5, force: 5, radius: 0.01, af: 0.01, dp: 0.001, size: 1,
-    dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1, fishAngle: 1, stepsPerFrame: 1,
+    dt: 0.0001, sponge: 1, afCoeff: 0.001, isoSpeed: 0.01, iwaveGain: 0.01, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1, fishAngle: 1, stepsPerFrame: 1,
   };
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
   const PRESETS = [
@@ -102,9 +103,10 @@
   }
 
   // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
-  function buildGroups(playground, make, refreshAll, names) {
+  function buildGroups(playground, make, refreshAll, names, register) {
+    const lab = global.SumyeonDispersion && global.SumyeonDispersion.panelGroup;  // web/dispersion.js
     const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
-      'kernel', 'boundary', 'grid', 'backend'];
+      'kernel', 'boundary', 'grid', 'backend'].concat(lab ? global.SumyeonDispersion.labParams : []);
     const pause = button('Pause', () => {
       if (playground.stats().paused) playground.resume(); else playground.pause();
     }, { id: 'pause', 'aria-pressed': 'false' });
@@ -124,6 +126,7 @@
         checkbox('trajectory', 'Predicted trajectory', true, (on) => playground.view({ trajectory: on }))]),
       group('Cross-section along the shot', [section]),
       group('More parameters', names.filter((k) => !shown.includes(k)).map(make), true),
+      ...(lab ? [lab(playground, make, register, refreshAll)] : []),
     ];
     return { groups, pause, section };
   }
@@ -136,7 +139,8 @@
       for (const c of controls) c.refresh(values[c.dataset.param]);
     };
     const make = (name) => { const c = control(playground, specs.get(name), refreshAll); controls.push(c); return c; };
-    const { groups, pause, section } = buildGroups(playground, make, refreshAll, [...specs.keys()]);
+    const register = (c) => { controls.push(c); return c; };
+    const { groups, pause, section } = buildGroups(playground, make, refreshAll, [...specs.keys()], register);
     panel.append(el('h1', { text: 'Sumyeon' }), el('p', { class: 'lede', text: 'Water surface by ' +
       'height-field convolution and bounding spheres. Drag to turn, wheel or pinch to zoom, click the water to drop a sphere.' }),
       ...groups);
@@ -164,7 +168,7 @@
         format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
         'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms',
         s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
-        s.reason, s.renderer].join('\n');
+        s.reason, s.renderer].concat(s.stopped ? [s.stopped] : []).join('\n');
       if (global.SumyeonSection) global.SumyeonSection.draw(section, playground);
       setTimeout(tick, 200);
     };

@@ -61,6 +61,7 @@
   function gatherValues(module, options) {
     const specs = toArray(module.paramSpecs());
     const names = new Set(specs.map((s) => s.name));
+    names.add('weights');  // the custom filter's nine weights (w00..w22) as one list
     let values = Object.assign({}, options.params || {});
     for (const key of Object.keys(options)) if (names.has(key)) values[key] = options[key];
     const strict = module.checkValues(values);
@@ -149,6 +150,13 @@
     specs() { return this._parts.specs.map((s) => Object.assign({}, s)); }
     /** Every parameter's current value, by its name. */
     get() { return this._live().get(); }
+    /**
+     * The current filter at the current Dp (the filter lab): {kernel, dp, weights (the nine
+     * C(i,j) in use, row-major), sum, symbolMin, symbolMax, growth, growthMode: [kx, ky],
+     * stable, marginal, problem, speedAxis, speedDiagonal, speeds: [{wavelength, axis,
+     * diagonal, groupAxis, groupDiagonal}]}; speeds in cells per step.
+     */
+    filter() { return this._live().filter(); }
     /** Sets some parameters, all or none: a bad one throws a RangeError naming it and its range. */
     set(params) {
       if (params === null || typeof params !== 'object') throw new TypeError('set: expected an object of parameters');
@@ -174,7 +182,10 @@
     reset() { this._live().reset(); this._changed(); }
     /** A copy of h[t]: grid x grid floats, row-major (row = z, column = x), metres from rest. */
     heights() { return new Float32Array(this._live().heights()); }
-    /** {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps, paused}. */
+    /**
+     * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps, paused,
+     * stopped}; stopped: why an allowed unstable filter was stopped ("" while it runs).
+     */
     stats() { return this._live().stats(); }
     /** The predicted shot: {start: [x, y, z], landing: {x, z} or null}. */
     shotLine() { return this._live().shotLine(); }

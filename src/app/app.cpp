@@ -161,6 +161,7 @@ AppStats App::stats() const {
   s.steps = scene_->steps();
   s.bodies = static_cast<int>(scene_->bodies().size());
   s.paused = paused_;
+  s.stopped = scene_->stopped();
   return s;
 }
 

@@ -23,6 +23,7 @@ struct AppStats {
   int grid = 0, steps = 0, bodies = 0;
   double stepMs = 0, simMs = 0, drawMs = 0, frameMs = 0, fps = 0;  // moving averages
   bool paused = false;
+  std::string stopped;  // Scene::stopped(): an allowed unstable filter's blow-up, "" if none
 };
 
 class App {

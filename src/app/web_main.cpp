@@ -64,6 +64,7 @@ class WebPlayground {
   }
 
   val get() const { return valuesOf(app_->params()); }
+  val filter() const { return filterOf(app_->params()); }
   std::string set(val values) {
     Params next = app_->params();
     if (std::string e = applyValues(next, values); !e.empty()) return e;
@@ -185,6 +186,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("start", &WebPlayground::start)
       .function("get", &WebPlayground::get)
       .function("set", &WebPlayground::set)
+      .function("filter", &WebPlayground::filter)
       .function("fire", &WebPlayground::fire)
       .function("jumpFish", &WebPlayground::jumpFish)
       .function("drop", &WebPlayground::drop)

@@ -1,7 +1,9 @@
 // JavaScript values <-> core data (see web_values.h).
 #include "app/web_values.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <vector>
 
 using emscripten::val;
 
@@ -16,12 +18,38 @@ std::string knownNames() {
   return all;
 }
 
+// weights: [9 numbers], the custom filter's C(i,j) row-major (w00..w22).
+std::string applyWeights(Params& params, const val& given) {
+  val value = given;
+  // From a URL: "c00,c01,...,c22".
+  if (value.typeOf().as<std::string>() == "string")
+    value = value.call<val>("split", std::string(",")).call<val>("map", val::global("Number"));
+  if (!val::global("Array").call<bool>("isArray", value))
+    return "weights: '" + val::global("String")(value).as<std::string>() +
+           "' is not a list of 9 numbers (row-major C(-1,-1) .. C(1,1))";
+  int count = value["length"].as<int>();
+  std::vector<double> w;
+  for (int i = 0; i < count; ++i) {
+    val v = value[i];
+    if (v.typeOf().as<std::string>() != "number" || std::isnan(v.as<double>()))
+      return "weights: weight " + std::to_string(i) + " (" +
+             paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + std::min(i, 8))).name + ") '" +
+             val::global("String")(v).as<std::string>() + "' is not a number in [-4, 4]";
+    w.push_back(v.as<double>());
+  }
+  return params.setWeights(w.data(), w.size());
+}
+
 std::string applyOne(Params& params, const std::string& key, const val& value) {
+  if (key == "weights") return applyWeights(params, value);
   auto id = findParam(key);
   if (!id || key != paramSpec(*id).name) return "'" + key + "' is not a parameter; parameters: " + knownNames();
   std::string type = value.typeOf().as<std::string>();
   if (type == "number") return params.set(*id, value.as<double>());
   if (type == "string") return params.setText(*id, value.as<std::string>());
+  // A no|yes choice (allowUnstable) also takes true and false.
+  if (type == "boolean" && paramSpec(*id).choices && std::string(paramSpec(*id).choices) == "no|yes")
+    return params.setText(*id, value.as<bool>() ? "yes" : "no");
   std::string text = val::global("String")(value).as<std::string>();
   return paramError(paramSpec(*id), text, false);
 }
@@ -59,6 +87,9 @@ val valuesOf(const Params& params) {
   val out = val::object();
   for (const ParamSpec& s : allParamSpecs())
     out.set(s.name, s.choices ? labelValue(params.text(s.id)) : val(params.value(s.id)));
+  std::vector<double> w;  // the values as set (the filter uses them as floats)
+  for (int i = 0; i < 9; ++i) w.push_back(params.value(static_cast<ParamId>(static_cast<int>(ParamId::W00) + i)));
+  out.set("weights", val::array(w));
   return out;
 }
 
@@ -71,7 +102,7 @@ std::string overridesOf(const val& values, Overrides& out) {
   for (int i = 0; i < count; ++i) {
     std::string key = keys[i].as<std::string>();
     val v = values[key];
-    if (v.typeOf().as<std::string>() != "number")
+    if (v.typeOf().as<std::string>() != "number" || std::isnan(v.as<double>()))
       return key + ": '" + val::global("String")(v).as<std::string>() + "' is not a number";
     out.emplace_back(key, v.as<double>());
   }
@@ -92,6 +123,41 @@ val statsOf(const AppStats& s) {
   out.set("frameMs", s.frameMs);
   out.set("fps", s.fps);
   out.set("paused", s.paused);
+  out.set("stopped", s.stopped);
+  return out;
+}
+
+val filterOf(const Params& params) {
+  FilterReport r = params.filterReport();
+  val out = val::object();
+  out.set("kernel", labelValue(params.text(ParamId::Kernel)));
+  out.set("dp", r.damping);
+  out.set("weights", val::array(std::vector<double>(r.weights.begin(), r.weights.end())));
+  out.set("sum", r.sum);
+  out.set("symbolMin", r.symbolMin);
+  out.set("symbolMax", r.symbolMax);
+  out.set("imagMax", r.imagMax);
+  out.set("growth", r.growth);
+  out.set("growthMode", val::array(std::vector<double>{r.growthKx, r.growthKy}));
+  out.set("stable", r.stable);
+  out.set("marginal", r.marginal);
+  out.set("problem", r.problem);
+  out.set("speedAxis", r.speedAxis);
+  out.set("speedDiagonal", r.speedDiagonal);
+  // Phase and group speeds at a few wavelengths (cells), along the axis and the diagonal.
+  val speeds = val::array();
+  for (double length : {2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 32.0}) {
+    WaveSpeed a = waveSpeed(r.weights, r.damping, length, 0.0);
+    WaveSpeed d = waveSpeed(r.weights, r.damping, length, 0.7853981633974483);
+    val row = val::object();
+    row.set("wavelength", length);
+    row.set("axis", a.phase);
+    row.set("diagonal", d.phase);
+    row.set("groupAxis", a.group);
+    row.set("groupDiagonal", d.group);
+    speeds.call<void>("push", row);
+  }
+  out.set("speeds", speeds);
   return out;
 }
 

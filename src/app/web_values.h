@@ -20,6 +20,8 @@ emscripten::val valuesOf(const Params& params);
 // Numbers only; undefined or null gives no overrides.
 std::string overridesOf(const emscripten::val& values, Overrides& out);
 emscripten::val statsOf(const AppStats& stats);
+// The current filter: weights, sum, symbol range, growth, stability, wave speeds.
+emscripten::val filterOf(const Params& params);
 emscripten::val shotLineOf(const Trajectory& shot, const Params& params);
 // The parameter table: name, unit, min, max, default, integer, choices, help.
 emscripten::val paramSpecsValue();

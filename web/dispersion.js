@@ -1,0 +1,319 @@
+// The filter lab's plots (README "The filter lab"): for the playground's current 3x3 filter
+// and Dp, the wave speed against wavelength along the axis and the diagonal, a polar plot of
+// the speed by direction at one wavelength, the stability numbers, and the ring's radius
+// measured from the running field beside the predicted one. A classic script; it uses only
+// the public API (web/sumyeon.js), so any page can drop it in:
+//
+//   <canvas id="lab" width="320" height="300"></canvas>
+//   <script src="dispersion.js"></script>
+//   const lab = SumyeonDispersion.attach(playground, document.getElementById('lab'), {wavelength: 4});
+//   lab.ringTest();     // reset, drop a sphere at the centre: the measured ring is then shown
+//   lab.destroy();      // stops redrawing
+//
+// SumyeonDispersion.draw(canvas, playground, options) draws once; SumyeonDispersion.speeds()
+// and .measureRing() give the numbers without drawing.
+(function (global) {
+  'use strict';
+
+  const DIAGONAL = Math.PI / 4;
+
+  // Re S(k) = sum C(i,j) cos(i kx + j ky), weights row-major: index (j + 1) * 3 + (i + 1).
+  function symbol(w, kx, ky) {
+    let s = 0;
+    for (let j = -1; j <= 1; ++j) for (let i = -1; i <= 1; ++i) s += w[(j + 1) * 3 + (i + 1)] * Math.cos(i * kx + j * ky);
+    return s;
+  }
+
+  // A mode's frequency: the roots of lambda^2 - Dp S lambda + Dp = 0 are sqrt(Dp) e^{+-i omega},
+  // cos omega = sqrt(Dp) S / 2; null where they are real (the mode does not travel).
+  function omega(w, dp, k, direction) {
+    const c = Math.sqrt(dp) * symbol(w, k * Math.cos(direction), k * Math.sin(direction)) / 2;
+    return c > -1 && c < 1 ? Math.acos(c) : null;
+  }
+
+  /**
+   * Phase speed omega / k and group speed d omega / dk in cells per step, for a wavelength in
+   * cells and a direction in radians from +x (filter.cpp waveSpeed, the same formula).
+   */
+  function speeds(weights, dp, wavelength, direction) {
+    const k = 2 * Math.PI / wavelength, o = omega(weights, dp, k, direction);
+    if (o === null) return { phase: 0, group: 0 };
+    const h = 1e-4 * k, a = omega(weights, dp, k - h, direction), b = omega(weights, dp, k + h, direction);
+    return { phase: o / k, group: a === null || b === null ? 0 : Math.abs(b - a) / (2 * h) };
+  }
+
+  /**
+   * The ring measured from the field: along each of the four axis rays and the four diagonal
+   * rays from the centre (world x, z; default the middle), the radius of the largest |h|
+   * beyond `from` cells (default 2: outside the drop's footprint), averaged per direction.
+   * {axis, diagonal} in cells, or null where the field is flat there.
+   */
+  function measureRing(playground, centre, from) {
+    const p = playground.get(), h = playground.heights(), n = p.grid;
+    const c = centre || { x: 0, z: 0 };
+    const cx = (c.x / p.size + 0.5) * (n - 1), cz = (c.z / p.size + 0.5) * (n - 1);
+    const at = (x, z) => {
+      if (x < 0 || z < 0 || x > n - 1 || z > n - 1) return null;
+      const i = Math.min(Math.floor(x), n - 2), j = Math.min(Math.floor(z), n - 2), u = x - i, v = z - j;
+      const f = (a, b) => h[b * n + a];
+      return (f(i, j) * (1 - u) + f(i + 1, j) * u) * (1 - v) + (f(i, j + 1) * (1 - u) + f(i + 1, j + 1) * u) * v;
+    };
+    const start = from === undefined ? 2 : from;
+    const ray = (angle) => {
+      const dx = Math.cos(angle), dz = Math.sin(angle);
+      let best = 0, bestR = null;
+      for (let r = start; ; r += 0.1) {
+        const y = at(cx + r * dx, cz + r * dz);
+        if (y === null) break;
+        if (Math.abs(y) > best) { best = Math.abs(y); bestR = r; }
+      }
+      return best > 0 ? bestR : null;
+    };
+    const mean = (start) => {
+      const r = [0, 1, 2, 3].map((q) => ray(start + q * Math.PI / 2));
+      return r.some((v) => v === null) ? null : r.reduce((a, b) => a + b, 0) / 4;
+    };
+    const axis = mean(0), diagonal = mean(DIAGONAL);
+    return axis === null || diagonal === null ? null : { axis, diagonal };
+  }
+
+  function fmt(v, digits) { return Number.isFinite(v) ? v.toFixed(digits === undefined ? 3 : digits) : '-'; }
+
+  /**
+   * Draws the lab into the canvas: options {wavelength (cells, for the polar plot; default 4),
+   * ring (a ringTest record, for the measured radii)}. Returns what it drew: {filter, axis,
+   * diagonal (the curves' points), polar, ring}.
+   */
+  function draw(canvas, playground, options) {
+    const opts = Object.assign({ wavelength: 4 }, options || {});
+    const f = playground.filter(), w = f.weights, dp = f.dp;
+    const dpr = global.devicePixelRatio || 1;
+    const cw = Math.max(1, Math.round((canvas.clientWidth || canvas.width) * dpr));
+    const ch = Math.max(1, Math.round((canvas.clientHeight || canvas.height) * dpr));
+    if (canvas.width !== cw || canvas.height !== ch) { canvas.width = cw; canvas.height = ch; }
+    const g = canvas.getContext('2d');
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const W = cw / dpr, H = ch / dpr;
+    g.clearRect(0, 0, W, H);
+    g.font = '10px sans-serif';
+    g.lineWidth = 1;
+
+    // Speed against wavelength (2 to 64 cells, log scale), axis and diagonal.
+    const plot = { x: 30, y: 14, w: W - 40, h: H * 0.42 };
+    const lengths = [];
+    for (let l = 2; l <= 64.0001; l *= Math.pow(2, 1 / 24)) lengths.push(l);
+    const curve = (dir, kind) => lengths.map((l) => [l, speeds(w, dp, l, dir)[kind]]);
+    const curves = { axis: curve(0, 'phase'), diagonal: curve(DIAGONAL, 'phase'),
+      groupAxis: curve(0, 'group'), groupDiagonal: curve(DIAGONAL, 'group') };
+    let top = 0.2;
+    for (const c of Object.values(curves)) for (const [, v] of c) if (v < 3) top = Math.max(top, v);
+    top = Math.ceil(top * 5 * 1.05) / 5;
+    const px = (l) => plot.x + plot.w * Math.log(l / 2) / Math.log(32);
+    const py = (v) => plot.y + plot.h * (1 - Math.min(v, top) / top);
+    g.strokeStyle = '#9aa'; g.fillStyle = '#456';
+    g.strokeRect(plot.x, plot.y, plot.w, plot.h);
+    for (const l of [2, 4, 8, 16, 32, 64]) g.fillText(String(l), px(l) - 4, plot.y + plot.h + 11);
+    g.fillText(top.toFixed(1), 2, plot.y + 8);
+    g.fillText('0', 18, plot.y + plot.h);
+    g.fillText('speed (cells/step) against wavelength (cells), Dp ' + fmt(dp, 3), plot.x + 2, plot.y - 4);
+    const line = (pts, colour, dash) => {
+      g.strokeStyle = colour; g.setLineDash(dash || []); g.beginPath();
+      let pen = false;
+      for (const [l, v] of pts) {
+        if (!(v > 0)) { pen = false; continue; }
+        if (pen) g.lineTo(px(l), py(v)); else g.moveTo(px(l), py(v));
+        pen = true;
+      }
+      g.stroke(); g.setLineDash([]);
+    };
+    line(curves.axis, '#1f5fbf'); line(curves.diagonal, '#d2691e');
+    line(curves.groupAxis, '#1f5fbf', [3, 3]); line(curves.groupDiagonal, '#d2691e', [3, 3]);
+    g.fillStyle = '#1f5fbf'; g.fillText('axis', plot.x + plot.w - 70, plot.y + plot.h - 16);
+    g.fillStyle = '#d2691e'; g.fillText('diagonal', plot.x + plot.w - 70, plot.y + plot.h - 5);
+    g.fillStyle = '#456'; g.fillText('solid: phase, dashed: group', plot.x + 4, plot.y + plot.h - 5);
+
+    // Polar plot of the phase speed by direction at the chosen wavelength.
+    const R = Math.min(H * 0.22, W * 0.22), ox = 12 + R, oy = H - 12 - R;
+    const polar = [];
+    for (let a = 0; a <= 2 * Math.PI + 1e-9; a += Math.PI / 90) polar.push([a, speeds(w, dp, opts.wavelength, a).phase]);
+    const pmax = Math.max(top, 1e-6);
+    g.strokeStyle = '#ccd';
+    for (const frac of [0.5, 1]) { g.beginPath(); g.arc(ox, oy, R * frac, 0, 2 * Math.PI); g.stroke(); }
+    g.strokeStyle = '#2a7f62'; g.beginPath();
+    polar.forEach(([a, v], i) => {
+      const x = ox + R * (v / pmax) * Math.cos(a), y = oy - R * (v / pmax) * Math.sin(a);
+      if (i) g.lineTo(x, y); else g.moveTo(x, y);
+    });
+    g.stroke();
+    g.fillStyle = '#456';
+    g.fillText('speed by direction, wavelength ' + fmt(opts.wavelength, 1), 4, oy - R - 4);
+
+    // The numbers: stability, predicted and measured ring.
+    const tx = ox + R + 14;
+    let ty = oy - R + 8;
+    const text = (s, colour) => { g.fillStyle = colour || '#234'; g.fillText(s, tx, ty); ty += 13; };
+    text('kernel ' + f.kernel + ', weights sum ' + fmt(f.sum, 4));
+    text('S(k) in [' + fmt(f.symbolMin) + ', ' + fmt(f.symbolMax) + ']');
+    text('growth/step ' + fmt(f.growth, 4) + (f.stable ? (f.marginal ? ' (marginal)' : ' (stable)') : ' (UNSTABLE)'),
+      f.stable ? '#234' : '#b00');
+    text('long waves: ' + fmt(f.speedAxis) + ' axis, ' + fmt(f.speedDiagonal) + ' diag');
+    const at = speeds(w, dp, opts.wavelength, 0), atd = speeds(w, dp, opts.wavelength, DIAGONAL);
+    text('wavelength ' + fmt(opts.wavelength, 1) + ': ' + fmt(at.phase) + ' / ' + fmt(atd.phase));
+    let ring = null;
+    if (opts.ring) {
+      // The measured ring: its radii now, and its speed since the last reading (cells/step),
+      // beside the predicted long-wave speeds.
+      const steps = playground.stats().steps - opts.ring.start;
+      const measured = measureRing(playground, opts.ring.centre, opts.ring.radius + 2);
+      const last = opts.ring.last;
+      let speed = null;
+      if (measured && last && steps > last.steps) {
+        speed = { axis: (measured.axis - last.axis) / (steps - last.steps),
+          diagonal: (measured.diagonal - last.diagonal) / (steps - last.steps) };
+      }
+      if (measured && (!last || steps >= last.steps + 10)) opts.ring.last = Object.assign({ steps }, measured);
+      else if (last && speed === null) speed = last.speed || null;
+      if (opts.ring.last && speed) opts.ring.last.speed = speed;
+      ring = { steps, measured, speed, predictedSpeed: { axis: f.speedAxis, diagonal: f.speedDiagonal } };
+      text('ring, ' + steps + ' steps after the drop:');
+      text('  radius axis ' + (measured ? fmt(measured.axis, 1) : '-') + ', diag ' + (measured ? fmt(measured.diagonal, 1) : '-') +
+        (measured ? ' (ratio ' + fmt(measured.diagonal / measured.axis, 3) + ')' : ''));
+      text('  speed measured ' + (speed ? fmt(speed.axis, 2) + ' / ' + fmt(speed.diagonal, 2) : '-') +
+        ', predicted ' + fmt(f.speedAxis, 2) + ' / ' + fmt(f.speedDiagonal, 2));
+    }
+    return { filter: f, axis: curves.axis, diagonal: curves.diagonal, polar, ring };
+  }
+
+  /**
+   * Keeps the canvas drawn for the playground (every `every` ms, default 250, and on each
+   * change through the API). Returns {draw, ringTest, set, destroy, last}: set({wavelength})
+   * changes the polar plot's wavelength; ringTest({radius}) resets the water and drops a
+   * sphere (default radius 0.3 m) at the centre, then the ring's measured radii follow it.
+   */
+  function attach(playground, canvas, options) {
+    const state = Object.assign({ wavelength: 4, every: 250 }, options || {});
+    let stopped = false, timer = null, ring = null;
+    const lab = {
+      last: null,
+      draw() {
+        try { lab.last = draw(canvas, playground, { wavelength: state.wavelength, ring }); } catch (e) { stopped = true; }
+        return lab.last;
+      },
+      set(values) { Object.assign(state, values || {}); return lab.draw(); },
+      ringTest(opts) {
+        const radius = (opts && opts.radius) || 0.3;
+        playground.reset();
+        playground.drop({ x: 0, z: 0, radius, height: radius });
+        // The step at which the sphere first moves the water starts the ring's clock.
+        const start = playground.stats().steps;
+        let first = start;
+        for (let k = 0; k < 120; ++k) {
+          playground.step(1);
+          if (playground.heights().some((v) => v !== 0)) { first = playground.stats().steps; break; }
+        }
+        const p = playground.get();
+        ring = { start: first, centre: { x: 0, z: 0 }, radius: radius * (p.grid - 1) / p.size };
+        return lab.draw();
+      },
+      destroy() { stopped = true; if (timer) clearTimeout(timer); off(); },
+    };
+    const off = playground.onChange(() => lab.draw());
+    const tick = () => { if (stopped) return; lab.draw(); timer = setTimeout(tick, state.every); };
+    tick();
+    return lab;
+  }
+
+  global.SumyeonDispersion = { attach, draw, speeds, measureRing, symbol };
+})(typeof window !== 'undefined' ? window : globalThis);
+
+// The panel's "Filter lab" group (web/panel.js calls this when the script is loaded): the
+// iso speed, the iwave gain, the nine custom weights as a 3x3 grid of number fields (typing
+// one selects kernel custom), allowUnstable, and the plots with a ring test.
+(function (global) {
+  'use strict';
+  if (!global.SumyeonDispersion || typeof document === 'undefined') return;
+
+  function el(tag, attrs, children) {
+    const node = document.createElement(tag);
+    for (const [key, value] of Object.entries(attrs || {})) {
+      if (key === 'text') node.textContent = value;
+      else if (key.startsWith('on')) node.addEventListener(key.slice(2), value);
+      else node.setAttribute(key, value);
+    }
+    for (const child of children || []) node.appendChild(child);
+    return node;
+  }
+
+  const NAMES = ['w00', 'w01', 'w02', 'w10', 'w11', 'w12', 'w20', 'w21', 'w22'];
+
+  /**
+   * Builds the group. make(name) is the panel's control maker for a table parameter,
+   * register(control) adds a control the panel refreshes with get()[control.dataset.param],
+   * refreshAll() refreshes every control. Returns the group's element.
+   */
+  function panelGroup(playground, make, register, refreshAll) {
+    const error = el('div', { class: 'error', role: 'alert', id: 'p-weights-error' });
+    error.hidden = true;
+    const show = (message, field) => {
+      error.textContent = message || '';
+      error.hidden = !message;
+      if (field) { if (message) field.setAttribute('aria-invalid', 'true'); else field.removeAttribute('aria-invalid'); }
+    };
+    // One number field per weight, each a control of its parameter (w00 .. w22).
+    const cells = NAMES.map((name, i) => {
+      const field = el('input', { type: 'text', inputmode: 'decimal', class: 'number weight', id: 'p-' + name,
+        'aria-label': 'weight ' + name + ': C(' + ((i % 3) - 1) + ', ' + (Math.floor(i / 3) - 1) + ')',
+        'aria-describedby': 'p-weights-error', style: 'width:4.2em' });
+      field.addEventListener('change', () => {
+        const text = field.value.trim();
+        try {
+          playground.set({ [name]: text === '' || !Number.isFinite(Number(text)) ? text : Number(text) });
+          show('', field);
+          refreshAll();
+        } catch (e) { show(e.message, field); }
+      });
+      const cell = el('div', { class: 'control weight', 'data-param': name }, [field]);
+      cell.refresh = (v) => {
+        if (document.activeElement !== field && field.getAttribute('aria-invalid') !== 'true') field.value = String(Number(Number(v).toPrecision(6)));
+      };
+      return register(cell);
+    });
+    const use = el('button', { type: 'button', id: 'use-custom', text: 'Use these weights (filter custom)',
+      onclick: () => {
+        try { playground.set({ kernel: 'custom' }); show(''); refreshAll(); } catch (e) { show(e.message); }
+      } });
+    const weights = el('div', { class: 'weights' }, [
+      el('div', { class: 'label', text: 'Custom weights C(i,j): row z-1 on top, columns x-1, x, x+1' }),
+      el('div', { class: 'weight-grid', style: 'display:grid;grid-template-columns:repeat(3,auto);gap:2px;justify-content:start' }, cells),
+      el('div', { class: 'buttons' }, [use]), error]);
+    const canvas = el('canvas', { class: 'dispersion', id: 'dispersion', width: 300, height: 300,
+      style: 'width:100%;max-width:340px;height:300px', role: 'img',
+      'aria-label': 'Wave speed of the current filter against wavelength, and by direction' });
+    const wavelength = el('input', { type: 'text', inputmode: 'decimal', class: 'number', id: 'lab-wavelength', value: '4' });
+    const lab = { current: null };
+    wavelength.addEventListener('change', () => {
+      const v = Number(wavelength.value);
+      if (v >= 2 && v <= 64) { wavelength.removeAttribute('aria-invalid'); if (lab.current) lab.current.set({ wavelength: v }); }
+      else wavelength.setAttribute('aria-invalid', 'true');
+    });
+    const ringButton = el('button', { type: 'button', id: 'ring-test', text: 'Ring test (reset, drop at the centre)',
+      onclick: () => { if (lab.current) lab.current.ringTest(); } });
+    const group = el('details', { class: 'group', id: 'filter-lab' }, [el('summary', { text: 'Filter lab' }),
+      make('isoSpeed'), make('iwaveGain'), weights, make('allowUnstable'),
+      el('div', { class: 'control' }, [el('label', { for: 'lab-wavelength', text: 'Polar plot wavelength (cells, 2 to 64)' }), wavelength]),
+      el('div', { class: 'buttons' }, [ringButton]), canvas]);
+    group.open = true;
+    // Drawn only while the group is open.
+    const sync = () => {
+      if (group.open && !lab.current) lab.current = global.SumyeonDispersion.attach(playground, canvas, { wavelength: Number(wavelength.value) || 4 });
+      else if (!group.open && lab.current) { lab.current.destroy(); lab.current = null; }
+    };
+    group.addEventListener('toggle', sync);
+    setTimeout(sync, 0);
+    group.lab = lab;
+    return group;
+  }
+
+  global.SumyeonDispersion.panelGroup = panelGroup;
+  global.SumyeonDispersion.labParams = ['isoSpeed', 'iwaveGain', 'allowUnstable'].concat(NAMES);
+})(typeof window !== 'undefined' ? window : globalThis);
