@@ -32,6 +32,21 @@ check "--material choice" bad "--material: 'wood' is not one of custom|brick|sto
 check "--softness range" bad "--softness: '9' is out of range [0, 4] cells" --softness 9
 check "--volume choice" bad "--volume: 'on' is not one of keep|free" --volume on
 
+# The filter lab (issue 13): --weights, --filter-report, refusal and the stopped blow-up.
+check "--weights count" bad "--weights: expected 9 numbers" --weights 0,0.5,0
+check "--weights NaN names the weight" bad "--weights: weight 4 (w11) 'nan' is not a number" --weights 0,0.5,0,0.5,nan,0.5,0,0.5,0
+check "--weights too large names the weight" bad "--weights: weight 8 (w22: '4.5' is out of range [-4, 4])" --weights 0,0.5,0,0.5,0,0.5,0,0.5,4.5
+check "unstable iso refused" bad "--kernel: the filter iso is unstable: the checkerboard mode" --kernel iso --iso-speed 0.9 --dp 1
+check "--kernel iso listed" bad "is not one of 4|8|iso|custom|iwave" --kernel round
+"${sim[@]}" --filter-report --kernel iso --iso-speed 0.5 --dp 1 >"$tmp/report.json"
+check "--filter-report iso: sum 2, S in [2 - 16 c^2 / 3, 2], long-wave speed c" grep -qE '"sum":2,"symbolMin":0\.6666[0-9]*,"symbolMax":2,.*"stable":true,.*"speedAxis":0\.5000' "$tmp/report.json"
+w8=0.25,0.25,0.25,0.25,0,0.25,0.25,0.25,0.25
+check "custom with the weights of 8 is kernel 8 (same hash)" test "$("${sim[@]}" --scenario cannon --steps 200 --grid 64 --hash)" = "$("${sim[@]}" --scenario cannon --steps 200 --grid 64 --weights $w8 --hash)"
+"${sim[@]}" --grid 32 --dp 1 --boundary reflect --kernel iso --iso-speed 1 --allow-unstable yes --drop 0,0,0.1,3 --steps 500 --hash >"$tmp/blow" 2>"$tmp/blow.err"
+check "allowed blow-up: exit 3" test $? -eq 3
+check "allowed blow-up: stopped, measured against predicted" grep -qE "stopped at step [0-9]+: the peak \|h\| reached .* \(predicted 3\.0000\)" "$tmp/blow.err"
+check "allowed blow-up: the hash is still printed (no NaN)" grep -qxE '[0-9a-f]{16}' "$tmp/blow"
+
 # Equation (3) through the CLI (PAPER.md section 3): a vertical drop at Dp 1 leaves more wave
 # energy the larger AF (form body); the rejected form offset has its least at AF 0.
 energy() {  # energy <args...>: the CSV energy column's last value

@@ -29,6 +29,10 @@ done <<'CASES'
 --scenario drop --steps 200 --af 0.3
 --drop 1,2,0.2,1 --steps 500 --kernel 4 --boundary reflect
 --drop -3,0,0.1,2 --steps 400 --kernel 8 --boundary absorb --dp 1 --grid 200 --size 30
+--scenario cannon --steps 250 --kernel iso --iso-speed 0.8
+--scenario fish --steps 150 --kernel iwave --iwave-gain 1.2 --boundary reflect
+--drop 1,-2,0.2,1 --steps 300 --weights 0.1,0.3,0.2,0.35,0.1,0.35,0.2,0.3,0.1 --dp 1 --grid 128
+--drop 0,0,0.2,1 --steps 200 --kernel 4 --weights 0,0.5,0,0.5,0,0.5,0,0.5,0 --kernel custom --scenario drop
 CASES
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
