@@ -226,7 +226,8 @@ double ringRadius(const HeightField& f, bool diagonal, double front) {
 
 // A drop 1.5 cells wide (a cosine dent of radius 1.5 cells) at the centre of a 257 grid,
 // from rest at Dp 1, after 100 steps: the ring's radius along the diagonal over the axis.
-double ringAnisotropy(Kernel k, const FilterWeights& w, double* axisOut = nullptr) {
+double ringAnisotropy(Kernel k, const FilterWeights& w, double* axisOut = nullptr,
+                      double* diagOut = nullptr) {
   HeightField f(257, 256.0f);
   cosineDent(f, 128, 128, 1.0f, 1.5f);
   StepOptions o{k, 1.0f, Boundary::Reflect, 1, w};
@@ -235,6 +236,7 @@ double ringAnisotropy(Kernel k, const FilterWeights& w, double* axisOut = nullpt
   double front = analyzeFilter(w, 1.0).speedAxis * steps;
   double axis = ringRadius(f, false, front), diag = ringRadius(f, true, front);
   if (axisOut) *axisOut = axis;
+  if (diagOut) *diagOut = diag;
   return diag / axis;
 }
 
@@ -244,12 +246,14 @@ TEST(FilterSpeed, IsoRingIsRoundForShortWavesToo) {
                         {"8", Kernel::Eight, presetWeights(Kernel::Eight)},
                         {"iso 0.5", Kernel::Iso, isoWeights(0.5)},
                         {"iso 0.7", Kernel::Iso, isoWeights(0.7)},
+                        {"iso 0.6", Kernel::Iso, isoWeights(0.6)},
+                        {"iso 0.75", Kernel::Iso, isoWeights(0.75)},
                         {"iso 0.8", Kernel::Iso, isoWeights(0.8)},
                         {"iwave 1", Kernel::Iwave, iwaveWeights(1.0)}};
   for (const Case& c : cases) {
-    double axis = 0.0, ratio = ringAnisotropy(c.k, c.w, &axis);
-    std::printf("[ measured ] ring of a 1.5-cell drop after 100 steps, %-8s: axis %.2f cells, diagonal / axis %.4f (%+.2f%%)\n",
-                c.name, axis, ratio, 100.0 * (ratio - 1.0));
+    double axis = 0.0, diag = 0.0, ratio = ringAnisotropy(c.k, c.w, &axis, &diag);
+    std::printf("[ measured ] ring of a 1.5-cell drop after 100 steps, %-8s: axis %.2f cells, diagonal %.2f, diagonal / axis %.4f (%+.2f%%)\n",
+                c.name, axis, diag, ratio, 100.0 * (ratio - 1.0));
   }
   // iso (the default speed 0.7): within 2%.
   EXPECT_NEAR(ringAnisotropy(Kernel::Iso, isoWeights(0.7)), 1.0, 0.02);
