@@ -97,9 +97,11 @@
     g.clearRect(0, 0, W, H);
     g.font = '10px sans-serif';
     g.lineWidth = 1;
+    // Text in the page's colour (the panel is dark, a lecture page may be light).
+    const ink = (global.getComputedStyle && global.getComputedStyle(canvas).color) || '#333';
 
     // Speed against wavelength (2 to 64 cells, log scale), axis and diagonal.
-    const plot = { x: 30, y: 14, w: W - 40, h: H * 0.42 };
+    const plot = { x: 30, y: 14, w: W - 40, h: H * 0.34 };
     const lengths = [];
     for (let l = 2; l <= 64.0001; l *= Math.pow(2, 1 / 24)) lengths.push(l);
     const curve = (dir, kind) => lengths.map((l) => [l, speeds(w, dp, l, dir)[kind]]);
@@ -110,12 +112,12 @@
     top = Math.ceil(top * 5 * 1.05) / 5;
     const px = (l) => plot.x + plot.w * Math.log(l / 2) / Math.log(32);
     const py = (v) => plot.y + plot.h * (1 - Math.min(v, top) / top);
-    g.strokeStyle = '#9aa'; g.fillStyle = '#456';
+    g.strokeStyle = '#889'; g.fillStyle = ink;
     g.strokeRect(plot.x, plot.y, plot.w, plot.h);
     for (const l of [2, 4, 8, 16, 32, 64]) g.fillText(String(l), px(l) - 4, plot.y + plot.h + 11);
     g.fillText(top.toFixed(1), 2, plot.y + 8);
     g.fillText('0', 18, plot.y + plot.h);
-    g.fillText('speed (cells/step) against wavelength (cells), Dp ' + fmt(dp, 3), plot.x + 2, plot.y - 4);
+    g.fillText('speed (cells/step) by wavelength (cells), Dp ' + fmt(dp, 3), plot.x + 2, plot.y - 4);
     const line = (pts, colour, dash) => {
       g.strokeStyle = colour; g.setLineDash(dash || []); g.beginPath();
       let pen = false;
@@ -126,36 +128,37 @@
       }
       g.stroke(); g.setLineDash([]);
     };
-    line(curves.axis, '#1f5fbf'); line(curves.diagonal, '#d2691e');
-    line(curves.groupAxis, '#1f5fbf', [3, 3]); line(curves.groupDiagonal, '#d2691e', [3, 3]);
-    g.fillStyle = '#1f5fbf'; g.fillText('axis', plot.x + plot.w - 70, plot.y + plot.h - 16);
-    g.fillStyle = '#d2691e'; g.fillText('diagonal', plot.x + plot.w - 70, plot.y + plot.h - 5);
-    g.fillStyle = '#456'; g.fillText('solid: phase, dashed: group', plot.x + 4, plot.y + plot.h - 5);
+    line(curves.axis, '#4f8fef'); line(curves.diagonal, '#e2793e');
+    line(curves.groupAxis, '#4f8fef', [3, 3]); line(curves.groupDiagonal, '#e2793e', [3, 3]);
+    g.fillStyle = '#4f8fef'; g.fillText('axis', plot.x + plot.w - 70, plot.y + plot.h - 16);
+    g.fillStyle = '#e2793e'; g.fillText('diagonal', plot.x + plot.w - 70, plot.y + plot.h - 5);
+    g.fillStyle = ink; g.fillText('solid: phase, dashed: group', plot.x + 4, plot.y + plot.h - 5);
 
     // Polar plot of the phase speed by direction at the chosen wavelength.
-    const R = Math.min(H * 0.22, W * 0.22), ox = 12 + R, oy = H - 12 - R;
+    const R = Math.min(H * 0.16, W * 0.3), ox = 12 + R, oy = plot.y + plot.h + 34 + R;
     const polar = [];
     for (let a = 0; a <= 2 * Math.PI + 1e-9; a += Math.PI / 90) polar.push([a, speeds(w, dp, opts.wavelength, a).phase]);
     const pmax = Math.max(top, 1e-6);
-    g.strokeStyle = '#ccd';
+    g.strokeStyle = '#778';
     for (const frac of [0.5, 1]) { g.beginPath(); g.arc(ox, oy, R * frac, 0, 2 * Math.PI); g.stroke(); }
-    g.strokeStyle = '#2a7f62'; g.beginPath();
+    g.strokeStyle = '#3fbf8f'; g.beginPath();
     polar.forEach(([a, v], i) => {
       const x = ox + R * (v / pmax) * Math.cos(a), y = oy - R * (v / pmax) * Math.sin(a);
       if (i) g.lineTo(x, y); else g.moveTo(x, y);
     });
     g.stroke();
-    g.fillStyle = '#456';
-    g.fillText('speed by direction, wavelength ' + fmt(opts.wavelength, 1), 4, oy - R - 4);
+    g.fillStyle = ink;
+    g.fillText('phase speed by direction at wavelength ' + fmt(opts.wavelength, 1) + ' (rings ' +
+      fmt(pmax / 2, 1) + ', ' + fmt(pmax, 1) + ')', 4, oy - R - 6);
 
     // The numbers: stability, predicted and measured ring.
-    const tx = ox + R + 14;
-    let ty = oy - R + 8;
-    const text = (s, colour) => { g.fillStyle = colour || '#234'; g.fillText(s, tx, ty); ty += 13; };
+    const tx = 6;
+    let ty = oy + R + 18;
+    const text = (s, colour) => { g.fillStyle = colour || ink; g.fillText(s, tx, ty); ty += 13; };
     text('kernel ' + f.kernel + ', weights sum ' + fmt(f.sum, 4));
     text('S(k) in [' + fmt(f.symbolMin) + ', ' + fmt(f.symbolMax) + ']');
     text('growth/step ' + fmt(f.growth, 4) + (f.stable ? (f.marginal ? ' (marginal)' : ' (stable)') : ' (UNSTABLE)'),
-      f.stable ? '#234' : '#b00');
+      f.stable ? ink : '#f55');
     text('long waves: ' + fmt(f.speedAxis) + ' axis, ' + fmt(f.speedDiagonal) + ' diag');
     const at = speeds(w, dp, opts.wavelength, 0), atd = speeds(w, dp, opts.wavelength, DIAGONAL);
     text('wavelength ' + fmt(opts.wavelength, 1) + ': ' + fmt(at.phase) + ' / ' + fmt(atd.phase));
@@ -286,8 +289,8 @@
       el('div', { class: 'label', text: 'Custom weights C(i,j): row z-1 on top, columns x-1, x, x+1' }),
       el('div', { class: 'weight-grid', style: 'display:grid;grid-template-columns:repeat(3,auto);gap:2px;justify-content:start' }, cells),
       el('div', { class: 'buttons' }, [use]), error]);
-    const canvas = el('canvas', { class: 'dispersion', id: 'dispersion', width: 300, height: 300,
-      style: 'width:100%;max-width:340px;height:300px', role: 'img',
+    const canvas = el('canvas', { class: 'dispersion', id: 'dispersion', width: 300, height: 470,
+      style: 'width:100%;max-width:360px;height:470px', role: 'img',
       'aria-label': 'Wave speed of the current filter against wavelength, and by direction' });
     const wavelength = el('input', { type: 'text', inputmode: 'decimal', class: 'number', id: 'lab-wavelength', value: '4' });
     const lab = { current: null };
