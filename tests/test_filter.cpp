@@ -52,6 +52,27 @@ TEST(FilterSymbol, PresetsAndIsoSpanTheirClosedFormRanges) {
   }
 }
 
+TEST(FilterSymbol, HalfTurnFilterHasItsClosedFormAtPoints) {
+  // C(1,1) = C(-1,-1) = 1/2 (one diagonal only): S = cos(kx + ky); the other diagonal's
+  // C(-1,1) = C(1,-1) = 1/2: S = cos(kx - ky). Row-major: index (j + 1) * 3 + (i + 1).
+  FilterWeights one{}, other{};
+  one[8] = one[0] = 0.5f;
+  other[6] = other[2] = 0.5f;
+  for (double kx : {0.3, 1.0, kPi / 3, 2.5})
+    for (double ky : {-0.7, kPi / 3, 1.9}) {
+      double im = 1.0;
+      EXPECT_NEAR(filterSymbol(one, kx, ky, &im), std::cos(kx + ky), 1e-12);
+      EXPECT_NEAR(im, 0.0, 1e-12);
+      EXPECT_NEAR(filterSymbol(other, kx, ky), std::cos(kx - ky), 1e-12);
+    }
+  // A one-sided filter C(1,0) = 1: S = e^{-i kx}, |S| = 1 everywhere.
+  FilterWeights right{};
+  right[5] = 1.0f;
+  double im = 0.0;
+  EXPECT_NEAR(filterSymbol(right, 0.8, 0.3, &im), std::cos(0.8), 1e-12);
+  EXPECT_NEAR(im, -std::sin(0.8), 1e-12);
+}
+
 TEST(FilterSymbol, GrowthIsTheLargestRootOfTheModeEquation) {
   // A centre-only filter C = s delta has S(k) = s for every k.
   struct Case { double s, dp; };
@@ -257,6 +278,31 @@ TEST(FilterSpeed, IsoRingIsRoundForShortWavesToo) {
   }
   // iso (the default speed 0.7): within 2%.
   EXPECT_NEAR(ringAnisotropy(Kernel::Iso, isoWeights(0.7)), 1.0, 0.02);
+}
+
+TEST(FilterCustom, GeneralSumIsEquationOneWithTheRowMajorWeights) {
+  // One step from h[t-1] = 0 at Dp 1 is equation (1) itself: h[t+1](x, y) =
+  // sum C(i,j) h[t](x+i, y+j), C(i,j) = weights[(j + 1) * 3 + (i + 1)], row = y = world z.
+  const int n = 12;
+  HeightField f(n, 10.0f);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (float& v : f.current()) v = u(rng);
+  std::vector<float> h = f.current();
+  FilterWeights w{0.11f, -0.23f, 0.37f, 0.41f, -0.53f, 0.67f, -0.71f, 0.83f, 0.97f};  // all different
+  f.step(StepOptions{Kernel::Custom, 1.0f, Boundary::Reflect, 1, w});
+  double worst = 0.0;
+  for (int y = 1; y < n - 1; ++y)
+    for (int x = 1; x < n - 1; ++x) {
+      double expect = 0.0;
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i)
+          expect += static_cast<double>(w[static_cast<size_t>((j + 1) * 3 + (i + 1))]) * h[static_cast<size_t>((y + j) * n + x + i)];
+      worst = std::max(worst, std::fabs(expect - f.at(x, y)));
+    }
+  EXPECT_LT(worst, 1e-6);
+  // And the imprint's rest state uses the same sum (convolveAt).
+  EXPECT_FLOAT_EQ(convolveAt(h.data(), n, 5, 6, Kernel::Custom, w.data()), f.at(5, 6));
 }
 
 TEST(FilterCustom, PresetWeightsGiveThePresetsField) {
