@@ -67,8 +67,8 @@ TEST(ImprintPass, MatchesApplyImprintsForEveryFormEdgeAndRim) {
           ImprintOptions o;
           o.form = static_cast<AfForm>(form);
           o.kernel = kernel;
-          // The general filter: symmetric only under the half turn, so a swapped index shows.
-          o.weights = FilterWeights{0.1f, 0.3f, 0.2f, 0.35f, 0.1f, 0.35f, 0.2f, 0.3f, 0.1f};
+          // The general filter: all nine weights differ, so a swapped index shows.
+          o.weights = FilterWeights{0.11f, 0.23f, 0.17f, 0.29f, 0.05f, 0.31f, 0.19f, 0.37f, 0.28f};
           o.softness = softness;
           o.keepVolume = keep;
           cpu.imprint(mixedImprints(), o);

@@ -57,7 +57,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Kernel::Iwave, Boundary::Absorb, "iwave_absorb", iwaveWeights(1.0)},
                       Case{Kernel::Custom, Boundary::Reflect, "custom_reflect",
                            FilterWeights{0.1f, 0.3f, 0.2f, 0.35f, 0.1f, 0.35f, 0.2f, 0.3f, 0.1f}},
-                      Case{Kernel::Custom, Boundary::Absorb, "custom8_absorb", presetWeights(Kernel::Eight)}),
+                      Case{Kernel::Custom, Boundary::Absorb, "custom8_absorb", presetWeights(Kernel::Eight)},
+                      // All nine weights differ (so any swapped index shows); this one grows
+                      // (1.197 a step at Dp 0.97), which the relative comparison does not mind.
+                      Case{Kernel::Custom, Boundary::Absorb, "asymmetric_absorb",
+                           FilterWeights{0.11f, 0.23f, 0.17f, 0.29f, 0.05f, 0.31f, 0.19f, 0.37f, 0.28f}}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 }  // namespace
