@@ -120,5 +120,36 @@ TEST(CompareBackends, ReportsTheSameCriterionForTheBrowserSuite) {
   EXPECT_EQ(dent.impactStep, -1);
 }
 
+// The filter lab on the GPU backend: an allowed unstable filter is stopped at the same step
+// on both backends, before any NaN, with the same report.
+TEST(FilterLab, AllowedBlowUpStopsAtTheSameStepOnTheGpu) {
+  SUMYEON_REQUIRE_GL();
+  Params p;
+  ASSERT_EQ(p.set(ParamId::Grid, 64), "");
+  ASSERT_EQ(p.set(ParamId::Damping, 1.0), "");
+  ASSERT_EQ(p.setText(ParamId::Boundary, "reflect"), "");
+  ASSERT_EQ(p.setText(ParamId::Kernel, "iso"), "");
+  ASSERT_EQ(p.set(ParamId::IsoSpeed, 1.0), "");
+  ASSERT_FALSE(p.checkConsistency().empty());
+  ASSERT_EQ(p.setText(ParamId::AllowUnstable, "yes"), "");
+  auto gpuWater = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+  ASSERT_TRUE(gpuWater->ok()) << gpuWater->error();
+  Scene cpu(p, std::make_unique<CpuWater>(p.grid(), p.size()));
+  Scene gpu(p, std::move(gpuWater));
+  cpu.addDent(0.0f, 0.0f, 0.01f, 1.0f);
+  gpu.addDent(0.0f, 0.0f, 0.01f, 1.0f);
+  std::vector<float> h;
+  for (int k = 0; k < 200 && gpu.stopped().empty(); ++k) {
+    cpu.step();
+    gpu.step();
+    gpu.heights(h);
+    for (float v : h) ASSERT_TRUE(std::isfinite(v)) << "step " << k;
+  }
+  std::printf("[ measured ] gpu: %s\n", gpu.stopped().c_str());
+  ASSERT_FALSE(gpu.stopped().empty());
+  EXPECT_EQ(gpu.steps(), cpu.steps());
+  EXPECT_EQ(gpu.stopped(), cpu.stopped());
+}
+
 }  // namespace
 }  // namespace sumyeon::test

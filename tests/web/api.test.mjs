@@ -115,7 +115,7 @@ test('reset() returns the water to rest and the clock to zero; the spec table co
   }
   const dp = r.specs.find((s) => s.name === 'dp');
   assert.deepEqual([dp.min, dp.max, dp.default], [0, 1, 0.99]);
-  assert.deepEqual(r.specs.find((s) => s.name === 'kernel').choices, ['4', '8']);
+  assert.deepEqual(r.specs.find((s) => s.name === 'kernel').choices, ['4', '8', 'iso', 'custom', 'iwave']);
 });
 
 test('create() embeds in any element; destroy() frees it and later calls throw', async () => {
