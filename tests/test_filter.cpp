@@ -135,16 +135,23 @@ TEST(FilterStability, RandomFiltersGrowAsPredictedOnTheGrid) {
   double worstRate = 0.0;
   while ((stable < 6 || unstable < 8) && tries < 400) {
     ++tries;
-    FilterWeights w = mirrorFilter(pick(rng) / 64.0, pick(rng) / 64.0, pick(rng) / 64.0, pick(rng) / 64.0);
+    double ax = pick(rng) / 64.0, az = pick(rng) / 64.0, d = pick(rng) / 64.0, c = pick(rng) / 64.0;
+    // Every other one sums to 2 (a wave equation: its uniform mode is the marginal double
+    // root, which from rest stays put).
+    bool wave = tries % 2 == 0;
+    if (wave) c = 2.0 - 2.0 * ax - 2.0 * az - 4.0 * d;
+    if (std::fabs(c) > 4.0) continue;
+    FilterWeights w = mirrorFilter(c, ax, az, d);
     FilterReport r = analyzeFilter(w, 1.0);
-    if (r.stable && !r.marginal && stable < 6) {
+    bool onlyUniformMarginal = !r.marginal || (wave && std::fabs(r.symbolMin) < 2.0 - 1e-6);
+    if (r.stable && onlyUniformMarginal && stable < 6) {
       // Predicted stable: bounded over 10,000 undamped steps.
       PeakRun run = runFilter(w, 1.0, 32, 10000, 1e3);
       double peak = *std::max_element(run.peaks.begin(), run.peaks.end());
       EXPECT_EQ(run.peaks.size(), 10001u) << "stopped early: peak " << peak;
       EXPECT_LT(peak, 10.0 * run.peaks[0]) << "weights c " << w[4] << " ax " << w[3] << " az " << w[1] << " d " << w[0];
-      std::printf("[ measured ] stable   c %+.4f ax %+.4f az %+.4f d %+.4f: S in [%.3f, %.3f], peak over 10000 steps %.3f x start\n",
-                  w[4], w[3], w[1], w[0], r.symbolMin, r.symbolMax, peak / run.peaks[0]);
+      std::printf("[ measured ] stable   c %+.4f ax %+.4f az %+.4f d %+.4f (sum %.4f): S in [%.3f, %.3f], peak over 10000 steps %.3f x start\n",
+                  w[4], w[3], w[1], w[0], r.sum, r.symbolMin, r.symbolMax, peak / run.peaks[0]);
       ++stable;
     } else if (!r.stable && r.growth > 1.02 && unstable < 8) {
       // Predicted unstable: the peak grows by the predicted factor per step (within 5%).
