@@ -81,12 +81,13 @@
 
   /**
    * Draws the lab into the canvas: options {wavelength (cells, for the polar plot; default 4),
-   * ring (a ringTest record, for the measured radii)}. Returns what it drew: {filter, axis,
-   * diagonal (the curves' points), polar, ring}.
+   * ring (a ringTest record, for the measured radii), filter (playground.filter(), if the
+   * caller has it)}. Returns what it drew: {filter, axis, diagonal (the curves' points),
+   * polar, ring}.
    */
   function draw(canvas, playground, options) {
     const opts = Object.assign({ wavelength: 4 }, options || {});
-    const f = playground.filter(), w = f.weights, dp = f.dp;
+    const f = opts.filter || playground.filter(), w = f.weights, dp = f.dp;
     const dpr = global.devicePixelRatio || 1;
     const cw = Math.max(1, Math.round((canvas.clientWidth || canvas.width) * dpr));
     const ch = Math.max(1, Math.round((canvas.clientHeight || canvas.height) * dpr));
@@ -188,18 +189,22 @@
   }
 
   /**
-   * Keeps the canvas drawn for the playground (every `every` ms, default 250, and on each
-   * change through the API). Returns {draw, ringTest, set, destroy, last}: set({wavelength})
-   * changes the polar plot's wavelength; ringTest({radius}) resets the water and drops a
+   * Keeps the canvas drawn for the playground (on each change through the API, and every
+   * `every` ms, default 250, while a ring test runs). Returns {draw, ringTest, set, destroy,
+   * last}: set({wavelength}) changes the polar plot's wavelength; ringTest({radius}) resets the water and drops a
    * sphere (default radius 0.3 m) at the centre, then the ring's measured radii follow it.
    */
   function attach(playground, canvas, options) {
     const state = Object.assign({ wavelength: 4, every: 250 }, options || {});
-    let stopped = false, timer = null, ring = null;
+    let stopped = false, timer = null, ring = null, filter = null;
     const lab = {
       last: null,
       draw() {
-        try { lab.last = draw(canvas, playground, { wavelength: state.wavelength, ring }); } catch (e) { stopped = true; }
+        if (stopped) return lab.last;
+        try {
+          if (!filter) filter = playground.filter();
+          lab.last = draw(canvas, playground, { wavelength: state.wavelength, ring, filter });
+        } catch (e) { stopped = true; }
         return lab.last;
       },
       set(values) { Object.assign(state, values || {}); return lab.draw(); },
@@ -220,8 +225,15 @@
       },
       destroy() { stopped = true; if (timer) clearTimeout(timer); off(); },
     };
-    const off = playground.onChange(() => lab.draw());
-    const tick = () => { if (stopped) return; lab.draw(); timer = setTimeout(tick, state.every); };
+    // The filter's numbers change only through the API (set()): fetched again then. The
+    // timer redraws only while a ring test runs (it reads the field).
+    const off = playground.onChange(() => { filter = null; lab.draw(); });
+    const tick = () => {
+      if (stopped) return;
+      if (ring) lab.draw();
+      timer = setTimeout(tick, state.every);
+    };
+    lab.draw();
     tick();
     return lab;
   }
