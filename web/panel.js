@@ -17,6 +17,7 @@
       afCoeff: 'AF coefficient', density: 'Shell density', fishSpeed: 'Fish speed',
       fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
       afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
+      isoSpeed: 'iso speed c', iwaveGain: 'iWave gain', allowUnstable: 'Allow unstable filter',
       cannon: 'Cannon', water: 'Water', simulation: 'Simulation', section: 'Cross-section along the shot',
       more: 'More parameters', share: 'Share', fire: 'Fire (Space)', fish: 'Fish jump', pause: 'Pause',
       resume: 'Resume', step: 'Step', reset: 'Reset', spheres: 'Bounding spheres', trajectory: 'Predicted trajectory',
@@ -34,6 +35,7 @@
       afCoeff: 'AF 계수', density: '포탄 밀도', fishSpeed: '물고기 속도',
       fishAngle: '물고기 도약각', stepsPerFrame: '프레임당 스텝', afForm: '식 (3)의 형태',
       afRef: 'AF 0 운동량', softness: '자국 가장자리', volume: '수량 보존', material: '포탄 재질',
+      isoSpeed: 'iso 속도 c', iwaveGain: 'iWave 이득', allowUnstable: '불안정한 필터 허용',
       cannon: '대포', water: '수면', simulation: '시뮬레이션', section: '발사 방향 단면',
       more: '추가 매개변수', share: '공유', fire: '발사 (Space)', fish: '물고기 점프', pause: '일시정지',
       resume: '계속', step: '한 스텝', reset: '초기화', spheres: '경계 구', trajectory: '예상 궤적',
@@ -48,6 +50,7 @@
   const STEPS = {
     elevation: 0.5, azimuth: 0.5, force: 5, radius: 0.01, af: 0.01, dp: 0.001, size: 1,
     dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1,
+    isoSpeed: 0.01, iwaveGain: 0.01,
     fishAngle: 1, stepsPerFrame: 1,
   };
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
@@ -183,8 +186,10 @@
     // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
     build() {
       const p = this.playground, t = this.t, make = (name) => this.control(name);
+      const lab = global.SumyeonDispersion && global.SumyeonDispersion.panelGroup;  // web/dispersion.js
       const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
-        'kernel', 'boundary', 'grid', 'backend'];
+        'kernel', 'boundary', 'grid', 'backend'].concat(lab ? global.SumyeonDispersion.labParams : []);
+      const register = (c) => { this.controls.push(c); return c; };
       this.pauseButton = this.button('pause', () => { if (p.stats().paused) p.resume(); else p.pause(); },
         { id: this.id('pause'), 'aria-pressed': 'false' });
       this.section = this.e('canvas', { class: 'section', id: this.id('section'), width: 300, height: 120,
@@ -207,7 +212,8 @@
             this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))]),
           this.group('section', [this.section]),
           this.shareGroup(),
-          this.group('more', [...this.specs.keys()].filter((k) => !shown.includes(k)).map(make), true)];
+          this.group('more', [...this.specs.keys()].filter((k) => !shown.includes(k)).map(make), true),
+          ...(lab ? [lab(p, make, register, () => this.refreshAll(), (x) => this.id(x))] : [])];
       const nodes = [this.e('h1', { text: t.title }), this.e('p', { class: 'lede', text: t.lede }), ...groups];
       this.panel.append(...nodes);
       this.added.push(...nodes);
@@ -274,7 +280,7 @@
             format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
             'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms',
             s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
-            s.contextNote || s.reason, s.renderer].join('\n');
+            s.contextNote || s.reason, s.renderer].concat(s.stopped ? [s.stopped] : []).join('\n');
         }
         if (global.SumyeonSection && this.mode === 'full' && s.context === 'running') global.SumyeonSection.draw(this.section, p);
         this.timer = setTimeout(tick, 200);

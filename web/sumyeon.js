@@ -55,6 +55,14 @@
     const values = readObject(obj, what);
     for (const [key, v] of Object.entries(values)) {
       if (typeof v === 'number' || typeof v === 'string') continue;
+      if (key === 'weights' && Array.isArray(v)) {
+        // The custom filter's nine weights: a list of numbers (its entries read here, once).
+        const list = Array.from(v);
+        const bad = list.findIndex((x) => typeof x !== 'number');
+        if (bad >= 0) throw new RangeError('weights: weight ' + bad + ' is ' + describe(list[bad]) + ', not a number');
+        values[key] = list;
+        continue;
+      }
       const spec = specs.find((s) => s.name === key);
       const range = spec ? '; valid: ' + spec.range + (spec.unit && !spec.choices ? ' ' + spec.unit : '') : '';
       throw new RangeError(key + ': ' + describe(v) + ' is not a number or a string' + range);
@@ -137,7 +145,8 @@
   // it), then the embedder's explicit options on top (strict: a bad one rejects create()).
   // Decisions about the query do not depend on the order of its keys.
   function gatherValues(module, options, specs) {
-    const names = specs.map((s) => s.name);
+    // NOTE: 'weights' is the custom filter's nine weights (w00..w22) as one list.
+    const names = specs.map((s) => s.name).concat(['weights']);
     const explicit = {};
     const given = Object.assign({}, options.params ? readObject(options.params, 'params') : {});
     for (const key of Object.keys(options)) if (names.includes(key)) given[key] = options[key];
@@ -352,6 +361,13 @@
     specs() { return this._parts.specs.map((s) => Object.assign({}, s)); }
     /** Every parameter's current value, by its name. */
     get() { return this._live().get(); }
+    /**
+     * The current filter at the current Dp (the filter lab): {kernel, dp, weights (the nine
+     * C(i,j) in use, row-major), sum, symbolMin, symbolMax, growth, growthMode: [kx, ky],
+     * stable, marginal, problem, speedAxis, speedDiagonal, speeds: [{wavelength, axis,
+     * diagonal, groupAxis, groupDiagonal}]}; speeds in cells per step.
+     */
+    filter() { return this._live().filter(); }
     /** Sets some parameters, all or none: a bad one throws a RangeError naming it and its range. */
     set(params) {
       if (params === null || typeof params !== 'object') throw new TypeError('set: expected an object of parameters');
@@ -388,7 +404,9 @@
     heights() { return new Float32Array(this._live().heights()); }
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
-     * paused, context, contextNote}: context is running | suspended | waiting | lost | no-webgl.
+     * paused, impacts, lastImpact, stopped, context, contextNote}: stopped says why an allowed
+     * unstable filter was stopped ("" while it runs); context is running | suspended | waiting |
+     * lost | no-webgl.
      */
     stats() {
       const s = this._live().stats();

@@ -177,6 +177,7 @@ AppStats App::stats() const {
   s.impactZ = scene_->lastImpact().z;
   s.impactStep = scene_->lastImpact().step;
   s.paused = paused_;
+  s.stopped = scene_->stopped();
   return s;
 }
 

@@ -29,6 +29,8 @@ emscripten::val bodiesOf(const std::vector<Body>& bodies);
 // The paper's presets from the core (applyScenarioPreset): [{name, values}], the values
 // that differ from the defaults.
 emscripten::val presetsValue();
+// The current filter: weights, sum, symbol range, growth, stability, wave speeds.
+emscripten::val filterOf(const Params& params);
 emscripten::val shotLineOf(const Trajectory& shot, const Params& params);
 // The parameter table: name, unit, min, max, default, integer, choices, help.
 emscripten::val paramSpecsValue();

@@ -15,7 +15,7 @@ namespace {
 
 struct Case {
   Scenario scenario;
-  const char* kernel;    // "4" | "8"
+  const char* kernel;    // "4" | "8" | "iso" | "custom" | "iwave"
   const char* boundary;  // "reflect" | "absorb"
 };
 
@@ -30,6 +30,11 @@ Params paramsFor(const Case& c) {
   Params p;
   EXPECT_EQ(p.set(ParamId::Grid, 128), "");
   EXPECT_EQ(p.setText(ParamId::Kernel, c.kernel), "");
+  if (std::string(c.kernel) == "custom") {
+    // A filter symmetric only under the half turn (sum 2; stable at Dp 1).
+    const double w[9] = {0.1, 0.3, 0.2, 0.35, 0.1, 0.35, 0.2, 0.3, 0.1};
+    EXPECT_EQ(p.setWeights(w, 9), "");
+  }
   EXPECT_EQ(p.setText(ParamId::Boundary, c.boundary), "");
   applyScenarioPreset(p, c.scenario);  // cannon: AF 0, Dp 0.95; fish: AF -0.3, Dp 0.90
   return p;
@@ -80,7 +85,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{Scenario::Cannon, "8", "reflect"}, Case{Scenario::Cannon, "8", "absorb"},
                       Case{Scenario::Cannon, "4", "reflect"}, Case{Scenario::Cannon, "4", "absorb"},
                       Case{Scenario::Fish, "8", "reflect"}, Case{Scenario::Fish, "8", "absorb"},
-                      Case{Scenario::Fish, "4", "reflect"}, Case{Scenario::Fish, "4", "absorb"}),
+                      Case{Scenario::Fish, "4", "reflect"}, Case{Scenario::Fish, "4", "absorb"},
+                      Case{Scenario::Cannon, "iso", "absorb"}, Case{Scenario::Fish, "custom", "reflect"},
+                      Case{Scenario::Cannon, "iwave", "reflect"}),
     [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
 
 }  // namespace
@@ -111,6 +118,37 @@ TEST(CompareBackends, ReportsTheSameCriterionForTheBrowserSuite) {
   EXPECT_GT(dent.peak, 1e-3);
   EXPECT_LE(dent.relative, kRelativeTolerance);
   EXPECT_EQ(dent.impactStep, -1);
+}
+
+// The filter lab on the GPU backend: an allowed unstable filter is stopped at the same step
+// on both backends, before any NaN, with the same report.
+TEST(FilterLab, AllowedBlowUpStopsAtTheSameStepOnTheGpu) {
+  SUMYEON_REQUIRE_GL();
+  Params p;
+  ASSERT_EQ(p.set(ParamId::Grid, 64), "");
+  ASSERT_EQ(p.set(ParamId::Damping, 1.0), "");
+  ASSERT_EQ(p.setText(ParamId::Boundary, "reflect"), "");
+  ASSERT_EQ(p.setText(ParamId::Kernel, "iso"), "");
+  ASSERT_EQ(p.set(ParamId::IsoSpeed, 1.0), "");
+  ASSERT_FALSE(p.checkConsistency().empty());
+  ASSERT_EQ(p.setText(ParamId::AllowUnstable, "yes"), "");
+  auto gpuWater = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+  ASSERT_TRUE(gpuWater->ok()) << gpuWater->error();
+  Scene cpu(p, std::make_unique<CpuWater>(p.grid(), p.size()));
+  Scene gpu(p, std::move(gpuWater));
+  cpu.addDent(0.0f, 0.0f, 0.01f, 1.0f);
+  gpu.addDent(0.0f, 0.0f, 0.01f, 1.0f);
+  std::vector<float> h;
+  for (int k = 0; k < 200 && gpu.stopped().empty(); ++k) {
+    cpu.step();
+    gpu.step();
+    gpu.heights(h);
+    for (float v : h) ASSERT_TRUE(std::isfinite(v)) << "step " << k;
+  }
+  std::printf("[ measured ] gpu: %s\n", gpu.stopped().c_str());
+  ASSERT_FALSE(gpu.stopped().empty());
+  EXPECT_EQ(gpu.steps(), cpu.steps());
+  EXPECT_EQ(gpu.stopped(), cpu.stopped());
 }
 
 }  // namespace
