@@ -86,6 +86,20 @@
       }
       const ps = entry.playgrounds;
       entry.numbers = spec.measure(ps, chart);
+      if (spec.lab && window.SumyeonDispersion) {
+        // The filter lab's plot for each view's filter: speed against wavelength along the
+        // axis and the diagonal, and by direction at 4 cells (web/dispersion.js).
+        [...views.children].forEach((wrap, i) => {
+          const plot = document.createElement('canvas');
+          plot.className = 'dispersion';
+          plot.width = 300;
+          plot.height = 470;
+          plot.setAttribute('role', 'img');
+          plot.setAttribute('aria-label', 'wave speed of ' + spec.views[i].label + ' against wavelength and direction');
+          wrap.appendChild(plot);
+          SumyeonDispersion.draw(plot, ps[i], { wavelength: 4 });
+        });
+      }
       numbers.replaceChildren(...entry.numbers.map((n) => {
         const line = document.createElement('div');
         line.className = n.ok ? 'ok' : 'bad';
@@ -146,7 +160,8 @@
       id: 'fig3', title: 'Figure 3 — a ripple spreads (equations 1 and 2)',
       caption: 'A smooth dent released from rest spreads as a ring. The 3x3 filter C(i,j) sets its speed: ' +
         '1/sqrt(2) = 0.707 cells a step for the 4-neighbour filter, sqrt(3)/2 = 0.866 for the 8-neighbour one (PAPER.md section 7). ' +
-        'The number is the ring’s crest radius after 60 steps divided by 60.',
+        'The number is the ring’s crest radius after 60 steps divided by 60; under each view, the filter lab’s plot of the ' +
+        'wave speed against wavelength (short waves are slower) and by direction (the ring is not quite round).',
       views: [{ label: 'kernel 4 (1/2 on the axes)', options: Object.assign({ kernel: 4 }, RING) },
         { label: 'kernel 8 (1/4 on all eight)', options: Object.assign({ kernel: 8 }, RING) }],
       measure(ps) {
@@ -160,6 +175,7 @@
       },
       animate(ps) { for (const p of ps) p.dent({ x: 0, z: 0, depth: 0.3, radius: 0.5 }); },
       every: 6,
+      lab: true,
     },
     {
       id: 'fig4', title: 'Figure 4 — a sphere moving into the surface dents it',

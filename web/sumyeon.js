@@ -64,6 +64,10 @@
         continue;
       }
       const spec = specs.find((s) => s.name === key);
+      if (typeof v === 'boolean' && spec && spec.choices && spec.choices.join('|') === 'no|yes') {
+        values[key] = v ? 'yes' : 'no';  // a yes/no choice takes a boolean too
+        continue;
+      }
       const range = spec ? '; valid: ' + spec.range + (spec.unit && !spec.choices ? ' ' + spec.unit : '') : '';
       throw new RangeError(key + ': ' + describe(v) + ' is not a number or a string' + range);
     }

@@ -371,17 +371,23 @@ test('lecture.html from file://: every figure runs and each live number meets it
   }
   // Scrolled into view, each figure's playgrounds run (fig6 waits paused at its first touch).
   for (const id of ids) {
-    await page.evaluate((id) => document.getElementById(id).scrollIntoView(), id);
-    await sleep(700);
-    const r = await page.evaluate((id) => {
-      const f = window.lecture.figures.find((x) => x.id === id);
-      return f.playgrounds.map((p) => ({ context: p.stats().context, steps: p.stats().steps, paused: p.stats().paused }));
-    }, id);
-    for (const p of r) assert.equal(p.context, 'running', `${id}: ${JSON.stringify(r)}`);
-    if (id !== 'fig6') {
-      await sleep(400);
-      const later = await page.evaluate((id) => window.lecture.figures.find((x) => x.id === id).playgrounds[0].stats().steps, id);
-      assert.notEqual(later, r[0].steps, `${id} animates (its loop may have started again)`);
+    const count = await page.evaluate((id) => window.lecture.figures.find((x) => x.id === id).playgrounds.length, id);
+    for (let i = 0; i < count; i++) {
+      await page.evaluate(({ id, i }) => {
+        const p = window.lecture.figures.find((x) => x.id === id).playgrounds[i];
+        (p.canvas.style.display === 'none' ? p.canvas.previousElementSibling : p.canvas).scrollIntoView({ block: 'center' });
+      }, { id, i });
+      await sleep(700);
+      const r = await page.evaluate(({ id, i }) => {
+        const s = window.lecture.figures.find((x) => x.id === id).playgrounds[i].stats();
+        return { context: s.context, steps: s.steps };
+      }, { id, i });
+      assert.equal(r.context, 'running', `${id} view ${i}: ${JSON.stringify(r)}`);
+      if (id !== 'fig6') {
+        await sleep(400);
+        const later = await page.evaluate(({ id, i }) => window.lecture.figures.find((x) => x.id === id).playgrounds[i].stats().steps, { id, i });
+        assert.notEqual(later, r.steps, `${id} view ${i} animates (its loop may have started again)`);
+      }
     }
   }
   const t = await page.evaluate(() => ({ ready: window.lecture.readyMs, first: window.lecture.firstFrameMs }));
