@@ -5,6 +5,7 @@ add_library(sumyeon_core STATIC
   fish_mesh.cpp
   height_field.cpp
   params.cpp
+  row_pool.cpp
   scene.cpp
   sphere_contact.cpp
   water_backend.cpp)
@@ -13,4 +14,8 @@ target_include_directories(sumyeon_core SYSTEM PUBLIC ${SUMYEON_GLM_INCLUDE})
 target_compile_options(sumyeon_core PUBLIC -O3)
 if(EMSCRIPTEN)
   target_compile_options(sumyeon_core PUBLIC -msimd128)
+else()
+  # Native steps use row bands on every core (row_pool.cpp); WASM stays single-threaded.
+  find_package(Threads REQUIRED)
+  target_link_libraries(sumyeon_core PUBLIC Threads::Threads)
 endif()

@@ -1,6 +1,8 @@
 // Equations (1) and (2) of the paper, written so the compiler vectorises the interior rows.
 #include "core/height_field.h"
 
+#include "core/row_pool.h"
+
 #include <algorithm>
 
 #if defined(__wasm_simd128__)
@@ -106,11 +108,11 @@ void stepRow(const float* up, const float* mid, const float* dn, const float* pr
 }
 
 template <Kernel K>
-void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
-             const float* profile, const float* w) {
+void stepRows(const float* cur, const float* prev, float* next, int n, float damping,
+              const float* profile, const float* w, int first, int last) {
   int band = 0;
   while (band < n / 2 && profile[band] != 1.0f) ++band;
-  for (int y = 0; y < n; ++y) {
+  for (int y = first; y < last; ++y) {
     const float* up = cur + static_cast<size_t>(std::max(y - 1, 0)) * n;
     const float* mid = cur + static_cast<size_t>(y) * n;
     const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
@@ -119,10 +121,22 @@ void stepAll(const float* cur, const float* prev, float* next, int n, float damp
   }
 }
 
+// Every row, in bands over `threads` threads: each row reads only h[t] and h[t-1], so the
+// bands are independent and give the same bits as one thread.
+template <Kernel K>
+void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
+             const float* profile, const float* w, int threads) {
+  // NOTE: below about 128 x 128 cells a step is shorter than waking the workers.
+  if (threads <= 1 || n < 128) { stepRows<K>(cur, prev, next, n, damping, profile, w, 0, n); return; }
+  forRowBands(n, threads, [&](int first, int last) { stepRows<K>(cur, prev, next, n, damping, profile, w, first, last); });
+}
+
 }  // namespace
 
 StepOptions stepOptionsFrom(const Params& p) {
-  return StepOptions{p.kernel(), p.damping(), p.boundary(), p.sponge(), p.filterWeights()};
+  StepOptions o{p.kernel(), p.damping(), p.boundary(), p.sponge(), p.filterWeights()};
+  o.threads = stepThreads();
+  return o;
 }
 
 std::vector<float> spongeProfile(int n, const StepOptions& o) {
@@ -154,11 +168,11 @@ void HeightField::step(const StepOptions& o) {
   }
   const float* w = o.weights.data();
   if (o.kernel == Kernel::Eight)
-    stepAll<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w);
+    stepAll<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads);
   else if (o.kernel == Kernel::Four)
-    stepAll<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w);
+    stepAll<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads);
   else
-    stepAll<Kernel::Custom>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w);
+    stepAll<Kernel::Custom>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads);
   // "Update the height field after all vertices are done": rotate the three buffers.
   std::swap(prev_, cur_);
   std::swap(cur_, next_);

@@ -15,6 +15,8 @@ struct StepOptions {
   int sponge = 16;        // absorbing band width, cells
   // C(i,j) for the general kernels (iso, custom, iwave; filter.h); 4 and 8 use their own sums.
   FilterWeights weights = presetWeights(Kernel::Eight);
+  // Threads for the rows (row_pool.h); the result does not depend on it.
+  int threads = 1;
 };
 
 StepOptions stepOptionsFrom(const Params& params);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/height_field.h"
+#include "core/row_pool.h"
 
 using namespace sumyeon;
 using Clock = std::chrono::steady_clock;
@@ -36,35 +37,45 @@ double rate(F&& work, double budget) {
 
 struct Row {
   int n;
-  double stepMcells, copyMcells;
+  double stepMcells, copyMcells, singleMcells;
 };
 
-Row measure(int n, const StepOptions& options, double budget) {
+Row measure(int n, StepOptions options, double budget, int threads) {
   HeightField field(n, 10.0f);
   for (size_t i = 0; i < field.current().size(); ++i)
     field.current()[i] = static_cast<float>(i % 97) * 1e-3f;
   double cells = static_cast<double>(n) * n;
-  double steps = rate([&] { field.step(options); }, budget);
+  options.threads = 1;
+  double single = rate([&] { field.step(options); }, budget);
+  options.threads = threads;
+  double steps = threads > 1 ? rate([&] { field.step(options); }, budget) : single;
   size_t bytes = static_cast<size_t>(n) * n * 6;
   std::vector<unsigned char> src(bytes, 1), dst(bytes, 0);
   double copies = rate([&] {
     std::memcpy(dst.data(), src.data(), bytes);
     src[0] ^= dst[bytes - 1];  // keep the copy observable
   }, budget);
-  return {n, steps * cells / 1e6, copies * cells / 1e6};
+  return {n, steps * cells / 1e6, copies * cells / 1e6, single * cells / 1e6};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   double budget = 0.5;
-  std::vector<int> grids = {256, 512, 1024, 2048};
-  for (int i = 1; i + 1 < argc; i += 2) {
+  std::vector<int> grids = {256, 512, 1024, 2048, 4096};
+  int threads = stepThreads();
+  for (int i = 1; i < argc; i += 2) {
     std::string flag = argv[i];
+    if (i + 1 >= argc) { std::fprintf(stderr, "water-bench: %s needs a value\n", argv[i]); return 2; }
     if (flag == "--seconds") budget = std::atof(argv[i + 1]);
     else if (flag == "--grid") grids = {std::atoi(argv[i + 1])};
-    else { std::fprintf(stderr, "water-bench: unknown flag %s (use --seconds S, --grid N)\n", argv[i]); return 2; }
+    else if (flag == "--threads") threads = std::atoi(argv[i + 1]);
+    else { std::fprintf(stderr, "water-bench: unknown flag %s (use --seconds S, --grid N, --threads T)\n", argv[i]); return 2; }
   }
+  if (threads < 1 || threads > 64) { std::fprintf(stderr, "water-bench: --threads must be in [1, 64]\n"); return 2; }
+#ifdef __EMSCRIPTEN__
+  threads = 1;  // the WASM build is single-threaded
+#endif
   if (!(budget > 0.0 && budget <= 60.0)) { std::fprintf(stderr, "water-bench: --seconds must be in (0, 60]\n"); return 2; }
   for (int n : grids)
     if (n < 8 || n > 8192) { std::fprintf(stderr, "water-bench: --grid must be in [8, 8192]\n"); return 2; }
@@ -74,11 +85,14 @@ int main(int argc, char** argv) {
   const char* build = "native";
 #endif
   StepOptions options;  // 8-neighbour, absorbing border: the playground's default
-  std::printf("build %s, kernel 8, absorb border (sponge %d)\n", build, options.sponge);
-  std::printf("%6s %16s %16s %8s\n", "grid", "step Mcells/s", "memcpy Mcells/s", "ratio");
+  std::printf("build %s, kernel 8, absorb border (sponge %d), %d thread%s\n", build, options.sponge,
+              threads, threads == 1 ? "" : "s");
+  std::printf("%6s %16s %16s %8s %18s %10s\n", "grid", "step Mcells/s", "memcpy Mcells/s", "ratio",
+              "1 thread Mcells/s", "speedup");
   for (int n : grids) {
-    Row r = measure(n, options, budget);
-    std::printf("%6d %16.1f %16.1f %8.2f\n", r.n, r.stepMcells, r.copyMcells, r.stepMcells / r.copyMcells);
+    Row r = measure(n, options, budget, threads);
+    std::printf("%6d %16.1f %16.1f %8.2f %18.1f %10.2f\n", r.n, r.stepMcells, r.copyMcells,
+                r.stepMcells / r.copyMcells, r.singleMcells, r.stepMcells / r.singleMcells);
   }
   return 0;
 }
