@@ -18,6 +18,7 @@
       fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
       afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
       isoSpeed: 'iso speed c', iwaveGain: 'iWave gain', allowUnstable: 'Allow unstable filter',
+      resolution: 'Resolution (0 = adaptive)',
       cannon: 'Cannon', water: 'Water', simulation: 'Simulation', section: 'Cross-section along the shot',
       more: 'More parameters', share: 'Share', fire: 'Fire (Space)', fish: 'Fish jump', pause: 'Pause',
       resume: 'Resume', step: 'Step', reset: 'Reset', spheres: 'Bounding spheres', trajectory: 'Predicted trajectory',
@@ -36,6 +37,7 @@
       fishAngle: '물고기 도약각', stepsPerFrame: '프레임당 스텝', afForm: '식 (3)의 형태',
       afRef: 'AF 0 운동량', softness: '자국 가장자리', volume: '수량 보존', material: '포탄 재질',
       isoSpeed: 'iso 속도 c', iwaveGain: 'iWave 이득', allowUnstable: '불안정한 필터 허용',
+      resolution: '해상도 (0 = 자동)',
       cannon: '대포', water: '수면', simulation: '시뮬레이션', section: '발사 방향 단면',
       more: '추가 매개변수', share: '공유', fire: '발사 (Space)', fish: '물고기 점프', pause: '일시정지',
       resume: '계속', step: '한 스텝', reset: '초기화', spheres: '경계 구', trajectory: '예상 궤적',
@@ -50,7 +52,7 @@
   const STEPS = {
     elevation: 0.5, azimuth: 0.5, force: 5, radius: 0.01, af: 0.01, dp: 0.001, size: 1,
     dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1,
-    isoSpeed: 0.01, iwaveGain: 0.01,
+    isoSpeed: 0.01, iwaveGain: 0.01, resolution: 0.05,
     fishAngle: 1, stepsPerFrame: 1,
   };
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
@@ -278,7 +280,8 @@
         if (readouts) {
           readouts.textContent = [
             format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
-            'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms',
+            'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms' +
+              ' · resolution ' + Math.round(s.resolution * 100) + '%',
             s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
             s.contextNote || s.reason, s.renderer].concat(s.stopped ? [s.stopped] : []).join('\n');
         }

@@ -17,6 +17,9 @@
   // beyond; the registry keeps its playgrounds under this many, leaving the page some.
   const CONTEXT_BUDGET = 12;
   const FIRE_INTERVAL_MS = 250;  // a held Space fires at most four shells a second
+  // Adaptive resolution: below ADAPT_FLOOR x devicePixelRatio the view blurs; a frame slower
+  // than ADAPT_SLOW_MS (under 40 fps) shrinks the buffer, one faster than ADAPT_FAST_MS grows it.
+  const ADAPT_FLOOR = 0.5, ADAPT_SLOW_MS = 25, ADAPT_FAST_MS = 18;
 
   const registry = global.__sumyeonRegistry || (global.__sumyeonRegistry = {
     canvases: new WeakMap(),  // canvas -> playground (or 'starting')
@@ -344,6 +347,8 @@
       this._lastFire = -Infinity;
       this._lastTime = 0;
       this._frameHooks = new Set();
+      this._scale = 1;
+      this._resolution = 0;
       /** Messages about options that were left out (bad URL values), for the page to show. */
       this.messages = parts.messages;
       this.canvas = parts.canvas;
@@ -351,6 +356,7 @@
       this._attachInput();
       this._attachVisibility();
       registry.instances.add(this);
+      this._syncResolution();
       this.view(Object.assign({ spheres: false, trajectory: true }, parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
@@ -377,7 +383,12 @@
       if (params === null || typeof params !== 'object') throw new TypeError('set: expected an object of parameters');
       const values = plainParams(params, this._parts.specs, 'set');
       this._check(this._live().set(values));
+      this._syncResolution();
       this._changed();
+    }
+    _syncResolution() {
+      this._resolution = this._live().get().resolution || 0;
+      if (this._resolution > 0) this._scale = this._resolution;
     }
     /** Fires a shell with the current launch parameters, or with those given ({elevation, ...}). */
     fire(shot) { const v = plainNumbers(shot, 'fire'); this._check(this._live().fire(v)); }
@@ -408,12 +419,14 @@
     heights() { return new Float32Array(this._live().heights()); }
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
-     * paused, impacts, lastImpact, stopped, context, contextNote}: stopped says why an allowed
+     * paused, impacts, lastImpact, stopped, resolution, context, contextNote}: resolution is the
+     * drawing buffer's share of devicePixelRatio now; stopped says why an allowed
      * unstable filter was stopped ("" while it runs); context is running | suspended | waiting |
      * lost | no-webgl.
      */
     stats() {
       const s = this._live().stats();
+      s.resolution = this._scale;
       s.context = this._state;
       s.contextNote = this._contextNote;
       return s;
@@ -563,15 +576,29 @@
       const seconds = this._lastTime > 0 ? (timeMs - this._lastTime) / 1000 : 0;
       this._lastTime = timeMs;
       if (this._state === 'suspended' || this._state === 'waiting') return;
+      this._adapt(seconds);
       const [w, h] = this._fitCanvas();
       this._core.frame(Math.min(seconds, 0.25), w, h);
       if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
       for (const fn of this._frameHooks) { try { fn(this); } catch (e) { this._frameHooks.delete(fn); } }
     }
-    // The drawing buffer follows the canvas's CSS size times devicePixelRatio.
+    // The drawing buffer follows the canvas's CSS size times devicePixelRatio times the
+    // resolution scale: fixed (the `resolution` parameter), or with resolution 0 adapted to
+    // the measured frame time, between 0.5 and 1 (README, Benchmarks: Adaptive resolution).
+    _adapt(seconds) {
+      const fixed = this._resolution;
+      if (fixed > 0) { this._scale = fixed; return; }
+      if (!(seconds > 0) || seconds > 0.5) return;  // the first frame, or back from a pause
+      this._frameAvg = this._frameAvg ? 0.85 * this._frameAvg + 0.15 * seconds * 1000 : seconds * 1000;
+      const now = performance.now();
+      if (now - (this._adaptedAt || 0) < 400) return;
+      this._adaptedAt = now;
+      if (this._frameAvg > ADAPT_SLOW_MS && this._scale > ADAPT_FLOOR) this._scale = Math.max(ADAPT_FLOOR, this._scale * 0.85);
+      else if (this._frameAvg < ADAPT_FAST_MS && this._scale < 1) this._scale = Math.min(1, this._scale * 1.08);
+    }
     _fitCanvas() {
       const c = this._canvas;
-      const dpr = global.devicePixelRatio || 1;
+      const dpr = (global.devicePixelRatio || 1) * this._scale;
       const w = Math.max(1, Math.round((c.clientWidth || 300) * dpr));
       const h = Math.max(1, Math.round((c.clientHeight || 150) * dpr));
       if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }

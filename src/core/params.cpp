@@ -73,6 +73,8 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "fixed-step clock: most steps taken for one displayed frame"},
     {P::Backend, "backend", "backend", "", 0, 0, 2, true, "auto|gpu|cpu",
      "where the convolution runs in the browser (auto picks gpu when it can)"},
+    {P::Resolution, "resolution", "resolution", "", 0, 0, 1, false, nullptr,
+     "drawing buffer as a share of devicePixelRatio: 0 adapts it (0.5 to 1) to hold the frame rate"},
 }};
 
 std::string formatNumber(double v) {

@@ -42,6 +42,7 @@ enum class ParamId {
   FishAngle,       // fish leap angle, degrees above the horizon
   StepsPerFrame,   // fixed-step clock cap
   Backend,         // auto | gpu | cpu (front ends only; the core ignores it)
+  Resolution,      // drawing-buffer scale of devicePixelRatio, 0 = adaptive (front ends only)
   Count
 };
 

@@ -60,15 +60,24 @@ test('the same page from a static HTTP server: no console errors; a drag turns, 
     const console = [];
     page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
     page.on('pageerror', (e) => console.push({ type: 'error', text: e.message }));
-    await page.goto(`http://127.0.0.1:${server.address().port}/index.html?backend=cpu&grid=64&sponge=8`);
+    await page.goto(`http://127.0.0.1:${server.address().port}/index.html?backend=cpu&grid=64&sponge=8&resolution=1`);
     await page.waitForFunction(() => window.playground && window.playground.stats().steps > 5);
-    // The drawing buffer follows the element's size times devicePixelRatio.
-    const size = await page.evaluate(() => {
+    // The drawing buffer follows the element's size times devicePixelRatio (resolution 1).
+    const measure = () => page.evaluate(() => {
       const c = window.playground.canvas;
-      return { w: c.width, h: c.height, cw: c.clientWidth, ch: c.clientHeight, dpr: devicePixelRatio };
+      return { w: c.width, h: c.height, cw: c.clientWidth, ch: c.clientHeight, dpr: devicePixelRatio,
+        scale: window.playground.stats().resolution };
     });
+    const size = await measure();
     assert.equal(size.dpr, 2);
+    assert.equal(size.scale, 1);
     assert.ok(Math.abs(size.w - size.cw * 2) <= 1 && Math.abs(size.h - size.ch * 2) <= 1, JSON.stringify(size));
+    // A fixed resolution of 0.5: half of that in each direction.
+    await page.evaluate(() => window.playground.set({ resolution: 0.5 }));
+    await page.waitForFunction(() => window.playground.canvas.width < window.playground.canvas.clientWidth * 1.5);
+    const half = await measure();
+    assert.ok(Math.abs(half.w - half.cw) <= 1 && Math.abs(half.h - half.ch) <= 1, JSON.stringify(half));
+    await page.evaluate(() => window.playground.set({ resolution: 1 }));
     const box = await page.locator('#view').boundingBox();
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
@@ -96,6 +105,28 @@ test('touch works: a tap on the water drops a sphere', async () => {
     await page.touchscreen.tap(box.x + box.width / 2, box.y + box.height / 2);
     assert.equal(await page.evaluate(() => window.playground.stats().bodies), 1, 'the tap dropped a sphere');
     assert.deepEqual(problems(console), []);
+  } finally {
+    await browser.close();
+  }
+});
+
+test('adaptive resolution (the default): a slow renderer gets a smaller drawing buffer, never under half', async () => {
+  const browser = await launch();
+  try {
+    // SwiftShader at devicePixelRatio 2 and 1200 x 800: far slower than 40 fps at full size.
+    const context = await browser.newContext({ viewport: { width: 1200, height: 800 }, deviceScaleFactor: 2 });
+    const page = await context.newPage();
+    await page.goto(pageUrl + '?grid=128');
+    await page.waitForFunction(() => window.playground);
+    await page.waitForFunction(() => window.playground.stats().resolution < 0.99, null, { timeout: 20000 });
+    await new Promise((r) => setTimeout(r, 3000));
+    const r = await page.evaluate(() => {
+      const c = window.playground.canvas, s = window.playground.stats();
+      return { scale: s.resolution, w: c.width, cw: c.clientWidth, dpr: devicePixelRatio };
+    });
+    assert.ok(r.scale >= 0.5 && r.scale < 1, JSON.stringify(r));
+    assert.ok(Math.abs(r.w - Math.round(r.cw * r.dpr * r.scale)) <= 1, JSON.stringify(r));
+    assert.match(await page.textContent('#readouts'), /resolution \d+%/);
   } finally {
     await browser.close();
   }

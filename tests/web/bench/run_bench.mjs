@@ -15,6 +15,36 @@ try {
   process.stdout.write(await page.textContent('#out') + '\n');
   writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
   if (result.error) process.exitCode = 1;
+  // Adaptive resolution against a fixed full-size buffer: the default page at 1024 x 768,
+  // the default scene with a shell in flight, the median interval between frames over 6 s.
+  const frames = {};
+  for (const resolution of [1, 0]) {
+    const p = await browser.newPage({ viewport: { width: 1024, height: 768 } });
+    await p.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + '?resolution=' + resolution);
+    await p.waitForFunction(() => window.playground);
+    frames[resolution] = await p.evaluate(() => new Promise((resolve) => {
+      const pg = window.playground, gaps = [];
+      let last = 0, shot = 0;
+      const tick = (t) => {
+        if (last) gaps.push(t - last);
+        last = t;
+        if (t - shot > 2500) { pg.fire(); shot = t; }
+        if (gaps.length < 400 && t < 9000 + gaps.length) requestAnimationFrame(tick);
+        else {
+          const settled = gaps.slice(Math.floor(gaps.length / 3)).sort((a, b) => a - b);
+          resolve({ medianMs: settled[Math.floor(settled.length / 2)], frames: gaps.length, scale: pg.stats().resolution,
+            backend: pg.stats().backend });
+        }
+      };
+      setTimeout(() => requestAnimationFrame(tick), 500);
+    }));
+    await p.close();
+  }
+  const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${f.frames} frames, scale ${f.scale.toFixed(2)}, ${f.backend})`;
+  process.stdout.write('\ndefault page at 1024 x 768 (' + result.renderer + ')\n' + line('fixed resolution 1', frames[1]) + '\n' +
+    line('adaptive resolution', frames[0]) + '\n');
+  result.adaptive = { fixed: frames[1], adaptive: frames[0] };
+  writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
 } finally {
   await browser.close();
 }
