@@ -24,7 +24,15 @@ check "--dp out of range" bad "--dp: '3' is out of range [0, 1]" --dp 3
 check "--grid not an integer" bad "--grid: '12.5' is out of range [8, 4096]" --grid 12.5
 check "--boundary choice" bad "--boundary: 'wall' is not one of reflect|absorb" --boundary wall
 check "--kernel choice" bad "--kernel: '6' is not one of 4|8" --kernel 6
-check "--probe outside" bad "--probe: x and z must be in [-10, 10] m" --probe 11,0
+check "--probe outside" bad "--probe x: '11' is out of range [-10, 10] m" --probe 11,0
+# Numbers are decimal and a flag is given once (the same on the native and the WASM build).
+check "--grid hex" bad "--grid: '0x80' is not a decimal number; range [8, 4096] vertices (an integer)" --grid 0x80
+check "--grid space" bad "--grid: ' 96' is not a decimal number" --grid " 96"
+check "--dt hex float" bad "--dt: '0x1p-10' is not a decimal number; range [0.0001, 0.1] s" --dt 0x1p-10
+check "--dp underflow" bad "--dp: '1e-400' is not a decimal number; range [0, 1]" --dp 1e-400
+check "flag twice" bad "--dp: given twice ('0.5', then '0.7')" --dp 0.5 --dp 0.7
+check "--drop-sphere radius (one rule with the page)" bad "--drop-sphere radius: '1.5' is out of range [0.05, 1] m" --drop-sphere 0,0,1.5,1
+check "--drop-sphere height" bad "--drop-sphere height: '60' is out of range [0, 50] m" --drop-sphere 0,0,0.3,60
 check "--force too big" bad "--force: '9000' is out of range [10, 5000] N s" --force 9000
 check "unknown flag" bad "unknown flag '--wind'" --wind 3
 check "--af-form choice" bad "--af-form: 'sum' is not one of offset|push|body|share" --af-form sum

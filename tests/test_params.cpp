@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/params.h"
+#include "core/bodies.h"
 #include "tools/sim_cli.h"
 
 using namespace sumyeon;
@@ -73,6 +74,79 @@ TEST(Params, ChoicesAcceptTheirLabelsOnly) {
   EXPECT_FALSE(q.setText(ParamId::Damping, "").empty());
 }
 
+// Numbers are decimal: sign, digits, fraction, exponent; nothing else, nothing that rounds to
+// 0 or overflows. Expected values are the literals' own.
+TEST(Params, ParseDecimalIsStrict) {
+  double v = -1;
+  for (const char* good : {"0", "-0", "+2", "12.5", ".5", "5.", "1e3", "1E-3", "-2.5e+2", "0e-999", "0.000"})
+    EXPECT_TRUE(parseDecimal(good, v)) << good;
+  EXPECT_TRUE(parseDecimal("-2.5e+2", v));
+  EXPECT_EQ(v, -250.0);
+  EXPECT_TRUE(parseDecimal(".5", v));
+  EXPECT_EQ(v, 0.5);
+  for (const char* bad : {"", " 96", "96 ", "\t1", "0x80", "0X80", "0x1p-10", "1e-400", "-1e-320",
+                          "1e400", "inf", "-inf", "nan", "NAN", "1,5", "1e", "e5", ".", "-", "+",
+                          "--1", "1..2", "1e+", "1e5.5", "١", "12abc", "1_000"})
+    EXPECT_FALSE(parseDecimal(bad, v)) << "'" << bad << "'";
+}
+
+TEST(Params, SetTextRefusesNonDecimalNamingTheParameterAndRange) {
+  Params p;
+  for (const char* bad : {"0x80", " 96", "96 ", "1e-400", "abc"}) {
+    std::string e = p.setText(ParamId::Grid, bad);
+    EXPECT_EQ(e, std::string("grid: '") + bad +
+                     "' is not a decimal number; range [8, 4096] vertices (an integer)");
+    EXPECT_EQ(p.grid(), 256);
+  }
+  EXPECT_EQ(p.setText(ParamId::Damping, "1e-400"), "dp: '1e-400' is not a decimal number; range [0, 1]");
+  EXPECT_EQ(p.damping(), 0.99f);
+}
+
+// The API's values: numbers and strings convert, any other JavaScript type is named.
+TEST(Params, ApiValuesOfOtherTypesNameTheParameterAndWhatCame) {
+  Params p;
+  EXPECT_EQ(setFromApi(p, "grid", {"bigint", 0, "64"}),
+            "grid: a bigint (64n) is not a number; range [8, 4096] vertices (an integer)");
+  EXPECT_EQ(setFromApi(p, "grid", {"array", 0, "64"}),
+            "grid: an array ('64') is not a number; range [8, 4096] vertices (an integer)");
+  EXPECT_EQ(setFromApi(p, "dp", {"boolean", 0, "true"}), "dp: a boolean ('true') is not a number; range [0, 1]");
+  EXPECT_EQ(setFromApi(p, "kernel", {"bigint", 0, "4"}), "kernel: a bigint (4n) is not one of the labels 4|8");
+  EXPECT_EQ(p.grid(), 256);
+  EXPECT_EQ(setFromApi(p, "grid", {"number", 64, ""}), "");
+  EXPECT_EQ(p.grid(), 64);
+  EXPECT_EQ(setFromApi(p, "grid", {"string", 0, "128"}), "");
+  EXPECT_EQ(p.grid(), 128);
+  EXPECT_EQ(setFromApi(p, "grid", {"string", 0, "0x80"}).rfind("grid: '0x80' is not a decimal number", 0), 0u);
+  EXPECT_EQ(setFromApi(p, "af-mode", {"string", 0, "fixed"}).rfind("'af-mode' is not a parameter", 0), 0u);
+}
+
+// The drop's rules are one definition: the action table (radius, height) and the density
+// parameter, the same for water-sim and the page.
+TEST(Params, SphereDropRulesAreTheTables) {
+  Params p;
+  SphereDropSpec d = defaultSphereDrop(p);
+  EXPECT_EQ(checkSphereDrop(d, p), "");
+  EXPECT_FLOAT_EQ(d.radius, 0.3f);
+  EXPECT_FLOAT_EQ(d.height, 2.0f);
+  EXPECT_FLOAT_EQ(d.density, 1500.0f);
+  auto with = [&](float SphereDropSpec::*field, float v) { SphereDropSpec x = d; x.*field = v; return checkSphereDrop(x, p); };
+  EXPECT_EQ(with(&SphereDropSpec::radius, 0.04f), "radius: '0.03999999911' is out of range [0.05, 1] m");
+  EXPECT_EQ(with(&SphereDropSpec::radius, 1.0f), "");
+  EXPECT_EQ(with(&SphereDropSpec::radius, 1.5f), "radius: '1.5' is out of range [0.05, 1] m");
+  EXPECT_EQ(with(&SphereDropSpec::height, 0.0f), "");
+  EXPECT_EQ(with(&SphereDropSpec::height, 50.5f), "height: '50.5' is out of range [0, 50] m");
+  EXPECT_EQ(with(&SphereDropSpec::density, 500.0f), "density: '500' is out of range [1100, 20000] kg/m^3");
+  EXPECT_EQ(with(&SphereDropSpec::x, 10.5f), "x: '10.5' is out of range [-10, 10] m");
+  EXPECT_EQ(with(&SphereDropSpec::z, std::nanf("")), "z: 'nan' is out of range [-10, 10] m");
+  // water-sim says the same, with its flag in front.
+  std::vector<const char*> args = {"water-sim", "--drop-sphere", "0,0,0.3,2"};
+  SimOptions o;
+  std::string e;
+  ASSERT_TRUE(parseSimArgs(3, args.data(), o, e)) << e;
+  ASSERT_TRUE(o.sphereDrop.has_value());
+  EXPECT_FLOAT_EQ(o.sphereDrop->density, 1500.0f);
+}
+
 TEST(Params, SpongeMustFitTheGrid) {
   Params p;
   ASSERT_EQ(p.set(ParamId::Grid, 32), "");
@@ -102,28 +176,41 @@ TEST(SimCli, BadArgumentsNameTheFlagAndRange) {
   struct Case { std::vector<const char*> args; const char* expect; };
   const Case cases[] = {
       {{"--dp", "1.5"}, "--dp: '1.5' is out of range [0, 1]"},
-      {{"--dp", "nan"}, "--dp: 'nan' is out of range [0, 1]"},
+      {{"--dp", "nan"}, "--dp: 'nan' is not a decimal number; range [0, 1]"},
       {{"--grid", "7"}, "--grid: '7' is out of range [8, 4096] vertices (an integer)"},
       {{"--kernel", "3"}, "--kernel: '3' is not one of 4|8"},
       {{"--boundary", "open"}, "--boundary: 'open' is not one of reflect|absorb"},
-      {{"--steps", "-1"}, "--steps: '-1' is out of range: an integer in [0, 10000000]"},
+      {{"--steps", "-1"}, "--steps: '-1' is out of range [0, 10000000] (an integer)"},
       {{"--scenario", "boat"}, "--scenario: 'boat' is not one of none|drop|cannon|fish"},
-      {{"--drop", "0,0,1"}, "--drop: expected X,Z,A,R (metres)"},
-      {{"--drop", "50,0,0.1,1"}, "--drop: x and z must be in [-10, 10] m"},
-      {{"--drop", "0,0,-1,1"}, "--drop: depth A must be in (0, 10] m"},
-      {{"--probe", "1"}, "--probe: expected X,Z (metres)"},
+      {{"--drop", "0,0,1"}, "--drop: expected X,Z,A,R (metres) as decimal numbers"},
+      {{"--drop", "50,0,0.1,1"}, "--drop x: '50' is out of range [-10, 10] m"},
+      {{"--drop", "0,0,-1,1"}, "--drop depth A: '-1' is out of range [0, 10] m"},
+      {{"--probe", "1"}, "--probe: expected X,Z (metres) as decimal numbers"},
       {{"--af", "2"}, "--af: '2' is out of range [-1, 1]"},
       {{"--af-mode", "auto"}, "--af-mode: 'auto' is not one of fixed|physical"},
       {{"--elevation", "95"}, "--elevation: '95' is out of range [0, 89] deg"},
       {{"--radius", "0"}, "--radius: '0' is out of range [0.05, 1] m"},
-      {{"--drop-sphere", "0,0,0,1"}, "--drop-sphere: radius R must be in [0.05, 2] m"},
-      {{"--fish", "0"}, "--fish: expected X,Z (metres)"},
-      {{"--png-step", "5", "--steps", "2", "--png", "x.png"}, "--png-step: 5 is out of range"},
+      {{"--drop-sphere", "0,0,0,1"}, "--drop-sphere radius: '0' is out of range [0.05, 1] m"},
+      {{"--fish", "0"}, "--fish: expected X,Z (metres) as decimal numbers"},
+      {{"--png-step", "5", "--steps", "2", "--png", "x.png"}, "--png-step: '5' is out of range [0, 2] (an integer) (--steps)"},
       {{"--grid", "32", "--sponge", "16"}, "--sponge: '16' is out of range: at most grid/4 = 8"},
       {{"--frobnicate"}, "unknown flag '--frobnicate'"},
       {{"--csv", ""}, "--csv: needs a value, got ''"},
-      {{"--drop", "0,0,0.1,0.01"}, "--drop: radius R must be in [0.0784314, 10] m"},
-      {{"--drop-sphere", "0,0,0.001,1"}, "--drop-sphere: radius R must be in [0.05, 2] m"},
+      {{"--drop", "0,0,0.1,0.01"}, "--drop radius R: '0.01' is out of range [0.07843137532, 10] m"},
+      {{"--drop-sphere", "0,0,0.001,1"}, "--drop-sphere radius: '0.001' is out of range [0.05, 1] m"},
+      {{"--drop-sphere", "0,0,1.5,1"}, "--drop-sphere radius: '1.5' is out of range [0.05, 1] m"},
+      {{"--drop-sphere", "0,0,0.3,60"}, "--drop-sphere height: '60' is out of range [0, 50] m"},
+      {{"--density", "1200", "--drop-sphere", "0,0,0.3,2", "--density", "1300"}, "--density: given twice ('1200', then '1300')"},
+      {{"--hash", "--hash"}, "--hash: given twice"},
+      {{"--grid", "0x80"}, "--grid: '0x80' is not a decimal number; range [8, 4096] vertices (an integer)"},
+      {{"--grid", " 96"}, "--grid: ' 96' is not a decimal number"},
+      {{"--grid", "96 "}, "--grid: '96 ' is not a decimal number"},
+      {{"--dt", "0x1p-10"}, "--dt: '0x1p-10' is not a decimal number; range [0.0001, 0.1] s"},
+      {{"--dp", "1e-400"}, "--dp: '1e-400' is not a decimal number; range [0, 1]"},
+      {{"--dp", "inf"}, "--dp: 'inf' is not a decimal number"},
+      {{"--steps", "1e999"}, "--steps: '1e999' is not a decimal number"},
+      {{"--fish-heading", "400"}, "--fish-heading: '400' is out of range [-360, 360] deg"},
+      {{"--probe", "0x1,0"}, "--probe: expected X,Z (metres) as decimal numbers, got '0x1,0'"},
       {{"--density", "500"}, "--density: '500' is out of range [1100, 20000] kg/m^3"},
       {{"--dp"}, "--dp: missing value"},
   };

@@ -7,16 +7,9 @@
 namespace sumyeon {
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-// A key that is not a parameter: checked against [lo, hi] here.
-std::string inRange(const std::string& key, double v, double lo, double hi, const char* unit) {
-  if (v >= lo && v <= hi) return "";  // NOTE: false for NaN, so NaN is refused
-  return key + ": '" + number(v) + "' is out of range [" + number(lo) + ", " + number(hi) + "] " + unit;
+// A key that is not a parameter: checked against its spec by the one range check.
+std::string inRange(const std::string& key, double v, const ParamSpec& spec) {
+  return checkRange(key, v, spec);
 }
 
 std::string unknown(const std::string& key, const char* known) {
@@ -44,12 +37,11 @@ std::string shotWith(const Params& params, const Overrides& overrides, ShotSpec&
 
 std::string fishWith(const Params& params, const Overrides& overrides, FishSpec& out) {
   Params copy = params;
-  float half = 0.5f * params.size();
   out = fishFrom(params, kFishDefaultX * params.size(), kFishDefaultZ * params.size(), kFishDefaultHeading);
   for (const auto& [key, v] : overrides) {
     std::string e;
-    if (key == "x" || key == "z") e = inRange(key, v, -half, half, "m");
-    else if (key == "heading") e = inRange(key, v, -360, 360, "deg");
+    if (key == "x" || key == "z") e = inRange(key, v, worldSpec(key.c_str(), params.size()));
+    else if (key == "heading") e = inRange(key, v, actionSpec(ActionValue::FishHeading));
     else if (key == "speed") e = asParam(copy, "fishSpeed", v);
     else if (key == "angle") e = asParam(copy, "fishAngle", v);
     else return unknown(key, "x, z, heading, speed, angle");
@@ -65,17 +57,11 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 }
 
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out) {
-  float half = 0.5f * params.size();
-  out = {0.0f, 0.0f, kDropDefaultRadius, kDropDefaultHeight,
-         static_cast<float>(params.shellDensity())};
+  out = defaultSphereDrop(params);
   for (const auto& [key, v] : overrides) {
-    std::string e;
-    if (key == "x" || key == "z") e = inRange(key, v, -half, half, "m");
-    else if (key == "radius") e = inRange(key, v, 0.05, 1.0, "m");
-    else if (key == "height") e = inRange(key, v, 0.0, 50.0, "m");
-    else if (key == "density") e = inRange(key, v, 100, 20000, "kg/m^3");
-    else return unknown(key, "x, z, radius, height, density");
-    if (!e.empty()) return e;
+    std::optional<ParamSpec> spec = sphereDropSpec(key, params);
+    if (!spec) return unknown(key, "x, z, radius, height, density");
+    if (std::string e = checkRange(key, v, *spec); !e.empty()) return e;
     float f = static_cast<float>(v);
     if (key == "x") out.x = f;
     if (key == "z") out.z = f;
@@ -83,7 +69,7 @@ std::string dropWith(const Params& params, const Overrides& overrides, SphereDro
     if (key == "height") out.height = f;
     if (key == "density") out.density = f;
   }
-  return "";
+  return checkSphereDrop(out, params);
 }
 
 }  // namespace sumyeon

@@ -24,7 +24,5 @@ std::string dropWith(const Params& params, const Overrides& overrides, SphereDro
 constexpr float kFishDefaultX = 0.10f;  // fraction of the side
 constexpr float kFishDefaultZ = -0.12f;
 constexpr float kFishDefaultHeading = -90.0f;
-constexpr float kDropDefaultRadius = 0.3f;
-constexpr float kDropDefaultHeight = 2.0f;
 
 }  // namespace sumyeon

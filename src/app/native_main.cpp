@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
+#include <set>
 #include <string>
 
 #include "app/actions.h"
@@ -76,14 +77,23 @@ void onScroll(GLFWwindow*, double, double dy) { state.app->wheel(static_cast<flo
 
 // --name value pairs through the one parameter set, and the script flags; "" or the message.
 std::string parseArgs(int argc, char** argv, Params& params, Script& script) {
+  std::set<std::string> seen;
   for (int i = 1; i < argc; ++i) {
     std::string key = argv[i];
+    if (!seen.insert(key).second) return key + ": given twice; give it once";
     if (key == "--fire") { script.fire = true; continue; }
     if (key == "--fish") { script.fish = true; continue; }
     if (key.rfind("--", 0) != 0 || i + 1 >= argc) return key + ": expected --name value";
     std::string value = argv[++i];
     key = key.substr(2);
-    if (key == "frames") { script.frames = std::atoi(value.c_str()); continue; }
+    if (key == "frames") {
+      ParamSpec spec{ParamId::Count, "frames", "frames", "", 0, 0, 1e7, true, nullptr, ""};
+      double d;
+      if (!parseDecimal(value, d)) return valueError("--frames", value, spec, Problem::NotNumber);
+      if (std::string e = checkRange("--frames", d, spec); !e.empty()) return e;
+      script.frames = static_cast<int>(d);
+      continue;
+    }
     if (key == "screenshot") { script.screenshot = value; continue; }
     auto id = findParam(key);
     if (!id) return "--" + key + ": not a parameter";

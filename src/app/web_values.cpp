@@ -10,20 +10,13 @@ namespace {
 
 val keysOf(const val& object) { return val::global("Object").call<val>("keys", object); }
 
-std::string knownNames() {
-  std::string all;
-  for (const ParamSpec& s : allParamSpecs()) all += (all.empty() ? "" : ", ") + std::string(s.name);
-  return all;
-}
-
 std::string applyOne(Params& params, const std::string& key, const val& value) {
-  auto id = findParam(key);
-  if (!id || key != paramSpec(*id).name) return "'" + key + "' is not a parameter; parameters: " + knownNames();
-  std::string type = value.typeOf().as<std::string>();
-  if (type == "number") return params.set(*id, value.as<double>());
-  if (type == "string") return params.setText(*id, value.as<std::string>());
-  std::string text = val::global("String")(value).as<std::string>();
-  return paramError(paramSpec(*id), text, false);
+  ApiValue v;
+  v.type = value.typeOf().as<std::string>();
+  if (v.type == "number") v.number = value.as<double>();
+  else v.text = val::global("String")(value).as<std::string>();
+  if (v.type == "object" && val::global("Array").call<bool>("isArray", value)) v.type = "array";
+  return setFromApi(params, key, v);
 }
 
 // A choice label that reads as a number (the kernel's "4" and "8") goes out as a number.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/det_math.h"
 
@@ -172,6 +173,27 @@ Body makeSphereDrop(const SphereDropSpec& d) {
   b.mass = sphereMass(d.radius, d.density);
   b.position = {d.x, d.height, d.z};  // H is the centre's height above the rest level
   return b;
+}
+
+std::optional<ParamSpec> sphereDropSpec(const std::string& key, const Params& p) {
+  if (key == "x" || key == "z") return worldSpec(key == "x" ? "x" : "z", p.size());
+  if (key == "radius") return actionSpec(ActionValue::DropRadius);
+  if (key == "height") return actionSpec(ActionValue::DropHeight);
+  if (key == "density") return paramSpec(ParamId::Density);
+  return std::nullopt;
+}
+
+std::string checkSphereDrop(const SphereDropSpec& d, const Params& p) {
+  for (auto [key, v] : {std::pair<const char*, float>{"x", d.x}, {"z", d.z}, {"radius", d.radius},
+                        {"height", d.height}, {"density", d.density}})
+    if (std::string e = checkRange(key, v, *sphereDropSpec(key, p)); !e.empty()) return e;
+  return "";
+}
+
+SphereDropSpec defaultSphereDrop(const Params& p) {
+  return {0.0f, 0.0f, static_cast<float>(actionSpec(ActionValue::DropRadius).def),
+          static_cast<float>(actionSpec(ActionValue::DropHeight).def),
+          static_cast<float>(p.shellDensity())};
 }
 
 ShotSpec shotFrom(const Params& p) {

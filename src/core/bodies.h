@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -81,6 +82,16 @@ glm::vec3 shotDirection(float elevationDeg, float azimuthDeg);
 Body makeShell(const ShotSpec& shot, float size);
 Body makeFish(const FishSpec& fish);
 Body makeSphereDrop(const SphereDropSpec& drop);
+
+// The one rule for a dropped sphere (water-sim --drop-sphere, the page's drop()): x and z on
+// the water, radius and height in the action table's ranges (actionSpec), density in the
+// `density` parameter's. "" or the one formatter's message ("radius: '3' is out of range ...").
+std::string checkSphereDrop(const SphereDropSpec& drop, const Params& params);
+// The spec each of a drop's values is checked against, by key (x, z, radius, height,
+// density); nullptr for another key.
+std::optional<ParamSpec> sphereDropSpec(const std::string& key, const Params& params);
+// The drop the page makes unless told otherwise: the action table's defaults at (0, 0).
+SphereDropSpec defaultSphereDrop(const Params& params);
 
 ShotSpec shotFrom(const Params& params);
 FishSpec fishFrom(const Params& params, float x, float z, float headingDeg);

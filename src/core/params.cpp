@@ -1,8 +1,10 @@
 // The parameter table and its validation (see params.h).
 #include "core/params.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace sumyeon {
@@ -58,11 +60,17 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "where the convolution runs in the browser (auto picks gpu when it can)"},
 }};
 
-std::string formatNumber(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+// The actions' values (ActionValue order). The id is unused (ParamId::Count).
+const ParamSpec kActionSpecs[] = {
+    {P::Count, "radius", "radius", "m", 0.3, 0.05, 1, false, nullptr, "a dropped sphere's radius"},
+    {P::Count, "height", "height", "m", 2, 0, 50, false, nullptr,
+     "a dropped sphere's start: its centre's height above the rest level"},
+    {P::Count, "heading", "fish-heading", "deg", 0, -360, 360, false, nullptr,
+     "the fish's leap direction, from +z toward +x"},
+    {P::Count, "depth A", "drop", "m", 0.2, 0, 10, false, nullptr,
+     "water-sim --drop: the depth of the cosine dent"},
+};
+static_assert(sizeof kActionSpecs / sizeof kActionSpecs[0] == static_cast<size_t>(ActionValue::Count));
 
 // Index of `label` in "a|b|c", or -1.
 int choiceIndex(const char* choices, std::string_view label) {
@@ -87,7 +95,53 @@ std::string choiceLabel(const char* choices, int index) {
 
 }  // namespace
 
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+bool parseDecimal(std::string_view text, double& out) {
+  size_t i = 0, n = text.size();
+  auto digits = [&]() {
+    size_t start = i;
+    while (i < n && text[i] >= '0' && text[i] <= '9') ++i;
+    return i - start;
+  };
+  if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+  size_t whole = digits(), fraction = 0;
+  bool nonzero = false;
+  for (size_t k = 0; k < i; ++k) nonzero |= text[k] >= '1' && text[k] <= '9';
+  if (i < n && text[i] == '.') {
+    ++i;
+    size_t start = i;
+    fraction = digits();
+    for (size_t k = start; k < i; ++k) nonzero |= text[k] != '0';
+  }
+  if (whole + fraction == 0) return false;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  if (i != n) return false;
+  std::string owned(text);
+  errno = 0;
+  double v = std::strtod(owned.c_str(), nullptr);
+  // NOTE: glibc sets ERANGE for overflow and for results that underflow (0 or subnormal).
+  if (!std::isfinite(v) || (errno == ERANGE && v != 0.0) || (nonzero && v == 0.0) ||
+      (v != 0.0 && std::fabs(v) < 2.2250738585072014e-308))
+    return false;
+  out = v;
+  return true;
+}
+
 const ParamSpec& paramSpec(ParamId id) { return kSpecs[static_cast<int>(id)]; }
+const ParamSpec& actionSpec(ActionValue value) { return kActionSpecs[static_cast<int>(value)]; }
+
+ParamSpec worldSpec(const char* name, double size) {
+  return {ParamId::Count, name, name, "m", 0, -0.5 * size, 0.5 * size, false, nullptr, ""};
+}
 const std::array<ParamSpec, kParamCount>& allParamSpecs() { return kSpecs; }
 
 std::optional<ParamId> findParam(std::string_view key) {
@@ -101,12 +155,47 @@ std::string rangeText(const ParamSpec& spec) {
   return "[" + formatNumber(spec.min) + ", " + formatNumber(spec.max) + "]";
 }
 
-std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag) {
-  std::string who = useFlag ? std::string("--") + spec.flag : std::string(spec.name);
-  std::string what = spec.choices ? " is not one of " : " is out of range ";
+std::string valueError(std::string_view who, std::string_view valueText, const ParamSpec& spec,
+                       Problem problem) {
   std::string unit = spec.unit[0] && !spec.choices ? std::string(" ") + spec.unit : "";
   std::string integer = spec.integer && !spec.choices ? " (an integer)" : "";
-  return who + ": '" + std::string(valueText) + "'" + what + rangeText(spec) + unit + integer;
+  std::string quoted = problem == Problem::Type ? std::string(valueText)
+                                                : "'" + std::string(valueText) + "'";
+  std::string what = spec.choices               ? " is not one of "
+                     : problem == Problem::Range ? " is out of range "
+                     : problem == Problem::Type  ? " is not a number; range "
+                                                 : " is not a decimal number; range ";
+  if (spec.choices && problem == Problem::Type) what = " is not one of the labels ";
+  return std::string(who) + ": " + quoted + what + rangeText(spec) + unit + integer;
+}
+
+std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag,
+                       Problem problem) {
+  std::string who = useFlag ? std::string("--") + spec.flag : std::string(spec.name);
+  return valueError(who, valueText, spec, problem);
+}
+
+std::string checkRange(std::string_view who, double v, const ParamSpec& spec) {
+  // NOTE: the negated comparison also rejects NaN.
+  if (!(v >= spec.min && v <= spec.max) || (spec.integer && v != std::floor(v)))
+    return valueError(who, formatNumber(v), spec);
+  return "";
+}
+
+std::string setFromApi(Params& params, std::string_view key, const ApiValue& value) {
+  auto id = findParam(key);
+  if (!id || key != paramSpec(*id).name) {
+    std::string all;
+    for (const ParamSpec& s : kSpecs) all += (all.empty() ? "" : ", ") + std::string(s.name);
+    return "'" + std::string(key) + "' is not a parameter; parameters: " + all;
+  }
+  if (value.type == "number") return params.set(*id, value.number);
+  if (value.type == "string") return params.setText(*id, value.text);
+  // "a bigint (64n)", "an array ('64')", "a boolean ('true')".
+  bool vowel = !value.type.empty() && std::strchr("aeiou", value.type[0]);
+  std::string shown = value.type == "bigint" ? "(" + value.text + "n)" : "('" + value.text + "')";
+  return paramError(paramSpec(*id), (vowel ? "an " : "a ") + value.type + " " + shown, false,
+                    Problem::Type);
 }
 
 std::string withFlagNames(const std::string& message) {
@@ -129,9 +218,7 @@ std::string Params::set(ParamId id, double v) {
     if (!std::isfinite(v) || v != std::floor(v)) return paramError(s, formatNumber(v), false);
     return setText(id, formatNumber(v));
   }
-  // NOTE: the negated comparison also rejects NaN.
-  if (!(v >= s.min && v <= s.max) || (s.integer && v != std::floor(v)))
-    return paramError(s, formatNumber(v), false);
+  if (std::string e = checkRange(s.name, v, s); !e.empty()) return e;
   values_[static_cast<int>(id)] = v;
   return "";
 }
@@ -144,10 +231,10 @@ std::string Params::setText(ParamId id, std::string_view text) {
     values_[static_cast<int>(id)] = index;
     return "";
   }
-  std::string owned(text);
-  char* end = nullptr;
-  double v = std::strtod(owned.c_str(), &end);
-  if (owned.empty() || end != owned.c_str() + owned.size()) return paramError(s, text, false);
+  double v;
+  if (!parseDecimal(text, v)) return paramError(s, text, false, Problem::NotNumber);
+  // The message quotes the text as given ("1e3", not "1000").
+  if (!(v >= s.min && v <= s.max) || (s.integer && v != std::floor(v))) return paramError(s, text, false);
   return set(id, v);
 }
 

@@ -57,6 +57,19 @@ std::optional<ParamId> findParam(std::string_view nameOrFlag);
 // "[0, 1]" or "4|8": the valid range as the error messages print it.
 std::string rangeText(const ParamSpec& spec);
 
+// The values of the one-off actions (water-sim's --drop-sphere, the page's drop()) that are
+// not parameters of the set: one table, like the parameters', shared by every front end. The
+// drop's density is the `density` parameter's own range.
+enum class ActionValue { DropRadius, DropHeight, FishHeading, DentDepth, Count };
+const ParamSpec& actionSpec(ActionValue value);
+// A world coordinate on the square of side `size`: x or z in [-size/2, size/2] m.
+ParamSpec worldSpec(const char* name, double size);
+
+// Strict decimal numbers, the one number syntax of every front end: an optional sign, digits
+// with an optional fraction, an optional exponent; no spaces, no hex, no inf or nan, nothing
+// that overflows or underflows (a nonzero literal that would round to 0 or a subnormal).
+bool parseDecimal(std::string_view text, double& out);
+
 enum class Kernel { Four, Eight };
 enum class Boundary { Reflect, Absorb };
 enum class AfMode { Fixed, Physical };
@@ -106,8 +119,35 @@ class Params {
   std::array<double, kParamCount> values_{};
 };
 
-// Formats "name: <value> is out of range [min, max]" style messages; useFlag picks "--flag".
-std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag);
+// The one error formatter of every front end:
+//   "<who>: '<text>' is out of range [min, max] unit (an integer)"   Problem::Range
+//   "<who>: '<text>' is not one of a|b|c"                            (for a choice)
+//   "<who>: '<text>' is not a decimal number; range [min, max] unit"  Problem::NotNumber
+//   "<who>: <text> is not a number; range [min, max] unit"            Problem::Type (text says
+//                                                                      what was given)
+enum class Problem { Range, NotNumber, Type };
+
+// A value as the JavaScript API hands it over (set(), create() options, URL query texts):
+// its JavaScript type (typeof, or "array"), the number for a "number", String(value) else.
+struct ApiValue {
+  std::string type;
+  double number = 0.0;
+  std::string text;
+};
+std::string valueError(std::string_view who, std::string_view valueText, const ParamSpec& spec,
+                       Problem problem = Problem::Range);
+// valueError for a parameter, named by its API name or (useFlag) "--flag".
+std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag,
+                       Problem problem = Problem::Range);
+// "" when v is a number in the spec's range (an integer where it must be), else valueError.
+std::string checkRange(std::string_view who, double v, const ParamSpec& spec);
+// The number as the messages print it (%.10g).
+std::string formatNumber(double v);
+// Sets the parameter named `key` (its API name, not its flag) from an API value: a number; a
+// string in the strict decimal syntax or a choice's label. Any other type (a bigint, an array,
+// a boolean) is refused naming the parameter, what was given and the range. "" on success.
+std::string setFromApi(Params& params, std::string_view key, const ApiValue& value);
+
 // Rewrites a message produced with API names so it names CLI flags instead.
 std::string withFlagNames(const std::string& message);
 

@@ -11,21 +11,17 @@ namespace {
 
 constexpr int kMaxSteps = 10000000;
 
-bool parseNumber(const std::string& text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size() && std::isfinite(out);
-}
+bool parseNumber(const std::string& text, double& out) { return parseDecimal(text, out); }
 
-// "a,b,c" into exactly `count` finite numbers.
-bool parseList(const std::string& text, size_t count, std::vector<float>& out) {
+// "a,b,c" into exactly `count` numbers.
+bool parseList(const std::string& text, size_t count, std::vector<double>& out) {
   out.clear();
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
     double v;
     if (!parseNumber(item, v)) return false;
-    out.push_back(static_cast<float>(v));
+    out.push_back(v);
   }
   return out.size() == count && text.back() != ',';
 }
@@ -33,44 +29,31 @@ bool parseList(const std::string& text, size_t count, std::vector<float>& out) {
 struct Parser {
   SimOptions& o;
   std::string& error;
-  float half = 0.0f;     // L/2, known once the params are final
+  double size = 0.0;     // L, known once the params are final
   float spacing = 0.0f;  // L/(N-1)
 
   bool fail(const std::string& message) {
     error = message;
     return false;
   }
-  bool inside(float v) const { return v >= -half && v <= half; }
-  std::string worldRange() const {
-    std::ostringstream s;
-    s << "[" << -half << ", " << half << "] m";
-    return s.str();
+  // Each value of a list flag through the one range check: "--drop radius R: '3' is out of ...".
+  bool check(const std::string& flag, const char* what, double v, const ParamSpec& spec) {
+    std::string e = checkRange("--" + flag + " " + what, v, spec);
+    return e.empty() || fail(e);
   }
   bool point(const std::string& flag, const std::string& v, const char* form, size_t count,
-             std::vector<float>& out) {
+             std::vector<double>& out) {
     if (!parseList(v, count, out))
-      return fail("--" + flag + ": expected " + form + ", got '" + v + "'");
-    if (!inside(out[0]) || !inside(out[1]))
-      return fail("--" + flag + ": x and z must be in " + worldRange() + ", got '" + v + "'");
-    return true;
-  }
-  bool positive(const std::string& flag, const char* what, float v, float max) {
-    if (v > 0.0f && v <= max) return true;
-    std::ostringstream s;
-    s << "--" << flag << ": " << what << " must be in (0, " << max << "] m, got " << v;
-    return fail(s.str());
-  }
-  bool between(const std::string& flag, const char* what, float v, float min, float max) {
-    if (v >= min && v <= max) return true;
-    std::ostringstream s;
-    s << "--" << flag << ": " << what << " must be in [" << min << ", " << max << "] m, got " << v;
-    return fail(s.str());
+      return fail("--" + flag + ": expected " + form + " as decimal numbers, got '" + v + "'");
+    return check(flag, "x", out[0], worldSpec("x", size)) &&
+           check(flag, "z", out[1], worldSpec("z", size));
   }
   bool integer(const std::string& flag, const std::string& v, int lo, int hi, int& out) {
+    ParamSpec spec{ParamId::Count, flag.c_str(), flag.c_str(), "", 0, double(lo), double(hi),
+                   true, nullptr, ""};
     double d;
-    if (!parseNumber(v, d) || d != std::floor(d) || d < lo || d > hi)
-      return fail("--" + flag + ": '" + v + "' is out of range: an integer in [" +
-                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (!parseNumber(v, d)) return fail(valueError("--" + flag, v, spec, Problem::NotNumber));
+    if (d != std::floor(d) || d < lo || d > hi) return fail(valueError("--" + flag, v, spec));
     out = static_cast<int>(d);
     return true;
   }
@@ -79,36 +62,51 @@ struct Parser {
         {"none", Scenario::None}, {"drop", Scenario::Drop}, {"cannon", Scenario::Cannon},
         {"fish", Scenario::Fish}};
     auto it = names.find(v);
-    if (it == names.end()) return fail("--scenario: '" + v + "' is not one of none|drop|cannon|fish");
+    ParamSpec spec{ParamId::Count, "scenario", "scenario", "", 0, 0, 3, true,
+                   "none|drop|cannon|fish", ""};
+    if (it == names.end()) return fail(valueError("--scenario", v, spec));
     o.scenario = it->second;
     return true;
   }
   // Flags whose ranges depend on the final size are checked after the parameters.
   bool late(const std::string& flag, const std::string& v) {
-    std::vector<float> f;
+    std::vector<double> d;
     if (flag == "drop") {
-      if (!point(flag, v, "X,Z,A,R (metres)", 4, f)) return false;
+      if (!point(flag, v, "X,Z,A,R (metres)", 4, d)) return false;
+      std::vector<float> f(d.begin(), d.end());
       // NOTE: a dent narrower than a cell would fall between the vertices.
-      if (!positive(flag, "depth A", f[2], 10.0f) || !between(flag, "radius R", f[3], spacing, half))
+      ParamSpec radius{ParamId::Count, "radius R", "drop", "m", 1, spacing, 0.5 * size, false,
+                       nullptr, ""};
+      if (!check(flag, "depth A", d[2], actionSpec(ActionValue::DentDepth)) ||
+          !check(flag, "radius R", d[3], radius))
         return false;
       o.dents.push_back({f[0], f[1], f[2], f[3]});
     } else if (flag == "probe") {
-      if (!point(flag, v, "X,Z (metres)", 2, f)) return false;
+      if (!point(flag, v, "X,Z (metres)", 2, d)) return false;
+      std::vector<float> f(d.begin(), d.end());
       o.probes.push_back({f[0], f[1]});
     } else if (flag == "drop-sphere") {
-      if (!point(flag, v, "X,Z,R,H (metres)", 4, f)) return false;
-      if (!between(flag, "radius R", f[2], 0.05f, 2.0f) || !positive(flag, "height H", f[3], 100.0f))
+      if (!point(flag, v, "X,Z,R,H (metres)", 4, d)) return false;
+      if (!check(flag, "radius", d[2], *sphereDropSpec("radius", o.params)) ||
+          !check(flag, "height", d[3], *sphereDropSpec("height", o.params)))
         return false;
-      float density = static_cast<float>(o.params.shellDensity());
-      o.sphereDrop = SphereDropSpec{f[0], f[1], f[2], f[3], density};
+      std::vector<float> f(d.begin(), d.end());
+      SphereDropSpec drop{f[0], f[1], f[2], f[3], static_cast<float>(o.params.shellDensity())};
+      std::string e = checkSphereDrop(drop, o.params);
+      if (!e.empty()) return fail("--drop-sphere " + e);
+      o.sphereDrop = drop;
     } else if (flag == "fish") {
-      if (!point(flag, v, "X,Z (metres)", 2, f)) return false;
+      if (!point(flag, v, "X,Z (metres)", 2, d)) return false;
+      std::vector<float> f(d.begin(), d.end());
       o.fishX = f[0];
       o.fishZ = f[1];
     }
     return true;
   }
 };
+
+// Flags that may be given more than once; any other flag given twice is an error.
+bool repeatable(const std::string& flag) { return flag == "drop" || flag == "probe" || flag == "png-step"; }
 
 const char* kLateFlags[] = {"drop", "probe", "drop-sphere", "fish"};
 
@@ -124,11 +122,17 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   Parser p{o, error};
   std::vector<std::pair<ParamId, std::string>> paramFlags;
   std::vector<std::pair<std::string, std::string>> late;
+  std::map<std::string, std::string> seen;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + arg + "' (see --help)");
     std::string flag = arg.substr(2);
     if (flag == "help") { o.help = true; return true; }
+    std::string given = i + 1 < argc && flag != "hash" && flag != "json" ? argv[i + 1] : "";
+    if (!repeatable(flag) && seen.count(flag))
+      return p.fail(arg + ": given twice ('" + seen[flag] + "', then '" + given +
+                    "'); give it once");
+    seen[flag] = given;
     if (flag == "hash") { o.hash = true; continue; }
     if (flag == "json") { o.json = true; continue; }
     auto param = findParam(flag);
@@ -148,9 +152,10 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
       o.pngSteps.push_back(k);
     } else if (flag == "scenario") { if (!p.scenario(v)) return false; }
     else if (flag == "fish-heading") {
+      const ParamSpec& spec = actionSpec(ActionValue::FishHeading);
       double d;
-      if (!parseNumber(v, d) || d < -360 || d > 360)
-        return p.fail("--fish-heading: '" + v + "' is out of range [-360, 360] deg");
+      if (!parseNumber(v, d)) return p.fail(valueError(arg, v, spec, Problem::NotNumber));
+      if (std::string e = checkRange(arg, d, spec); !e.empty()) return p.fail(e);
       o.fishHeading = static_cast<float>(d);
     } else if (flag == "csv") o.csv = v;
     else if (flag == "out") o.out = v;
@@ -167,14 +172,14 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   }
   std::string consistency = o.params.checkConsistency();
   if (!consistency.empty()) return p.fail(withFlagNames(consistency));
-  p.half = 0.5f * o.params.size();
+  p.size = o.params.size();
   p.spacing = o.params.size() / static_cast<float>(o.params.grid() - 1);
   for (auto& [flag, v] : late)
     if (!p.late(flag, v)) return false;
+  ParamSpec pngStep{ParamId::Count, "png-step", "png-step", "", 0, 0, double(o.steps), true,
+                     nullptr, ""};
   for (int k : o.pngSteps)
-    if (k > o.steps)
-      return p.fail("--png-step: " + std::to_string(k) + " is out of range [0, --steps = " +
-                    std::to_string(o.steps) + "]");
+    if (k > o.steps) return p.fail(valueError("--png-step", std::to_string(k), pngStep) + " (--steps)");
   if (!o.pngSteps.empty() && o.png.empty()) return p.fail("--png-step: needs --png FILE");
   return true;
 }

@@ -22,7 +22,7 @@ test('bad URL values: a visible message names the parameter and its range, defau
   const { page, console } = await openPage(browser, '?backend=cpu&grid=3&dp=abc&kernel=8');
   const text = await page.textContent('#messages');
   assert.match(text, /grid: '3' is out of range \[8, 4096\]/);
-  assert.match(text, /dp: 'abc' is out of range \[0, 1\]/);
+  assert.match(text, /dp: 'abc' is not a decimal number; range \[0, 1\]/);
   const r = await page.evaluate(() => ({ g: window.playground.get(), s: window.playground.stats() }));
   assert.equal(r.g.grid, 256, 'grid keeps its default');
   assert.equal(r.g.dp, 0.99, 'dp keeps its default');
