@@ -21,3 +21,13 @@ add_test(NAME hash_native_vs_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hash_
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()
+
+# The soak: random bodies at extreme parameters, every step finite and bounded, memory flat.
+# A short run here (a few seconds; the sanitizer build runs fewer steps); scripts/soak.sh runs
+# a million steps. The default form of equation (3), `body`, is pinned: the other forms
+# diverge at AF at its limits (see scripts/soak.sh).
+add_executable(water-soak soak/water_soak.cpp)
+target_link_libraries(water-soak PRIVATE sumyeon_core)
+set(SUMYEON_SOAK_STEPS 200000 CACHE STRING "steps of the CTest soak")
+add_test(NAME soak_short COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid 48 --seed 7
+  --segment 5000 --bound 1000 --params afForm=body)
