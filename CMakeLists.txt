@@ -16,6 +16,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # multiply-add contraction, no fast-math reassociation.
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
 
+# The sanitizer build (preset asan: gcc, build/asan) and the fuzzing build (preset fuzz:
+# clang-14 with libFuzzer, build/fuzz) instrument everything they compile.
+option(SUMYEON_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SUMYEON_FUZZ "libFuzzer targets (clang) instead of the tests" OFF)
+if(SUMYEON_SANITIZE OR SUMYEON_FUZZ)
+  set(SUMYEON_SANITIZERS address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=${SUMYEON_SANITIZERS} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${SUMYEON_SANITIZERS})
+endif()
+if(SUMYEON_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Tools land at the top of the build folder: build/native/water-sim, build/web/water-sim.js.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -44,5 +58,9 @@ if(EMSCRIPTEN)
   endif()
 else()
   enable_testing()
-  add_subdirectory(tests)
+  if(SUMYEON_FUZZ)
+    add_subdirectory(tests/fuzz)
+  else()
+    add_subdirectory(tests)
+  endif()
 endif()

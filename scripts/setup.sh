@@ -8,9 +8,12 @@ cd "$(dirname "$0")/.."
 # Debian, and Debian's npm would conflict with it); libraries are asked of dpkg.
 declare -A commands=([cmake]=cmake [ninja-build]=ninja [g++]=g++ [pkg-config]=pkg-config
   [emscripten]=emcc [nodejs]=node [npm]=npm [chromium]=chromium [xvfb]=xvfb-run
-  [xauth]=xauth [python3]=python3)
+  [xauth]=xauth [python3]=python3 [clang-14]=clang++-14)
 packages=(cmake ninja-build g++ pkg-config libgtest-dev libglm-dev libglfw3-dev libgles-dev
-  libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth python3)
+  libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth python3
+  clang-14 libclang-rt-14-dev libstb-dev)
+# clang-14 and libclang-rt-14-dev: the libFuzzer targets (preset fuzz); gcc's own ASan and
+# UBSan runtimes come with g++ (preset asan). libstb-dev: stb_image_write for PNG output.
 missing=()
 for p in "${packages[@]}"; do
   if [ -n "${commands[$p]:-}" ] && command -v "${commands[$p]}" >/dev/null 2>&1; then continue; fi

@@ -4,7 +4,8 @@ add_executable(core_tests
   test_params.cpp
   test_height_field.cpp
   test_bodies.cpp
-  test_af.cpp)
+  test_af.cpp
+  test_reference.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
