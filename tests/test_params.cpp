@@ -130,7 +130,7 @@ TEST(Params, SphereDropRulesAreTheTables) {
   EXPECT_FLOAT_EQ(d.height, 2.0f);
   EXPECT_FLOAT_EQ(d.density, 1500.0f);
   auto with = [&](float SphereDropSpec::*field, float v) { SphereDropSpec x = d; x.*field = v; return checkSphereDrop(x, p); };
-  EXPECT_EQ(with(&SphereDropSpec::radius, 0.04f), "radius: '0.03999999911' is out of range [0.05, 1] m");
+  EXPECT_EQ(with(&SphereDropSpec::radius, 0.04f), "radius: '0.03999999910593033' is out of range [0.05, 1] m");
   EXPECT_EQ(with(&SphereDropSpec::radius, 1.0f), "");
   EXPECT_EQ(with(&SphereDropSpec::radius, 1.5f), "radius: '1.5' is out of range [0.05, 1] m");
   EXPECT_EQ(with(&SphereDropSpec::height, 0.0f), "");
@@ -145,6 +145,21 @@ TEST(Params, SphereDropRulesAreTheTables) {
   ASSERT_TRUE(parseSimArgs(3, args.data(), o, e)) << e;
   ASSERT_TRUE(o.sphereDrop.has_value());
   EXPECT_FLOAT_EQ(o.sphereDrop->density, 1500.0f);
+}
+
+// Found by fuzz_query: text() printed dt's default 1/60 as 0.01666666667, which read back
+// as another number. Every value now survives its text; a message is one line whatever the
+// text (found by fuzz_values: a key with a newline).
+TEST(Params, TextRoundTripsAndMessagesStayOneLine) {
+  Params p, q;
+  EXPECT_EQ(q.setText(ParamId::Dt, p.text(ParamId::Dt)), "");
+  EXPECT_EQ(q.dt(), 1.0 / 60.0);
+  EXPECT_EQ(formatNumber(0.1), "0.1");
+  EXPECT_EQ(formatNumber(1.0 / 3.0), "0.3333333333333333");
+  EXPECT_EQ(p.setText(ParamId::Damping, "1\n2"), "dp: '1\\n2' is not a decimal number; range [0, 1]");
+  std::string e = setFromApi(p, "ker\nnel", {"number", 4, ""});
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("'ker\\nnel' is not a parameter", 0), 0u) << e;
 }
 
 TEST(Params, SpongeMustFitTheGrid) {
@@ -196,7 +211,7 @@ TEST(SimCli, BadArgumentsNameTheFlagAndRange) {
       {{"--grid", "32", "--sponge", "16"}, "--sponge: '16' is out of range: at most grid/4 = 8"},
       {{"--frobnicate"}, "unknown flag '--frobnicate'"},
       {{"--csv", ""}, "--csv: needs a value, got ''"},
-      {{"--drop", "0,0,0.1,0.01"}, "--drop radius R: '0.01' is out of range [0.07843137532, 10] m"},
+      {{"--drop", "0,0,0.1,0.01"}, "--drop radius R: '0.01' is out of range [0.0784313753247261, 10] m"},
       {{"--drop-sphere", "0,0,0.001,1"}, "--drop-sphere radius: '0.001' is out of range [0.05, 1] m"},
       {{"--drop-sphere", "0,0,1.5,1"}, "--drop-sphere radius: '1.5' is out of range [0.05, 1] m"},
       {{"--drop-sphere", "0,0,0.3,60"}, "--drop-sphere height: '60' is out of range [0, 50] m"},

@@ -96,9 +96,28 @@ std::string choiceLabel(const char* choices, int index) {
 }  // namespace
 
 std::string formatNumber(double v) {
+  // The shortest text that reads back as the same double (1/60 is 0.016666666666666666).
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+  for (int digits = 10; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v || !std::isfinite(v)) break;
+  }
   return buf;
+}
+
+std::string printable(std::string_view text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c == '\\') out += "\\\\";
+    else if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else out.push_back(static_cast<char>(c));
+  }
+  return out;
 }
 
 bool parseDecimal(std::string_view text, double& out) {
@@ -159,14 +178,14 @@ std::string valueError(std::string_view who, std::string_view valueText, const P
                        Problem problem) {
   std::string unit = spec.unit[0] && !spec.choices ? std::string(" ") + spec.unit : "";
   std::string integer = spec.integer && !spec.choices ? " (an integer)" : "";
-  std::string quoted = problem == Problem::Type ? std::string(valueText)
-                                                : "'" + std::string(valueText) + "'";
+  std::string quoted = problem == Problem::Type ? printable(valueText)
+                                                : "'" + printable(valueText) + "'";
   std::string what = spec.choices               ? " is not one of "
                      : problem == Problem::Range ? " is out of range "
                      : problem == Problem::Type  ? " is not a number; range "
                                                  : " is not a decimal number; range ";
   if (spec.choices && problem == Problem::Type) what = " is not one of the labels ";
-  return std::string(who) + ": " + quoted + what + rangeText(spec) + unit + integer;
+  return printable(who) + ": " + quoted + what + rangeText(spec) + unit + integer;
 }
 
 std::string paramError(const ParamSpec& spec, std::string_view valueText, bool useFlag,
@@ -187,7 +206,7 @@ std::string setFromApi(Params& params, std::string_view key, const ApiValue& val
   if (!id || key != paramSpec(*id).name) {
     std::string all;
     for (const ParamSpec& s : kSpecs) all += (all.empty() ? "" : ", ") + std::string(s.name);
-    return "'" + std::string(key) + "' is not a parameter; parameters: " + all;
+    return "'" + printable(key) + "' is not a parameter; parameters: " + all;
   }
   if (value.type == "number") return params.set(*id, value.number);
   if (value.type == "string") return params.setText(*id, value.text);

@@ -141,8 +141,11 @@ std::string paramError(const ParamSpec& spec, std::string_view valueText, bool u
                        Problem problem = Problem::Range);
 // "" when v is a number in the spec's range (an integer where it must be), else valueError.
 std::string checkRange(std::string_view who, double v, const ParamSpec& spec);
-// The number as the messages print it (%.10g).
+// The number as the messages and text() print it: the shortest %g text (10 to 17 digits)
+// that reads back as the same double.
 std::string formatNumber(double v);
+// Text as a message quotes it: control characters as \n, \t or \xNN, so a message is one line.
+std::string printable(std::string_view text);
 // Sets the parameter named `key` (its API name, not its flag) from an API value: a number; a
 // string in the strict decimal syntax or a choice's label. Any other type (a bigint, an array,
 // a boolean) is refused naming the parameter, what was given and the range. "" on success.

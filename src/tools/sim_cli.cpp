@@ -44,7 +44,7 @@ struct Parser {
   bool point(const std::string& flag, const std::string& v, const char* form, size_t count,
              std::vector<double>& out) {
     if (!parseList(v, count, out))
-      return fail("--" + flag + ": expected " + form + " as decimal numbers, got '" + v + "'");
+      return fail("--" + flag + ": expected " + form + " as decimal numbers, got '" + printable(v) + "'");
     return check(flag, "x", out[0], worldSpec("x", size)) &&
            check(flag, "z", out[1], worldSpec("z", size));
   }
@@ -125,13 +125,13 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   std::map<std::string, std::string> seen;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
-    if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + arg + "' (see --help)");
+    if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + printable(arg) + "' (see --help)");
     std::string flag = arg.substr(2);
     if (flag == "help") { o.help = true; return true; }
     std::string given = i + 1 < argc && flag != "hash" && flag != "json" ? argv[i + 1] : "";
     if (!repeatable(flag) && seen.count(flag))
-      return p.fail(arg + ": given twice ('" + seen[flag] + "', then '" + given +
-                    "'); give it once");
+      return p.fail(printable(arg) + ": given twice ('" + printable(seen[flag]) + "', then '" +
+                    printable(given) + "'); give it once");
     seen[flag] = given;
     if (flag == "hash") { o.hash = true; continue; }
     if (flag == "json") { o.json = true; continue; }
@@ -139,7 +139,7 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     bool known = param || isLate(flag) || flag == "steps" || flag == "csv" || flag == "out" ||
                  flag == "png" || flag == "png-step" || flag == "scenario" || flag == "fish-heading";
     if (!known || (param && flag != paramSpec(*param).flag))
-      return p.fail("unknown flag '" + arg + "' (see --help)");
+      return p.fail("unknown flag '" + printable(arg) + "' (see --help)");
     if (i + 1 >= argc) return p.fail(arg + ": missing value");
     std::string v = argv[++i];
     if (v.empty()) return p.fail(arg + ": needs a value, got ''");

@@ -49,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::string e = setFromApi(trial, key, {"string", 0.0, text});
     if (e.empty()) e = trial.checkConsistency();
     if (!e.empty()) {
-      fuzz::requireMessage(e, key == "sponge" || key == "grid" || key == "boundary" ? "" : key);
+      fuzz::requireMessage(e, key == "sponge" || key == "grid" || key == "boundary" ? "" : printable(key));
       Params again = values;
       fuzz::require(again.setText(*id, values.text(*id)).empty(), "refusal keeps the old value", key);
       continue;

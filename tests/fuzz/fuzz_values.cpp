@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   auto id = findParam(key);
   bool known = id && key == paramSpec(*id).name;
   if (!e.empty()) {
-    fuzz::requireMessage(e, key);
+    fuzz::requireMessage(e, printable(key));
     for (const ParamSpec& s : allParamSpecs())
       fuzz::require(params.value(s.id) == before.value(s.id), "a refusal changes nothing", s.name);
     if (known && !paramSpec(*id).choices) fuzz::require(e.find(rangeText(paramSpec(*id))) != std::string::npos, "names the range", e);
