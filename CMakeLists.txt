@@ -41,6 +41,15 @@ if(NOT EXISTS ${SUMYEON_GLM_INCLUDE}/glm)
   file(CREATE_LINK ${SUMYEON_SYSTEM_GLM}/glm ${SUMYEON_GLM_INCLUDE}/glm SYMBOLIC)
 endif()
 
+# stb_image_write (libstb-dev) likewise: a folder holding that one header.
+find_path(SUMYEON_SYSTEM_STB stb_image_write.h PATHS /usr/include/stb NO_CMAKE_FIND_ROOT_PATH
+  NO_DEFAULT_PATH REQUIRED)
+set(SUMYEON_STB_INCLUDE ${CMAKE_BINARY_DIR}/stb-include)
+file(MAKE_DIRECTORY ${SUMYEON_STB_INCLUDE})
+if(NOT EXISTS ${SUMYEON_STB_INCLUDE}/stb_image_write.h)
+  file(CREATE_LINK ${SUMYEON_SYSTEM_STB}/stb_image_write.h ${SUMYEON_STB_INCLUDE}/stb_image_write.h SYMBOLIC)
+endif()
+
 add_subdirectory(src/core)
 # Each module around the core brings its own CMakeLists.txt. SUMYEON_MODULES="" builds the
 # core, the tools and the core tests alone (for machines without GL).

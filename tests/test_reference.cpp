@@ -511,4 +511,22 @@ TEST(Reference, DentStartsFromRestInBothTimeLevels) {
   }
 }
 
+// writeState's contract (water_backend.h): a wrong-sized state is refused, nothing changes.
+TEST(Reference, CpuWaterRefusesAWrongSizedState) {
+  CpuWater w(16, 2.0f);
+  FieldState good = FieldState::atRest(16);
+  good.current[5] = 0.5f;
+  ASSERT_EQ(w.writeState(good), "");
+  FieldState bad = good;
+  bad.previous.resize(15 * 15);
+  std::string e = w.writeState(bad);
+  EXPECT_EQ(e, "writeState: the state's fields do not each hold n * n = 16 * 16 values (h[t] 256, "
+               "h[t-1] 225, fixHeight 256); nothing changed");
+  EXPECT_EQ(w.readState().current, good.current);
+  bad = good;
+  bad.n = 1;
+  EXPECT_NE(w.writeState(bad), "");
+  EXPECT_EQ(w.field().n(), 16);
+}
+
 }  // namespace

@@ -17,5 +17,5 @@ if(EMSCRIPTEN)
 else()
   # build/native/sumyeon-app: the desktop window (GLFW over EGL, GL ES 3.0; src/gpu found glfw).
   add_executable(sumyeon-app native_main.cpp)
-  target_link_libraries(sumyeon-app PRIVATE sumyeon_app sumyeon_tools glfw)
+  target_link_libraries(sumyeon-app PRIVATE sumyeon_app glfw)
 endif()

@@ -13,8 +13,8 @@
 
 #include "app/actions.h"
 #include "app/app.h"
+#include "core/png_image.h"
 #include "gpu/gpu_targets.h"
-#include "tools/png_writer.h"
 
 using namespace sumyeon;
 

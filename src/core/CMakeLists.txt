@@ -1,14 +1,17 @@
-# The headless core: C++17 and GLM only. No GL, GLFW or emscripten header may appear here.
+# The headless core: C++17, GLM and stb_image_write (PNG output). No GL, GLFW or emscripten
+# header may appear here.
 add_library(sumyeon_core STATIC
   bodies.cpp
   fish_mesh.cpp
   height_field.cpp
   params.cpp
+  png_image.cpp
   scene.cpp
   sphere_contact.cpp
   water_backend.cpp)
 target_include_directories(sumyeon_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(sumyeon_core SYSTEM PUBLIC ${SUMYEON_GLM_INCLUDE})
+target_include_directories(sumyeon_core SYSTEM PRIVATE ${SUMYEON_STB_INCLUDE})
 target_compile_options(sumyeon_core PUBLIC -O3)
 if(EMSCRIPTEN)
   target_compile_options(sumyeon_core PUBLIC -msimd128)

@@ -26,8 +26,6 @@ class FixedClock {
 
   void reset() { acc_ = 0.0; }
   double dt() const { return dt_; }
-  // Fraction of a step left over, for interpolating what is drawn.
-  double alpha() const { return acc_ / dt_; }
 
  private:
   double dt_;

@@ -55,7 +55,6 @@ void Scene::step() {
   for (const Body& b : bodies_) history_[static_cast<size_t>(b.id)] = b;
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());
-  lastPlan_ = std::move(plan);
   ++steps_;
 }
 
@@ -77,7 +76,6 @@ void Scene::reset() {
   water_->reset(params_.grid(), params_.size());
   bodies_.clear();
   history_.clear();
-  lastPlan_ = StepPlan{};
   clock_.reset();
   steps_ = 0;
   nextId_ = 0;

@@ -48,7 +48,6 @@ class Scene {
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
   const Body* body(int id) const;
-  const StepPlan& lastPlan() const { return lastPlan_; }
   int steps() const { return steps_; }
   double time() const { return steps_ * params_.dt(); }
   WaterBackend& water() { return *water_; }
@@ -65,7 +64,6 @@ class Scene {
   FixedClock clock_;
   std::vector<Body> bodies_;
   std::vector<Body> history_;
-  StepPlan lastPlan_;
   int steps_ = 0;
   int nextId_ = 0;
 };

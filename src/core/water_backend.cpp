@@ -21,11 +21,23 @@ FieldState CpuWater::readState() {
   return FieldState{field_.n(), field_.current(), field_.previous(), fix_};
 }
 
-void CpuWater::writeState(const FieldState& s) {
+std::string checkState(const FieldState& s) {
+  size_t cells = s.n >= 2 ? static_cast<size_t>(s.n) * s.n : 0;
+  if (s.n < 2 || s.current.size() != cells || s.previous.size() != cells || s.fixHeight.size() != cells)
+    return "writeState: the state's fields do not each hold n * n = " + std::to_string(s.n) + " * " +
+           std::to_string(s.n) + " values (h[t] " + std::to_string(s.current.size()) + ", h[t-1] " +
+           std::to_string(s.previous.size()) + ", fixHeight " + std::to_string(s.fixHeight.size()) +
+           "); nothing changed";
+  return "";
+}
+
+std::string CpuWater::writeState(const FieldState& s) {
+  if (std::string e = checkState(s); !e.empty()) return e;
   if (s.n != field_.n()) reset(s.n, field_.size());
   field_.current() = s.current;
   field_.previous() = s.previous;
   fix_ = s.fixHeight;
+  return "";
 }
 
 }  // namespace sumyeon

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/height_field.h"
@@ -35,8 +36,14 @@ class WaterBackend {
   virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
   virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
   virtual FieldState readState() = 0;
-  virtual void writeState(const FieldState& state) = 0;
+  // Replaces the whole state. One contract for every backend: a state whose three fields do
+  // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
+  // working, and the message says why; "" on success.
+  virtual std::string writeState(const FieldState& state) = 0;
 };
+
+// The check every writeState() makes first: "" or the message.
+std::string checkState(const FieldState& state);
 
 class CpuWater final : public WaterBackend {
  public:
@@ -49,7 +56,7 @@ class CpuWater final : public WaterBackend {
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
   FieldState readState() override;
-  void writeState(const FieldState& state) override;
+  std::string writeState(const FieldState& state) override;
 
   HeightField& field() { return field_; }
   const std::vector<float>& fixHeight() const { return fix_; }

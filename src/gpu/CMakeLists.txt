@@ -14,10 +14,8 @@ add_custom_command(
   VERBATIM)
 
 add_library(sumyeon_gpu STATIC
-  field_normals.cpp
   field_uploader.cpp
   gl_program.cpp
-  gpu_equivalence.cpp
   gpu_pass.cpp
   gpu_targets.cpp
   gpu_water.cpp

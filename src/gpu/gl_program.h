@@ -1,5 +1,6 @@
 // A GL program from two embedded shader bodies: prepends the version line, compiles, links,
-// and keeps the log as a message naming the shader. Also caches uniform locations.
+// and keeps the log as a message naming the shader. uniform() asks GL for a location each
+// call (nothing is cached).
 #pragma once
 
 #include <string>

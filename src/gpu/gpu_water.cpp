@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include "core/bodies.h"
-#include "gpu/field_normals.h"
 #include "gpu/gl_program.h"
 #include "gpu/gpu_pass.h"
 
@@ -31,7 +30,6 @@ struct GpuWater::Impl {
   GlProgram &convolve = programs[0], &capture = programs[1], &imprint = programs[2],
             &copy = programs[3], &imprintPrev = programs[4], &imprintRows = programs[5],
             &imprintTotal = programs[6], &imprintRim = programs[7];
-  FieldNormals normals;
   GLuint vertexArray = 0;
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
   int spongeWidth = 0;
@@ -45,7 +43,7 @@ struct GpuWater::Impl {
 };
 
 GpuWater::GpuWater(int n, float size, GpuPrecision precision)
-    : impl_(new Impl), n_(n), size_(size), precision_(precision) {
+    : impl_(std::make_unique<Impl>()), n_(n), size_(size), precision_(precision) {
   rebuild();
 }
 
@@ -53,7 +51,6 @@ GpuWater::~GpuWater() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).release();
   for (RenderTarget* t : impl_->targets) destroyTarget(*t);
   if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
-  delete impl_;
 }
 
 bool GpuWater::rebuild() {
@@ -75,7 +72,6 @@ bool GpuWater::rebuild() {
 void GpuWater::abandonGlObjects() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).abandon();
   for (RenderTarget* t : impl_->targets) abandonTarget(*t);
-  impl_->normals.abandonGlObjects();
   impl_->vertexArray = 0;
 }
 
@@ -245,14 +241,11 @@ FieldState GpuWater::readState() {
   return s;
 }
 
-void GpuWater::writeState(const FieldState& s) {
+std::string GpuWater::writeState(const FieldState& s) {
+  // NOTE: a refused state is the caller's mistake, not the GPU's: it latches no error.
+  if (std::string e = checkState(s); !e.empty()) return e;
+  if (!ok()) return error_;
   size_t cells = static_cast<size_t>(s.n) * s.n;
-  if (s.n < 2 || s.current.size() != cells || s.previous.size() != cells ||
-      s.fixHeight.size() != cells) {
-    error_ = "GpuWater::writeState: the state's fields do not match its grid n";
-    return;
-  }
-  if (!ok()) return;
   if (s.n != n_) reset(s.n, size_);
   std::vector<float> rg(cells * 2);
   for (size_t i = 0; i < cells; ++i) { rg[2 * i] = s.current[i]; rg[2 * i + 1] = s.previous[i]; }
@@ -265,17 +258,10 @@ void GpuWater::writeState(const FieldState& s) {
   glBindTexture(GL_TEXTURE_2D, impl_->fix[impl_->fixCur].texture);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n_, n_, GL_RED, GL_FLOAT, s.fixHeight.data());
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+  return "";
 }
 
 GLuint GpuWater::stateTexture() const { return impl_->state[impl_->cur].texture; }
-GLuint GpuWater::normalTexture() const { return impl_->normals.texture(); }
-const FieldNormals& GpuWater::normals() const { return impl_->normals; }
-
-void GpuWater::updateNormals() {
-  if (!ok()) return;
-  std::string e = impl_->normals.compute(stateTexture(), n_, size_ / static_cast<float>(n_ - 1));
-  if (!e.empty()) error_ = "GpuWater: " + e;
-}
 
 double GpuWater::benchmarkPass(bool copy, int iterations) {
   if (!ok() || iterations < 1) return 0.0;

@@ -5,7 +5,6 @@
 // Texture layout (see README "GPU path"):
 //   state  RG32F (RG16F fallback): r = h[t], g = h[t-1]; two of them, ping-ponged
 //   fix    R32F  (R16F fallback):  fixHeight; two of them, ping-ponged by the capture pass
-//   normal RGBA8: xyz = surface normal * 0.5 + 0.5, written by the normals pass
 // Why RG: the convolution reads h[t] at nine texels and h[t-1] at one, and writes (h[t+1],
 // h[t]): one target per step carries both time levels, so the swap is one index flip. The
 // capture pass (Table 1, step 1) writes fixHeight; the imprint pass (steps 4, 6) rewrites
@@ -15,6 +14,7 @@
 // SwiftShader h[t] is bit-identical to CpuWater's (measured; tests/gpu).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,13 +24,14 @@
 
 namespace sumyeon {
 
-class FieldNormals;
-
 class GpuWater final : public WaterBackend {
  public:
   // Needs a current GL ES 3.0 / WebGL2 context. Check ok() / error() after construction.
   GpuWater(int n, float size, GpuPrecision precision);
   ~GpuWater() override;
+  // It owns GL objects: one owner, never copied (a copy would delete them twice).
+  GpuWater(const GpuWater&) = delete;
+  GpuWater& operator=(const GpuWater&) = delete;
 
   bool ok() const { return error_.empty(); }
   const std::string& error() const { return error_; }
@@ -42,15 +43,11 @@ class GpuWater final : public WaterBackend {
   void convolve(const StepOptions& options) override;
   void readHeights(std::vector<float>& out) override;
   FieldState readState() override;
-  void writeState(const FieldState& state) override;
+  std::string writeState(const FieldState& state) override;
 
-  // For the renderer: the current state texture (r = h[t]) and the normals, refreshed by
-  // updateNormals() once per drawn frame.
+  // For the renderer: the current state texture (r = h[t]); the water shader takes its
+  // normals from the heights itself.
   GLuint stateTexture() const;
-  GLuint normalTexture() const;
-  void updateNormals();
-  // The normals pass itself (e.g. to read its result back).
-  const FieldNormals& normals() const;
 
   // A lost context took every GL object: forget them without deleting, then rebuild.
   // rebuild() makes programs and targets anew with the water at rest (false + error() on
@@ -69,7 +66,7 @@ class GpuWater final : public WaterBackend {
 
  private:
   struct Impl;
-  Impl* impl_ = nullptr;
+  std::unique_ptr<Impl> impl_;
   int n_;
   float size_;
   GpuPrecision precision_;

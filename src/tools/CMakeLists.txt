@@ -1,5 +1,5 @@
 # water-sim (batch runs, figures, hashes) and water-bench (step rate against memcpy).
-add_library(sumyeon_tools STATIC sim_cli.cpp png_writer.cpp backend_factory.cpp)
+add_library(sumyeon_tools STATIC sim_cli.cpp backend_factory.cpp)
 target_link_libraries(sumyeon_tools PUBLIC sumyeon_core)
 if(TARGET sumyeon_gpu_headless)
   # water-sim --backend gpu: the GPU water in a hidden ES 3.0 context (native, src/gpu built).

@@ -28,7 +28,7 @@ class HeadlessGpuWater final : public WaterBackend {
   void convolve(const StepOptions& o) override { water_->convolve(o); }
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
   FieldState readState() override { return water_->readState(); }
-  void writeState(const FieldState& s) override { water_->writeState(s); }
+  std::string writeState(const FieldState& s) override { return water_->writeState(s); }
 
  private:
   HeadlessGl gl_;  // NOTE: declared first: the context must outlive the water's GL objects

@@ -9,7 +9,7 @@
 #include "core/fnv_hash.h"
 #include "core/scene.h"
 #include "tools/backend_factory.h"
-#include "tools/png_writer.h"
+#include "core/png_image.h"
 #include "tools/sim_cli.h"
 
 using namespace sumyeon;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/scene.h"
-#include "gpu/gpu_equivalence.h"
+#include "gpu_equivalence.h"
 #include "gpu/gpu_water.h"
 #include "gpu_test_env.h"
 

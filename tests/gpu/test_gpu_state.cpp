@@ -5,7 +5,6 @@
 #include <memory>
 
 #include "core/scene.h"
-#include "gpu/field_normals.h"
 #include "gpu/field_uploader.h"
 #include "gpu/gl_program.h"
 #include "gpu/gpu_pass.h"
@@ -50,14 +49,41 @@ TEST(GpuState, BadInputIsRefusedWithAMessage) {
   EXPECT_FALSE(tiny.ok());
   EXPECT_NE(tiny.error().find("grid"), std::string::npos) << tiny.error();
   tiny.convolve(StepOptions{});  // must not crash
-  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
-  FieldState bad = bumpyState(kN, kSize);
-  bad.previous.pop_back();
-  gpu.writeState(bad);
-  EXPECT_FALSE(gpu.ok());
-  EXPECT_NE(gpu.error().find("writeState"), std::string::npos) << gpu.error();
   FieldUploader up;
   EXPECT_NE(up.upload(std::vector<float>(10, 0.0f), 4), "");
+}
+
+// One error contract for both backends: a state of the wrong size is refused with a message,
+// the water is left as it was, and the backend goes on working.
+TEST(GpuState, BothBackendsRefuseAWrongSizedStateAlike) {
+  SUMYEON_REQUIRE_GL();
+  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
+  CpuWater cpu(kN, kSize);
+  FieldState good = bumpyState(kN, kSize);
+  for (WaterBackend* w : {static_cast<WaterBackend*>(&cpu), static_cast<WaterBackend*>(&gpu)}) {
+    ASSERT_EQ(w->writeState(good), "") << w->name();
+    for (int which = 0; which < 4; ++which) {
+      FieldState bad = good;
+      if (which == 0) bad.previous.pop_back();
+      if (which == 1) bad.current.push_back(0.0f);
+      if (which == 2) bad.fixHeight.clear();
+      if (which == 3) bad.n = kN + 1;
+      std::string e = w->writeState(bad);
+      EXPECT_NE(e.find("writeState"), std::string::npos) << w->name() << ": " << e;
+      FieldState now = w->readState();
+      EXPECT_EQ(now.n, kN) << w->name();
+      EXPECT_EQ(now.current, good.current) << w->name() << " changed by a refused state";
+    }
+    w->convolve(StepOptions{});  // still working: the next pass runs
+    std::vector<float> h;
+    w->readHeights(h);
+    EXPECT_NE(h, good.current) << w->name();
+  }
+  EXPECT_TRUE(gpu.ok()) << gpu.error();
+  std::vector<float> a, b;
+  cpu.readHeights(a);
+  gpu.readHeights(b);
+  EXPECT_EQ(a, b);  // and both took the same step
 }
 
 // A lost context mid-flight: forget the GL objects, rebuild, restore the last snapshot;
@@ -92,49 +118,6 @@ TEST(GpuState, AbandonRebuildWriteStateContinuesIdentically) {
   EXPECT_LE(maxAbsDiff(hc, hg), kRelativeTolerance * maxAbs(hc));
   EXPECT_EQ(gpu.history()[0].contacts, cpu.history()[0].contacts);
   EXPECT_GE(cpu.history()[0].contacts, 2);  // it came back down after the loss
-}
-
-// The normal (x, z) the normals pass encodes, from the CPU field: central differences.
-glm::vec3 expectedNormal(const std::vector<float>& h, int n, float spacing, int col, int row) {
-  auto at = [&](int c, int r) { return h[static_cast<size_t>(r) * n + c]; };
-  int l = std::max(col - 1, 0), r = std::min(col + 1, n - 1);
-  int u = std::max(row - 1, 0), d = std::min(row + 1, n - 1);
-  float dx = (at(r, row) - at(l, row)) / ((r - l) * spacing);
-  float dz = (at(col, d) - at(col, u)) / ((d - u) * spacing);
-  return glm::normalize(glm::vec3(-dx, 1.0f, -dz));
-}
-
-TEST(Normals, GpuAndUploadedCpuFieldGiveTheSameNormals) {
-  SUMYEON_REQUIRE_GL();
-  const float spacing = kSize / (kN - 1);
-  GpuWater gpu(kN, kSize, GpuPrecision::Float32);
-  FieldState s = bumpyState(kN, kSize);
-  for (float& v : s.current) v *= 8.0f;  // steeper, so the normals lean visibly
-  gpu.writeState(s);
-  gpu.updateNormals();
-  ASSERT_TRUE(gpu.ok()) << gpu.error();
-  std::vector<unsigned char> fromGpu, fromCpu;
-  gpu.normals().read(fromGpu);
-  FieldUploader uploader;
-  ASSERT_EQ(uploader.upload(s.current, kN), "");
-  FieldNormals cpuNormals;
-  ASSERT_EQ(cpuNormals.compute(uploader.texture(), kN, spacing), "");
-  cpuNormals.read(fromCpu);
-  ASSERT_EQ(fromGpu.size(), static_cast<size_t>(kN) * kN * 4);
-  EXPECT_EQ(fromGpu, fromCpu);
-  double worst = 0.0, lean = 0.0;
-  for (int row = 0; row < kN; ++row)
-    for (int col = 0; col < kN; ++col) {
-      glm::vec3 e = expectedNormal(s.current, kN, spacing, col, row);
-      const unsigned char* px = &fromGpu[(static_cast<size_t>(row) * kN + col) * 4];
-      glm::vec3 got = glm::vec3(px[0], px[1], px[2]) / 255.0f * 2.0f - 1.0f;
-      worst = std::max(worst, static_cast<double>(glm::length(got - e)));
-      lean = std::max(lean, static_cast<double>(1.0f - e.y));
-    }
-  std::printf("[ measured ] normals: largest lean 1 - n.y %.3g, max |gpu - cpu formula| %.3g\n",
-              lean, worst);
-  EXPECT_GT(lean, 0.01);
-  EXPECT_LT(worst, 2.0 * 2.0 / 255.0 * std::sqrt(3.0));  // RGBA8 rounding
 }
 
 TEST(Support, Float32TargetsOnThisContext) {
@@ -184,7 +167,7 @@ TEST(Passes, RestoreTheCallersGlState) {
   glEnable(GL_BLEND);
   gpu.convolve(StepOptions{});
   gpu.imprint({{0.0f, 0.0f, 0.0f, 1.0f, -1.0f, 0.0f}});
-  gpu.updateNormals();
+  gpu.capture({{0.0f, 0.0f, 1.0f}});
   GLint fb = 0, vp[4] = {0, 0, 0, 0};
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &fb);
   glGetIntegerv(GL_VIEWPORT, vp);

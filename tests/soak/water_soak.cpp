@@ -193,6 +193,11 @@ int main(int argc, char** argv) {
   std::printf("water-soak: %ld steps, grid %d, seed %u, %ld bodies, peak |h| %.4g m, "
               "resident %ld kB (growth after warm-up %ld kB)\n",
               o.steps, o.grid, o.seed, bodies, peak, rssMax, growth);
+#if defined(__SANITIZE_ADDRESS__)
+  // NOTE: AddressSanitizer's quarantine holds freed memory on purpose: no check here.
+  std::printf("water-soak: memory not checked under AddressSanitizer\n");
+  growth = 0;
+#endif
   if (rssStart > 0 && growth > 4096) {
     std::fprintf(stderr, "water-soak: memory grew by %ld kB after warm-up\n", growth);
     return 1;

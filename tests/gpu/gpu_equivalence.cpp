@@ -1,5 +1,5 @@
 // CPU against GPU on one scenario (see gpu_equivalence.h).
-#include "gpu/gpu_equivalence.h"
+#include "gpu_equivalence.h"
 
 #include <algorithm>
 #include <cmath>

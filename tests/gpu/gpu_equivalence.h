@@ -1,6 +1,6 @@
-// The equivalence check of issue 4 as a function any front end can run in its own context:
-// the same Params and bodies on a CpuWater scene and a GpuWater scene, h[t] compared. The
-// native tests and the browser suite (through the web glue) report the same numbers.
+// The equivalence check of issue 4 for the native GPU tests (test-only: not in the shipped
+// libraries): the same Params and bodies on a CpuWater scene and a GpuWater scene, h[t]
+// compared. The browser suite checks the same cases through the JavaScript API.
 #pragma once
 
 #include <string>
