@@ -16,6 +16,10 @@ xvfb-run -a ctest --preset native -j2 || status=1
 ctest --preset asan -j2 -E wasm || status=1
 # libFuzzer: each target over its corpus, then FUZZ_SECONDS (default 20) of new inputs.
 bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}" || status=1
+# Mutation testing (about 10 minutes, so not by default): SUMYEON_MUTATE=1 bash scripts/test.sh
+if [ "${SUMYEON_MUTATE:-0}" = 1 ]; then
+  python3 scripts/mutate.py || status=1
+fi
 if [ -f package.json ]; then
   npm test || status=1
 fi

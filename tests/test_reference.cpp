@@ -479,20 +479,22 @@ TEST(Reference, ImprintCapKeepsSixtyFourEvenlyIncludingBothEnds) {
 // Scene::step captures before it imprints: fixHeight holds the water the body first met.
 TEST(Reference, SceneCapturesTheWaterBeforeTheImprint) {
   // Dp 1 and walls keep a level water level (the filter's weights sum to 2).
-  Params p = params({{ParamId::Grid, "64"}, {ParamId::Size, "8"}, {ParamId::Softness, "0"},
+  // Vertex 32 of 65 sits at x = z = 0, under the sphere's lowest point.
+  Params p = params({{ParamId::Grid, "65"}, {ParamId::Size, "8"}, {ParamId::Softness, "0"},
                      {ParamId::Volume, "free"}, {ParamId::Damping, "1"}, {ParamId::Boundary, "reflect"}});
   Scene s(p);
-  FieldState st = FieldState::atRest(64);
+  FieldState st = FieldState::atRest(65);
   for (float& v : st.current) v = 0.02f;  // the water stands 2 cm high
   for (float& v : st.previous) v = 0.02f;
   s.water().writeState(st);
-  s.dropSphere({0.0f, 0.0f, 0.3f, 0.31f, 1500.0f});
+  s.dropSphere({0.0f, 0.0f, 0.3f, 1.5f, 1500.0f});
   int steps = 0;
   while (s.history()[0].contacts == 0 && steps < 60) { s.step(); ++steps; }
   ASSERT_EQ(s.history()[0].contacts, 1);
   FieldState after = s.water().readState();
-  size_t centre = 32 * 64 + 32;
+  size_t centre = 32 * 65 + 32;
   EXPECT_FLOAT_EQ(after.fixHeight[centre], 0.02f);  // the water before the dent
+  EXPECT_LT(after.current[centre], 0.0f);            // which the imprint then made
   EXPECT_EQ(after.fixHeight[0], 0.0f);              // outside the disc: as it was
 }
 
@@ -508,6 +510,72 @@ TEST(Reference, DentStartsFromRestInBothTimeLevels) {
     double want = d < 1.0 ? -0.2 * 0.5 * (1 + std::cos(kPi * d)) : 0.0;
     EXPECT_NEAR(st.current[20 * 41 + c], want, 1e-6) << c;
     EXPECT_NEAR(st.previous[20 * 41 + c], want, 1e-6) << c;
+  }
+}
+
+// The fish flies the parabola and is gone once it sinks back below its start depth, moving
+// down: after 2 v_y / g, v_y = speed sin(angle) (no drag in the air or the water for it).
+TEST(Reference, FishIsGoneWhenBackAtItsStartDepth) {
+  Params p;
+  Scene s(p);
+  int id = s.jumpFish({1.0f, -2.0f, 30.0f, 6.0f, 60.0f});
+  double vy = 6.0 * std::sin(60 * kPi / 180), flight = 2 * vy / kG;
+  int steps = 0;
+  while (s.body(id) && steps < 1000) { s.step(); ++steps; }
+  EXPECT_NEAR(steps, flight * 60.0, 1.5);
+  const Body& gone = s.history()[static_cast<size_t>(id)];
+  EXPECT_LT(gone.position.y, -0.7f);
+  EXPECT_GT(gone.position.y, -0.7f - vy / 60.0 - 0.01);  // within one step of it
+  EXPECT_LT(gone.velocity.y, 0.0f);
+}
+
+// The muzzle speed J / m, capped at 60 m/s.
+TEST(Reference, LaunchSpeedIsTheImpulseOverTheMassCappedAtSixty) {
+  ShotSpec slow{30, 0, 850, 0.25f, 1500};
+  double m = 1500.0 * 4.0 / 3.0 * kPi * 0.25 * 0.25 * 0.25;
+  EXPECT_NEAR(glm::length(makeShell(slow, 20.0f).velocity), 850.0 / m, 1e-4);
+  ShotSpec fast{30, 0, 5000, 0.05f, 1500};  // J / m = 6366 m/s
+  EXPECT_NEAR(glm::length(makeShell(fast, 20.0f).velocity), 60.0, 1e-4);
+}
+
+// A fast shell's sweep: within a step the imprinted positions are at most a quarter of the
+// radius apart, so the swept spheres overlap (README, Table 1 step 7).
+TEST(Reference, SweptImprintsAreAtMostAQuarterRadiusApart) {
+  for (float speed : {10.0f, 35.0f, 60.0f}) {
+    Body b = makeSphereDrop({0.0f, 0.0f, 0.25f, 0.1f, 1500.0f});
+    b.velocity = {0.6f * speed, -0.8f * speed, 0.0f};
+    Params p;
+    StepPlan plan;
+    advanceBody(b, 1.0 / 60.0, p, 0.08f, 1, plan);
+    ASSERT_GE(plan.imprints.size(), 2u) << speed;
+    for (size_t k = 1; k < plan.imprints.size(); ++k) {
+      const Imprint &a = plan.imprints[k - 1], &c = plan.imprints[k];
+      double d = std::sqrt((a.x - c.x) * (a.x - c.x) + (a.y - c.y) * (a.y - c.y) + (a.z - c.z) * (a.z - c.z));
+      EXPECT_LE(d, 0.25 * 0.25 + 1e-5) << speed << " imprint " << k;
+    }
+  }
+}
+
+// The soft edge's coverage is smoothstep 3u^2 - 2u^3: at a vertex in the edge band the
+// height moves that share of the way to the sphere's surface.
+TEST(Reference, SoftEdgeCoverageIsSmoothstep) {
+  for (double u : {0.0, 0.25, 0.5, 0.75, 1.0, 1.5})
+    EXPECT_NEAR(smoothCoverage(static_cast<float>(u)), u >= 1 ? 1.0 : 3 * u * u - 2 * u * u * u, 1e-6) << u;
+  EXPECT_EQ(smoothCoverage(-0.5f), 0.0f);
+  // Radius 0.5, spacing 0.1, softness 2 cells: hw = 0.1, the edge spans rho in (0.4, 0.6).
+  CpuWater w(41, 4.0f);
+  ImprintOptions o;
+  o.softness = 2.0f;
+  o.form = AfForm::Offset;
+  w.imprint({{0.0f, -0.1f, 0.0f, 0.5f, -1.0f, 0.0f, 0.0f}}, o);
+  std::vector<float> h;
+  w.readHeights(h);
+  Grid g{41, 4.0};
+  for (int c = 24; c <= 27; ++c) {  // rho = 0.4 .. 0.7
+    double rho = g.x(c), u = (0.6 - rho) / 0.2;
+    double a = u <= 0 ? 0 : u >= 1 ? 1 : 3 * u * u - 2 * u * u * u;
+    double y = -0.1 - std::sqrt(std::max(0.25 - rho * rho, 0.0));
+    EXPECT_NEAR(h[20 * 41 + c], rho < 0.6 ? a * y : 0.0, 1e-6) << "rho " << rho;
   }
 }
 
