@@ -9,15 +9,11 @@ uniform int u_n;
 uniform int u_kernel;        // 8 or 4 neighbours
 uniform float u_damping;     // paper: Dp
 uniform int u_spongeWidth;   // cells; 0 for the reflecting border
-uniform uint u_zeroBits;     // always 0: see exact()
-uniform vec4 u_sponge[64];   // spongeProfile()[d] (the friction b) for d < u_spongeWidth
+uniform vec4 u_sponge[SUMYEON_SPONGE_VEC4S];   // spongeProfile()[d] (the friction b) for d < u_spongeWidth
 out vec4 o_state;
 
-// NOTE: GLSL ES 3.00 has no `precise`, and shader compilers (Mesa's among them) reassociate
-// float additions. Passing a partial sum through an integer XOR with a uniform they cannot
-// see through pins the order that height_field.cpp uses, so both paths round alike.
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
-
+// NOTE: shader compilers (Mesa's among them) reassociate float additions; exact()
+// (shaders/prelude.glsl) pins the order that height_field.cpp uses, so both paths round alike.
 float h(int x, int y) { return texelFetch(u_state, ivec2(x, y), 0).r; }
 
 // NOTE: the profile values come from the CPU's spongeProfile(), so both paths multiply by

@@ -14,15 +14,10 @@ uniform float u_spacing;       // L / (N - 1), computed on the CPU
 uniform float u_invSoft;       // 1 / soft edge width (metres); 0 for a hard edge
 uniform int u_form;            // AfForm: 0 offset, 1 push, 2 body, 3 share
 uniform int u_count;
-uniform uint u_zeroBits;       // always 0: see exact()
 // per imprint: (x, y, z, r), (mode, AF, travel, rIn), (rIn^2, rOut^2, 1/(rOut^2 - rIn^2), 0)
-uniform vec4 u_imprints[192];
+uniform vec4 u_imprints[SUMYEON_IMPRINT_VEC4S];
 out vec4 o_aux;
 
-// NOTE: no `precise` in GLSL ES 3.00: a value passed through an integer XOR with a uniform
-// the compiler cannot see through is never fused into a multiply-add nor reassociated, so
-// every product and sum below rounds as in sphere_contact.cpp.
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
 float coverage(float u) {
   if (!(u > 0.0)) return 0.0;
@@ -35,8 +30,8 @@ void main() {
   vec2 state = texelFetch(u_state, p, 0).rg;
   float fix = texelFetch(u_fix, p, 0).r;
   float before = state.r;
-  float wx = -0.5 * u_size + exact(float(p.x) * u_spacing);
-  float wz = -0.5 * u_size + exact(float(p.y) * u_spacing);
+  float wx = worldAt(p.x, u_size, u_spacing);
+  float wz = worldAt(p.y, u_size, u_spacing);
   bool dent = false, bulge = false;
   vec3 dentW = vec3(0.0), bulgeW = vec3(0.0);  // value, AF, coverage * travel
   for (int k = 0; k < u_count; ++k) {

@@ -5,10 +5,8 @@
 uniform sampler2D u_aux;
 uniform int u_n;
 uniform int u_kernel;        // 8 or 4 neighbours
-uniform uint u_zeroBits;     // always 0: see exact()
 out vec4 o_state;
 
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 float h(int x, int y) { return texelFetch(u_aux, ivec2(x, y), 0).r; }
 
 void main() {

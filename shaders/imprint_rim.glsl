@@ -9,11 +9,9 @@ uniform float u_size;
 uniform float u_spacing;
 uniform float u_invWeight;   // 1 / W, W the sum of the rim weights (CPU)
 uniform int u_count;
-uniform uint u_zeroBits;     // always 0: see exact()
-uniform vec4 u_imprints[192];  // as imprint.glsl
+uniform vec4 u_imprints[SUMYEON_IMPRINT_VEC4S];  // as imprint.glsl
 out vec4 o_state;
 
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
 float coverage(float u) {
   if (!(u > 0.0)) return 0.0;
@@ -24,8 +22,8 @@ float coverage(float u) {
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec2 state = texelFetch(u_state, p, 0).rg;
-  float wx = -0.5 * u_size + exact(float(p.x) * u_spacing);
-  float wz = -0.5 * u_size + exact(float(p.y) * u_spacing);
+  float wx = worldAt(p.x, u_size, u_spacing);
+  float wz = worldAt(p.y, u_size, u_spacing);
   float w = 0.0, mask = 1.0;
   for (int k = 0; k < u_count; ++k) {
     vec4 sphere = u_imprints[3 * k];

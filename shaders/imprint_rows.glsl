@@ -4,10 +4,8 @@
 uniform sampler2D u_before;  // the state before the imprint
 uniform sampler2D u_after;   // the state after it
 uniform ivec4 u_box;         // c0, c1, r0, r1
-uniform uint u_zeroBits;     // always 0: see exact()
 out vec4 o_sum;
 
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
 void main() {
   int row = u_box.z + int(gl_FragCoord.y);

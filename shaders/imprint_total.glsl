@@ -2,10 +2,8 @@
 // row first, as the CPU does.
 uniform sampler2D u_rows;
 uniform int u_count;         // rows of the footprint box
-uniform uint u_zeroBits;     // always 0: see exact()
 out vec4 o_sum;
 
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
 void main() {
   float c = 0.0, g = 0.0;

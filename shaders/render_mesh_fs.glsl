@@ -40,6 +40,6 @@ void main() {
   color += u_shine * pow(max(dot(reflect(view, n), u_sun), 0.0), 40.0);
   float fog = 1.0 - exp(-length(v_world - u_eye) / (12.0 * u_halfSize));
   color = mix(color, vec3(0.78, 0.86, 0.94), fog);  // the sky map's horizon
-  color = 1.0 - exp(-1.2 * color);
+  color = toneMap(color);
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
 }

@@ -8,7 +8,6 @@ uniform sampler2D u_skyMap;
 out vec4 o_color;
 
 // NOTE: the same mapping as render_water_fs.glsl and render_skymap_fs.glsl.
-vec2 skyUv(vec3 d) { return vec2(atan(d.x, d.z) / 6.2831853 + 0.5, asin(clamp(d.y, -1.0, 1.0)) / 3.1415927 + 0.5); }
 
 void main() {
   vec4 nearPoint = u_inverseViewProj * vec4(v_ndc, -1.0, 1.0);
@@ -16,6 +15,6 @@ void main() {
   vec3 dir = normalize(farPoint.xyz / farPoint.w - nearPoint.xyz / nearPoint.w);
   vec3 color = texture(u_skyMap, skyUv(dir)).rgb;
   color += vec3(1.0, 0.9, 0.7) * 8.0 * pow(max(dot(dir, u_sun), 0.0), 2000.0);
-  color = 1.0 - exp(-1.2 * color);
+  color = toneMap(color);
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
 }

@@ -12,7 +12,6 @@ uniform sampler2D u_skyMap;
 out vec4 o_color;
 
 // NOTE: the same mapping as render_sky_fs.glsl and render_skymap_fs.glsl.
-vec2 skyUv(vec3 d) { return vec2(atan(d.x, d.z) / 6.2831853 + 0.5, asin(clamp(d.y, -1.0, 1.0)) / 3.1415927 + 0.5); }
 
 vec3 sky(vec3 d) { return texture(u_skyMap, skyUv(d)).rgb; }
 
@@ -58,6 +57,6 @@ void main() {
   vec3 color = mix(refracted, reflected, fresnel);
   float glint = max(dot(reflect(view, n), u_sun), 0.0);
   color += vec3(1.0, 0.9, 0.7) * (8.0 * pow(glint, 20000.0) + 0.03 * pow(glint, 800.0));
-  color = 1.0 - exp(-1.2 * color);   // soft tone map
+  color = toneMap(color);   // soft tone map
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
 }

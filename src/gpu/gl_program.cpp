@@ -3,6 +3,8 @@
 
 #include <vector>
 
+#include "gpu/glsl_shared.h"
+
 namespace sumyeon {
 namespace {
 
@@ -28,7 +30,7 @@ GLuint compile(GLenum type, const std::string& name, std::string& error) {
   if (!body) { error = "shader '" + name + "' is not embedded in this build"; return 0; }
   GLuint shader = glCreateShader(type);
   if (!shader) { error = "glCreateShader failed for '" + name + "' (no GL context?)"; return 0; }
-  const char* parts[2] = {kGlslPrelude, body};
+  const char* parts[2] = {glslPrelude().c_str(), body};
   glShaderSource(shader, 2, parts, nullptr);
   glCompileShader(shader);
   GLint okFlag = GL_FALSE;
@@ -40,6 +42,20 @@ GLuint compile(GLenum type, const std::string& name, std::string& error) {
 }
 
 }  // namespace
+
+const std::string& glslPrelude() {
+  static const std::string prelude = [] {
+    std::string s = "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
+    s += "#define SUMYEON_DISKS " + std::to_string(kDisksPerPass) + "\n";
+    s += "#define SUMYEON_IMPRINT_VEC4S " + std::to_string(kImprintVec4s * kMaxImprints) + "\n";
+    s += "#define SUMYEON_SPONGE_VEC4S " + std::to_string(kSpongeSlots / 4) + "\n";
+    s += "#line 1\n";
+    s += shaderSource("prelude");
+    s += "#line 1\n";
+    return s;
+  }();
+  return prelude;
+}
 
 GlProgram::~GlProgram() { release(); }
 

@@ -9,9 +9,8 @@
 
 namespace sumyeon {
 
-// NOTE: every body in shaders/ is GLSL ES 3.00 without a version line; this is prepended.
-constexpr const char* kGlslPrelude =
-    "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
+// NOTE: every body in shaders/ is GLSL ES 3.00 without a version line; glslPrelude()
+// (glsl_shared.h: version, precisions, shared sizes, shaders/prelude.glsl) is prepended.
 
 // The embedded source of shaders/<name>.glsl, or nullptr (generated: shader_sources.cpp).
 const char* shaderSource(const std::string& name);

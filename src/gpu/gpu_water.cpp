@@ -7,18 +7,17 @@
 
 #include "core/bodies.h"
 #include "gpu/gl_program.h"
+#include "gpu/glsl_shared.h"
 #include "gpu/gpu_pass.h"
 
 namespace sumyeon {
 namespace {
 
-constexpr int kSpongeSlots = 256;    // u_sponge[64] vec4 in convolve.glsl; >= the max sponge
-constexpr int kDisksPerPass = 16;    // u_disks[16] in capture.glsl
 constexpr int kProgramCount = 8;
 constexpr const char* kPrograms[kProgramCount] = {"convolve", "capture", "imprint", "copy",
                                                   "imprint_prev", "imprint_rows",
                                                   "imprint_total", "imprint_rim"};
-constexpr int kImprintSlots = 3;     // vec4s per imprint in u_imprints[192] (imprint.glsl)
+constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
 
 }  // namespace
 

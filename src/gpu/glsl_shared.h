@@ -1,0 +1,21 @@
+// What C++ and GLSL share: the sizes of the uniform arrays the passes fill, and the prelude
+// every shader body is compiled after: the version line, the precisions, these sizes as
+// #defines, then shaders/prelude.glsl (exact(), the world position, the sky lookup and the
+// tone map). No shader states a size or copies a helper of its own.
+#pragma once
+
+#include <string>
+
+#include "core/sphere_contact.h"
+
+namespace sumyeon {
+
+constexpr int kDisksPerPass = 16;   // capture.glsl: u_disks[SUMYEON_DISKS], one capture pass
+constexpr int kImprintVec4s = 3;    // vec4s per imprint in u_imprints (imprint*.glsl)
+constexpr int kSpongeSlots = 256;   // friction values in u_sponge[SUMYEON_SPONGE_VEC4S] (vec4s)
+static_assert(kSpongeSlots % 4 == 0, "the sponge profile travels as vec4s");
+
+// "#version 300 es", precisions, the #defines and shaders/prelude.glsl.
+const std::string& glslPrelude();
+
+}  // namespace sumyeon
