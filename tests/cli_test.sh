@@ -80,5 +80,37 @@ check "--png-step images" test -s "$tmp/c-step80.png" -a -s "$tmp/c-step100.png"
 check "--csv body columns" grep -q ',b0_x,b0_y,b0_z,b0_touching$' <(head -1 "$tmp/c.csv")
 check "--csv body gone: empty cells" grep -qE ',,,,$' <(tail -1 "$tmp/c.csv")
 
+# Simulated values after step 0, against expectations from outside the code:
+# (a) Dp 1 with walls conserves the discrete energy (README, Energy): the last row within 1e-3.
+"${sim[@]}" --grid 48 --size 10 --dp 1 --boundary reflect --drop 0,0,0.2,1.5 --steps 300 \
+  --csv "$tmp/e1.csv" >/dev/null
+check "Dp 1, reflect: energy at step 300 within 1e-3 of step 0" awk -F, \
+  'NR==2 {e0=$6} END {exit !(e0 > 0 && ($6 - e0) / e0 < 1e-3 && (e0 - $6) / e0 < 1e-3)}' "$tmp/e1.csv"
+check "Dp 1, reflect: the mean level stays (volume)" awk -F, \
+  'NR==2 {m0=$5} END {d=$5-m0; exit !(d < 1e-5 && d > -1e-5 && m0 < 0)}' "$tmp/e1.csv"
+# (b) every mode of (1)-(2) has |lambda| = sqrt(Dp): at Dp 0.9 the energy after 60 steps is
+# about 0.9^60 = 0.0018 of its start (within a factor 4 either way), and below 1e-3 after 100.
+"${sim[@]}" --grid 48 --size 10 --dp 0.9 --boundary reflect --drop 0,0,0.2,1.5 --steps 100 \
+  --csv "$tmp/e2.csv" >/dev/null
+check "Dp 0.9: energy decays as Dp^k" awk -F, 'NR==2 {e0=$6} NR==62 {r=$6/e0} END {
+  exit !(r > 0.0018 / 4 && r < 0.0018 * 4 && $6 / e0 < 1e-3)}' "$tmp/e2.csv"
+# (c) the default shot lands where the parabola says: from the muzzle (0, 1.5 + sin 30,
+# -10 + cos 30) at v0 = 850 / (1500 * 4/3 pi 0.25^3) = 8.658 m/s, the sphere's bottom reaches
+# y = 0 after t = 1.184 s: z = -0.26 m, x = 0, in step 71 or 72.
+"${sim[@]}" --scenario cannon --steps 100 --json >"$tmp/shot.json"
+check "cannon: impact at the parabola's landing point" python3 -c '
+import json, sys
+b = json.load(open(sys.argv[1]))["bodies"][0]["impact"]
+sys.exit(not (abs(b["x"]) < 0.01 and abs(b["z"] + 0.26) < 0.15 and 70 <= b["step"] <= 73))' "$tmp/shot.json"
+# (d) the probe at the dent's centre (vertex 48 of 97) reads its depth at step 0; the 3x3
+# filter moves a disturbance at most one cell a step, so 30 steps after a dent of radius 1 m
+# (5.05 cells) nothing has reached 7.5 m (37.9 cells), while the ring (0.866 cells/step) has
+# passed 5.2 m.
+"${sim[@]}" --grid 97 --size 19 --dp 1 --boundary reflect --drop 0,0,0.3,1 --probe 0,0 --probe 5.2,0 \
+  --probe 7.5,0 --steps 30 --csv "$tmp/ring.csv" >/dev/null
+check "probes: the dent's depth at step 0; at step 30 the ring past 5.2 m, nothing at 7.5 m" awk -F, '
+  NR==2 {c0=$7; f0=$8} NR==32 {f=$8; g=$9} END {
+  exit !(c0 < -0.2999 && c0 > -0.3001 && f0 == 0 && (f > 1e-3 || f < -1e-3) && g == 0)}' "$tmp/ring.csv"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

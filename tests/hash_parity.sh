@@ -30,5 +30,19 @@ done <<'CASES'
 --drop 1,2,0.2,1 --steps 500 --kernel 4 --boundary reflect
 --drop -3,0,0.1,2 --steps 400 --kernel 8 --boundary absorb --dp 1 --grid 200 --size 30
 CASES
+# The recorded hashes (README, water-sim reference): a change of the core's numbers fails here
+# even when both builds change alike. Re-record them only for an intended change of numbers.
+while read -r want args; do
+  [ -z "$want" ] && continue
+  got=$("$native" $args --hash)
+  if [ "$got" = "$want" ]; then
+    echo "pinned $got  $args"; passes=$((passes + 1))
+  else
+    echo "FAIL   $args: hash $got, recorded $want"; fails=$((fails + 1))
+  fi
+done <<'PINNED'
+73c781d18f2194b6 --scenario cannon --steps 300
+ca557f0ad7f89573 --scenario fish --steps 200
+PINNED
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
