@@ -18,12 +18,17 @@ ImprintOptions imprintOptionsFrom(const Params& p) {
 }
 
 void applyScenarioPreset(Params& p, Scenario s) {
-  if (s == Scenario::Cannon) {
-    p.set(ParamId::AccelFactor, 0.0);
-    p.set(ParamId::Damping, 0.95);
-  } else if (s == Scenario::Fish) {
-    p.set(ParamId::AccelFactor, -0.3);
-    p.set(ParamId::Damping, 0.90);
+  switch (s) {
+    case Scenario::None:
+    case Scenario::Drop: break;
+    case Scenario::Cannon:
+      p.set(ParamId::AccelFactor, 0.0);
+      p.set(ParamId::Damping, 0.95);
+      break;
+    case Scenario::Fish:
+      p.set(ParamId::AccelFactor, -0.3);
+      p.set(ParamId::Damping, 0.90);
+      break;
   }
 }
 
@@ -32,8 +37,9 @@ const char* scenarioName(Scenario s) {
     case Scenario::Drop: return "drop";
     case Scenario::Cannon: return "cannon";
     case Scenario::Fish: return "fish";
-    default: return "none";
+    case Scenario::None: return "none";
   }
+  return "none";
 }
 
 Scene::Scene(const Params& params, std::unique_ptr<WaterBackend> backend)

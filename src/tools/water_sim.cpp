@@ -17,7 +17,12 @@ using namespace sumyeon;
 namespace {
 
 const char* kindName(BodyKind k) {
-  return k == BodyKind::Shell ? "shell" : k == BodyKind::Fish ? "fish" : "sphere";
+  switch (k) {
+    case BodyKind::Shell: return "shell";
+    case BodyKind::Fish: return "fish";
+    case BodyKind::Sphere: return "sphere";
+  }
+  return "?";
 }
 
 // Bilinear height at a world point.
@@ -33,12 +38,16 @@ float probeHeight(const std::vector<float>& h, int n, float size, Probe p) {
 }
 
 void startBodies(Scene& scene, const SimOptions& o) {
-  if (o.scenario == Scenario::Cannon) scene.fire();
-  if (o.scenario == Scenario::Fish)
-    scene.jumpFish(fishFrom(scene.params(), o.fishX, o.fishZ, o.fishHeading));
+  switch (o.scenario) {
+    case Scenario::None: break;
+    case Scenario::Cannon: scene.fire(); break;
+    case Scenario::Fish: scene.jumpFish(fishFrom(scene.params(), o.fishX, o.fishZ, o.fishHeading)); break;
+    case Scenario::Drop:
+      // The action table's drop (radius 0.3 m from 2 m) unless --drop-sphere says otherwise.
+      if (!o.sphereDrop) scene.dropSphere(defaultSphereDrop(scene.params()));
+      break;
+  }
   if (o.sphereDrop) scene.dropSphere(*o.sphereDrop);
-  else if (o.scenario == Scenario::Drop)
-    scene.dropSphere({0.0f, 0.0f, 0.3f, 2.0f, static_cast<float>(scene.params().shellDensity())});
 }
 
 class CsvLog {
