@@ -31,4 +31,7 @@ add_executable(water-soak soak/water_soak.cpp)
 target_link_libraries(water-soak PRIVATE sumyeon_core)
 set(SUMYEON_SOAK_STEPS 200000 CACHE STRING "steps of the CTest soak")
 add_test(NAME soak_short COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid 48 --seed 7
-  --segment 5000 --bound 1000 --params afForm=body)
+  --segment 5000 --bound 1000 --open 1 --params afForm=body)
+# Closed water (Dp 1 with walls) too: there only finiteness is asked.
+add_test(NAME soak_short_closed COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid 48 --seed 8
+  --segment 5000 --bound 1e30 --params afForm=body)

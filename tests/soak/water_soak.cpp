@@ -2,13 +2,15 @@
 // field must stay finite and within a bound; the resident memory must stay flat. The short
 // versions run in CTest (native and sanitizer builds), the long one from scripts/soak.sh.
 //
-// usage: water-soak [--steps K] [--grid N] [--seed S] [--segment K] [--bound M]
+// usage: water-soak [--steps K] [--grid N] [--seed S] [--segment K] [--bound M] [--open 0|1]
 // Each segment of K steps draws new parameters from the extremes (Dp 1 or 0.9, kernel 4 or 8,
 // reflect or absorb, AF -1, 0 or +1 fixed or physical at coefficient 0 or 1, each form of
 // equation (3), softness 0 or 4, volume keep or free) and keeps the water (but a segment with
 // Dp 1 and a reflecting border, where energy only adds up, hands on the water at rest);
 // bodies (shells at any angle and force, fish, dropped spheres) start at random steps.
-// --params "afForm=body ..." pins parameters for every segment.
+// --params "afForm=body ..." pins parameters for every segment; --open 1 leaves out the closed
+// segments (Dp 1 with walls: there the bodies' energy only adds up and heights grow without a
+// bound, so such a run checks only that every value stays finite: --bound 1e30).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +39,7 @@ struct Options {
   long segment = 5000;
   double bound = 1000.0;  // metres: heights beyond this are a failure
   std::string fixed;    // "name=value ..." set after every draw (pins those parameters)
+  bool open = false;    // --open 1: no segment with Dp 1 and walls (energy can always leave)
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -50,6 +53,7 @@ bool parse(int argc, char** argv, Options& o) {
     else if (k == "--seed") o.seed = static_cast<unsigned>(v);
     else if (k == "--segment") o.segment = static_cast<long>(v);
     else if (k == "--bound") o.bound = v;
+    else if (k == "--open") o.open = v != 0;
     else return false;
   }
   return argc % 2 == 1 && o.steps > 0 && o.grid >= 16 && o.segment > 0;
@@ -66,7 +70,8 @@ double uniform(std::mt19937& rng, double lo, double hi) {
 }
 
 // Parameters from the extremes of their ranges; "" or the message of a refused value.
-std::string drawParams(std::mt19937& rng, Params& p, std::string& label, const std::string& fixed) {
+std::string drawParams(std::mt19937& rng, Params& p, std::string& label, const std::string& fixed,
+                       bool open) {
   struct Choice { ParamId id; std::string text; };
   std::vector<Choice> c = {
       {ParamId::Damping, pick(rng, {"1", "1", "0.999", "0.9"})},
@@ -96,6 +101,10 @@ std::string drawParams(std::mt19937& rng, Params& p, std::string& label, const s
     if (!id) return "--params: '" + item + "' is not name=value";
     if (std::string e = p.setText(*id, item.substr(eq + 1)); !e.empty()) return e;
     label += "(" + item + ") ";
+  }
+  if (open && p.damping() == 1.0f && p.boundary() == Boundary::Reflect) {
+    p.setText(ParamId::Boundary, "absorb");
+    label += "(boundary=absorb: --open) ";
   }
   if (p.boundary() == Boundary::Absorb && p.sponge() * 4 > p.grid()) p.setText(ParamId::Sponge, "1");
   return p.checkConsistency();
@@ -129,7 +138,7 @@ void spawn(std::mt19937& rng, Scene& scene) {
 int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, o)) {
-    std::fprintf(stderr, "usage: water-soak [--steps K] [--grid N] [--seed S] [--segment K] [--bound M] [--params 'name=value ...']\n");
+    std::fprintf(stderr, "usage: water-soak [--steps K] [--grid N] [--seed S] [--segment K] [--bound M] [--open 0|1] [--params 'name=value ...']\n");
     return 2;
   }
   std::mt19937 rng(o.seed);
@@ -137,7 +146,7 @@ int main(int argc, char** argv) {
   p.set(ParamId::Grid, o.grid);
   p.set(ParamId::Size, 10);
   std::string label;
-  if (std::string e = drawParams(rng, p, label, o.fixed); !e.empty()) {
+  if (std::string e = drawParams(rng, p, label, o.fixed, o.open); !e.empty()) {
     std::fprintf(stderr, "water-soak: %s\n", e.c_str());
     return 1;
   }
@@ -150,7 +159,7 @@ int main(int argc, char** argv) {
       if (std::getenv("SOAK_TRACE")) std::fprintf(stderr, "segment peak %.3g: %s\n", segPeak, label.c_str());
       segPeak = 0;
       Params next = scene.params();
-      if (std::string e = drawParams(rng, next, label, o.fixed); !e.empty()) {
+      if (std::string e = drawParams(rng, next, label, o.fixed, o.open); !e.empty()) {
         std::fprintf(stderr, "water-soak: %s\n", e.c_str());
         return 1;
       }
