@@ -64,8 +64,12 @@ std::string overridesOf(const val& values, Overrides& out) {
   for (int i = 0; i < count; ++i) {
     std::string key = keys[i].as<std::string>();
     val v = values[key];
-    if (v.typeOf().as<std::string>() != "number")
-      return key + ": '" + val::global("String")(v).as<std::string>() + "' is not a number";
+    std::string type = v.typeOf().as<std::string>();
+    if (type != "number") {
+      if (type == "object" && val::global("Array").call<bool>("isArray", v)) type = "array";
+      ApiValue given{type, 0.0, val::global("String")(v).as<std::string>()};
+      return printable(key) + ": " + printable(describeApiValue(given)) + " is not a number";
+    }
     out.emplace_back(key, v.as<double>());
   }
   return "";

@@ -210,11 +210,13 @@ std::string setFromApi(Params& params, std::string_view key, const ApiValue& val
   }
   if (value.type == "number") return params.set(*id, value.number);
   if (value.type == "string") return params.setText(*id, value.text);
-  // "a bigint (64n)", "an array ('64')", "a boolean ('true')".
+  return paramError(paramSpec(*id), describeApiValue(value), false, Problem::Type);
+}
+
+std::string describeApiValue(const ApiValue& value) {
   bool vowel = !value.type.empty() && std::strchr("aeiou", value.type[0]);
   std::string shown = value.type == "bigint" ? "(" + value.text + "n)" : "('" + value.text + "')";
-  return paramError(paramSpec(*id), (vowel ? "an " : "a ") + value.type + " " + shown, false,
-                    Problem::Type);
+  return (vowel ? "an " : "a ") + value.type + " " + shown;
 }
 
 std::string withFlagNames(const std::string& message) {

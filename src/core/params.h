@@ -150,6 +150,8 @@ std::string printable(std::string_view text);
 // string in the strict decimal syntax or a choice's label. Any other type (a bigint, an array,
 // a boolean) is refused naming the parameter, what was given and the range. "" on success.
 std::string setFromApi(Params& params, std::string_view key, const ApiValue& value);
+// What an API value was, for messages: "a bigint (64n)", "an array ('64')", "a string ('x')".
+std::string describeApiValue(const ApiValue& value);
 
 // Rewrites a message produced with API names so it names CLI flags instead.
 std::string withFlagNames(const std::string& message);
