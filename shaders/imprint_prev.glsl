@@ -6,10 +6,8 @@ uniform sampler2D u_aux;
 uniform int u_n;
 uniform int u_kernel;        // 8 or 4 neighbours, 0 for the general filter u_weights
 uniform float u_weights[9];  // C(i,j) row-major (filter.h), for u_kernel 0
-uniform uint u_zeroBits;     // always 0: see exact()
 out vec4 o_state;
 
-float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 float h(int x, int y) { return texelFetch(u_aux, ivec2(x, y), 0).r; }
 
 // Any 3x3 filter (u_kernel 0): each row's three products left to right, then the rows,

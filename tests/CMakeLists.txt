@@ -5,7 +5,8 @@ add_executable(core_tests
   test_height_field.cpp
   test_bodies.cpp
   test_af.cpp
-  test_filter.cpp)
+  test_filter.cpp
+  test_reference.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
@@ -22,3 +23,16 @@ add_test(NAME hash_native_vs_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hash_
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()
+
+# The soak: random bodies at extreme parameters, every step finite and bounded, memory flat.
+# A short run here (a few seconds; the sanitizer build runs fewer steps); scripts/soak.sh runs
+# a million steps. The default form of equation (3), `body`, is pinned: the other forms
+# diverge at AF at its limits (see scripts/soak.sh).
+add_executable(water-soak soak/water_soak.cpp)
+target_link_libraries(water-soak PRIVATE sumyeon_core)
+set(SUMYEON_SOAK_STEPS 200000 CACHE STRING "steps of the CTest soak")
+add_test(NAME soak_short COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid 48 --seed 7
+  --segment 5000 --bound 1000 --open 1 --params afForm=body)
+# Closed water (Dp 1 with walls) too: there only finiteness is asked.
+add_test(NAME soak_short_closed COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid 48 --seed 8
+  --segment 5000 --bound 1e30 --params afForm=body)

@@ -21,7 +21,7 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out);
 
 // A smooth cosine dent started from rest (the CLI's --drop): keys x, z (m, on the water),
-// depth (m, [-2, 2]; negative raises a bump), radius (m, [0.02, 5]).
+// depth and radius (m; the ranges of water-sim's --drop, from the core's action table).
 struct DentSpec {
   float x = 0.0f, z = 0.0f, depth = 0.2f, radius = 0.5f;
 };
@@ -31,7 +31,5 @@ std::string dentWith(const Params& params, const Overrides& overrides, DentSpec&
 constexpr float kFishDefaultX = 0.10f;  // fraction of the side
 constexpr float kFishDefaultZ = -0.12f;
 constexpr float kFishDefaultHeading = -90.0f;
-constexpr float kDropDefaultRadius = 0.3f;
-constexpr float kDropDefaultHeight = 2.0f;
 
 }  // namespace sumyeon

@@ -12,12 +12,6 @@ namespace {
 
 val keysOf(const val& object) { return val::global("Object").call<val>("keys", object); }
 
-std::string knownNames() {
-  std::string all;
-  for (const ParamSpec& s : allParamSpecs()) all += (all.empty() ? "" : ", ") + std::string(s.name);
-  return all;
-}
-
 // weights: [9 numbers], the custom filter's C(i,j) row-major (w00..w22).
 std::string applyWeights(Params& params, const val& given) {
   val value = given;
@@ -42,16 +36,17 @@ std::string applyWeights(Params& params, const val& given) {
 
 std::string applyOne(Params& params, const std::string& key, const val& value) {
   if (key == "weights") return applyWeights(params, value);
-  auto id = findParam(key);
-  if (!id || key != paramSpec(*id).name) return "'" + key + "' is not a parameter; parameters: " + knownNames();
   std::string type = value.typeOf().as<std::string>();
-  if (type == "number") return params.set(*id, value.as<double>());
-  if (type == "string") return params.setText(*id, value.as<std::string>());
   // A no|yes choice (allowUnstable) also takes true and false.
-  if (type == "boolean" && paramSpec(*id).choices && std::string(paramSpec(*id).choices) == "no|yes")
+  if (auto id = findParam(key); id && type == "boolean" && paramSpec(*id).choices &&
+                                std::string(paramSpec(*id).choices) == "no|yes")
     return params.setText(*id, value.as<bool>() ? "yes" : "no");
-  std::string text = val::global("String")(value).as<std::string>();
-  return paramError(paramSpec(*id), text, false);
+  ApiValue v;
+  v.type = type;
+  if (v.type == "number") v.number = value.as<double>();
+  else v.text = val::global("String")(value).as<std::string>();
+  if (v.type == "object" && val::global("Array").call<bool>("isArray", value)) v.type = "array";
+  return setFromApi(params, key, v);
 }
 
 // A choice label that reads as a number (the kernel's "4" and "8") goes out as a number.
@@ -107,8 +102,12 @@ std::string overridesOf(const val& values, Overrides& out) {
   for (int i = 0; i < count; ++i) {
     std::string key = keys[i].as<std::string>();
     val v = values[key];
-    if (v.typeOf().as<std::string>() != "number" || std::isnan(v.as<double>()))
-      return key + ": '" + val::global("String")(v).as<std::string>() + "' is not a number";
+    std::string type = v.typeOf().as<std::string>();
+    if (type != "number") {
+      if (type == "object" && val::global("Array").call<bool>("isArray", v)) type = "array";
+      ApiValue given{type, 0.0, val::global("String")(v).as<std::string>()};
+      return printable(key) + ": " + printable(describeApiValue(given)) + " is not a number";
+    }
     out.emplace_back(key, v.as<double>());
   }
   return "";

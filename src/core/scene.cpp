@@ -20,12 +20,17 @@ ImprintOptions imprintOptionsFrom(const Params& p) {
 }
 
 void applyScenarioPreset(Params& p, Scenario s) {
-  if (s == Scenario::Cannon) {
-    p.set(ParamId::AccelFactor, 0.0);
-    p.set(ParamId::Damping, 0.95);
-  } else if (s == Scenario::Fish) {
-    p.set(ParamId::AccelFactor, -0.3);
-    p.set(ParamId::Damping, 0.90);
+  switch (s) {
+    case Scenario::None:
+    case Scenario::Drop: break;
+    case Scenario::Cannon:
+      p.set(ParamId::AccelFactor, 0.0);
+      p.set(ParamId::Damping, 0.95);
+      break;
+    case Scenario::Fish:
+      p.set(ParamId::AccelFactor, -0.3);
+      p.set(ParamId::Damping, 0.90);
+      break;
   }
 }
 
@@ -34,8 +39,9 @@ const char* scenarioName(Scenario s) {
     case Scenario::Drop: return "drop";
     case Scenario::Cannon: return "cannon";
     case Scenario::Fish: return "fish";
-    default: return "none";
+    case Scenario::None: return "none";
   }
+  return "none";
 }
 
 Scene::Scene(const Params& params, std::unique_ptr<WaterBackend> backend)
@@ -90,7 +96,6 @@ void Scene::step() {
   for (const Body& b : bodies_) history_[static_cast<size_t>(b.id)] = b;
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());
-  lastPlan_ = std::move(plan);
   ++steps_;
   if (watch_) checkBlowUp();
 }
@@ -114,7 +119,6 @@ void Scene::reset() {
   water_->reset(params_.grid(), params_.size());
   bodies_.clear();
   history_.clear();
-  lastPlan_ = StepPlan{};
   clock_.reset();
   steps_ = 0;
   nextId_ = 0;

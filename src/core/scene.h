@@ -53,7 +53,6 @@ class Scene {
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
   const Body* body(int id) const;
-  const StepPlan& lastPlan() const { return lastPlan_; }
   int steps() const { return steps_; }
   // An unstable filter run on purpose (allowUnstable) is stopped once the water's peak passes
   // kBlowUpLimit, before any value overflows: then step() does nothing until reset(), and
@@ -78,7 +77,6 @@ class Scene {
   FixedClock clock_;
   std::vector<Body> bodies_;
   std::vector<Body> history_;
-  StepPlan lastPlan_;
   int steps_ = 0;
   int nextId_ = 0;
   int impacts_ = 0;
