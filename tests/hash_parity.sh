@@ -32,7 +32,7 @@ done <<'CASES'
 --scenario cannon --steps 250 --kernel iso --iso-speed 0.8
 --scenario fish --steps 150 --kernel iwave --iwave-gain 1.2 --boundary reflect
 --drop 1,-2,0.2,1 --steps 300 --weights 0.1,0.3,0.2,0.35,0.1,0.35,0.2,0.3,0.1 --dp 1 --grid 128
---drop 0,0,0.2,1 --steps 200 --kernel 4 --weights 0,0.5,0,0.5,0,0.5,0,0.5,0 --kernel custom --scenario drop
+--drop 0,0,0.2,1 --steps 200 --weights 0,0.5,0,0.5,0,0.5,0,0.5,0 --kernel custom --scenario drop
 CASES
 # The recorded hashes (README, water-sim reference): a change of the core's numbers fails here
 # even when both builds change alike. Re-record them only for an intended change of numbers.

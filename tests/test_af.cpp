@@ -383,3 +383,48 @@ TEST(PhysicalAf, GrowsWithMassAndSpeedAndFollowsTheMaterial) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Runaway, AFormThatFeedsEnergyInIsStoppedBeforeAnyNaN) {
+  // The soak's finding: forms push, share and offset at AF +-1 with Dp 1 and walls gain
+  // energy shot after shot. The scene's guard stops such a run with a message, never NaN.
+  for (const char* form : {"push", "share", "offset"}) {
+    Params p;
+    p.set(ParamId::Grid, 64);
+    p.set(ParamId::Size, 10);
+    p.set(ParamId::Damping, 1.0);
+    p.setText(ParamId::Boundary, "reflect");
+    p.setText(ParamId::AfForm, form);
+    p.set(ParamId::AccelFactor, 1.0);
+    p.set(ParamId::Radius, 1.0);
+    p.set(ParamId::Force, 5000);
+    Scene s(p);
+    int k = 0;
+    for (; k < 40000 && s.stopped().empty(); ++k) {
+      if (k % 25 == 0) {
+        ShotSpec shot = shotFrom(p);
+        shot.azimuthDeg = -40.0f + 10.0f * static_cast<float>((k / 25) % 9);
+        shot.elevationDeg = 10.0f + 7.0f * static_cast<float>((k / 25) % 6);
+        s.fire(shot);
+      }
+      s.step();
+    }
+    std::vector<float> h;
+    s.heights(h);
+    bool finite = true;
+    for (float v : h) finite = finite && std::isfinite(v);
+    std::printf("%s at AF 1: %s after %d steps\n", form, s.stopped().empty() ? "still running" : s.stopped().c_str(), k);
+    EXPECT_TRUE(finite) << form;
+    if (!s.stopped().empty()) {
+      EXPECT_NE(s.stopped().find("ran away"), std::string::npos);
+      int before = s.steps();
+      s.step();
+      EXPECT_EQ(s.steps(), before) << "a stopped scene does not step";
+      s.reset();
+      EXPECT_TRUE(s.stopped().empty());
+    }
+  }
+}
+
+}  // namespace

@@ -110,7 +110,7 @@ TEST(Params, ApiValuesOfOtherTypesNameTheParameterAndWhatCame) {
   EXPECT_EQ(setFromApi(p, "grid", {"array", 0, "64"}),
             "grid: an array ('64') is not a number; range [8, 4096] vertices (an integer)");
   EXPECT_EQ(setFromApi(p, "dp", {"boolean", 0, "true"}), "dp: a boolean ('true') is not a number; range [0, 1]");
-  EXPECT_EQ(setFromApi(p, "kernel", {"bigint", 0, "4"}), "kernel: a bigint (4n) is not one of the labels 4|8");
+  EXPECT_EQ(setFromApi(p, "kernel", {"bigint", 0, "4"}), "kernel: a bigint (4n) is not one of the labels 4|8|iso|custom|iwave");
   EXPECT_EQ(p.grid(), 256);
   EXPECT_EQ(setFromApi(p, "grid", {"number", 64, ""}), "");
   EXPECT_EQ(p.grid(), 64);

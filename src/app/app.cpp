@@ -160,6 +160,7 @@ void App::takeSnapshot() {
   // The CPU backend's field lives in memory a lost context cannot take.
   if (!gpu_) return;
   snapshot_ = gpu_->readState();
+  scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
   snapshotStep_ = scene_->steps();
   snapshotTime_ = Clock::now();
 }

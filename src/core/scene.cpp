@@ -78,6 +78,27 @@ void Scene::checkBlowUp() {
   stopped_ = buf + report_.problem;
 }
 
+void Scene::checkRunaway(const std::vector<float>& h) {
+  if (!stopped_.empty()) return;
+  float peak = 0.0f;
+  bool finite = true;
+  for (float v : h) {
+    if (!std::isfinite(v)) finite = false;
+    else peak = std::max(peak, std::fabs(v));
+  }
+  if (finite && peak <= kBlowUpLimit) return;
+  stopRunaway(peak, finite);
+}
+
+void Scene::stopRunaway(float peak, bool finite) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "stopped at step %d: the water ran away (peak |h| %.3g m%s); reset() to go on "
+                "(afForm %s at AF %.2f, Dp %.3f)", steps_, static_cast<double>(peak), finite ? "" : ", values not finite",
+                params_.text(ParamId::AfForm).c_str(), static_cast<double>(params_.accelFactor()),
+                static_cast<double>(params_.damping()));
+  stopped_ = buf;
+}
+
 void Scene::step() {
   if (!stopped_.empty()) return;
   StepPlan plan;
@@ -98,6 +119,10 @@ void Scene::step() {
                 bodies_.end());
   ++steps_;
   if (watch_) checkBlowUp();
+  else if (!plan.imprints.empty() || steps_ % kGuardSteps == 0) {
+    float peak = water_->peakAbs();  // -1 on the GPU: its front end checks its snapshots
+    if (peak > kBlowUpLimit || std::isinf(peak)) stopRunaway(std::isinf(peak) ? 0.0f : peak, !std::isinf(peak));
+  }
 }
 
 int Scene::advanceFrame(double seconds) {

@@ -58,6 +58,15 @@ class Scene {
   // kBlowUpLimit, before any value overflows: then step() does nothing until reset(), and
   // this says when, how high, and the growth measured against the predicted one ("" if not).
   const std::string& stopped() const { return stopped_; }
+  // Any run (a stable filter too) is watched for a runaway: on the CPU backend the field is
+  // scanned in place after every step in which a body imprints (only an imprint adds energy to
+  // a stable filter) and every kGuardSteps steps; a peak past kBlowUpLimit or a value that is
+  // not finite stops it the same way (equation (3)'s rejected forms push, share and offset at
+  // AF near +-1 with Dp 1 feed energy in faster than it leaves). Front ends on the GPU backend
+  // pass their own snapshots to checkRunaway().
+  static constexpr int kGuardSteps = 64;
+  void checkRunaway(const std::vector<float>& heights);
+  void stopRunaway(float peak, bool finite);
   static constexpr float kBlowUpLimit = 1e4f;  // metres (a half-float target holds 65504)
   double time() const { return steps_ * params_.dt(); }
   WaterBackend& water() { return *water_; }

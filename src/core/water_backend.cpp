@@ -2,6 +2,8 @@
 #include "core/water_backend.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace sumyeon {
 
@@ -15,6 +17,15 @@ void CpuWater::capture(const std::vector<CaptureDisk>& disks) { applyCaptures(fi
 
 void CpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options) {
   applyImprints(field_, fix_, imprints, scratch_, options);
+}
+
+float CpuWater::peakAbs() {
+  float peak = 0.0f;
+  for (float v : field_.current()) {
+    if (!std::isfinite(v)) return std::numeric_limits<float>::infinity();
+    peak = std::max(peak, std::fabs(v));
+  }
+  return peak;
 }
 
 FieldState CpuWater::readState() {

@@ -35,6 +35,9 @@ class WaterBackend {
                        const ImprintOptions& options = {}) = 0;         // steps 4 and 6
   virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
   virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
+  // The largest |h[t]| (infinity if a value is not finite) where that is cheap to know (the
+  // CPU field, scanned in place); -1 where it would cost a readback (the GPU).
+  virtual float peakAbs() { return -1.0f; }
   virtual FieldState readState() = 0;
   // Replaces the whole state. One contract for every backend: a state whose three fields do
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
@@ -55,6 +58,7 @@ class CpuWater final : public WaterBackend {
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
+  float peakAbs() override;
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 
