@@ -303,8 +303,11 @@
   function onScreen(element) {
     const view = element.ownerDocument.defaultView;
     if (element.ownerDocument.visibilityState === 'hidden') return false;
+    if (element.style.display === 'none') return false;
     const r = element.getBoundingClientRect();
-    if (r.width === 0 && r.height === 0 && element.style.display === 'none') return false;
+    // NOTE: before the page's first layout a canvas may measure 0 x 0: counted as seen (the
+    // IntersectionObserver reports soon after), so a playground never starts as a still.
+    if (r.width === 0 && r.height === 0) return true;
     return r.bottom > 0 && r.right > 0 && r.top < view.innerHeight && r.left < view.innerWidth;
   }
   function makeRoom(except) {

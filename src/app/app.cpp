@@ -54,6 +54,7 @@ App::~App() = default;
 void App::makeScene(const Params& params) {
   choice_ = chooseBackend(params.backend(), caps_, kGpuBuilt);
   gpu_ = nullptr;
+  fellBack_ = false;
   std::unique_ptr<WaterBackend> water;
 #ifdef SUMYEON_HAVE_GPU
   if (choice_.backend == Backend::Gpu) {
@@ -64,6 +65,7 @@ void App::makeScene(const Params& params) {
       water = std::move(gpu);
     } else {
       choice_ = {Backend::Cpu, false, "cpu: the GPU path failed to start: " + gpu->error()};
+      fellBack_ = params.backend() != Backend::Cpu;
     }
   }
 #endif
@@ -74,10 +76,40 @@ void App::makeScene(const Params& params) {
 
 void App::setParams(const Params& next) {
   bool newBackend = next.backend() != params().backend();
+  bool newGrid = next.grid() != params().grid() || next.size() != params().size();
   bool newSize = next.size() != params().size();
-  if (newBackend) makeScene(next);
-  else scene_->setParams(next);
+  if (lost_) {
+    // NOTE: no GPU object can be made while the context is lost: the water goes on (or waits)
+    // on what it has, at the new grid, and the backend is chosen again once it is back.
+    scene_->setParams(next);
+    if (newBackend || (gpu_ && newGrid)) rechoose_ = true;
+    if (gpu_ && newGrid) snapshot_ = FieldState::atRest(next.grid());
+  } else if (newBackend || (fellBack_ && newGrid)) {
+    makeScene(next);  // a new backend, or the GPU tried again after it failed at another grid
+  } else {
+    scene_->setParams(next);
+    fallBackIfGpuFailed("at grid " + std::to_string(next.grid()));
+  }
   if (newSize) camera_.frame(next.size());
+}
+
+void App::fallBackIfGpuFailed(const std::string& when) {
+#ifdef SUMYEON_HAVE_GPU
+  if (!gpu_ || gpu_->ok()) return;
+  // A failed allocation or pass: the water continues on the CPU, with the reason shown, and
+  // the GPU is tried again at the next change of grid or backend.
+  std::string why = gpu_->error();
+  Params p = params();
+  gpu_ = nullptr;
+  scene_ = std::make_unique<Scene>(p, nullptr);
+  choice_ = {Backend::Cpu, false, "cpu: the GPU water failed " + when + " (" + why + "); it is tried again at the next grid"};
+  fellBack_ = true;
+  snapshotStep_ = -1;
+  // NOTE: the CPU water starts from the last snapshot the GPU gave, when it fits.
+  if (snapshot_.n == p.grid()) scene_->water().writeState(snapshot_);
+#else
+  (void)when;
+#endif
 }
 
 void App::simulate(double seconds) {
@@ -88,6 +120,7 @@ void App::simulate(double seconds) {
   double elapsed = ms(t0, Clock::now());
   smooth(stats_.simMs, elapsed);
   if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
+  if (steps > 0) fallBackIfGpuFailed("during a step");
   double sinceSnapshot = std::chrono::duration<double>(Clock::now() - snapshotTime_).count();
   if (gpu_ && scene_->steps() != snapshotStep_ && sinceSnapshot >= kSnapshotSeconds) takeSnapshot();
 }
@@ -202,13 +235,20 @@ std::string App::contextRestored() {
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) {
     gpu_->abandonGlObjects();
-    if (!gpu_->rebuild()) return "the GPU water could not be rebuilt: " + gpu_->error();
-    // The water goes on from the last snapshot; the bodies never left the core.
-    if (snapshot_.n == params().grid()) gpu_->writeState(snapshot_);
+    // The water goes on from the last snapshot; the bodies never left the core. A rebuild
+    // that fails leaves gpu_ not ok(): the fall-back below takes the water to the CPU.
+    if (gpu_->rebuild() && snapshot_.n == params().grid()) gpu_->writeState(snapshot_);
   }
 #endif
   lost_ = false;
-  return renderer_.build();
+  if (rechoose_) {
+    // A backend or grid change made while the context was lost: choose again now.
+    rechoose_ = false;
+    makeScene(params());
+  }
+  std::string e = renderer_.build();
+  fallBackIfGpuFailed("after the context came back");
+  return e;
 }
 
 }  // namespace sumyeon

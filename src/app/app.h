@@ -83,6 +83,7 @@ class App {
 
  private:
   void makeScene(const Params& params);
+  void fallBackIfGpuFailed(const std::string& when);
   void simulate(double seconds);
   void takeSnapshot();
   GLuint heightTexture();
@@ -102,6 +103,8 @@ class App {
   struct Pointer { float u, v, startU, startV; };
   std::map<int, Pointer> pointers_;
   bool dragged_ = false, paused_ = false, lost_ = false, syncTiming_ = false;
+  bool fellBack_ = false;   // the GPU was asked for but failed: try it again at the next grid
+  bool rechoose_ = false;   // a change made while the context was lost: choose the backend again
   int width_ = 1, height_ = 1;
   AppStats stats_;
 };

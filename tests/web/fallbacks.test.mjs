@@ -85,3 +85,78 @@ test('no float targets at all: the cpu backend, with the reason in the readouts'
   assert.deepEqual(problems(console), []);
   await page.context().close();
 });
+
+// Issue 12 item 6: GPU failures are visible and the page recovers.
+test('a grid whose GPU targets cannot be allocated falls back to the cpu with the reason, and back at a grid that fits', async () => {
+  // Float textures wider than 200 texels get no storage: their framebuffers are incomplete.
+  const init = () => {
+    const real = WebGL2RenderingContext.prototype.texImage2D;
+    WebGL2RenderingContext.prototype.texImage2D = function (...args) {
+      if (args.length >= 9 && args[3] > 200 && args[7] === this.FLOAT) return undefined;
+      return real.apply(this, args);
+    };
+  };
+  const { page, console } = await openPage(browser, '?grid=128&sponge=8', { init });
+  assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
+  const r = await page.evaluate(() => {
+    const p = window.playground;
+    p.pause();
+    p.set({ grid: 256 });
+    const s = p.stats();
+    p.drop({ x: 0, z: 0, radius: 0.4 });
+    p.step(90);
+    const h = p.heights();
+    let peak = 0;
+    for (const v of h) peak = Math.max(peak, Math.abs(v));
+    p.set({ grid: 128 });
+    const back = p.stats();
+    p.drop({ x: 0, z: 0, radius: 0.4 });
+    p.step(90);
+    let peak2 = 0;
+    for (const v of p.heights()) peak2 = Math.max(peak2, Math.abs(v));
+    return { s, n: h.length, peak, back, peak2 };
+  });
+  assert.equal(r.s.backend, 'cpu');
+  assert.match(r.s.reason, /GPU water failed at grid 256/);
+  assert.equal(r.n, 256 * 256);
+  assert.ok(r.peak > 1e-3, `the water runs on the cpu (peak ${r.peak})`);
+  assert.equal(r.back.backend, 'gpu', r.back.reason);
+  assert.ok(r.peak2 > 1e-3, `and on the gpu again (peak ${r.peak2})`);
+  await page.waitForFunction(() => /gpu/.test(document.getElementById('readouts').textContent));
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
+test('while the context is lost: a new grid shows at once, a backend toggled off and on again comes back', async () => {
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const r = await page.evaluate(async () => {
+    const p = window.playground, canvas = p.canvas, gl = canvas.getContext('webgl2');
+    const ext = gl.getExtension('WEBGL_lose_context');
+    const event = (type) => new Promise((resolve) => canvas.addEventListener(type, resolve, { once: true }));
+    const lost = event('webglcontextlost');
+    ext.loseContext();
+    await lost;
+    p.set({ grid: 96 });
+    const during = p.heights().length;
+    p.set({ backend: 'cpu' });
+    p.set({ backend: 'gpu' });
+    const restored = event('webglcontextrestored');
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    try { ext.restoreContext(); } catch (e) { /* the playground may have asked already */ }
+    await restored;
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    p.pause();
+    p.drop({ x: 0, z: 0, radius: 0.4 });
+    p.step(90);
+    let peak = 0;
+    for (const v of p.heights()) peak = Math.max(peak, Math.abs(v));
+    return { during, after: p.stats(), n: p.heights().length, peak };
+  });
+  assert.equal(r.during, 96 * 96, 'heights() has the new size while lost');
+  assert.equal(r.after.grid, 96);
+  assert.equal(r.after.backend, 'gpu', r.after.reason);
+  assert.equal(r.n, 96 * 96);
+  assert.ok(r.peak > 1e-3, `the water runs (peak ${r.peak})`);
+  assert.deepEqual(problems(console).filter((m) => !/CONTEXT_LOST_WEBGL/.test(m.text)), []);
+  await page.context().close();
+});
