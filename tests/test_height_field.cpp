@@ -221,15 +221,16 @@ TEST(FixedClock, CapsStepsPerFrameAndDropsTheBacklog) {
 TEST(HeightField, RowBandsOnSeveralThreadsGiveTheSameBits) {
   // Issue 11: the native step runs row bands on every core; each row depends only on h[t]
   // and h[t-1], so any number of bands must give one thread's field bit for bit.
-  for (int n : {128, 200, 257})
+  for (int n : {1024, 1031})
     for (Kernel k : {Kernel::Four, Kernel::Eight, Kernel::Custom})
       for (Boundary b : {Boundary::Absorb, Boundary::Reflect}) {
         HeightField one(n, 20.0f);
         cosineDent(one, n / 3, n / 2, 0.5f, 6.0f);
+        cosineDent(one, 2, n - 3, 0.3f, 5.0f);  // at the border rows too
         HeightField many = one, odd = one;
         StepOptions o = options(k, 0.99f, b);
         if (k == Kernel::Custom) o.weights = {0.2f, 0.3f, 0.2f, 0.3f, 0.0f, 0.3f, 0.2f, 0.3f, 0.2f};
-        for (int s = 0; s < 40; ++s) {
+        for (int s = 0; s < 12; ++s) {
           o.threads = 1;
           one.step(o);
           o.threads = 4;

@@ -123,11 +123,14 @@ void stepRows(const float* cur, const float* prev, float* next, int n, float dam
 
 // Every row, in bands over `threads` threads: each row reads only h[t] and h[t-1], so the
 // bands are independent and give the same bits as one thread.
+constexpr int kThreadedGrid = 1024;
+
 template <Kernel K>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
              const float* profile, const float* w, int threads) {
-  // NOTE: below about 128 x 128 cells a step is shorter than waking the workers.
-  if (threads <= 1 || n < 128) { stepRows<K>(cur, prev, next, n, damping, profile, w, 0, n); return; }
+  // NOTE: measured on 2 vCPUs (README, Benchmarks): below 1024 x 1024 a step is too short
+  // for handing half of it to another thread to pay.
+  if (threads <= 1 || n < kThreadedGrid) { stepRows<K>(cur, prev, next, n, damping, profile, w, 0, n); return; }
   forRowBands(n, threads, [&](int first, int last) { stepRows<K>(cur, prev, next, n, damping, profile, w, first, last); });
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #ifndef __EMSCRIPTEN__
+#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -23,7 +24,11 @@ int defaultThreads() {
 }
 int gThreads = defaultThreads();
 
-// Workers wait for a new generation of work, run their band, and count themselves done.
+// Workers wait for a new generation of work, run their band, and count themselves done. A
+// step at grid 512 takes about 0.1 ms: waking a sleeping thread can cost as much, so both
+// sides spin a little (kSpins polls) before they sleep on the condition variable.
+constexpr int kSpins = 20000;
+
 class Pool {
  public:
   explicit Pool(int workers) {
@@ -33,7 +38,7 @@ class Pool {
     {
       std::lock_guard<std::mutex> lock(m_);
       quit_ = true;
-      ++generation_;
+      generation_.fetch_add(1);
     }
     wake_.notify_all();
     for (std::thread& t : threads_) t.join();
@@ -42,21 +47,30 @@ class Pool {
 
   // Band 0 runs on the calling thread, bands 1..bands-1 on the workers.
   void run(int rows, int bands, const std::function<void(int, int)>& band) {
-    std::unique_lock<std::mutex> lock(m_);
-    rows_ = rows;
-    bands_ = bands;
-    band_ = &band;
-    pending_ = bands - 1;
-    ++generation_;
-    lock.unlock();
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      rows_ = rows;
+      bands_ = bands;
+      band_ = &band;
+      pending_.store(bands - 1);
+      generation_.fetch_add(1);
+    }
     wake_.notify_all();
     runBand(0);
-    lock.lock();
-    done_.wait(lock, [this] { return pending_ == 0; });
+    for (int i = 0; i < kSpins && pending_.load() != 0; ++i) relax();
+    if (pending_.load() != 0) {
+      std::unique_lock<std::mutex> lock(m_);
+      done_.wait(lock, [this] { return pending_.load() == 0; });
+    }
     band_ = nullptr;
   }
 
  private:
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
   void runBand(int b) {
     int first = static_cast<int>(static_cast<long long>(rows_) * b / bands_);
     int last = static_cast<int>(static_cast<long long>(rows_) * (b + 1) / bands_);
@@ -65,23 +79,33 @@ class Pool {
   void loop(int index) {
     unsigned long long seen = 0;
     for (;;) {
-      std::unique_lock<std::mutex> lock(m_);
-      wake_.wait(lock, [&] { return generation_ != seen; });
-      seen = generation_;
-      if (quit_) return;
-      if (index >= bands_) continue;  // fewer bands than workers this time
-      lock.unlock();
+      for (int i = 0; i < kSpins && generation_.load() == seen; ++i) relax();
+      if (generation_.load() == seen) {
+        std::unique_lock<std::mutex> lock(m_);
+        wake_.wait(lock, [&] { return generation_.load() != seen; });
+      }
+      int bands;
+      {
+        std::lock_guard<std::mutex> lock(m_);  // pairs with run()'s writes of the job
+        seen = generation_.load();
+        if (quit_) return;
+        bands = bands_;
+      }
+      if (index >= bands) continue;  // fewer bands than workers this time
       runBand(index);
-      lock.lock();
-      if (--pending_ == 0) done_.notify_one();
+      if (pending_.fetch_sub(1) == 1) {
+        std::lock_guard<std::mutex> lock(m_);
+        done_.notify_one();
+      }
     }
   }
 
   std::vector<std::thread> threads_;
   std::mutex m_;
   std::condition_variable wake_, done_;
-  unsigned long long generation_ = 0;
-  int rows_ = 0, bands_ = 1, pending_ = 0;
+  std::atomic<unsigned long long> generation_{0};
+  std::atomic<int> pending_{0};
+  int rows_ = 0, bands_ = 1;
   const std::function<void(int, int)>* band_ = nullptr;
   bool quit_ = false;
 };

@@ -40,14 +40,22 @@ struct Row {
   double stepMcells, copyMcells, singleMcells;
 };
 
-Row measure(int n, StepOptions options, double budget, int threads) {
-  HeightField field(n, 10.0f);
+// NOTE: each run starts from a fresh field: a long run at Dp < 1 decays into subnormal
+// floats, which x86 computes many times slower (a benchmark artefact, not the step's speed).
+void fill(HeightField& field) {
+  field.clear();
   for (size_t i = 0; i < field.current().size(); ++i)
     field.current()[i] = static_cast<float>(i % 97) * 1e-3f;
+}
+
+Row measure(int n, StepOptions options, double budget, int threads) {
+  HeightField field(n, 10.0f);
   double cells = static_cast<double>(n) * n;
   options.threads = 1;
+  fill(field);
   double single = rate([&] { field.step(options); }, budget);
   options.threads = threads;
+  fill(field);
   double steps = threads > 1 ? rate([&] { field.step(options); }, budget) : single;
   size_t bytes = static_cast<size_t>(n) * n * 6;
   std::vector<unsigned char> src(bytes, 1), dst(bytes, 0);
