@@ -93,7 +93,10 @@ int main(int argc, char** argv) {
   const char* build = "native";
 #endif
   StepOptions options;  // 8-neighbour, absorbing border: the playground's default
-  std::printf("build %s, kernel 8, absorb border (sponge %d), %d thread%s\n", build, options.sponge,
+  // NOTE: Dp 1, the same arithmetic as any Dp: at Dp < 1 a run of thousands of steps decays
+  // into subnormal floats, which x86 computes many times slower (an artefact of the bench).
+  options.damping = 1.0f;
+  std::printf("build %s, kernel 8, Dp 1, absorb border (sponge %d), %d thread%s\n", build, options.sponge,
               threads, threads == 1 ? "" : "s");
   std::printf("%6s %16s %16s %8s %18s %10s\n", "grid", "step Mcells/s", "memcpy Mcells/s", "ratio",
               "1 thread Mcells/s", "speedup");
