@@ -635,7 +635,9 @@
         if (this._state === 'running') {
           this._state = 'lost';
           this._contextNote = 'the WebGL context was lost (the browser may hold too many); waiting for it';
-          setTimeout(reclaimLost, 300);
+          // NOTE: a loss the browser will undo itself (a GPU reset) is restored by it; one it
+          // will not (too many contexts) is asked back here, later, when there is room.
+          setTimeout(reclaimLost, 2000);
         }
       });
       this._on(canvas, 'webglcontextrestored', () => {

@@ -19,7 +19,8 @@ constexpr bool kGpuBuilt = true;
 constexpr bool kGpuBuilt = false;
 #endif
 // NOTE: issue 4 asks for a state at most one second old after a lost context: a snapshot
-// every half second of wall time, whatever dt, so its cost stays two readbacks a second.
+// every half second of wall time or of simulated time, whichever passes first (a slow page's
+// clock catches up several steps a frame), so its cost stays a few readbacks a second.
 constexpr double kSnapshotSeconds = 0.5;
 
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
@@ -122,7 +123,11 @@ void App::simulate(double seconds) {
   if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
   if (steps > 0) fallBackIfGpuFailed("during a step");
   double sinceSnapshot = std::chrono::duration<double>(Clock::now() - snapshotTime_).count();
-  if (gpu_ && scene_->steps() != snapshotStep_ && sinceSnapshot >= kSnapshotSeconds) takeSnapshot();
+  // NOTE: wall time or simulated time, whichever passes half a second first: a slow page's
+  // fixed-step clock catches up several steps a frame, so simulated time can run ahead.
+  double simSince = (scene_->steps() - snapshotStep_) * params().dt();
+  if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= kSnapshotSeconds || simSince >= kSnapshotSeconds))
+    takeSnapshot();
 }
 
 void App::frame(double seconds, int width, int height) {
