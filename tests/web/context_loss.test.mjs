@@ -78,8 +78,9 @@ test('while running, the water continues from a snapshot at most one second old,
     p.pause();
     return { steps: p.stats().steps, dt: p.get().dt };
   });
-  await loseAndRestore(page);
+  const ctx = await loseAndRestore(page);
   const restored = await page.evaluate(() => Array.from(window.playground.heights()));
+  const info = await page.evaluate(() => JSON.stringify(window.playground.stats()));
   // The cpu backend from the same start, step by step: which step does the restored field match?
   const match = await page.evaluate(({ restored, steps }) => {
     const p = window.playground;
@@ -96,7 +97,7 @@ test('while running, the water continues from a snapshot at most one second old,
     return best;
   }, { restored, steps: run.steps });
   const age = (run.steps - match.at) * run.dt;
-  assert.ok(match.err <= 1e-5, `the restored field is a state of the run (relative diff ${match.err})`);
+  assert.ok(match.err <= 1e-5, `the restored field is a state of the run (relative diff ${match.err}; peak ${Math.max(...restored.map(Math.abs))}; ${JSON.stringify(ctx)} ${info})`);
   assert.ok(age >= 0 && age <= 1.0, `snapshot age ${age.toFixed(3)} s (step ${match.at} of ${run.steps})`);
   // Programs and textures were rebuilt: the view draws again.
   await page.evaluate(() => { window.playground.set({ backend: 'gpu' }); window.playground.resume(); });
