@@ -37,7 +37,10 @@ std::string shotWith(const Params& params, const Overrides& overrides, ShotSpec&
 
 std::string fishWith(const Params& params, const Overrides& overrides, FishSpec& out) {
   Params copy = params;
-  out = fishFrom(params, kFishDefaultX * params.size(), kFishDefaultZ * params.size(), kFishDefaultHeading);
+  // Where the page's fish leaps unless told: the core's action table.
+  auto def = [](ActionValue v) { return static_cast<float>(actionSpec(v).def); };
+  out = fishFrom(params, def(ActionValue::PageFishX) * params.size(), def(ActionValue::PageFishZ) * params.size(),
+                 def(ActionValue::PageFishHeading));
   for (const auto& [key, v] : overrides) {
     std::string e;
     if (key == "x" || key == "z") e = inRange(key, v, worldSpec(key.c_str(), params.size()));

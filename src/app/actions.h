@@ -27,9 +27,4 @@ struct DentSpec {
 };
 std::string dentWith(const Params& params, const Overrides& overrides, DentSpec& out);
 
-// Where the fish leaps unless told: off-centre, heading west, across the default view.
-constexpr float kFishDefaultX = 0.10f;  // fraction of the side
-constexpr float kFishDefaultZ = -0.12f;
-constexpr float kFishDefaultHeading = -90.0f;
-
 }  // namespace sumyeon

@@ -88,6 +88,12 @@ const ParamSpec kActionSpecs[] = {
      "the fish's leap direction, from +z toward +x"},
     {P::Count, "depth A", "drop", "m", 0.2, 0, 10, false, nullptr,
      "water-sim --drop: the depth of the cosine dent"},
+    {P::Count, "x", "fish", "", 0.10, -0.5, 0.5, false, nullptr,
+     "the page's fish: where it leaps unless told, x as a share of the side"},
+    {P::Count, "z", "fish", "", -0.12, -0.5, 0.5, false, nullptr,
+     "the page's fish: where it leaps unless told, z as a share of the side"},
+    {P::Count, "heading", "fish-heading", "deg", -90, -360, 360, false, nullptr,
+     "the page's fish: its heading unless told (west, across the default view)"},
 };
 static_assert(sizeof kActionSpecs / sizeof kActionSpecs[0] == static_cast<size_t>(ActionValue::Count));
 

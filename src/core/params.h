@@ -69,7 +69,10 @@ std::string rangeText(const ParamSpec& spec);
 // The values of the one-off actions (water-sim's --drop-sphere, the page's drop()) that are
 // not parameters of the set: one table, like the parameters', shared by every front end. The
 // drop's density is the `density` parameter's own range.
-enum class ActionValue { DropRadius, DropHeight, FishHeading, DentDepth, Count };
+// PageFishX/Z: where the page's fish leaps unless told, as a share of the side (its default
+// is the value); PageFishHeading: its heading there (west, across the default view).
+enum class ActionValue { DropRadius, DropHeight, FishHeading, DentDepth, PageFishX, PageFishZ,
+                         PageFishHeading, Count };
 const ParamSpec& actionSpec(ActionValue value);
 // A world coordinate on the square of side `size`: x or z in [-size/2, size/2] m.
 ParamSpec worldSpec(const char* name, double size);
