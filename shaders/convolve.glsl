@@ -13,19 +13,6 @@ uniform int u_spongeWidth;   // cells; 0 for the reflecting border
 uniform vec4 u_sponge[SUMYEON_SPONGE_VEC4S];   // spongeProfile()[d] (the friction b) for d < u_spongeWidth
 out vec4 o_state;
 
-// NOTE: shader compilers (Mesa's among them) reassociate float additions; exact()
-// (shaders/prelude.glsl) pins the order that height_field.cpp uses, so both paths round alike.
-float h(int x, int y) { return texelFetch(u_state, ivec2(x, y), 0).r; }
-
-// Any 3x3 filter (u_kernel 0): each row's three products left to right, then the rows,
-// ((up + mid) + down), as height_field.cpp's sumGeneral; every product and sum through exact().
-float sumGeneral(int l, int x, int r, int u, int y, int d) {
-  float up = exact(exact(exact(u_weights[0] * h(l, u)) + exact(u_weights[1] * h(x, u))) + exact(u_weights[2] * h(r, u)));
-  float mid = exact(exact(exact(u_weights[3] * h(l, y)) + exact(u_weights[4] * h(x, y))) + exact(u_weights[5] * h(r, y)));
-  float dn = exact(exact(exact(u_weights[6] * h(l, d)) + exact(u_weights[7] * h(x, d))) + exact(u_weights[8] * h(r, d)));
-  return exact(exact(up + mid) + dn);
-}
-
 // NOTE: the profile values come from the CPU's spongeProfile(), so both paths multiply by
 // the very same floats (no shader-side division or fused multiply-add can differ).
 float spongeAt(int i) {
@@ -36,22 +23,10 @@ float spongeAt(int i) {
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  // The border reflects by clamping, as HeightField::step does.
-  int l = max(p.x - 1, 0), r = min(p.x + 1, u_n - 1);
-  int u = max(p.y - 1, 0), d = min(p.y + 1, u_n - 1);
   vec2 here = texelFetch(u_state, p, 0).rg;
-  float temp;  // equation (1)
-  // NOTE: the sums keep height_field.cpp's order exactly (sum8 / sum4) so they round alike.
-  if (u_kernel == 0) {
-    temp = sumGeneral(l, p.x, r, u, p.y, d);
-  } else if (u_kernel == 8) {
-    float up = exact(exact(h(l, u) + h(p.x, u)) + h(r, u));
-    float mid = exact(h(l, p.y) + h(r, p.y));
-    float dn = exact(exact(h(l, d) + h(p.x, d)) + h(r, d));
-    temp = 0.25 * exact(exact(up + mid) + dn);
-  } else {
-    temp = 0.5 * exact(exact(h(p.x, u) + h(p.x, d)) + exact(h(l, p.y) + h(r, p.y)));
-  }
+  // Equation (1) (prelude.glsl): the border reflects by clamping, and the sums keep
+  // height_field.cpp's order exactly, so both paths round alike.
+  float temp = equationOne(u_state, p, u_n, u_kernel, u_weights);
   float b = spongeAt(p.y) * spongeAt(p.x);
   float next = u_damping * (exact(b * temp) - exact((2.0 * b - 1.0) * here.g));  // equation (2)
   o_state = vec4(next, here.r, 0.0, 0.0);

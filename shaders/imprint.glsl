@@ -19,11 +19,6 @@ uniform vec4 u_imprints[SUMYEON_IMPRINT_VEC4S];
 out vec4 o_aux;
 
 
-float coverage(float u) {
-  if (!(u > 0.0)) return 0.0;
-  if (u >= 1.0) return 1.0;
-  return exact(exact(u * u) * exact(3.0 - exact(2.0 * u)));
-}
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);

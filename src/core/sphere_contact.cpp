@@ -10,18 +10,7 @@
 namespace sumyeon {
 namespace {
 
-struct CellRange {
-  int c0, c1, r0, r1;
-};
-
-// Vertices whose world position may lie within `radius` of (x, z).
-CellRange cellsNear(const HeightField& f, float x, float z, float radius) {
-  float h = f.spacing(), half = 0.5f * f.size();
-  auto lo = [&](float v) { return std::max(0, static_cast<int>(std::floor((v - radius + half) / h))); };
-  auto hi = [&](float v) { return std::min(f.n() - 1, static_cast<int>(std::ceil((v + radius + half) / h))); };
-  return {lo(x), hi(x), lo(z), hi(z)};
-}
-
+// Vertices whose world position may lie within `radius` of (x, z): a box of rows and cols.
 CellBox boxNear(int n, float size, float x, float z, float radius) {
   float h = size / static_cast<float>(n - 1), half = 0.5f * size;
   auto lo = [&](float v) { return std::max(0, static_cast<int>(std::floor((v - radius + half) / h))); };
@@ -76,9 +65,9 @@ void applyCaptures(const HeightField& field, std::vector<float>& fix,
                    const std::vector<CaptureDisk>& disks) {
   const int n = field.n();
   for (const CaptureDisk& d : disks) {
-    CellRange cr = cellsNear(field, d.x, d.z, d.radius);
-    for (int row = cr.r0; row <= cr.r1; ++row)
-      for (int col = cr.c0; col <= cr.c1; ++col)
+    CellBox cb = boxNear(n, field.size(), d.x, d.z, d.radius);
+    for (int row = cb.r0; row <= cb.r1; ++row)
+      for (int col = cb.c0; col <= cb.c1; ++col)
         if (dist2(field.worldX(col), field.worldZ(row), d.x, d.z) <= d.radius * d.radius)
           fix[static_cast<size_t>(row) * n + col] = field.at(col, row);
   }
