@@ -19,7 +19,7 @@ std::string applyWeights(Params& params, const val& given) {
   if (value.typeOf().as<std::string>() == "string")
     value = value.call<val>("split", std::string(",")).call<val>("map", val::global("Number"));
   if (!val::global("Array").call<bool>("isArray", value))
-    return "weights: '" + val::global("String")(value).as<std::string>() +
+    return "weights: '" + printable(val::global("String")(value).as<std::string>()) +
            "' is not a list of 9 numbers (row-major C(-1,-1) .. C(1,1))";
   int count = value["length"].as<int>();
   std::vector<double> w;
@@ -28,7 +28,7 @@ std::string applyWeights(Params& params, const val& given) {
     if (v.typeOf().as<std::string>() != "number" || std::isnan(v.as<double>()))
       return "weights: weight " + std::to_string(i) + " (" +
              paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + std::min(i, 8))).name + ") '" +
-             val::global("String")(v).as<std::string>() + "' is not a number in [-4, 4]";
+             printable(val::global("String")(v).as<std::string>()) + "' is not a number in [-4, 4]";
     w.push_back(v.as<double>());
   }
   return params.setWeights(w.data(), w.size());

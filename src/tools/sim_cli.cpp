@@ -186,12 +186,12 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
       double d;
       if (!parseNumber(item, d)) {
         std::string name = paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + std::min<int>(static_cast<int>(w.size()), 8))).name;
-        return p.fail("--weights: weight " + std::to_string(w.size()) + " (" + name + ") '" + item +
+        return p.fail("--weights: weight " + std::to_string(w.size()) + " (" + name + ") '" + printable(item) +
                       "' is not a number in [-4, 4]");
       }
       w.push_back(d);
     }
-    if (weights->back() == ',') return p.fail("--weights: expected 9 comma-separated numbers, got '" + *weights + "'");
+    if (weights->back() == ',') return p.fail("--weights: expected 9 comma-separated numbers, got '" + printable(*weights) + "'");
     if (std::string e = o.params.setWeights(w.data(), w.size()); !e.empty()) return p.fail("--" + e);
     o.params.setText(ParamId::Kernel, "custom");
   }
