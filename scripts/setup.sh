@@ -11,9 +11,12 @@ declare -A commands=([cmake]=cmake [ninja-build]=ninja [g++]=g++ [pkg-config]=pk
   [xauth]=xauth [python3]=python3 [clang-14]=clang++-14)
 packages=(cmake ninja-build g++ pkg-config libgtest-dev libglm-dev libglfw3-dev libgles-dev
   libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth python3
-  clang-14 libclang-rt-14-dev libstb-dev)
+  clang-14 libclang-rt-14-dev libstb-dev libtinyobjloader-dev libtinygltf-dev
+  nlohmann-json3-dev)
 # clang-14 and libclang-rt-14-dev: the libFuzzer targets (preset fuzz); gcc's own ASan and
 # UBSan runtimes come with g++ (preset asan). libstb-dev: stb_image_write for PNG output.
+# libtinyobjloader-dev, libtinygltf-dev (+ nlohmann-json3-dev, which tiny_gltf.h includes): the
+# OBJ and glTF importers of "your own object", natively and (header-only) in the WASM build.
 missing=()
 for p in "${packages[@]}"; do
   if [ -n "${commands[$p]:-}" ] && command -v "${commands[$p]}" >/dev/null 2>&1; then continue; fi
