@@ -1,6 +1,7 @@
 // JavaScript values <-> core data (see web_values.h).
 #include "app/web_values.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -203,19 +204,25 @@ val bodiesOf(const std::vector<Body>& bodies) {
   for (const Body& b : bodies) {
     val o = val::object();
     o.set("id", b.id);
-    const char* kind = "sphere";
-    switch (b.kind) {
-      case BodyKind::Shell: kind = "shell"; break;
-      case BodyKind::Fish: kind = "fish"; break;
-      case BodyKind::Sphere: kind = "sphere"; break;
-    }
-    o.set("kind", std::string(kind));
+    o.set("kind", std::string(kindDef(b.kind).name));
     o.set("x", b.position.x); o.set("y", b.position.y); o.set("z", b.position.z);
     o.set("vx", b.velocity.x); o.set("vy", b.velocity.y); o.set("vz", b.velocity.z);
     o.set("touching", b.touching);
     o.set("contacts", b.contacts);
     o.set("spheres", static_cast<int>(b.spheres.size()));
     o.set("accelFactor", b.accelFactor);
+    o.set("motion", std::string(motionName(b.motion)));
+    o.set("mass", b.mass);
+    if (b.motion == Motion::Float) {
+      // Tilt from upright and the heading, in degrees; the quaternion for exact poses.
+      glm::mat3 r = b.orientation();
+      o.set("tilt", static_cast<float>(std::acos(std::clamp(r[1][1], -1.0f, 1.0f)) * 57.29577951308232));
+      o.set("heading", static_cast<float>(std::atan2(r[0][0], r[0][2]) * 57.29577951308232));
+      val q = val::array();
+      for (float c : {b.attitude.x, b.attitude.y, b.attitude.z, b.attitude.w}) q.call<void>("push", c);
+      o.set("attitude", q);
+      o.set("waterLevel", b.waterLevel);
+    }
     list.call<void>("push", o);
   }
   return list;

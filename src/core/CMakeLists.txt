@@ -2,6 +2,7 @@
 # header may appear here.
 add_library(sumyeon_core STATIC
   bodies.cpp
+  body_kinds.cpp
   filter.cpp
   fish_mesh.cpp
   height_field.cpp

@@ -22,26 +22,107 @@ float minRadius(const Body& b) {
   return r;
 }
 
-// One semi-implicit Euler sub-step of length h.
-void integrate(Body& b, float h) {
-  glm::vec3 a(0.0f, -kGravity, 0.0f);
-  bool sinks = b.kind != BodyKind::Fish;
-  if (sinks && b.position.y < 0.0f) {
-    // In the water: buoyancy, and quadratic drag taken implicitly so it never overshoots.
-    float r = b.spheres.front().radius;
-    float volume = (4.0f / 3.0f) * kSpherePi * r * r * r;
-    a.y += kGravity * kWaterDensity * volume / b.mass;
-    b.velocity += a * h;
-    float k = 0.5f * kWaterDensity * kDragCoefficient * kSpherePi * r * r / b.mass;
-    b.velocity /= 1.0f + k * glm::length(b.velocity) * h;
-  } else {
-    b.velocity += a * h;
+float capVolume(float r, float d) {
+  d = std::clamp(d, 0.0f, 2.0f * r);
+  return kSpherePi * d * d * (3.0f * r - d) / 3.0f;
+}
+
+// The water plane the last samples gave, at a world point.
+float waterAt(const Body& b, float x, float z) {
+  return b.waterLevel + b.waterSlope.x * (x - b.position.x) + b.waterSlope.y * (z - b.position.z);
+}
+
+// Farthest horizontal reach of a sphere surface from the centre of mass, at the current attitude.
+float horizontalExtent(const Body& b) {
+  glm::mat3 r = b.orientation();
+  float e = 0.0f;
+  for (const BoundingSphere& s : b.spheres) {
+    glm::vec3 a = r * s.offset;
+    e = std::max(e, std::sqrt(a.x * a.x + a.z * a.z) + s.radius);
   }
+  return e;
+}
+
+float maxRadius(const Body& b) {
+  float r = 0.0f;
+  for (const BoundingSphere& s : b.spheres) r = std::max(r, s.radius);
+  return r;
+}
+
+// One semi-implicit Euler sub-step of a floating body: gravity; for each sphere, buoyancy
+// rho g V (V: the cap under the local water plane; a sphere's pressure force passes through
+// its centre), the pressure-gradient push -rho g V grad(level) (a wave's slope pushes the
+// body down it) and quadratic drag on the submerged share against the water's rise rate.
+// Forces at sphere centres give the torque; walls keep the body in the pool.
+void integrateFloat(Body& b, float h, float size) {
+  glm::mat3 rot = b.orientation();
+  glm::vec3 force(0.0f, -kGravity * b.mass, 0.0f), torque(0.0f);
+  for (const BoundingSphere& s : b.spheres) {
+    glm::vec3 arm = rot * s.offset;
+    glm::vec3 c = b.position + arm;
+    float d = waterAt(b, c.x, c.z) - (c.y - s.radius);
+    if (!(d > 0.0f)) continue;
+    float v = capVolume(s.radius, d);
+    float share = v / ((4.0f / 3.0f) * kSpherePi * s.radius * s.radius * s.radius);
+    float lift = kWaterDensity * kGravity * v;
+    glm::vec3 f(-lift * b.waterSlope.x, lift, -lift * b.waterSlope.y);
+    glm::vec3 rel = b.velocity + glm::cross(b.spin, arm) - glm::vec3(0.0f, b.waterRate, 0.0f);
+    f -= 0.5f * kWaterDensity * kDragCoefficient * kSpherePi * s.radius * s.radius * share *
+         glm::length(rel) * rel;
+    // Wave-making (radiation) damping of the vertical motion, linear, shared by waterline
+    // area: a floater that bobs sends its energy away in rings; the height field carries the
+    // rings, but their pull on the body through the ring samples comes a few steps late and
+    // would pump a light, wide hull (the boat) instead of damping it.
+    float rr = s.radius - std::min(d, 2.0f * s.radius);
+    f.y -= b.heaveDamping * kSpherePi * (s.radius * s.radius - rr * rr) * rel.y;
+    force += f;
+    torque += glm::cross(arm, f);
+  }
+  b.velocity += force * (h / b.mass);
+  glm::mat3 inertiaWorld = rot * b.inertia * glm::transpose(rot);
+  b.spin += glm::inverse(inertiaWorld) * (torque - glm::cross(b.spin, inertiaWorld * b.spin)) * h;
   b.position += b.velocity * h;
-  if (b.kind == BodyKind::Fish) {
-    // The fish is pitched along its velocity.
-    float vh = std::sqrt(b.velocity.x * b.velocity.x + b.velocity.z * b.velocity.z);
-    b.pitch = static_cast<float>(det::atan2(b.velocity.y, vh));
+  glm::quat w(0.0f, b.spin.x, b.spin.y, b.spin.z);
+  b.attitude = glm::normalize(b.attitude + (0.5f * h) * (w * b.attitude));
+  float wall = 0.5f * size - horizontalExtent(b);
+  for (int axis : {0, 2}) {
+    if (std::fabs(b.position[axis]) > wall && b.position[axis] * b.velocity[axis] > 0.0f)
+      b.velocity[axis] *= -0.3f;  // a soft bounce off the pool wall
+    b.position[axis] = std::clamp(b.position[axis], -std::max(wall, 0.0f), std::max(wall, 0.0f));
+  }
+}
+
+// One semi-implicit Euler sub-step of length h.
+void integrate(Body& b, float h, float size) {
+  glm::vec3 a(0.0f, -kGravity, 0.0f);
+  switch (b.motion) {
+    case Motion::Float:
+      integrateFloat(b, h, size);
+      return;
+    case Motion::Leap:
+      b.velocity += a * h;
+      b.position += b.velocity * h;
+      {
+        // The fish is pitched along its velocity.
+        float vh = std::sqrt(b.velocity.x * b.velocity.x + b.velocity.z * b.velocity.z);
+        b.pitch = static_cast<float>(det::atan2(b.velocity.y, vh));
+      }
+      return;
+    case Motion::Ballistic:
+    case Motion::Drop:
+      if (b.position.y < 0.0f) {
+        // In the water: buoyancy, and quadratic drag taken implicitly so it never overshoots.
+        float r = b.spheres.front().radius;
+        float volume = (4.0f / 3.0f) * kSpherePi * r * r * r;
+        a.y += kGravity * kWaterDensity * volume / b.mass;
+        b.velocity += a * h;
+        float k = 0.5f * kWaterDensity * kDragCoefficient * kSpherePi * r * r / b.mass;
+        b.velocity /= 1.0f + k * glm::length(b.velocity) * h;
+      } else {
+        b.velocity += a * h;
+      }
+      b.position += b.velocity * h;
+      return;
   }
 }
 
@@ -49,6 +130,7 @@ int substepsFor(const Body& b, double dt) {
   // NOTE: a sub-step moves at most a quarter of the smallest radius, so the swept spheres
   // overlap and a fast shell cannot tunnel through the surface between two steps.
   double travel = glm::length(b.velocity) * dt + kGravity * dt * dt;
+  if (b.motion == Motion::Float) travel += glm::length(b.spin) * b.extent() * dt;
   double n = std::ceil(travel / (0.25 * minRadius(b)));
   return static_cast<int>(std::clamp(n, 1.0, 512.0));
 }
@@ -76,8 +158,22 @@ void emitContacts(Body& b, const Params& params, float spacing, double dt, int s
   for (size_t i = 0; i < b.spheres.size(); ++i) {
     glm::vec3 c = b.sphereCentre(i);
     float r = b.spheres[i].radius;
-    // Table 1, step 2: a sphere wholly below the water (or above it) changes nothing.
-    if (!crossesWater(c, r, params.size())) continue;
+    // Table 1, step 2: a sphere wholly below the water (or above it) changes nothing. A
+    // floater is measured against the water around it (its plane), a flying body against
+    // the rest level.
+    bool floats = b.motion == Motion::Float;
+    if (floats) {
+      float level = waterAt(b, c.x, c.z), reach = 0.5f * params.size() + r;
+      if (!(std::fabs(c.x) < reach && std::fabs(c.z) < reach && c.y - r < level && c.y + r > level)) continue;
+    } else if (!crossesWater(c, r, params.size())) {
+      continue;
+    }
+    if (floats && !touchingNow) {
+      // A floater stays in the water for good: fixHeight is saved around it every step
+      // (the surface it presses down moves with the waves), so its dent holds the water
+      // only where it would be inside the hull.
+      plan.captures.push_back({b.position.x, b.position.z, horizontalExtent(b) + 2.0f * spacing});
+    }
     if (!b.touching && !touchingNow) {
       // Table 1, steps 1 and 5: first contact saves fixHeight and fixes AF for the contact.
       plan.captures.push_back(captureFor(b, spacing));
@@ -86,17 +182,27 @@ void emitContacts(Body& b, const Params& params, float spacing, double dt, int s
       if (!b.firstImpact) b.firstImpact = Impact{b.position.x, b.position.z, step};
     }
     touchingNow = true;
-    float mode = b.velocity.y < 0.0f ? -1.0f : 1.0f;  // down: lower part; up: upper part
+    // Down: the lower part; up: the upper part. A floater always presses with its lower part
+    // (rising, it lets the water follow; lifting water onto its deck is not modelled).
+    float mode = floats || b.velocity.y < 0.0f ? -1.0f : 1.0f;
     float travel = static_cast<float>(b.velocity.y * dt);  // form `body` of equation (3)
     plan.imprints.push_back({c.x, c.y, c.z, r, mode, b.accelFactor, travel});
   }
 }
 
 void retireIfDone(Body& b, float size) {
-  if (b.kind == BodyKind::Fish) {
-    if (b.velocity.y < 0.0f && b.position.y < b.spawnY) b.alive = false;
-  } else if (b.position.y < -std::max(1.0f, 4.0f * b.spheres.front().radius)) {
-    b.alive = false;  // deep enough: Table 1 step 2 holds for good
+  switch (b.motion) {
+    case Motion::Leap:
+      if (b.velocity.y < 0.0f && b.position.y < b.spawnY) b.alive = false;
+      break;
+    case Motion::Ballistic:
+    case Motion::Drop:
+      if (b.position.y < -std::max(1.0f, 4.0f * b.spheres.front().radius))
+        b.alive = false;  // deep enough: Table 1 step 2 holds for good
+      break;
+    case Motion::Float:
+      if (b.position.y < -std::max(1.0f, 4.0f * b.extent())) b.alive = false;  // it sank
+      break;
   }
   float far = 2.0f * size;
   if (std::fabs(b.position.x) > far || std::fabs(b.position.z) > far || b.position.y < -50.0f)
@@ -106,6 +212,7 @@ void retireIfDone(Body& b, float size) {
 }  // namespace
 
 glm::mat3 Body::orientation() const {
+  if (motion == Motion::Float) return glm::mat3_cast(attitude);
   float ch = static_cast<float>(det::cos(heading)), sh = static_cast<float>(det::sin(heading));
   float cp = static_cast<float>(det::cos(pitch)), sp = static_cast<float>(det::sin(pitch));
   glm::vec3 forward(cp * sh, sp, cp * ch);
@@ -138,6 +245,8 @@ glm::vec3 shotDirection(float elevationDeg, float azimuthDeg) {
 Body makeShell(const ShotSpec& shot, float size) {
   Body b;
   b.kind = BodyKind::Shell;
+  b.motion = Motion::Ballistic;
+  b.scale = shot.radius;
   b.spheres = {{glm::vec3(0.0f), shot.radius}};
   b.mass = sphereMass(shot.radius, shot.density);
   glm::vec3 dir = shotDirection(shot.elevationDeg, shot.azimuthDeg);
@@ -150,9 +259,9 @@ Body makeShell(const ShotSpec& shot, float size) {
 Body makeFish(const FishSpec& f) {
   Body b;
   b.kind = BodyKind::Fish;
+  b.motion = Motion::Leap;
   // Figure 9: spheres cover only part of the fish (head, middle, rear), not its tail.
-  b.spheres = {{{0.28f, 0.0f, 0.0f}, 0.10f}, {{0.04f, 0.0f, 0.0f}, 0.12f},
-               {{-0.20f, 0.0f, 0.0f}, 0.085f}};
+  b.spheres = kindDef(BodyKind::Fish).spheres;
   b.mass = kFishMass;
   b.spawnY = -0.7f;
   b.position = {f.x, b.spawnY, f.z};
@@ -169,6 +278,8 @@ Body makeFish(const FishSpec& f) {
 Body makeSphereDrop(const SphereDropSpec& d) {
   Body b;
   b.kind = BodyKind::Sphere;
+  b.motion = Motion::Drop;
+  b.scale = d.radius;
   b.spheres = {{glm::vec3(0.0f), d.radius}};
   b.mass = sphereMass(d.radius, d.density);
   b.position = {d.x, d.height, d.z};  // H is the centre's height above the rest level
@@ -216,7 +327,7 @@ Trajectory predictShot(const ShotSpec& shot, float size, double dt) {
     int n = substepsFor(b, dt);
     for (int k = 0; k < n && !t.landing; ++k) {
       if (b.position.y - r < 0.0f) t.landing = b.position;
-      else integrate(b, static_cast<float>(dt / n));
+      else integrate(b, static_cast<float>(dt / n), size);
     }
     if (!t.landing && b.position.y - r < 0.0f) t.landing = b.position;
     t.points.push_back(b.position);
@@ -242,13 +353,128 @@ void advanceBody(Body& b, double dt, const Params& params, float spacing, int st
   bool touchingNow = false;
   int n = substepsFor(b, dt);
   float h = static_cast<float>(dt / n);
-  emitContacts(b, params, spacing, dt, step, plan, touchingNow);
+  float size = static_cast<float>(params.size());
+  // A floater that moves less than a quarter radius a step presses the water once, where it
+  // ends the step (20 boats must not take the step's whole imprint budget); a fast one, and
+  // every other body, is swept through its sub-steps.
+  bool sweep = b.motion != Motion::Float || n > 1;
+  if (sweep) emitContacts(b, params, spacing, dt, step, plan, touchingNow);
   for (int k = 0; k < n; ++k) {
-    integrate(b, h);  // Table 1, step 7, swept in sub-steps
-    emitContacts(b, params, spacing, dt, step, plan, touchingNow);
+    integrate(b, h, size);  // Table 1, step 7, swept in sub-steps
+    if (sweep || k == n - 1) emitContacts(b, params, spacing, dt, step, plan, touchingNow);
   }
+  if (b.motion == Motion::Float) ++b.sampleAge;
   b.touching = touchingNow;
   retireIfDone(b, static_cast<float>(params.size()));
+}
+
+float restHeight(const std::vector<BoundingSphere>& spheres, float mass) {
+  // The buoyancy of the upright body with its centre of mass at y on flat water grows
+  // monotonically as y falls: bisect for weight = buoyancy.
+  float lo = 0.0f, hi = 0.0f;
+  for (const BoundingSphere& s : spheres) {
+    lo = std::min(lo, -(s.offset.y + s.radius));
+    hi = std::max(hi, s.radius - s.offset.y);
+  }
+  auto lift = [&](float y) {
+    float v = 0.0f;
+    for (const BoundingSphere& s : spheres) v += capVolume(s.radius, -(y + s.offset.y - s.radius));
+    return kWaterDensity * v;
+  };
+  if (lift(lo) < mass) return lo - 0.01f;  // it sinks
+  for (int i = 0; i < 60; ++i) {
+    float mid = 0.5f * (lo + hi);
+    (lift(mid) > mass ? lo : hi) = mid;
+  }
+  return 0.5f * (lo + hi);
+}
+
+Body makeFloater(const FloatSpec& f, const std::vector<BoundingSphere>& spheres, float mass) {
+  Body b;
+  b.kind = f.kind;
+  b.motion = Motion::Float;
+  b.spheres = spheres;
+  b.mass = mass;
+  b.heading = static_cast<float>(det::radians(f.headingDeg));
+  // Heading 0 points the body's +x (forward) along +z, as the fish's does.
+  b.attitude = glm::angleAxis(b.heading - 0.5f * kSpherePi, glm::vec3(0.0f, 1.0f, 0.0f));
+  b.position = {f.x, f.height ? *f.height : restHeight(spheres, mass), f.z};
+  b.velocity = f.velocity;
+  // Inertia: the mass shared among the spheres by volume, each a solid ball at its offset.
+  float total = 0.0f;
+  for (const BoundingSphere& s : spheres) total += s.radius * s.radius * s.radius;
+  glm::mat3 inertia(0.0f);
+  for (const BoundingSphere& s : spheres) {
+    float m = mass * s.radius * s.radius * s.radius / total;
+    const glm::vec3& o = s.offset;
+    inertia += m * (0.4f * s.radius * s.radius + glm::dot(o, o)) * glm::mat3(1.0f) -
+               m * glm::outerProduct(o, o);
+  }
+  b.inertia = inertia;
+  // The radiation damping's coefficient per square metre of waterplane: a share
+  // kFloatDamping of critical for the upright body's heave at rest,
+  // c = 2 zeta sqrt(k m), k = rho g A.
+  float area = 0.0f;
+  for (const BoundingSphere& s : spheres) {
+    float d = std::clamp(-(restHeight(spheres, mass) + s.offset.y - s.radius), 0.0f, 2.0f * s.radius);
+    float rr = s.radius - d;
+    area += kSpherePi * (s.radius * s.radius - rr * rr);
+  }
+  if (area > 0.0f)
+    b.heaveDamping = 2.0f * kFloatDamping * std::sqrt(kWaterDensity * kGravity * area * mass) / area;
+  return b;
+}
+
+std::string checkFloat(const FloatSpec& f, const Params& p) {
+  if (!kindDef(f.kind).placeable)
+    return std::string("kind: '") + kindDef(f.kind).name + "' cannot be placed; valid kinds: " + placeableKindNames();
+  if (std::string e = checkRange("x", f.x, worldSpec("x", p.size())); !e.empty()) return e;
+  if (std::string e = checkRange("z", f.z, worldSpec("z", p.size())); !e.empty()) return e;
+  if (std::string e = checkRange("heading", f.headingDeg, actionSpec(ActionValue::FloatHeading)); !e.empty()) return e;
+  if (f.height)
+    if (std::string e = checkRange("height", *f.height, actionSpec(ActionValue::FloatHeight)); !e.empty()) return e;
+  const char* axis[] = {"vx", "vy", "vz"};
+  for (int i = 0; i < 3; ++i)
+    if (std::string e = checkRange(axis[i], f.velocity[i], actionSpec(ActionValue::FloatVelocity)); !e.empty()) return e;
+  return "";
+}
+
+Body makeFloater(const FloatSpec& f) {
+  const BodyKindDef& d = kindDef(f.kind);
+  return makeFloater(f, d.spheres, d.mass);
+}
+
+float ringRadius(const Body& b, float spacing) {
+  // Outside every footprint (soft edge of up to 4 cells) and rim (max(r, 2 spacing)).
+  return horizontalExtent(b) + std::max(maxRadius(b), 2.0f * spacing) + 4.0f * spacing;
+}
+
+void ringPoints(const Body& b, float spacing, std::vector<glm::vec2>& out) {
+  float r = ringRadius(b, spacing);
+  for (int k = 0; k < kRingSamples; ++k) {
+    double a = 2.0 * det::kPi * k / kRingSamples;
+    out.push_back({b.position.x + r * static_cast<float>(det::cos(a)),
+                   b.position.z + r * static_cast<float>(det::sin(a))});
+  }
+}
+
+void setWaterSamples(Body& b, const float* h, float spacing, double dt) {
+  // A least-squares plane through the ring: its mean is the level at the centre, and for
+  // points evenly spaced on a circle of radius R the slope is (2 / (N R)) sum h_k (cos, sin).
+  float r = ringRadius(b, spacing);
+  double mean = 0.0, gx = 0.0, gz = 0.0;
+  for (int k = 0; k < kRingSamples; ++k) {
+    double a = 2.0 * det::kPi * k / kRingSamples;
+    mean += h[k];
+    gx += h[k] * det::cos(a);
+    gz += h[k] * det::sin(a);
+  }
+  float level = static_cast<float>(mean / kRingSamples);
+  b.waterRate = b.sampled && b.sampleAge > 0 ? static_cast<float>((level - b.waterLevel) / (dt * b.sampleAge)) : 0.0f;
+  b.waterLevel = level;
+  b.waterSlope = {static_cast<float>(2.0 * gx / (kRingSamples * r)), static_cast<float>(2.0 * gz / (kRingSamples * r))};
+  b.sampled = true;
+  b.sampleAge = 0;
 }
 
 void limitImprints(std::vector<Imprint>& imprints) {

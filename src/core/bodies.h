@@ -8,7 +8,9 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
+#include "core/body_kinds.h"
 #include "core/params.h"
 #include "core/sphere_contact.h"
 
@@ -21,14 +23,9 @@ constexpr float kFishMass = 4.0f;        // kg (a 1 m fish)
 // The cannon's muzzle speed is v0 = J / m up to this cap, so the sweep (sub-steps of a
 // quarter radius, at most kMaxImprints imprints a step) always covers a shell's path.
 constexpr float kMaxLaunchSpeed = 60.0f; // m/s
+// A floater's wave-making damping as a share of its heave's critical damping (bodies.cpp).
+constexpr float kFloatDamping = 0.1f;
 
-enum class BodyKind { Shell, Fish, Sphere };
-
-// Centre in the body frame (+x forward along the velocity, +y up), radius in metres.
-struct BoundingSphere {
-  glm::vec3 offset;
-  float radius;
-};
 
 struct Impact {
   float x, z;
@@ -38,6 +35,8 @@ struct Impact {
 struct Body {
   int id = 0;
   BodyKind kind = BodyKind::Shell;
+  Motion motion = Motion::Ballistic;  // kindDef(kind).motion
+  float scale = 1.0f;        // the drawn shape's scale (a shell's or a drop's radius)
   glm::vec3 position{0.0f};  // metres, world (y up, 0 = rest level)
   glm::vec3 velocity{0.0f};  // m/s
   float mass = 1.0f;         // kg
@@ -50,6 +49,17 @@ struct Body {
   int contacts = 0;          // how many times Table 1 step 1 ran for this body
   std::optional<Impact> firstImpact;
   bool alive = true;
+  // Motion::Float only: the attitude (body frame -> world) and the angular velocity (world,
+  // rad/s); the inertia tensor in the body frame; the water around the body as a plane
+  // fitted to the last samples (level at the centre of mass, its slope, its rise rate).
+  glm::quat attitude{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec3 spin{0.0f};
+  glm::mat3 inertia{1.0f};
+  float waterLevel = 0.0f, waterRate = 0.0f;
+  glm::vec2 waterSlope{0.0f};
+  bool sampled = false;       // waterLevel holds samples (else flat water at rest is assumed)
+  int sampleAge = 0;          // steps since the samples were taken
+  float heaveDamping = 0.0f;  // N s/m per m^2 of waterplane (makeFloater)
 
   glm::mat3 orientation() const;             // body frame -> world
   glm::vec3 sphereCentre(size_t i) const;    // world centre of sphere i
@@ -82,6 +92,34 @@ glm::vec3 shotDirection(float elevationDeg, float azimuthDeg);
 Body makeShell(const ShotSpec& shot, float size);
 Body makeFish(const FishSpec& fish);
 Body makeSphereDrop(const SphereDropSpec& drop);
+
+// A floating body (Motion::Float) of a placeable kind at (x, z), turned by headingDeg about
+// +y, resting at its draft on flat water unless `height` (the centre of mass above the rest
+// level) is given; `velocity` throws it. For BodyKind::Mesh pass the fitted spheres and the
+// mass (the kind's own otherwise).
+struct FloatSpec {
+  BodyKind kind = BodyKind::Buoy;
+  float x = 0.0f, z = 0.0f, headingDeg = 0.0f;
+  std::optional<float> height;
+  glm::vec3 velocity{0.0f};
+};
+Body makeFloater(const FloatSpec& spec, const std::vector<BoundingSphere>& spheres, float mass);
+// The one rule for a floater (water-sim --float, the page's add()): "" or the one formatter's
+// message. The kind must be placeable (placeableKindNames()); x, z on the water; heading,
+// height and each velocity component in the action table's ranges.
+std::string checkFloat(const FloatSpec& spec, const Params& params);
+Body makeFloater(const FloatSpec& spec);
+// The height of the centre of mass at which a floater of these spheres and mass rests
+// upright on flat water (bisection on the buoyancy of bodies.cpp); the sphere set's lowest
+// point minus a little if it cannot float (it sinks).
+float restHeight(const std::vector<BoundingSphere>& spheres, float mass);
+
+// The water a floater feels comes from kRingSamples heights on a ring around it, just outside
+// its footprint and the imprint's rim (its own dent would otherwise read as the water level):
+// the ring's points for the body's current position, and the plane fitted to their heights.
+constexpr int kRingSamples = 16;
+void ringPoints(const Body& body, float spacing, std::vector<glm::vec2>& out);
+void setWaterSamples(Body& body, const float* heights, float spacing, double dt);
 
 // The one rule for a dropped sphere (water-sim --drop-sphere, the page's drop()): x and z on
 // the water, radius and height in the action table's ranges (actionSpec), density in the

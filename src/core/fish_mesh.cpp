@@ -2,6 +2,7 @@
 #include "core/fish_mesh.h"
 
 #include <cmath>
+#include <utility>
 
 #include "core/det_math.h"
 
@@ -19,9 +20,9 @@ float bodyRadius(float u) {
 }
 
 void addTriangle(Mesh& m, int a, int b, int c) {
-  m.indices.push_back(static_cast<uint16_t>(a));
-  m.indices.push_back(static_cast<uint16_t>(b));
-  m.indices.push_back(static_cast<uint16_t>(c));
+  m.indices.push_back(static_cast<uint32_t>(a));
+  m.indices.push_back(static_cast<uint32_t>(b));
+  m.indices.push_back(static_cast<uint32_t>(c));
 }
 
 int addVertex(Mesh& m, glm::vec3 p, glm::vec3 n) {
@@ -102,6 +103,60 @@ Mesh makeSphereMesh(int rings, int segments) {
       int a = i * (segments + 1) + j, b = a + segments + 1;
       addTriangle(m, a, b, a + 1);
       addTriangle(m, a + 1, b, b + 1);
+    }
+  return m;
+}
+
+Mesh makeEllipsoidMesh(glm::vec3 centre, glm::vec3 radii, int rings, int segments) {
+  Mesh m = makeSphereMesh(rings, segments);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    glm::vec3 p = m.positions[i];
+    m.positions[i] = centre + p * radii;
+    m.normals[i] = glm::normalize(p / radii);
+  }
+  return m;
+}
+
+Mesh makeCylinderMesh(glm::vec3 base, float radius, float height, int segments) {
+  Mesh m;
+  for (int j = 0; j < segments; ++j) {
+    double a = 2.0 * det::kPi * j / segments;
+    glm::vec3 d(static_cast<float>(det::cos(a)), 0.0f, static_cast<float>(det::sin(a)));
+    addVertex(m, base + radius * d, d);
+    addVertex(m, base + radius * d + glm::vec3(0.0f, height, 0.0f), d);
+  }
+  for (int j = 0; j < segments; ++j) {
+    int a = 2 * j, b = 2 * ((j + 1) % segments);
+    addTriangle(m, a, a + 1, b);
+    addTriangle(m, b, a + 1, b + 1);
+  }
+  for (int cap = 0; cap < 2; ++cap) {
+    glm::vec3 n(0.0f, cap ? 1.0f : -1.0f, 0.0f);
+    int c = addVertex(m, base + glm::vec3(0.0f, cap ? height : 0.0f, 0.0f), n);
+    int first = static_cast<int>(m.positions.size());
+    for (int j = 0; j < segments; ++j) addVertex(m, m.positions[static_cast<size_t>(2 * j + cap)], n);
+    for (int j = 0; j < segments; ++j) {
+      int a = first + j, b = first + (j + 1) % segments;
+      if (cap) addTriangle(m, c, b, a); else addTriangle(m, c, a, b);
+    }
+  }
+  return m;
+}
+
+Mesh makeBoxMesh(glm::vec3 centre, glm::vec3 half) {
+  Mesh m;
+  for (int axis = 0; axis < 3; ++axis)
+    for (float side : {-1.0f, 1.0f}) {
+      glm::vec3 n(0.0f);
+      n[axis] = side;
+      glm::vec3 u(0.0f), v(0.0f);
+      u[(axis + 1) % 3] = 1.0f;
+      v[(axis + 2) % 3] = 1.0f;
+      int first = static_cast<int>(m.positions.size());
+      for (auto [a, b] : {std::pair<float, float>{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+        addVertex(m, centre + half * (n + a * u + b * v), n);
+      if (side > 0) { addTriangle(m, first, first + 1, first + 2); addTriangle(m, first, first + 2, first + 3); }
+      else { addTriangle(m, first, first + 2, first + 1); addTriangle(m, first, first + 3, first + 2); }
     }
   return m;
 }

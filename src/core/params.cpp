@@ -94,6 +94,12 @@ const ParamSpec kActionSpecs[] = {
      "the page's fish: where it leaps unless told, z as a share of the side"},
     {P::Count, "heading", "fish-heading", "deg", -90, -360, 360, false, nullptr,
      "the page's fish: its heading unless told (west, across the default view)"},
+    {P::Count, "heading", "float", "deg", 0, -360, 360, false, nullptr,
+     "a floater's heading, from +z toward +x"},
+    {P::Count, "height", "float", "m", 0, -2, 50, false, nullptr,
+     "a floater's start: its centre of mass above the rest level (default: at its draft)"},
+    {P::Count, "velocity", "float", "m/s", 0, -60, 60, false, nullptr,
+     "a thrown floater's start velocity, each of vx, vy, vz"},
 };
 static_assert(sizeof kActionSpecs / sizeof kActionSpecs[0] == static_cast<size_t>(ActionValue::Count));
 

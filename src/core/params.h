@@ -72,7 +72,7 @@ std::string rangeText(const ParamSpec& spec);
 // PageFishX/Z: where the page's fish leaps unless told, as a share of the side (its default
 // is the value); PageFishHeading: its heading there (west, across the default view).
 enum class ActionValue { DropRadius, DropHeight, FishHeading, DentDepth, PageFishX, PageFishZ,
-                         PageFishHeading, Count };
+                         PageFishHeading, FloatHeading, FloatHeight, FloatVelocity, Count };
 const ParamSpec& actionSpec(ActionValue value);
 // A world coordinate on the square of side `size`: x or z in [-size/2, size/2] m.
 ParamSpec worldSpec(const char* name, double size);

@@ -99,8 +99,44 @@ void Scene::stopRunaway(float peak, bool finite) {
   stopped_ = buf;
 }
 
+void Scene::requestFloaterSamples() {
+  sampleIds_.clear();
+  samplePoints_.clear();
+  float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
+  for (const Body& b : bodies_)
+    if (b.motion == Motion::Float) {
+      sampleIds_.push_back(b.id);
+      ringPoints(b, spacing, samplePoints_);
+    }
+  if (!sampleIds_.empty()) water_->requestSamples(samplePoints_);
+}
+
+void Scene::takeFloaterSamples() {
+  bool floaters = false;
+  for (const Body& b : bodies_) floaters = floaters || b.motion == Motion::Float;
+  if (!floaters) { sampleIds_.clear(); return; }
+  if (sampleIds_.empty()) requestFloaterSamples();  // the first step of the first floater
+  if (!water_->takeSamples(sampleValues_, sampleWait_) ||
+      sampleValues_.size() != sampleIds_.size() * kRingSamples) {
+    ++lateSamples_;  // not ready: the floaters go on with their last plane
+    // A request that never answers (a lost and restored context dropped it) is asked anew.
+    if (++lateRun_ > 30) { sampleIds_.clear(); lateRun_ = 0; }
+    return;
+  }
+  lateRun_ = 0;
+  float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
+  size_t k = 0;
+  for (Body& b : bodies_) {
+    while (k < sampleIds_.size() && sampleIds_[k] < b.id) ++k;
+    if (k < sampleIds_.size() && sampleIds_[k] == b.id)
+      setWaterSamples(b, &sampleValues_[k * kRingSamples], spacing, params_.dt());
+  }
+  sampleIds_.clear();
+}
+
 void Scene::step() {
   if (!stopped_.empty()) return;
+  takeFloaterSamples();  // the water around each floater, as the last step left it
   StepPlan plan;
   float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
   // Bodies record impacts by the number this step will have once done (CSV rows, --png-step).
@@ -118,6 +154,7 @@ void Scene::step() {
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());
   ++steps_;
+  if (sampleIds_.empty()) requestFloaterSamples();  // for the next step, of this step's water
   if (watch_) checkBlowUp();
   else if (!plan.imprints.empty() || steps_ % kGuardSteps == 0) {
     float peak = water_->peakAbs();  // -1 on the GPU: its front end checks its snapshots
@@ -151,6 +188,8 @@ void Scene::reset() {
   lastImpact_ = Impact{0.0f, 0.0f, 0};
   peaks_.clear();
   stopped_.clear();
+  sampleIds_.clear();
+  lateSamples_ = 0;
 }
 
 int Scene::addBody(Body body) {
@@ -168,6 +207,20 @@ int Scene::addBody(Body body) {
 int Scene::fire(const ShotSpec& shot) { return addBody(makeShell(shot, params_.size())); }
 int Scene::jumpFish(const FishSpec& fish) { return addBody(makeFish(fish)); }
 int Scene::dropSphere(const SphereDropSpec& drop) { return addBody(makeSphereDrop(drop)); }
+
+int Scene::addFloater(const FloatSpec& spec) {
+  if (spec.kind != BodyKind::Mesh) return addBody(makeFloater(spec));
+  if (customSpheres_.empty()) return -1;
+  Body b = makeFloater(spec, customSpheres_, customMass_);
+  return addBody(b);
+}
+
+void Scene::setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass) {
+  customMesh_ = std::move(mesh);
+  customSpheres_ = std::move(spheres);
+  customMass_ = mass;
+  ++customVersion_;
+}
 
 void Scene::removeBody(int id) {
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [id](const Body& b) { return b.id == id; }),

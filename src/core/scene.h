@@ -43,6 +43,22 @@ class Scene {
   int fire() { return fire(shotFrom(params_)); }
   int jumpFish(const FishSpec& fish);
   int dropSphere(const SphereDropSpec& drop);
+  // A floating body (checkFloat() first). BodyKind::Mesh takes the imported object's sphere
+  // set and mass (setCustomObject); -1 when there is none.
+  int addFloater(const FloatSpec& spec);
+  // "Your own object": its drawn mesh (body frame, centre of mass at the origin), its sphere
+  // set and its mass; customVersion() changes with each one, for renderers' caches.
+  void setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass);
+  bool hasCustomObject() const { return !customSpheres_.empty(); }
+  const Mesh& customMesh() const { return customMesh_; }
+  const std::vector<BoundingSphere>& customSpheres() const { return customSpheres_; }
+  float customMass() const { return customMass_; }
+  int customVersion() const { return customVersion_; }
+  // Whether a step waits for the floaters' water samples (default) or, not ready, uses the
+  // last ones (the page's frame loop on the GPU: never stall; see WaterBackend).
+  void setSampleWait(bool wait) { sampleWait_ = wait; }
+  // Steps whose floaters went on with older samples (their answer was not ready).
+  int lateSamples() const { return lateSamples_; }
   // Any body (tests, tools); returns its id. removeBody() takes it out before the next step.
   int addBody(Body body);
   void removeBody(int id);
@@ -98,6 +114,18 @@ class Scene {
   std::vector<float> peaks_;  // |h| peak after each watched step
   std::vector<float> scratch_;
   std::string stopped_;
+  // The floaters' water samples: the ids of the request in flight (empty: none), in order.
+  void takeFloaterSamples();
+  void requestFloaterSamples();
+  std::vector<int> sampleIds_;
+  std::vector<glm::vec2> samplePoints_;
+  std::vector<float> sampleValues_;
+  bool sampleWait_ = true;
+  int lateSamples_ = 0, lateRun_ = 0;
+  Mesh customMesh_;
+  std::vector<BoundingSphere> customSpheres_;
+  float customMass_ = 0.0f;
+  int customVersion_ = 0;
 };
 
 }  // namespace sumyeon

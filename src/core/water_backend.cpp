@@ -32,6 +32,30 @@ FieldState CpuWater::readState() {
   return FieldState{field_.n(), field_.current(), field_.previous(), fix_};
 }
 
+float sampleHeight(const float* h, int n, float size, float x, float z) {
+  float spacing = size / static_cast<float>(n - 1);
+  float gx = std::clamp((x + 0.5f * size) / spacing, 0.0f, static_cast<float>(n - 1));
+  float gz = std::clamp((z + 0.5f * size) / spacing, 0.0f, static_cast<float>(n - 1));
+  int x0 = std::min(static_cast<int>(gx), n - 2), z0 = std::min(static_cast<int>(gz), n - 2);
+  float fx = gx - static_cast<float>(x0), fz = gz - static_cast<float>(z0);
+  const float* r0 = h + static_cast<size_t>(z0) * n + x0;
+  const float* r1 = r0 + n;
+  float a = r0[0] + fx * (r0[1] - r0[0]);
+  float b = r1[0] + fx * (r1[1] - r1[0]);
+  return a + fz * (b - a);
+}
+
+void CpuWater::requestSamples(const std::vector<glm::vec2>& points) {
+  samples_.clear();
+  for (const glm::vec2& p : points)
+    samples_.push_back(sampleHeight(field_.current().data(), field_.n(), field_.size(), p.x, p.y));
+}
+
+bool CpuWater::takeSamples(std::vector<float>& out, bool) {
+  out = samples_;
+  return true;
+}
+
 std::string checkState(const FieldState& s) {
   size_t cells = s.n >= 2 ? static_cast<size_t>(s.n) * s.n : 0;
   if (s.n < 2 || s.current.size() != cells || s.previous.size() != cells || s.fixHeight.size() != cells)

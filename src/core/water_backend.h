@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "core/height_field.h"
 #include "core/sphere_contact.h"
 
@@ -38,12 +40,25 @@ class WaterBackend {
   // The largest |h[t]| (infinity if a value is not finite) where that is cheap to know (the
   // CPU field, scanned in place); -1 where it would cost a readback (the GPU).
   virtual float peakAbs() { return -1.0f; }
+  // Heights of h[t] at world points (x, z), bilinear as sampleHeight() below: what the
+  // floating bodies feel. requestSamples() asks for the field as it is now; takeSamples()
+  // gives the answer to the latest request once it is ready (false: not yet, `out` kept).
+  // The CPU answers at once. The GPU gathers the points in a small pass and reads them back
+  // asynchronously (a pixel-pack buffer and a fence); with wait it blocks until they are
+  // there (the tools and tests, for results that do not depend on timing), without it the
+  // page's frame loop never stalls and uses them a frame late.
+  virtual void requestSamples(const std::vector<glm::vec2>& points) = 0;
+  virtual bool takeSamples(std::vector<float>& out, bool wait) = 0;
   virtual FieldState readState() = 0;
   // Replaces the whole state. One contract for every backend: a state whose three fields do
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
   // working, and the message says why; "" on success.
   virtual std::string writeState(const FieldState& state) = 0;
 };
+
+// The bilinear height of an n x n field over a square of side `size` at world (x, z),
+// clamped to the square: the one formula of every sampler (the GPU gather shader too).
+float sampleHeight(const float* h, int n, float size, float x, float z);
 
 // The check every writeState() makes first: "" or the message.
 std::string checkState(const FieldState& state);
@@ -59,6 +74,8 @@ class CpuWater final : public WaterBackend {
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
   float peakAbs() override;
+  void requestSamples(const std::vector<glm::vec2>& points) override;
+  bool takeSamples(std::vector<float>& out, bool wait) override;
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 
@@ -69,6 +86,7 @@ class CpuWater final : public WaterBackend {
   HeightField field_;
   std::vector<float> fix_;
   std::vector<float> scratch_;
+  std::vector<float> samples_;
 };
 
 }  // namespace sumyeon

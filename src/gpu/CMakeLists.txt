@@ -15,6 +15,7 @@ add_custom_command(
 
 add_library(sumyeon_gpu STATIC
   field_uploader.cpp
+  gpu_gather.cpp
   gl_program.cpp
   gpu_pass.cpp
   gpu_targets.cpp

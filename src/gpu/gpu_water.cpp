@@ -7,6 +7,7 @@
 
 #include "core/bodies.h"
 #include "gpu/gl_program.h"
+#include "gpu/gpu_gather.h"
 #include "gpu/glsl_shared.h"
 #include "gpu/gpu_pass.h"
 
@@ -33,6 +34,7 @@ struct GpuWater::Impl {
             &copy = programs[3], &imprintPrev = programs[4], &imprintRows = programs[5],
             &imprintTotal = programs[6], &imprintRim = programs[7];
   GLuint vertexArray = 0;
+  GpuGather gather;  // the floaters' water samples
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
   int spongeWidth = 0;
   StepOptions spongeFor{};
@@ -67,6 +69,7 @@ bool GpuWater::rebuild() {
     if (!e.empty()) { error_ = "GpuWater: " + e; return false; }
   }
   if (!impl_->vertexArray) glGenVertexArrays(1, &impl_->vertexArray);
+  if (std::string e = impl_->gather.build(); !e.empty()) { error_ = "GpuWater: " + e; return false; }
   reset(n_, size_);
   return ok();
 }
@@ -74,6 +77,7 @@ bool GpuWater::rebuild() {
 void GpuWater::abandonGlObjects() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).abandon();
   for (RenderTarget* t : impl_->targets) abandonTarget(*t);
+  impl_->gather.abandon();
   impl_->vertexArray = 0;
 }
 
@@ -227,6 +231,15 @@ void GpuWater::convolve(const StepOptions& o) {
   glUniform4fv(p.uniform("u_sponge"), kSpongeSlots / 4, impl_->sponge.data());
   drawInto(impl_->nextState(), impl_->vertexArray);  // Table 1, step 8
   impl_->cur = 1 - impl_->cur;
+}
+
+void GpuWater::requestSamples(const std::vector<glm::vec2>& points) {
+  if (!ok()) return;
+  impl_->gather.request(impl_->curState().texture, n_, size_, points, impl_->vertexArray);
+}
+
+bool GpuWater::takeSamples(std::vector<float>& out, bool wait) {
+  return ok() && impl_->gather.take(out, wait);
 }
 
 void GpuWater::readHeights(std::vector<float>& out) {

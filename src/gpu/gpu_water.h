@@ -42,6 +42,8 @@ class GpuWater final : public WaterBackend {
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override;
   void readHeights(std::vector<float>& out) override;
+  void requestSamples(const std::vector<glm::vec2>& points) override;
+  bool takeSamples(std::vector<float>& out, bool wait) override;
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 

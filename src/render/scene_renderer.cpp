@@ -12,7 +12,15 @@ namespace {
 
 constexpr int kSkyMapWidth = 1024, kSkyMapHeight = 512;
 enum Pattern { kPlain = 0, kGround = 1, kFish = 2 };
-const glm::vec3 kIron(0.16f, 0.17f, 0.19f), kBronze(0.45f, 0.32f, 0.16f), kFishBack(0.16f, 0.26f, 0.34f);
+const glm::vec3 kIron(0.16f, 0.17f, 0.19f), kBronze(0.45f, 0.32f, 0.16f);
+
+int patternOf(Surface s) {
+  switch (s) {
+    case Surface::Plain: return kPlain;
+    case Surface::Scales: return kFish;
+  }
+  return kPlain;
+}
 
 // Body frame of a direction: columns right, up, forward (+z of the cannon's meshes).
 glm::mat4 alongDirection(const glm::vec3& at, const glm::vec3& forward) {
@@ -47,8 +55,7 @@ std::string SceneRenderer::build() {
   barrel_.upload(barrel);
   base_.upload(makeCylinder(0.55f, 0.48f, 0.22f, 32));
   cheek_.upload(makeBox({-0.06f, -0.42f, -0.25f}, {0.06f, 0.05f, 0.25f}));
-  sphere_.upload(toMeshData(makeSphereMesh(14, 24)));
-  fish_.upload(toMeshData(makeFishMesh()));
+  kindMeshes_.clear();
   poolSize_ = 0.0f;
   return "";
 }
@@ -123,16 +130,32 @@ void SceneRenderer::drawCannon(const Params& params) const {
   drawSolid(barrel_, barrel, kIron, kPlain, 0.6f);
 }
 
-void SceneRenderer::drawBodies(const std::vector<Body>& bodies) const {
-  for (const Body& b : bodies) {
-    glm::mat4 at = glm::translate(glm::mat4(1.0f), b.position);
-    if (b.kind == BodyKind::Fish) {
-      drawSolid(fish_, at * glm::mat4(b.orientation()), kFishBack, kFish, 0.5f);
-      continue;
-    }
-    float r = b.spheres.front().radius;
-    glm::vec3 color = b.kind == BodyKind::Shell ? kIron : glm::vec3(0.75f, 0.22f, 0.12f);
-    drawSolid(sphere_, glm::scale(at, glm::vec3(r)), color, kPlain, 0.7f);
+SceneRenderer::KindMeshes& SceneRenderer::meshesOf(const Scene& scene, BodyKind kind) {
+  size_t i = static_cast<size_t>(kind);
+  if (kindMeshes_.size() <= i) kindMeshes_.resize(i + 1);
+  KindMeshes& k = kindMeshes_[i];
+  const BodyKindDef& def = kindDef(kind);
+  int version = def.parts ? 0 : scene.customVersion();
+  if (k.version == version) return k;
+  k.parts = def.parts ? def.parts()
+                      : std::vector<MeshPart>{{scene.customMesh(), {0.62f, 0.55f, 0.78f}, Surface::Plain, 0.4f}};
+  k.gpu.clear();
+  for (MeshPart& part : k.parts) {
+    k.gpu.push_back(std::make_unique<GpuMesh>());
+    if (!part.mesh.indices.empty()) k.gpu.back()->upload(toMeshData(part.mesh));
+    part.mesh = Mesh{};  // on the GPU now
+  }
+  k.version = version;
+  return k;
+}
+
+void SceneRenderer::drawBodies(const Scene& scene) {
+  for (const Body& b : scene.bodies()) {
+    KindMeshes& k = meshesOf(scene, b.kind);
+    glm::mat4 model = glm::translate(glm::mat4(1.0f), b.position) * glm::mat4(b.orientation());
+    model = glm::scale(model, glm::vec3(b.scale));
+    for (size_t i = 0; i < k.parts.size(); ++i)
+      if (!k.gpu[i]->empty()) drawSolid(*k.gpu[i], model, k.parts[i].color, patternOf(k.parts[i].surface), k.parts[i].shine);
   }
 }
 
@@ -157,7 +180,7 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   glUniform1f(solid_.uniform("u_halfSize"), 0.5f * params.size());
   drawSolid(pool_, glm::mat4(1.0f), glm::vec3(0.6f), kGround, 0.05f);
   drawCannon(params);
-  drawBodies(scene.bodies());
+  drawBodies(scene);
 
   water_.draw(view, heightTexture, skyMap_.texture);
   // NOTE: the sky last, at the far plane: the depth test skips every pixel already covered,
@@ -185,7 +208,8 @@ void SceneRenderer::release() {
   skyMapper_.release();
   destroyTarget(skyMap_);
   solid_.release();
-  for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->release();
+  for (GpuMesh* m : {&pool_, &barrel_, &base_, &cheek_}) m->release();
+  kindMeshes_.clear();
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
   emptyVao_ = 0;
   water_.release();
@@ -198,7 +222,10 @@ void SceneRenderer::abandon() {
   skyMapper_.abandon();
   abandonTarget(skyMap_);
   solid_.abandon();
-  for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->abandon();
+  for (GpuMesh* m : {&pool_, &barrel_, &base_, &cheek_}) m->abandon();
+  for (KindMeshes& k : kindMeshes_)
+    for (auto& g : k.gpu) g->abandon();
+  kindMeshes_.clear();
   emptyVao_ = 0;
   water_.abandon();
   lines_.abandon();

@@ -3,6 +3,7 @@
 // shot) and a height texture; owns every GL object it draws with.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/scene.h"
@@ -40,11 +41,20 @@ class SceneRenderer {
   void drawSolid(const GpuMesh& mesh, const glm::mat4& model, const glm::vec3& color,
                  int pattern, float shine) const;
   void drawCannon(const Params& params) const;
-  void drawBodies(const std::vector<Body>& bodies) const;
+  void drawBodies(const Scene& scene);
+  // Each kind's parts (body_kinds.h) in GL buffers, built on first use; the imported
+  // object's when its version changes.
+  struct KindMeshes {
+    std::vector<MeshPart> parts;  // colours and surfaces (the meshes are in `gpu`)
+    std::vector<std::unique_ptr<GpuMesh>> gpu;
+    int version = -1;
+  };
+  KindMeshes& meshesOf(const Scene& scene, BodyKind kind);
+  std::vector<KindMeshes> kindMeshes_;
 
   GlProgram sky_, skyMapper_, solid_;
   RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
-  GpuMesh pool_, barrel_, base_, sphere_, fish_, cheek_;
+  GpuMesh pool_, barrel_, base_, cheek_;
   GLuint emptyVao_ = 0;
   WaterRenderer water_;
   LineRenderer lines_;

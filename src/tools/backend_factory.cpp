@@ -27,6 +27,8 @@ class HeadlessGpuWater final : public WaterBackend {
   void imprint(const std::vector<Imprint>& i, const ImprintOptions& o) override { water_->imprint(i, o); }
   void convolve(const StepOptions& o) override { water_->convolve(o); }
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
+  void requestSamples(const std::vector<glm::vec2>& p) override { water_->requestSamples(p); }
+  bool takeSamples(std::vector<float>& out, bool wait) override { return water_->takeSamples(out, wait); }
   FieldState readState() override { return water_->readState(); }
   std::string writeState(const FieldState& s) override { return water_->writeState(s); }
 

@@ -17,25 +17,11 @@ using namespace sumyeon;
 
 namespace {
 
-const char* kindName(BodyKind k) {
-  switch (k) {
-    case BodyKind::Shell: return "shell";
-    case BodyKind::Fish: return "fish";
-    case BodyKind::Sphere: return "sphere";
-  }
-  return "?";
-}
+const char* kindName(BodyKind k) { return kindDef(k).name; }
 
-// Bilinear height at a world point.
+// Bilinear height at a world point (the floaters' sampler).
 float probeHeight(const std::vector<float>& h, int n, float size, Probe p) {
-  float spacing = size / static_cast<float>(n - 1);
-  float gx = (p.x + 0.5f * size) / spacing, gz = (p.z + 0.5f * size) / spacing;
-  int x0 = std::min(static_cast<int>(gx), n - 2), z0 = std::min(static_cast<int>(gz), n - 2);
-  float fx = gx - x0, fz = gz - z0;
-  auto at = [&](int x, int z) { return h[static_cast<size_t>(z) * n + x]; };
-  float a = at(x0, z0) + fx * (at(x0 + 1, z0) - at(x0, z0));
-  float b = at(x0, z0 + 1) + fx * (at(x0 + 1, z0 + 1) - at(x0, z0 + 1));
-  return a + fz * (b - a);
+  return sampleHeight(h.data(), n, size, p.x, p.z);
 }
 
 void startBodies(Scene& scene, const SimOptions& o) {

@@ -1,0 +1,48 @@
+// Heights at a few world points without stalling: a fragment pass gathers them from the state
+// texture into a tiny target, glReadPixels copies that into a pixel-pack buffer, and a fence
+// says when the copy is done; take() maps the buffer only then (WebGL2: getBufferSubData).
+// The floating bodies' water samples on the GPU backend (WaterBackend::requestSamples).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gpu/gl.h"
+#include "gpu/gl_program.h"
+#include "gpu/gpu_targets.h"
+
+namespace sumyeon {
+
+class GpuGather {
+ public:
+  static constexpr int kWidth = 64;  // points per row of the target
+
+  GpuGather() = default;
+  ~GpuGather() { release(); }
+  GpuGather(const GpuGather&) = delete;
+  GpuGather& operator=(const GpuGather&) = delete;
+
+  // Needs the current context; "" or why not.
+  std::string build();
+  // Starts a gather of h[t] (r channel of `state`, an n x n target over a square of `size`).
+  void request(GLuint state, int n, float size, const std::vector<glm::vec2>& points,
+               GLuint vertexArray);
+  // The latest request's heights once its copy is done (wait: block until then).
+  bool take(std::vector<float>& out, bool wait);
+  bool pending() const { return fence_ != nullptr; }
+
+  void release();
+  void abandon();  // a lost context took the objects
+
+ private:
+  GlProgram program_;
+  RenderTarget target_;
+  GLuint points_ = 0, buffer_ = 0;
+  int rows_ = 0, count_ = 0;
+  GLsync fence_ = nullptr;
+  std::vector<float> rgba_;
+};
+
+}  // namespace sumyeon
