@@ -148,7 +148,7 @@ TEST(Floating, RestsAtTheDraftArchimedesGives) {
       EXPECT_NEAR(measured, draft, 0.02 * draft) << d.name << " grid " << grid;
       const Body* b = s.body(id);
       EXPECT_GT(b->orientation()[1][1], std::cos(0.1)) << d.name << " stays upright";
-      if (kind == BodyKind::Buoy) EXPECT_NEAR(draft, 0.30, 1e-3);  // half a 0.3 m ball
+      if (kind == BodyKind::Buoy) { EXPECT_NEAR(draft, 0.30, 1e-3); }  // half a 0.3 m ball
       std::vector<float> h;
       s.heights(h);
       float far = sampleHeight(h.data(), grid, 12.0f, -5.0f, 5.0f);
@@ -195,11 +195,14 @@ TEST(Floating, BobsWithThePeriodItsWaterplaneGives) {
   }
 }
 
-// A sphere dropped near a floater sends a wave that pushes it away, on either side.
+// A sphere dropped near a floater sends a wave that pushes it away, on either side, on grids
+// that resolve the wave (spacing 7.5 cm or less; README "Floating bodies": on a coarse grid
+// the passing trough can win and pull it in).
 TEST(Floating, IsPushedAwayFromAnImpact) {
+  for (int grid : {160, 192})
   for (auto [kind, x] : {std::pair<BodyKind, float>{BodyKind::Buoy, 2.0f}, {BodyKind::Boat, -2.5f},
                          {BodyKind::Duck, 1.5f}}) {
-    Scene s(floatParams(192, 12.0));
+    Scene s(floatParams(grid, 12.0));
     FloatSpec f;
     f.kind = kind;
     f.x = x;
@@ -215,7 +218,7 @@ TEST(Floating, IsPushedAwayFromAnImpact) {
     std::printf("%s: pushed %.3f m away in 6 s\n", kindDef(kind).name, away);
     EXPECT_LT(std::fabs(after.z - before.z), 0.5f * away) << kindDef(kind).name;
     // Without the impact it stays put.
-    Scene calm(floatParams(192, 12.0));
+    Scene calm(floatParams(grid, 12.0));
     int still = calm.addFloater(f);
     for (int k = 0; k < 540; ++k) calm.step();
     float drift = glm::length(calm.body(still)->position - before);

@@ -28,6 +28,8 @@
       lede: 'Water surface by height-field convolution and bounding spheres. Drag to turn, wheel or ' +
         'pinch to zoom, click the water to drop a sphere; with the view focused, Space fires, F makes the fish jump.',
       sectionLabel: 'Height of the water along the line of the shot', dismiss: 'Dismiss',
+      objects: 'Floating objects', kind: 'Kind', place: 'Place', loadMesh: 'Load a mesh (OBJ, STL, glTF)',
+      placed: 'Placed', meshLoaded: 'Loaded',
     },
     ko: {
       elevation: '발사각', azimuth: '조준 방위각', force: '힘', radius: '포탄 크기',
@@ -47,6 +49,8 @@
       lede: '높이장 선형 합성곱과 경계 구로 그린 수면. 드래그로 회전, 휠이나 핀치로 확대, 물을 클릭하면 ' +
         '구가 떨어집니다. 화면에 초점이 있을 때 Space는 발사, F는 물고기 점프.',
       sectionLabel: '발사 방향을 따라 본 수면의 높이', dismiss: '닫기',
+      objects: '떠 있는 물체', kind: '종류', place: '놓기', loadMesh: '메시 불러오기 (OBJ, STL, glTF)',
+      placed: '놓음', meshLoaded: '불러옴',
     },
   };
   const STEPS = {
@@ -97,6 +101,7 @@
       this.panel = panel;
       this.doc = panel.ownerDocument;
       this.t = textFor(options.lang);
+      this.lang = options.lang === 'ko' ? 'ko' : 'en';
       this.mode = options.mode === 'compact' ? 'compact' : 'full';
       this.embedUrl = options.embedUrl;
       global.__sumyeonPanels = (global.__sumyeonPanels || 0) + 1;
@@ -212,6 +217,7 @@
               this.button('reset', () => p.reset(), { id: this.id('reset') })]),
             this.checkbox('spheres', false, (on) => p.view({ spheres: on })),
             this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))]),
+          this.objectsGroup(),
           this.group('section', [this.section]),
           this.shareGroup(),
           this.group('more', [...this.specs.keys()].filter((k) => !shown.includes(k)).map(make), true),
@@ -219,6 +225,44 @@
       const nodes = [this.e('h1', { text: t.title }), this.e('p', { class: 'lede', text: t.lede }), ...groups];
       this.panel.append(...nodes);
       this.added.push(...nodes);
+    }
+
+    // Floaters: a kind from the core's table, placed around where the shot lands so its wave
+    // reaches them; "your own object" from a mesh file (when the build has the importer).
+    objectsGroup() {
+      const p = this.playground, t = this.t, lang = this.lang;
+      const status = this.e('div', { class: 'share-status', id: this.id('objects-status'), 'aria-live': 'polite' });
+      const say = (text) => { status.textContent = text; };
+      const kinds = p.kinds().filter((k) => k.placeable);
+      const select = this.e('select', { id: this.id('kind'), 'aria-label': t.kind },
+        kinds.map((k) => this.e('option', { value: k.name, text: lang === 'ko' ? k.labelKo : k.label })));
+      let placedCount = 0;
+      const place = () => {
+        const size = p.get().size, at = p.shotLine().landing || { x: 0, z: 0 };
+        const angle = 2.4 * placedCount++, reach = Math.min(2.5, 0.2 * size), edge = 0.5 * size - 1.5;
+        const clamp = (v) => Math.max(-edge, Math.min(edge, v));
+        try {
+          p.add({ kind: select.value, x: clamp(at.x + reach * Math.cos(angle)), z: clamp(at.z + reach * Math.sin(angle)),
+            heading: (angle * 57.3) % 360 });
+          say(t.placed + ': ' + select.options[select.selectedIndex].text);
+        } catch (err) { say(err.message); }
+      };
+      const children = [this.e('label', { for: this.id('kind'), text: t.kind }), select,
+        this.e('div', { class: 'buttons' }, [this.button('place', place, { id: this.id('place') })])];
+      if (typeof p.loadMesh === 'function') {
+        const file = this.e('input', { type: 'file', id: this.id('mesh-file'), accept: '.obj,.stl,.gltf,.glb' });
+        file.addEventListener('change', () => {
+          const f = file.files && file.files[0];
+          if (!f) return;
+          p.loadMesh(f).then((info) => {
+            say(t.meshLoaded + ': ' + f.name + ' (' + info.spheres + ' spheres, coverage ' + info.coverage.toFixed(2) + ')');
+            select.value = 'mesh';
+          }, (err) => say(err.message));
+        });
+        children.push(this.e('label', { for: this.id('mesh-file'), text: t.loadMesh }), file);
+      }
+      children.push(status);
+      return this.group('objects', children);
     }
 
     // Link, embed code, PNG, clip, fullscreen.

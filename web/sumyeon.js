@@ -399,9 +399,36 @@
     jumpFish(opts) { const v = plainNumbers(opts, 'jumpFish'); this._check(this._live().jumpFish(v)); }
     /** Drops a sphere at ({x, z, radius, height, density}; x and z in metres on the water). */
     drop(opts) { const v = plainNumbers(opts, 'drop'); this._check(this._live().drop(v)); }
+    /**
+     * Places a body of a kind that floats ({kind: 'buoy' | 'boat' | 'duck' | 'mesh', x, z,
+     * heading, height, vx, vy, vz}; all but kind optional; x, z in metres on the water,
+     * height of the centre of mass above the rest level (default: at its draft), v a throw).
+     * Returns its id; a bad value throws a RangeError naming it.
+     */
+    add(opts) {
+      const values = readObject(opts === undefined ? {} : opts, 'add');
+      let kind = 'buoy';
+      if ('kind' in values) {
+        kind = values.kind;
+        delete values.kind;
+        if (typeof kind !== 'string') throw new RangeError('kind: ' + describe(kind) + ' is not a string');
+      }
+      for (const [key, v] of Object.entries(values)) {
+        if (typeof v !== 'number') throw new RangeError(key + ': ' + describe(v) + ' is not a number');
+      }
+      const live = this._live();
+      this._check(live.add(kind, values));
+      return live.lastId();
+    }
+    /** The body kinds: [{name, label, labelKo, motion, placeable, spheres, mass, help}]. */
+    kinds() { return toArray(this._live().kinds()).map((k) => Object.assign({}, k)); }
     /** A smooth cosine dent started from rest ({x, z, depth, radius} in metres; all optional). */
     dent(opts) { const v = plainNumbers(opts, 'dent'); this._check(this._live().dent(v)); }
-    /** The live bodies: [{id, kind, x, y, z, vx, vy, vz, touching, contacts, spheres, accelFactor}]. */
+    /**
+     * The live bodies: [{id, kind, motion, mass, x, y, z, vx, vy, vz, touching, contacts,
+     * spheres, accelFactor}], floaters also {tilt, heading (degrees), attitude: [x, y, z, w],
+     * waterLevel}.
+     */
     bodies() { return toArray(this._live().bodies()).map((b) => Object.assign({}, b)); }
     /** The wave energy that equations (1)-(2) conserve at Dp = 1 (README, Energy), now. */
     energy() { return this._live().energy(); }

@@ -94,4 +94,24 @@ std::string dropWith(const Params& params, const Overrides& overrides, SphereDro
   return checkSphereDrop(out, params);
 }
 
+std::string floatWith(const Params& params, const std::string& kind, const Overrides& overrides, FloatSpec& out) {
+  out = FloatSpec{};
+  const BodyKindDef* def = kindByName(kind);
+  if (!def || !def->placeable)
+    return "kind: '" + printable(kind) + "' is not a kind that floats; valid kinds: " + placeableKindNames();
+  out.kind = def->kind;
+  for (const auto& [key, v] : overrides) {
+    float f = static_cast<float>(v);
+    if (key == "x") out.x = f;
+    else if (key == "z") out.z = f;
+    else if (key == "heading") out.headingDeg = f;
+    else if (key == "height") out.height = f;
+    else if (key == "vx") out.velocity.x = f;
+    else if (key == "vy") out.velocity.y = f;
+    else if (key == "vz") out.velocity.z = f;
+    else return unknown(key, "kind, x, z, heading, height, vx, vy, vz");
+  }
+  return checkFloat(out, params);
+}
+
 }  // namespace sumyeon

@@ -20,6 +20,11 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 // Keys: x, z (metres, on the water), radius (m), height (m above rest), density.
 std::string dropWith(const Params& params, const Overrides& overrides, SphereDropSpec& out);
 
+// A floating body of kind `kind` (a placeable kind's name: buoy|boat|duck|mesh). Keys: x, z
+// (metres, on the water; default 0), heading (degrees), height (the centre of mass above the
+// rest level; default: at its draft), vx, vy, vz (m/s, a throw).
+std::string floatWith(const Params& params, const std::string& kind, const Overrides& overrides, FloatSpec& out);
+
 // A smooth cosine dent started from rest (the CLI's --drop): keys x, z (m, on the water),
 // depth and radius (m; the ranges of water-sim's --drop, from the core's action table).
 struct DentSpec {

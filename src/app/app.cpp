@@ -70,9 +70,23 @@ void App::makeScene(const Params& params) {
     }
   }
 #endif
-  scene_ = std::make_unique<Scene>(params, std::move(water));
+  newScene(params, std::move(water));
   snapshotStep_ = -1;
   takeSnapshot();
+}
+
+void App::newScene(const Params& params, std::unique_ptr<WaterBackend> water) {
+  scene_ = std::make_unique<Scene>(params, std::move(water));
+  // NOTE: a frame loop never stalls on the floaters' samples: on the GPU they come a frame late.
+  scene_->setSampleWait(false);
+  if (!customSpheres_.empty()) scene_->setCustomObject(customMesh_, customSpheres_, customMass_);
+}
+
+void App::setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass) {
+  customMesh_ = mesh;
+  customSpheres_ = spheres;
+  customMass_ = mass;
+  scene_->setCustomObject(std::move(mesh), std::move(spheres), mass);
 }
 
 void App::setParams(const Params& next) {
@@ -102,7 +116,7 @@ void App::fallBackIfGpuFailed(const std::string& when) {
   std::string why = gpu_->error();
   Params p = params();
   gpu_ = nullptr;
-  scene_ = std::make_unique<Scene>(p, nullptr);
+  newScene(p, nullptr);
   choice_ = {Backend::Cpu, false, "cpu: the GPU water failed " + when + " (" + why + "); it is tried again at the next grid"};
   fellBack_ = true;
   snapshotStep_ = -1;
@@ -134,6 +148,9 @@ void App::frame(double seconds, int width, int height) {
   // NOTE: with the context lost the GPU water is frozen at its snapshot; CPU water runs on.
   if (lost_ && gpu_) return;
   auto t0 = Clock::now();
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) gpu_->newFrame();
+#endif
   simulate(seconds);
   if (!caps_.webgl2 || lost_) return;  // nothing to draw with: the water runs, unseen
   auto t1 = Clock::now();

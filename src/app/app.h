@@ -45,6 +45,11 @@ class App {
   void fire(const ShotSpec& shot) { scene_->fire(shot); }
   void jumpFish(const FishSpec& fish) { scene_->jumpFish(fish); }
   void drop(const SphereDropSpec& drop) { scene_->dropSphere(drop); }
+  // A floater (floatWith() first); its id, or -1 (a mesh floater with no object loaded).
+  int addFloater(const FloatSpec& spec) { return scene_->addFloater(spec); }
+  Scene& scene() { return *scene_; }
+  // "Your own object" (Scene::setCustomObject), kept across the scenes a new backend makes.
+  void setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass);
   void dent(float x, float z, float depth, float radius);
   // The wave energy that (1)-(2) conserve at Dp = 1 (README, Energy), of the current state.
   double energy();
@@ -82,6 +87,10 @@ class App {
   std::string contextRestored();
 
  private:
+  void newScene(const Params& params, std::unique_ptr<WaterBackend> water);
+  Mesh customMesh_;
+  std::vector<BoundingSphere> customSpheres_;
+  float customMass_ = 0.0f;
   void makeScene(const Params& params);
   void fallBackIfGpuFailed(const std::string& when);
   void simulate(double seconds);

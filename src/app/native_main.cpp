@@ -1,10 +1,13 @@
 // The native glue: a GLFW window with an OpenGL ES 3.0 context (EGL) and a while loop, keys
 // and mouse fed to the App. Mirrors web_main.cpp: both only create a context and call
 // App::frame(). Usage: sumyeon-app [--name value ...] [--fire] [--fish] [--frames N]
-// [--screenshot FILE.png], parameters by their API names.
+// [--float] [--screenshot FILE.png], parameters by their API names. Keys: Space fires, F the
+// fish, O places a floater (the kinds in turn), B the bounding spheres, P pause, N step, R reset.
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -29,7 +32,7 @@ struct State {
 // What the command line asks for besides parameters.
 struct Script {
   int frames = -1;  // -1: until the window closes
-  bool fire = false, fish = false;
+  bool fire = false, fish = false, floaters = false;
   std::string screenshot;
 };
 State state;
@@ -42,6 +45,28 @@ void cursor(double& u, double& v) {
   glfwGetWindowSize(state.window, &w, &h);
   u = x / std::max(w, 1);
   v = y / std::max(h, 1);
+}
+
+// O: the next placeable kind of the core's table (mesh only once one is loaded), around
+// where the shot lands.
+void placeFloater(App& app) {
+  static int count = 0;
+  std::vector<const BodyKindDef*> kinds;
+  for (const BodyKindDef& d : bodyKinds())
+    if (d.placeable && (d.kind != BodyKind::Mesh || app.scene().hasCustomObject())) kinds.push_back(&d);
+  const BodyKindDef& kind = *kinds[static_cast<size_t>(count) % kinds.size()];
+  Trajectory shot = app.predictedShot();
+  glm::vec3 at = shot.landing.value_or(glm::vec3(0.0f));
+  float size = static_cast<float>(app.params().size()), edge = 0.5f * size - 1.5f, angle = 2.4f * static_cast<float>(count++);
+  float reach = std::min(2.5f, 0.2f * size);
+  Overrides where = {{"x", std::clamp(at.x + reach * std::cos(angle), -edge, edge)},
+                     {"z", std::clamp(at.z + reach * std::sin(angle), -edge, edge)}};
+  FloatSpec spec;
+  if (std::string e = floatWith(app.params(), kind.name, where, spec); !e.empty()) {
+    std::fprintf(stderr, "sumyeon-app: %s\n", e.c_str());
+    return;
+  }
+  app.addFloater(spec);
 }
 
 void onKey(GLFWwindow* window, int key, int, int action, int) {
@@ -57,6 +82,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
   if (key == GLFW_KEY_N) app.step(1);
   if (key == GLFW_KEY_R) app.reset();
   if (key == GLFW_KEY_B) app.drawOptions().showSpheres = !app.drawOptions().showSpheres;
+  if (key == GLFW_KEY_O) placeFloater(app);
 }
 
 void onButton(GLFWwindow*, int button, int action, int) {
@@ -83,6 +109,7 @@ std::string parseArgs(int argc, char** argv, Params& params, Script& script) {
     if (!seen.insert(key).second) return key + ": given twice; give it once";
     if (key == "--fire") { script.fire = true; continue; }
     if (key == "--fish") { script.fish = true; continue; }
+    if (key == "--float") { script.floaters = true; continue; }
     if (key.rfind("--", 0) != 0 || i + 1 >= argc) return key + ": expected --name value";
     std::string value = argv[++i];
     key = key.substr(2);
@@ -151,6 +178,8 @@ int main(int argc, char** argv) {
     std::printf("sumyeon-app: %s on %s\n", app.stats().reason.c_str(), caps.renderer.c_str());
     if (script.fire) app.fire(shotFrom(app.params()));
     if (script.fish) onKey(state.window, GLFW_KEY_F, 0, GLFW_PRESS, 0);
+    if (script.floaters)
+      for (int i = 0; i < 3; ++i) placeFloater(app);  // a buoy, a boat and a duck
     auto last = std::chrono::steady_clock::now();
     int width = 1, height = 1;
     for (int frame = 0; !glfwWindowShouldClose(state.window) && frame != script.frames; ++frame) {

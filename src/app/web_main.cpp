@@ -114,6 +114,20 @@ class WebPlayground {
     if (e.empty()) app_->drop(spec);
     return e;
   }
+  // p.add({kind, x, z, heading, height, vx, vy, vz}): "" (the id in lastId()) or the message.
+  std::string add(std::string kind, val opts) {
+    FloatSpec spec;
+    Overrides given;
+    std::string e = overridesOf(opts, given);
+    if (e.empty()) e = floatWith(app_->params(), kind, given, spec);
+    if (!e.empty()) return e;
+    lastId_ = app_->addFloater(spec);
+    if (lastId_ < 0) return "kind: 'mesh' needs an object: load a mesh file first (loadMesh)";
+    return "";
+  }
+  int lastId() const { return lastId_; }
+  // The kinds, for menus: [{name, label, labelKo, motion, placeable, spheres, mass, help}].
+  val kinds() const { return kindsValue(); }
   std::string dent(val opts) {
     Overrides given;
     std::string e = overridesOf(opts, given);
@@ -176,6 +190,7 @@ class WebPlayground {
 
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx_ = 0;
   std::unique_ptr<App> app_;
+  int lastId_ = -1;
   std::vector<float> heights_;
 };
 
@@ -197,6 +212,9 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("fire", &WebPlayground::fire)
       .function("jumpFish", &WebPlayground::jumpFish)
       .function("drop", &WebPlayground::drop)
+      .function("add", &WebPlayground::add)
+      .function("lastId", &WebPlayground::lastId)
+      .function("kinds", &WebPlayground::kinds)
       .function("step", &WebPlayground::step)
       .function("pause", &WebPlayground::pause)
       .function("reset", &WebPlayground::reset)

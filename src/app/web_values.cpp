@@ -222,7 +222,26 @@ val bodiesOf(const std::vector<Body>& bodies) {
       for (float c : {b.attitude.x, b.attitude.y, b.attitude.z, b.attitude.w}) q.call<void>("push", c);
       o.set("attitude", q);
       o.set("waterLevel", b.waterLevel);
+      o.set("waterSlopeX", b.waterSlope.x);
+      o.set("waterSlopeZ", b.waterSlope.y);
     }
+    list.call<void>("push", o);
+  }
+  return list;
+}
+
+val kindsValue() {
+  val list = val::array();
+  for (const BodyKindDef& d : bodyKinds()) {
+    val o = val::object();
+    o.set("name", std::string(d.name));
+    o.set("label", std::string(d.label));
+    o.set("labelKo", std::string(d.labelKo));
+    o.set("motion", std::string(motionName(d.motion)));
+    o.set("placeable", d.placeable);
+    o.set("spheres", static_cast<int>(d.spheres.size()));
+    o.set("mass", d.mass);
+    o.set("help", std::string(d.help));
     list.call<void>("push", o);
   }
   return list;

@@ -26,6 +26,8 @@ emscripten::val statsOf(const AppStats& stats);
 emscripten::val cameraOf(const OrbitCamera& camera);
 // The live bodies: [{id, kind, x, y, z, vx, vy, vz, touching, contacts, spheres, accelFactor}].
 emscripten::val bodiesOf(const std::vector<Body>& bodies);
+// The body kinds' table (body_kinds.h) for menus and docs.
+emscripten::val kindsValue();
 // The paper's presets from the core (applyScenarioPreset): [{name, values}], the values
 // that differ from the defaults.
 emscripten::val presetsValue();

@@ -65,7 +65,10 @@ void integrateFloat(Body& b, float h, float size) {
     float v = capVolume(s.radius, d);
     float share = v / ((4.0f / 3.0f) * kSpherePi * s.radius * s.radius * s.radius);
     float lift = kWaterDensity * kGravity * v;
-    glm::vec3 f(-lift * b.waterSlope.x, lift, -lift * b.waterSlope.y);
+    // The slope's push fades out with the samples' age (the GPU's come a frame late; a slow
+    // frame of many steps would push the body along a wave that has moved on).
+    float fresh = std::clamp(1.0f - static_cast<float>(b.sampleAge - kFreshSteps) / kFreshSteps, 0.0f, 1.0f);
+    glm::vec3 f(-lift * fresh * b.waterSlope.x, lift, -lift * fresh * b.waterSlope.y);
     glm::vec3 rel = b.velocity + glm::cross(b.spin, arm) - glm::vec3(0.0f, b.waterRate, 0.0f);
     f -= 0.5f * kWaterDensity * kDragCoefficient * kSpherePi * s.radius * s.radius * share *
          glm::length(rel) * rel;
@@ -458,7 +461,7 @@ void ringPoints(const Body& b, float spacing, std::vector<glm::vec2>& out) {
   }
 }
 
-void setWaterSamples(Body& b, const float* h, float spacing, double dt) {
+void setWaterSamples(Body& b, const float* h, float spacing, double dt, int age) {
   // A least-squares plane through the ring: its mean is the level at the centre, and for
   // points evenly spaced on a circle of radius R the slope is (2 / (N R)) sum h_k (cos, sin).
   float r = ringRadius(b, spacing);
@@ -470,11 +473,12 @@ void setWaterSamples(Body& b, const float* h, float spacing, double dt) {
     gz += h[k] * det::sin(a);
   }
   float level = static_cast<float>(mean / kRingSamples);
-  b.waterRate = b.sampled && b.sampleAge > 0 ? static_cast<float>((level - b.waterLevel) / (dt * b.sampleAge)) : 0.0f;
+  int since = b.sampleAge - age;  // steps between the last samples and these
+  b.waterRate = b.sampled && since > 0 ? static_cast<float>((level - b.waterLevel) / (dt * since)) : 0.0f;
   b.waterLevel = level;
   b.waterSlope = {static_cast<float>(2.0 * gx / (kRingSamples * r)), static_cast<float>(2.0 * gz / (kRingSamples * r))};
   b.sampled = true;
-  b.sampleAge = 0;
+  b.sampleAge = age;
 }
 
 void limitImprints(std::vector<Imprint>& imprints) {

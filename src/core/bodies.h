@@ -58,7 +58,7 @@ struct Body {
   float waterLevel = 0.0f, waterRate = 0.0f;
   glm::vec2 waterSlope{0.0f};
   bool sampled = false;       // waterLevel holds samples (else flat water at rest is assumed)
-  int sampleAge = 0;          // steps since the samples were taken
+  int sampleAge = 0;          // steps since the water of the samples was read
   float heaveDamping = 0.0f;  // N s/m per m^2 of waterplane (makeFloater)
 
   glm::mat3 orientation() const;             // body frame -> world
@@ -119,7 +119,10 @@ float restHeight(const std::vector<BoundingSphere>& spheres, float mass);
 // the ring's points for the body's current position, and the plane fitted to their heights.
 constexpr int kRingSamples = 16;
 void ringPoints(const Body& body, float spacing, std::vector<glm::vec2>& out);
-void setWaterSamples(Body& body, const float* heights, float spacing, double dt);
+// `age`: steps since the water was sampled (0: it is this step's water).
+void setWaterSamples(Body& body, const float* heights, float spacing, double dt, int age);
+// Samples up to kFreshSteps old push with their full slope; older ones less, none at twice that.
+constexpr int kFreshSteps = 8;
 
 // The one rule for a dropped sphere (water-sim --drop-sphere, the page's drop()): x and z on
 // the water, radius and height in the action table's ranges (actionSpec), density in the

@@ -22,7 +22,8 @@ ImprintOptions imprintOptionsFrom(const Params& p) {
 void applyScenarioPreset(Params& p, Scenario s) {
   switch (s) {
     case Scenario::None:
-    case Scenario::Drop: break;
+    case Scenario::Drop:
+    case Scenario::Float: break;
     case Scenario::Cannon:
       p.set(ParamId::AccelFactor, 0.0);
       p.set(ParamId::Damping, 0.95);
@@ -39,6 +40,7 @@ const char* scenarioName(Scenario s) {
     case Scenario::Drop: return "drop";
     case Scenario::Cannon: return "cannon";
     case Scenario::Fish: return "fish";
+    case Scenario::Float: return "float";
     case Scenario::None: return "none";
   }
   return "none";
@@ -109,6 +111,7 @@ void Scene::requestFloaterSamples() {
       ringPoints(b, spacing, samplePoints_);
     }
   if (!sampleIds_.empty()) water_->requestSamples(samplePoints_);
+  sampleStep_ = steps_;
 }
 
 void Scene::takeFloaterSamples() {
@@ -119,17 +122,17 @@ void Scene::takeFloaterSamples() {
   if (!water_->takeSamples(sampleValues_, sampleWait_) ||
       sampleValues_.size() != sampleIds_.size() * kRingSamples) {
     ++lateSamples_;  // not ready: the floaters go on with their last plane
-    // A request that never answers (a lost and restored context dropped it) is asked anew.
-    if (++lateRun_ > 30) { sampleIds_.clear(); lateRun_ = 0; }
+    // A request that is gone (a lost and restored context dropped it) is asked anew; one on
+    // its way is waited for (asking again would throw away its copy).
+    if (!water_->samplesInFlight()) sampleIds_.clear();
     return;
   }
-  lateRun_ = 0;
   float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
   size_t k = 0;
   for (Body& b : bodies_) {
     while (k < sampleIds_.size() && sampleIds_[k] < b.id) ++k;
     if (k < sampleIds_.size() && sampleIds_[k] == b.id)
-      setWaterSamples(b, &sampleValues_[k * kRingSamples], spacing, params_.dt());
+      setWaterSamples(b, &sampleValues_[k * kRingSamples], spacing, params_.dt(), steps_ - sampleStep_);
   }
   sampleIds_.clear();
 }

@@ -14,7 +14,7 @@
 
 namespace sumyeon {
 
-enum class Scenario { None, Drop, Cannon, Fish };
+enum class Scenario { None, Drop, Cannon, Fish, Float };
 
 // At most this many bodies live at once: a new one retires the oldest (200,000 fire() calls
 // must not make one step take seconds); and at most this many capture discs act a step.
@@ -121,7 +121,8 @@ class Scene {
   std::vector<glm::vec2> samplePoints_;
   std::vector<float> sampleValues_;
   bool sampleWait_ = true;
-  int lateSamples_ = 0, lateRun_ = 0;
+  int lateSamples_ = 0;
+  int sampleStep_ = 0;  // steps_ when the request in flight read the water
   Mesh customMesh_;
   std::vector<BoundingSphere> customSpheres_;
   float customMass_ = 0.0f;

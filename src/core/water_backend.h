@@ -49,6 +49,8 @@ class WaterBackend {
   // page's frame loop never stalls and uses them a frame late.
   virtual void requestSamples(const std::vector<glm::vec2>& points) = 0;
   virtual bool takeSamples(std::vector<float>& out, bool wait) = 0;
+  // A request is on its way (false once taken, or lost with a GL context).
+  virtual bool samplesInFlight() const { return false; }
   virtual FieldState readState() = 0;
   // Replaces the whole state. One contract for every backend: a state whose three fields do
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and

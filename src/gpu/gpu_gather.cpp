@@ -18,6 +18,7 @@ std::string GpuGather::build() {
 void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::vec2>& points,
                         GLuint vertexArray) {
   if (fence_) { glDeleteSync(fence_); fence_ = nullptr; }  // a newer request replaces it
+  seenAt_ = -1;
   count_ = static_cast<int>(points.size());
   if (count_ == 0 || !program_.id()) return;
   int rows = (count_ + kWidth - 1) / kWidth;
@@ -37,10 +38,12 @@ void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, kWidth, rows, 0, GL_RG, GL_FLOAT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    if (!buffer_) glGenBuffers(1, &buffer_);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer_);
-    glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(kWidth) * rows * 4 * sizeof(float),
-                 nullptr, GL_STREAM_READ);
+    if (!buffers_[0]) glGenBuffers(2, buffers_);
+    for (GLuint b : buffers_) {
+      glBindBuffer(GL_PIXEL_PACK_BUFFER, b);
+      glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(kWidth) * rows * 4 * sizeof(float),
+                   nullptr, GL_STREAM_READ);
+    }
     rows_ = rows;
   }
   std::vector<float> packed(static_cast<size_t>(kWidth) * rows * 2, 0.0f);
@@ -65,7 +68,9 @@ void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::
     drawInto(rowsOnly, vertexArray);
     // The copy into the pack buffer is queued, not waited for.
     glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer);
-    glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer_);
+    reading_ = next_;
+    next_ = 1 - next_;
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[reading_]);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, kWidth, rows, GL_RGBA, GL_FLOAT, nullptr);
   }
@@ -85,12 +90,15 @@ bool GpuGather::take(std::vector<float>& out, bool wait) {
     GLint status = GL_UNSIGNALED;
     glGetSynciv(fence_, GL_SYNC_STATUS, 1, nullptr, &status);
     if (status != GL_SIGNALED) return false;
+#ifdef __EMSCRIPTEN__
+    if (seenAt_ < 0) seenAt_ = frame_;
+    if (seenAt_ == frame_) return false;
+#endif
   }
-  glDeleteSync(fence_);
-  fence_ = nullptr;
+  seenAt_ = -1;
   GLint previousPack = 0;
   glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &previousPack);
-  glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer_);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, buffers_[reading_]);
   size_t floats = rgba_.size();
 #ifdef __EMSCRIPTEN__
   // WebGL2 maps no buffer for reading: getBufferSubData copies it (the fence says it is ready).
@@ -103,6 +111,8 @@ bool GpuGather::take(std::vector<float>& out, bool wait) {
   }
 #endif
   glBindBuffer(GL_PIXEL_PACK_BUFFER, static_cast<GLuint>(previousPack));
+  glDeleteSync(fence_);  // NOTE: after the read: the browser ties its fast copy to the fence
+  fence_ = nullptr;
   out.resize(static_cast<size_t>(count_));
   for (int i = 0; i < count_; ++i) out[static_cast<size_t>(i)] = rgba_[static_cast<size_t>(i) * 4];
   return true;
@@ -110,7 +120,7 @@ bool GpuGather::take(std::vector<float>& out, bool wait) {
 
 void GpuGather::release() {
   if (fence_) glDeleteSync(fence_);
-  if (buffer_) glDeleteBuffers(1, &buffer_);
+  if (buffers_[0]) glDeleteBuffers(2, buffers_);
   if (points_) glDeleteTextures(1, &points_);
   destroyTarget(target_);
   program_.release();
@@ -120,7 +130,7 @@ void GpuGather::release() {
 void GpuGather::abandon() {
   program_.abandon();
   target_ = RenderTarget{};
-  points_ = buffer_ = 0;
+  points_ = buffers_[0] = buffers_[1] = 0;
   rows_ = count_ = 0;
   fence_ = nullptr;
 }

@@ -32,6 +32,10 @@ class GpuGather {
   // The latest request's heights once its copy is done (wait: block until then).
   bool take(std::vector<float>& out, bool wait);
   bool pending() const { return fence_ != nullptr; }
+  // The frame loop's tick. WebGL: Chrome copies a fenced pack buffer aside for a fast read
+  // only after the task that saw the fence signalled, and warns when the buffer is written
+  // again first; so in the browser take() reads a frame after the fence was first seen done.
+  void newFrame() { ++frame_; }
 
   void release();
   void abandon();  // a lost context took the objects
@@ -39,9 +43,12 @@ class GpuGather {
  private:
   GlProgram program_;
   RenderTarget target_;
-  GLuint points_ = 0, buffer_ = 0;
+  GLuint points_ = 0;
+  GLuint buffers_[2] = {0, 0};  // pack buffers, used in turn (a read one is not written next)
+  int next_ = 0, reading_ = 0;
   int rows_ = 0, count_ = 0;
   GLsync fence_ = nullptr;
+  long long frame_ = 0, seenAt_ = -1;
   std::vector<float> rgba_;
 };
 

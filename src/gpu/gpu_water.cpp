@@ -242,6 +242,9 @@ bool GpuWater::takeSamples(std::vector<float>& out, bool wait) {
   return ok() && impl_->gather.take(out, wait);
 }
 
+bool GpuWater::samplesInFlight() const { return ok() && impl_->gather.pending(); }
+void GpuWater::newFrame() { impl_->gather.newFrame(); }
+
 void GpuWater::readHeights(std::vector<float>& out) {
   if (!ok()) { out.assign(static_cast<size_t>(n_) * n_, 0.0f); return; }
   readTarget(impl_->curState(), 1, out);

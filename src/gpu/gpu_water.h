@@ -44,6 +44,8 @@ class GpuWater final : public WaterBackend {
   void readHeights(std::vector<float>& out) override;
   void requestSamples(const std::vector<glm::vec2>& points) override;
   bool takeSamples(std::vector<float>& out, bool wait) override;
+  bool samplesInFlight() const override;
+  void newFrame();  // the frame loop's tick (GpuGather::newFrame)
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 

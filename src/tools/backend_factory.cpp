@@ -29,6 +29,7 @@ class HeadlessGpuWater final : public WaterBackend {
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
   void requestSamples(const std::vector<glm::vec2>& p) override { water_->requestSamples(p); }
   bool takeSamples(std::vector<float>& out, bool wait) override { return water_->takeSamples(out, wait); }
+  bool samplesInFlight() const override { return water_->samplesInFlight(); }
   FieldState readState() override { return water_->readState(); }
   std::string writeState(const FieldState& s) override { return water_->writeState(s); }
 

@@ -1,6 +1,7 @@
 // water-sim argument parsing (see sim_cli.h).
 #include "tools/sim_cli.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -60,10 +61,10 @@ struct Parser {
   bool scenario(const std::string& v) {
     static const std::map<std::string, Scenario> names = {
         {"none", Scenario::None}, {"drop", Scenario::Drop}, {"cannon", Scenario::Cannon},
-        {"fish", Scenario::Fish}};
+        {"fish", Scenario::Fish}, {"float", Scenario::Float}};
     auto it = names.find(v);
-    ParamSpec spec{ParamId::Count, "scenario", "scenario", "", 0, 0, 3, true,
-                   "none|drop|cannon|fish", ""};
+    ParamSpec spec{ParamId::Count, "scenario", "scenario", "", 0, 0, 4, true,
+                   "none|drop|cannon|fish|float", ""};
     if (it == names.end()) return fail(valueError("--scenario", v, spec));
     o.scenario = it->second;
     return true;
@@ -93,6 +94,25 @@ struct Parser {
       std::string e = checkSphereDrop(drop, o.params);
       if (!e.empty()) return fail("--drop-sphere " + e);
       o.sphereDrop = drop;
+    } else if (flag == "float") {
+      // KIND,X,Z[,HEADING]: the kind by name, then numbers.
+      size_t comma = v.find(',');
+      std::string kind = v.substr(0, comma);
+      std::string rest = comma == std::string::npos ? "" : v.substr(comma + 1);
+      const BodyKindDef* def = kindByName(kind);
+      if (!def || !def->placeable)
+        return fail("--float: kind '" + printable(kind) + "' is not a kind that floats; valid kinds: " + placeableKindNames());
+      if (def->kind == BodyKind::Mesh && o.mesh.empty()) return fail("--float mesh: needs --mesh FILE");
+      size_t parts = rest.empty() ? 0 : 1 + static_cast<size_t>(std::count(rest.begin(), rest.end(), ','));
+      if (!point(flag, rest, parts == 3 ? "KIND,X,Z,HEADING (metres, degrees)" : "KIND,X,Z (metres)", parts == 3 ? 3 : 2, d))
+        return false;
+      FloatSpec f;
+      f.kind = def->kind;
+      f.x = static_cast<float>(d[0]);
+      f.z = static_cast<float>(d[1]);
+      if (d.size() > 2) f.headingDeg = static_cast<float>(d[2]);
+      if (std::string e = checkFloat(f, o.params); !e.empty()) return fail("--float " + e);
+      o.floats.push_back(f);
     } else if (flag == "fish") {
       if (!point(flag, v, "X,Z (metres)", 2, d)) return false;
       std::vector<float> f(d.begin(), d.end());
@@ -104,9 +124,17 @@ struct Parser {
 };
 
 // Flags that may be given more than once; any other flag given twice is an error.
-bool repeatable(const std::string& flag) { return flag == "drop" || flag == "probe" || flag == "png-step"; }
+bool repeatable(const std::string& flag) {
+  return flag == "drop" || flag == "probe" || flag == "png-step" || flag == "float";
+}
 
-const char* kLateFlags[] = {"drop", "probe", "drop-sphere", "fish"};
+const char* kLateFlags[] = {"drop", "probe", "drop-sphere", "fish", "float"};
+
+ParamSpec meshOptionSpec(const std::string& flag) {
+  if (flag == "mesh-size") return {ParamId::Count, "mesh-size", "mesh-size", "m", 1, 0.05, 5, false, nullptr, ""};
+  if (flag == "mesh-density") return {ParamId::Count, "mesh-density", "mesh-density", "kg/m^3", 500, 10, 20000, false, nullptr, ""};
+  return {ParamId::Count, "mesh-spheres", "mesh-spheres", "", 8, 1, 64, true, nullptr, ""};
+}
 
 bool isLate(const std::string& flag) {
   for (const char* f : kLateFlags)
@@ -138,7 +166,8 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     auto param = findParam(flag);
     bool known = param || isLate(flag) || flag == "steps" || flag == "csv" || flag == "out" ||
                  flag == "png" || flag == "png-step" || flag == "scenario" || flag == "fish-heading" ||
-                 flag == "weights";
+                 flag == "weights" || flag == "mesh" || flag == "mesh-size" || flag == "mesh-density" ||
+                 flag == "mesh-spheres";
     if (!known || (param && flag != paramSpec(*param).flag))
       return p.fail("unknown flag '" + printable(arg) + "' (see --help)");
     if (i + 1 >= argc) return p.fail(arg + ": missing value");
@@ -158,7 +187,16 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
       if (!parseNumber(v, d)) return p.fail(valueError(arg, v, spec, Problem::NotNumber));
       if (std::string e = checkRange(arg, d, spec); !e.empty()) return p.fail(e);
       o.fishHeading = static_cast<float>(d);
-    } else if (flag == "weights") weights = v;
+    } else if (flag == "mesh-size" || flag == "mesh-density" || flag == "mesh-spheres") {
+      const ParamSpec spec = meshOptionSpec(flag);
+      double d;
+      if (!parseNumber(v, d)) return p.fail(valueError(arg, v, spec, Problem::NotNumber));
+      if (std::string e = checkRange(arg, d, spec); !e.empty()) return p.fail(e);
+      if (flag == "mesh-size") o.meshSize = static_cast<float>(d);
+      else if (flag == "mesh-density") o.meshDensity = static_cast<float>(d);
+      else o.meshSpheres = static_cast<int>(d);
+    } else if (flag == "mesh") o.mesh = v;
+    else if (flag == "weights") weights = v;
     else if (flag == "csv") o.csv = v;
     else if (flag == "out") o.out = v;
     else if (flag == "png") o.png = v;
@@ -225,6 +263,12 @@ std::string simUsage() {
        "  --drop X,Z,A,R          start from rest with a cosine dent, depth A, radius R (m)\n"
        "  --drop-sphere X,Z,R,H   drop a sphere of radius R from height H above (x, z)\n"
        "  --fish X,Z              where the fish leaps (with --fish-heading DEG)\n"
+       "  --float KIND,X,Z[,DEG]  a floating body at rest at (x, z), heading DEG (repeatable);\n"
+       "                          KIND buoy|boat|duck|mesh; the CSV gets its tilt and level\n"
+       "  --mesh FILE             your own object (OBJ, STL, glTF/GLB): scaled to --mesh-size M\n"
+       "                          (default 1 m), --mesh-density D kg/m^3 (default 500), fitted\n"
+       "                          with --mesh-spheres N (1..64, default 8); dropped at (0, 0)\n"
+       "                          from 1 m unless --float mesh,X,Z places it\n"
        "  --probe X,Z             height at a world point, a CSV column (repeatable)\n"
        "  --csv FILE              a row per step: step,time,min,max,mean,energy,probes,bodies\n"
        "  --out FILE              final h[t], raw little-endian float32, row-major N*N\n"

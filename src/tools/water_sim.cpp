@@ -1,5 +1,6 @@
 // water-sim: batch runs of the Sumyeon water for figures, tests and hashes.
 // Flags and outputs are a public interface: see simUsage() and the README.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -33,8 +34,27 @@ void startBodies(Scene& scene, const SimOptions& o) {
       // The action table's drop (radius 0.3 m from 2 m) unless --drop-sphere says otherwise.
       if (!o.sphereDrop) scene.dropSphere(defaultSphereDrop(scene.params()));
       break;
+    case Scenario::Float: {
+      // A buoy, a boat and a duck around where the default shot lands, then the shot.
+      const Params& p = scene.params();
+      Trajectory t = predictShot(shotFrom(p), p.size(), p.dt());
+      glm::vec3 at = t.landing.value_or(glm::vec3(0.0f));
+      float ring = std::min(2.5f, 0.2f * p.size());
+      FloatSpec buoy{BodyKind::Buoy, at.x + ring, at.z, 0.0f, std::nullopt, glm::vec3(0.0f)};
+      FloatSpec boat{BodyKind::Boat, at.x - ring, at.z + 0.5f * ring, 60.0f, std::nullopt, glm::vec3(0.0f)};
+      FloatSpec duck{BodyKind::Duck, at.x + 0.3f * ring, at.z - ring, -90.0f, std::nullopt, glm::vec3(0.0f)};
+      for (FloatSpec f : {buoy, boat, duck}) {
+        float edge = 0.5f * p.size() - 1.5f;
+        f.x = std::clamp(f.x, -edge, edge);
+        f.z = std::clamp(f.z, -edge, edge);
+        scene.addFloater(f);
+      }
+      scene.fire();
+      break;
+    }
   }
   if (o.sphereDrop) scene.dropSphere(*o.sphereDrop);
+  for (const FloatSpec& f : o.floats) scene.addFloater(f);
 }
 
 class CsvLog {
@@ -45,6 +65,11 @@ class CsvLog {
     for (const Probe& p : o.probes) file_ << ",probe_" << p.x << "_" << p.z;
     for (size_t b = 0; b < bodies_; ++b)
       file_ << ",b" << b << "_x,b" << b << "_y,b" << b << "_z,b" << b << "_touching";
+    // Floaters add their tilt from upright (degrees), heading (degrees) and the level of the
+    // water around them, after every other column.
+    for (size_t b = 0; b < bodies_; ++b)
+      if (scene.history()[b].motion == Motion::Float)
+        file_ << ",b" << b << "_tilt,b" << b << "_heading,b" << b << "_level";
     file_ << "\n";
   }
   bool ok() const { return static_cast<bool>(file_); }
@@ -67,6 +92,14 @@ class CsvLog {
       if (b) file_ << "," << b->position.x << "," << b->position.y << "," << b->position.z << ","
                    << (b->touching ? 1 : 0);
       else file_ << ",,,,";
+    }
+    for (size_t id = 0; id < bodies_; ++id) {
+      if (scene.history()[id].motion != Motion::Float) continue;
+      const Body* b = scene.body(static_cast<int>(id));
+      if (!b) { file_ << ",,,"; continue; }
+      glm::mat3 r = b->orientation();
+      file_ << "," << std::acos(std::clamp(r[1][1], -1.0f, 1.0f)) * 57.29578f << ","
+            << std::atan2(r[0][0], r[0][2]) * 57.29578f << "," << b->waterLevel;
     }
     file_ << "\n";
   }

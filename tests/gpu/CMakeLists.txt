@@ -7,6 +7,7 @@ endif()
 add_executable(gpu_tests
   test_gpu_convolve.cpp
   test_gpu_contact.cpp
+  test_gpu_floating.cpp
   test_gpu_scene.cpp
   test_gpu_state.cpp
   gpu_equivalence.cpp)

@@ -1,0 +1,108 @@
+// Issue 10 in the browser: floating bodies through the public API (p.add, p.bodies, p.kinds)
+// and the panel, on both backends. On the GPU backend (SwiftShader here) the floaters' water
+// samples come from a gather pass read back asynchronously: the frame loop never waits, and
+// a WebGL fence only turns between tasks, so they come at least a frame late (the wave test
+// runs at most 2 steps a frame, so that SwiftShader's slow frames do not make them older).
+import { test, before, after, afterEach } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage, problems, closeLeftovers } from './page_helpers.mjs';
+
+let browser;
+before(async () => { browser = await launch(); });
+after(async () => { await browser.close(); });
+afterEach(closeLeftovers);
+
+// NOTE: Chromium prints a "performance warning: READ-usage buffer was written, then fenced, but
+// written again before being read back" for each reuse of the gather's pack buffers, although
+// each is read (getBufferSubData) after its fence is seen signalled, a frame later (README,
+// "Floating bodies"); it is advice, not an error, and is the only message let through.
+const PACK_ADVICE = 'READ-usage buffer was written, then fenced';
+function errorsOf(console) { return problems(console).filter((m) => !m.text.includes(PACK_ADVICE)); }
+
+function thrown(page, fn) {
+  return page.evaluate(`(() => { try { (${fn})(window.playground); return null; }
+    catch (e) { return { name: e.name, message: e.message }; } })()`);
+}
+
+test('p.add() places each floating kind at its draft; bad options name the key and change nothing', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64&size=12');
+  await page.evaluate(() => window.playground.pause());
+  const kinds = await page.evaluate(() => window.playground.kinds());
+  assert.deepEqual(kinds.filter((k) => k.placeable).map((k) => k.name), ['buoy', 'boat', 'duck', 'mesh']);
+  assert.deepEqual(kinds.filter((k) => !k.placeable).map((k) => k.name), ['shell', 'fish', 'sphere']);
+  const ids = await page.evaluate(() => ['buoy', 'boat', 'duck'].map((kind, i) =>
+    window.playground.add({ kind, x: -3 + 3 * i, z: 1, heading: 30 })));
+  assert.deepEqual(ids, [0, 1, 2]);
+  const bodies = await page.evaluate(() => window.playground.bodies());
+  assert.deepEqual(bodies.map((b) => b.kind), ['buoy', 'boat', 'duck']);
+  for (const b of bodies) {
+    assert.equal(b.motion, 'float');
+    assert.ok(Math.abs(b.heading - 30) < 1e-3, `${b.kind} heading ${b.heading}`);
+    assert.ok(b.tilt < 1e-3 && b.attitude.length === 4);
+  }
+  // The buoy rests half under water: its 0.3 m ball's centre 6 cm above its centre of mass.
+  assert.ok(Math.abs(bodies[0].y + 0.06) < 1e-4, `buoy y ${bodies[0].y}`);
+  const cases = [
+    ['p => p.add({ kind: "submarine" })', "kind: 'submarine' is not a kind that floats; valid kinds: buoy|boat|duck|mesh"],
+    ['p => p.add({ kind: "fish" })', "kind: 'fish' is not a kind that floats"],
+    ['p => p.add({ kind: 3 })', 'kind: 3 (a number) is not a string'],
+    ['p => p.add({ x: 100 })', 'x:'],
+    ['p => p.add({ vy: 1e9 })', 'vy:'],
+    ['p => p.add({ heading: "north" })', 'heading:'],
+    ['p => p.add({ colour: 1 })', "'colour' is not a known key"],
+    ['p => p.add({ kind: "mesh" })', 'load a mesh file first'],
+    ['p => p.add(7)', 'add: expected an object'],
+  ];
+  for (const [fn, text] of cases) {
+    const e = await thrown(page, fn);
+    assert.ok(e && e.message.includes(text), `${fn}: ${e && e.message}`);
+  }
+  assert.equal(await page.evaluate(() => window.playground.bodies().length), 3);
+  assert.deepEqual(problems(console), []);
+});
+
+for (const backend of ['cpu', 'gpu']) {
+  test(`a shell's wave pushes a floater away on the ${backend} backend, and nothing stalls`, async () => {
+    const { page, console } = await openPage(browser, `?backend=${backend}&grid=160&size=12&stepsPerFrame=2`);
+    const result = await page.evaluate(async () => {
+      const p = window.playground;
+      p.pause();
+      const id = p.add({ kind: 'buoy', x: 2, z: 0.5 });
+      p.step(180);
+      const before = p.bodies().find((b) => b.id === id);
+      p.drop({ x: 0, z: 0.5, radius: 0.4, height: 2 });
+      p.resume();
+      // Frames of the page's own loop: on the GPU the samples come back through a fence.
+      const frames = [];
+      let last = performance.now();
+      await new Promise((done) => {
+        const tick = () => {
+          const now = performance.now();
+          frames.push(now - last);
+          last = now;
+          if (p.stats().steps >= 180 + 360) done(); else requestAnimationFrame(tick);
+        };
+        requestAnimationFrame(tick);
+      });
+      const after = p.bodies().find((b) => b.id === id);
+      return { backend: p.stats().backend, dx: after.x - before.x, y: after.y, level: after.waterLevel,
+        frames: frames.length };
+    });
+    assert.equal(result.backend, backend);
+    assert.ok(result.dx > 0.05, `pushed away: ${JSON.stringify(result)}`);
+    assert.ok(Number.isFinite(result.y) && Math.abs(result.y) < 0.5);
+    assert.deepEqual(errorsOf(console), []);
+  });
+}
+
+test('the panel places the chosen kind and shows what it did', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64');
+  await page.selectOption('#kind', 'duck');
+  await page.click('#place');
+  await page.selectOption('#kind', 'boat');
+  await page.click('#place');
+  const kinds = await page.evaluate(() => window.playground.bodies().map((b) => b.kind));
+  assert.deepEqual(kinds.filter((k) => k !== 'shell'), ['duck', 'boat']);
+  assert.match(await page.textContent('#objects-status'), /Placed: Boat/);
+  assert.deepEqual(problems(console), []);
+});
