@@ -147,4 +147,61 @@ function figure5(out) {
   console.log(`wrote ${path.relative(process.cwd(), out)}`);
 }
 figure5(path.join(outDir, 'figure5.png'));
+
+// Floaters riding a shell's wave (water-sim --scenario float on a 12 m square, grid 192): a
+// buoy (red), a boat (white) and a duck (yellow) around where the default shot lands. Left:
+// the field before the impact, as the ring reaches them, and after (each image scaled to its
+// own largest height; floaters drawn at their CSV positions). Right: each floater's height
+// (centre of mass, -0.15 to +0.15 m) over the run, the impact step marked in grey.
+function floaters(out) {
+  const n = 192, size = 12, steps = [60, 100, 160, 300], total = 420;
+  const args = ['--scenario', 'float', '--size', String(size), '--grid', String(n), '--steps', String(total)];
+  const csv = path.join(tmp, 'float.csv');
+  execFileSync(sim, [...args, '--csv', csv]);
+  const rows = fs.readFileSync(csv, 'utf8').trim().split('\n').map((r) => r.split(','));
+  const head = rows[0], col = (name) => head.indexOf(name);
+  const colours = [[215, 40, 30], [250, 250, 250], [250, 205, 30]];
+  const impact = rows.findIndex((r, i) => i > 0 && r[col('b3_touching')] === '1');
+  const files = run('float', args, steps);
+  const crop = {x: 0, y: 0, size: n}, scale = 1.6, gap = 6, tile = Math.round(crop.size * scale);
+  const graphW = 420, w = steps.length * (tile + gap) + graphW, h = tile;
+  const rgb = Buffer.alloc(w * h * 3, 255);
+  const put = (x, y, c) => {
+    if (x >= 0 && x < w && y >= 0 && y < h) Buffer.from(c).copy(rgb, (Math.round(y) * w + Math.round(x)) * 3);
+  };
+  files.forEach((file, i) => {
+    const img = readPng(file), left = i * (tile + gap);
+    for (let y = 0; y < tile; y++)
+      for (let x = 0; x < tile; x++) img.px(Math.min(n - 1, crop.x + Math.floor(x / scale)), Math.min(n - 1, crop.y + Math.floor(y / scale))).copy(rgb, (y * w + left + x) * 3);
+    const row = rows[steps[i] + 1];
+    for (let b = 0; b < 3; b++) {
+      const px = ((Number(row[col(`b${b}_x`)]) + size / 2) / (size / (n - 1)) - crop.x) * scale + left;
+      const py = (n - 1 - (Number(row[col(`b${b}_z`)]) + size / 2) / (size / (n - 1)) - crop.y) * scale;
+      for (let dy = -6; dy <= 6; dy++)
+        for (let dx = -6; dx <= 6; dx++) {
+          const r = Math.hypot(dx, dy);
+          if (r <= 6) put(px + dx, py + dy, r > 4.8 ? [0, 0, 0] : colours[b]);
+        }
+    }
+  });
+  const gx0 = steps.length * (tile + gap) + 10, gx = (k) => gx0 + k / total * (graphW - 20);
+  const gy = (y) => h / 2 - y / 0.15 * (h / 2 - 10);
+  for (let k = 0; k <= total; k++) put(gx(k), gy(0), [190, 190, 190]);
+  for (let y = -0.15; y <= 0.15; y += 0.001) put(gx(impact), gy(y), [190, 190, 190]);
+  for (let b = 0; b < 3; b++) {
+    const c = b === 1 ? [60, 60, 60] : colours[b];
+    for (let k = 1; k < total; k++) {
+      const y0 = Number(rows[k][col(`b${b}_y`)]), y1 = Number(rows[k + 1][col(`b${b}_y`)]);
+      for (let t = 0; t <= 4; t++) put(gx(k - 1 + t / 4), gy(y0 + (y1 - y0) * t / 4), c);
+    }
+    const first = rows[1], last = rows[total + 1];
+    const moved = Math.hypot(Number(last[col(`b${b}_x`)]) - Number(first[col(`b${b}_x`)]),
+      Number(last[col(`b${b}_z`)]) - Number(first[col(`b${b}_z`)]));
+    console.log(`floaters: ${['buoy', 'boat', 'duck'][b]} moved ${moved.toFixed(3)} m, largest tilt ` +
+      `${Math.max(...rows.slice(1).map((r) => Number(r[col(`b${b}_tilt`)]))).toFixed(1)} deg`);
+  }
+  writePng(out, w, h, rgb);
+  console.log(`wrote ${path.relative(process.cwd(), out)} (impact at step ${impact})`);
+}
+floaters(path.join(outDir, 'floaters.png'));
 fs.rmSync(tmp, {recursive: true});

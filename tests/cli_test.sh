@@ -127,5 +127,25 @@ check "probes: the dent's depth at step 0; at step 30 the ring past 5.2 m, nothi
   NR==2 {c0=$7; f0=$8} NR==32 {f=$8; g=$9} END {
   exit !(c0 < -0.2999 && c0 > -0.3001 && f0 == 0 && (f > 1e-3 || f < -1e-3) && g == 0)}' "$tmp/ring.csv"
 
+# Floating bodies (issue 10): the kinds by name from the core's table; a floater rests at its
+# draft (the buoy's 0.3 m ball half under: centre of mass 6 cm below the rest level) and its
+# CSV columns follow every other column.
+check "--float kind" bad "--float: kind 'submarine' is not a kind that floats; valid kinds: buoy|boat|duck|mesh" --float submarine,0,0
+check "--float fish is not placeable" bad "--float: kind 'fish' is not a kind that floats" --float fish,0,0
+check "--float x range" bad "--float x: '40' is out of range [-10, 10] m" --float buoy,40,0
+check "--float heading range" bad "--float heading: '400' is out of range [-360, 360] deg" --float buoy,0,0,400
+check "--float mesh needs --mesh" bad "--float mesh: needs --mesh FILE" --float mesh,0,0
+check "--scenario choice" bad "--scenario: 'storm' is not one of none|drop|cannon|fish|float" --scenario storm
+"${sim[@]}" --grid 64 --float buoy,1,2 --float duck,-3,0,90 --steps 3 --csv "$tmp/float.csv" >/dev/null
+check "--float: columns after the others, the buoy at its draft, the duck turned 90 deg" awk -F, '
+  NR==1 {ok = ($15 == "b0_tilt" && $16 == "b0_heading" && $17 == "b0_level" && $18 == "b1_tilt" && $7 == "b0_x" && $14 == "b1_touching")}
+  NR==2 {y0 = $8; h1 = $19}
+  END {exit !(ok && y0 < -0.0599 && y0 > -0.0601 && h1 > 89.99 && h1 < 90.01)}' "$tmp/float.csv"
+"${sim[@]}" --grid 96 --scenario float --steps 120 --json >"$tmp/float.json"
+check "--scenario float: a buoy, a boat, a duck and the shot" python3 -c '
+import json, sys
+kinds = [b["kind"] for b in json.load(open(sys.argv[1]))["bodies"]]
+sys.exit(kinds != ["buoy", "boat", "duck", "shell"])' "$tmp/float.json"
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -13,7 +13,7 @@
 (function () {
   'use strict';
   const PROTOCOL = 1;
-  const CALLS = ['set', 'get', 'fire', 'jumpFish', 'drop', 'step', 'pause', 'resume', 'reset', 'stats',
+  const CALLS = ['set', 'get', 'fire', 'jumpFish', 'drop', 'add', 'step', 'pause', 'resume', 'reset', 'stats',
     'camera', 'setCamera', 'shareLink', 'energy'];
   const query = new URLSearchParams(location.search);
   const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
