@@ -50,6 +50,21 @@ if(NOT EXISTS ${SUMYEON_STB_INCLUDE}/stb_image_write.h)
   file(CREATE_LINK ${SUMYEON_SYSTEM_STB}/stb_image_write.h ${SUMYEON_STB_INCLUDE}/stb_image_write.h SYMBOLIC)
 endif()
 
+# The mesh importers (issue 10): tinyobjloader and tinygltf (with nlohmann/json), header-only
+# from Debian. emcc likewise sees a folder holding only those headers.
+find_path(SUMYEON_SYSTEM_TINYOBJ tiny_obj_loader.h PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+find_path(SUMYEON_SYSTEM_TINYGLTF tiny_gltf.h PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+find_path(SUMYEON_SYSTEM_JSON nlohmann/json.hpp PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH NO_DEFAULT_PATH REQUIRED)
+set(SUMYEON_MESH_INCLUDE ${CMAKE_BINARY_DIR}/mesh-include)
+file(MAKE_DIRECTORY ${SUMYEON_MESH_INCLUDE})
+foreach(item ${SUMYEON_SYSTEM_TINYOBJ}/tiny_obj_loader.h ${SUMYEON_SYSTEM_TINYGLTF}/tiny_gltf.h
+    ${SUMYEON_SYSTEM_JSON}/nlohmann)
+  get_filename_component(name ${item} NAME)
+  if(NOT EXISTS ${SUMYEON_MESH_INCLUDE}/${name})
+    file(CREATE_LINK ${item} ${SUMYEON_MESH_INCLUDE}/${name} SYMBOLIC)
+  endif()
+endforeach()
+
 add_subdirectory(src/core)
 # Each module around the core brings its own CMakeLists.txt. SUMYEON_MODULES="" builds the
 # core, the tools and the core tests alone (for machines without GL).

@@ -1,19 +1,23 @@
-# The headless core: C++17, GLM and stb_image_write (PNG output). No GL, GLFW or emscripten
-# header may appear here.
+# The headless core: C++17, GLM, stb_image_write (PNG output), tinyobjloader and tinygltf
+# (mesh import). No GL, GLFW or emscripten header may appear here.
 add_library(sumyeon_core STATIC
   bodies.cpp
   filter.cpp
   fish_mesh.cpp
   height_field.cpp
+  mesh_import.cpp
   params.cpp
   png_image.cpp
   row_pool.cpp
   scene.cpp
+  sphere_fit.cpp
   sphere_contact.cpp
   water_backend.cpp)
 target_include_directories(sumyeon_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(sumyeon_core SYSTEM PUBLIC ${SUMYEON_GLM_INCLUDE})
 target_include_directories(sumyeon_core SYSTEM PRIVATE ${SUMYEON_STB_INCLUDE})
+# mesh_import.cpp alone includes the parsers.
+set_source_files_properties(mesh_import.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${SUMYEON_MESH_INCLUDE}")
 target_compile_options(sumyeon_core PUBLIC -O3)
 if(EMSCRIPTEN)
   target_compile_options(sumyeon_core PUBLIC -msimd128)
