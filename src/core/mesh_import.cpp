@@ -430,6 +430,34 @@ bool isClosed(const TriMesh& m) {
   return true;
 }
 
+TriMesh closedParts(const TriMesh& m) {
+  std::vector<uint32_t> parent(m.positions.size());
+  for (uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  std::function<uint32_t(uint32_t)> root = [&](uint32_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+    for (int k = 1; k < 3; ++k) parent[root(m.indices[t + static_cast<size_t>(k)])] = root(m.indices[t]);
+  std::unordered_map<uint32_t, TriMesh> parts;
+  for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    TriMesh& p = parts[root(m.indices[t])];
+    p.indices.insert(p.indices.end(), m.indices.begin() + static_cast<std::ptrdiff_t>(t),
+                     m.indices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+  }
+  TriMesh out;
+  out.positions = m.positions;
+  std::vector<uint32_t> keys;
+  for (const auto& [k, p] : parts) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());  // deterministic order
+  for (uint32_t k : keys) {
+    TriMesh& p = parts[k];
+    p.positions = m.positions;
+    if (isClosed(p) && signedVolume(p) > 0) out.indices.insert(out.indices.end(), p.indices.begin(), p.indices.end());
+  }
+  return weld(out);  // drops the unused vertices
+}
+
 MeshImportResult importMesh(const uint8_t* data, size_t size, std::string_view fileName,
                             const MeshImportOptions& options) {
   MeshImportResult r;

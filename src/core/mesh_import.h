@@ -79,5 +79,8 @@ double signedVolume(const TriMesh& mesh);
 bool isClosed(const TriMesh& mesh);
 // Merges vertices at bit-identical positions, drops triangles with two equal corners.
 TriMesh weld(const TriMesh& mesh);
+// The connected parts (triangles sharing corners) that are closed and enclose a positive
+// volume; the rest (open sheets, two-sided fins of no volume) is dropped.
+TriMesh closedParts(const TriMesh& mesh);
 
 }  // namespace sumyeon

@@ -324,18 +324,35 @@ std::vector<FitSphere> fitBisect(const TriMesh& m, const Samples& s, int count) 
         worst = static_cast<int>(i);
     if (worst < 0) break;
     Cell& c = cells[static_cast<size_t>(worst)];
+    // The split: across the axis and at the place (a quarter to three quarters of the cell)
+    // that leaves the least sphere volume; the longest axis's middle first, so that it wins ties.
     glm::dvec3 ext = c.hi - c.lo;
-    int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
-    double mid = 0.5 * (c.lo[axis] + c.hi[axis]);
+    std::array<int, 3> axes{0, 1, 2};
+    std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return ext[a] > ext[b]; });
     Cell left, right;
-    for (uint32_t i : c.samples) (s.points[i][axis] < mid ? left : right).samples.push_back(i);
-    for (uint32_t i : c.vertices) (m.positions[i][axis] < mid ? left : right).vertices.push_back(i);
-    if (left.samples.empty() || right.samples.empty()) {
-      c.splittable = false;  // one side is only surface thinner than a sample
+    double best = INFINITY;
+    for (int axis : axes) {
+      if (ext[axis] <= s.grid.h) continue;
+      for (double share : {0.5, 0.375, 0.625, 0.25, 0.75}) {
+        double cut = c.lo[axis] + share * ext[axis];
+        Cell l, r;
+        for (uint32_t i : c.samples) (s.points[i][axis] < cut ? l : r).samples.push_back(i);
+        for (uint32_t i : c.vertices) (m.positions[i][axis] < cut ? l : r).vertices.push_back(i);
+        if (l.samples.empty() || r.samples.empty()) continue;
+        fitCell(l, s, m);
+        fitCell(r, s, m);
+        double v = sphereVolume(l.sphere.radius) + sphereVolume(r.sphere.radius);
+        if (v < best) {
+          best = v;
+          left = std::move(l);
+          right = std::move(r);
+        }
+      }
+    }
+    if (!(best < INFINITY)) {
+      c.splittable = false;  // every cut leaves one side only surface thinner than a sample
       continue;
     }
-    fitCell(left, s, m);
-    fitCell(right, s, m);
     c = std::move(left);
     cells.push_back(std::move(right));
   }
@@ -489,7 +506,7 @@ TriMesh fishTriMesh() {
   TriMesh t;
   t.positions = fish.positions;
   t.indices.assign(fish.indices.begin(), fish.indices.end());
-  return weld(t);
+  return closedParts(weld(t));
 }
 
 const std::vector<FitSphere>& fishSphereSet(int n) {
