@@ -14,7 +14,7 @@ using namespace sumyeon::test;
 
 namespace {
 
-SphereFit fit(const TriMesh& m, int n, const char* method = "bisect", int resolution = 64) {
+SphereFit fit(const TriMesh& m, int n, const char* method, int resolution = 64) {
   SphereFitOptions o;
   o.count = n;
   o.method = method;
@@ -266,7 +266,7 @@ TEST(SphereFit, BadOptionsNameTheirRange) {
   o = {};
   o.method = "octree\n";
   std::string e = fitSpheres(m, o).error;
-  EXPECT_NE(e.find("'octree\\n' is not one of bisect|inscribed"), std::string::npos) << e;
+  EXPECT_NE(e.find("'octree\\n' is not one of inscribed|bisect"), std::string::npos) << e;
   EXPECT_NE(fitSpheres(TriMesh{}, {}).error.find("no triangles"), std::string::npos);
   // A flat sheet (closed two-sided, zero volume) has no inside sample.
   TriMesh sheet;
@@ -282,12 +282,19 @@ TEST(SphereFit, FishMeshIsClosedAndItsSetsCoverIt) {
   double v = signedVolume(f);
   EXPECT_GT(v, 0.0);
   EXPECT_NEAR(sampledVolume(f, true, 128), v, 0.03 * v);
+  double prev = 0;
   for (int n : {3, 8, 16}) {
     const std::vector<FitSphere>& s = fishSphereSet(n);
     EXPECT_EQ(s.size(), size_t(n));
     EXPECT_EQ(&s, &fishSphereSet(n)) << "cached";
-    EXPECT_GT(measureSpheres(f, s).coverage, 0.99);
+    SphereSetQuality q = measureSpheres(f, s);
+    EXPECT_LT(q.excess, 0.005);
+    EXPECT_GT(q.coverage, prev);
+    prev = q.coverage;
+    // Inscribed: every sphere inside the body, its radius the distance to the surface.
+    for (const FitSphere& b : s) EXPECT_LE(b.radius, 0.13f * 0.7f + 0.012f);
   }
+  EXPECT_GT(prev, 0.6);
 }
 
 TEST(SphereFit, SixteenSpheresOfFiveThousandTrianglesInUnderASecond) {
@@ -296,9 +303,11 @@ TEST(SphereFit, SixteenSpheresOfFiveThousandTrianglesInUnderASecond) {
   Profile p = sphereProfile(0.5, 51);
   TriMesh m = revolve(p, 50);
   ASSERT_NEAR(double(m.triangles()), 5000, 100);
-  auto t0 = std::chrono::steady_clock::now();
-  SphereFit f = fit(m, 16, "bisect", 64);
-  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(f.spheres.size(), 16u);
-  EXPECT_LT(s, 5.0);
+  for (const char* method : {"inscribed", "bisect"}) {
+    auto t0 = std::chrono::steady_clock::now();
+    SphereFit f = fit(m, 16, method, 64);
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(f.spheres.size(), 16u);
+    EXPECT_LT(s, 5.0) << method;
+  }
 }

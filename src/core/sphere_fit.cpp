@@ -364,32 +364,35 @@ std::vector<FitSphere> fitBisect(const TriMesh& m, const Samples& s, int count) 
 std::vector<FitSphere> fitInscribed(const TriMesh& m, const Samples& s, int count) {
   const Grid& g = s.grid;
   std::vector<double> d2 = distanceToOutside(g, s.inside);
-  // Candidates: the inside samples that no neighbour exceeds in distance (the medial ridge).
+  // Candidates: the medial ridge, the inside samples at a local maximum of the distance to the
+  // outside along at least one axis (the mid-plane of a slab, the axis of a tube).
   std::vector<uint32_t> candidates;
+  auto d2At = [&](int i, int j, int k) {
+    if (i < 0 || j < 0 || k < 0 || i >= g.n[0] || j >= g.n[1] || k >= g.n[2]) return 0.0;
+    return d2[g.index(i, j, k)];
+  };
   for (uint32_t p = 0; p < s.points.size(); ++p) {
     size_t c = s.cells[p];
     int i = static_cast<int>(c % g.n[0]), j = static_cast<int>(c / g.n[0] % g.n[1]), k = static_cast<int>(c / g.n[0] / g.n[1]);
-    bool ridge = true;
-    for (int dk = -1; dk <= 1 && ridge; ++dk)
-      for (int dj = -1; dj <= 1 && ridge; ++dj)
-        for (int di = -1; di <= 1 && ridge; ++di) {
-          int a = i + di, b = j + dj, e = k + dk;
-          if (a < 0 || b < 0 || e < 0 || a >= g.n[0] || b >= g.n[1] || e >= g.n[2]) continue;
-          // A neighbour further from the surface along the distance gradient: not a ridge.
-          if (d2[g.index(a, b, e)] > d2[c] + 1e-9 && (di * di + dj * dj + dk * dk) == 1) ridge = false;
-        }
+    double d = d2[c];
+    bool ridge = (d2At(i - 1, j, k) <= d && d2At(i + 1, j, k) <= d) || (d2At(i, j - 1, k) <= d && d2At(i, j + 1, k) <= d) ||
+                 (d2At(i, j, k - 1) <= d && d2At(i, j, k + 1) <= d);
     if (ridge) candidates.push_back(p);
   }
   auto radiusCells = [&](uint32_t p) { return std::max(0.5, std::sqrt(d2[s.cells[p]]) - 0.5); };
   std::vector<uint8_t> covered(g.size(), 0);
+  // Uncovered inside samples within rCells of candidate p; scoring (not marking) a large
+  // sphere counts every stride-th sample in each direction, weighted by stride^3.
   auto gain = [&](uint32_t p, double rCells, bool mark) {
     size_t c = s.cells[p];
     int i = static_cast<int>(c % g.n[0]), j = static_cast<int>(c / g.n[0] % g.n[1]), k = static_cast<int>(c / g.n[0] / g.n[1]);
     int r = static_cast<int>(std::floor(rCells));
+    int stride = mark ? 1 : std::max(1, r / 8);
+    r -= r % stride;
     size_t n = 0;
-    for (int dk = -r; dk <= r; ++dk)
-      for (int dj = -r; dj <= r; ++dj)
-        for (int di = -r; di <= r; ++di) {
+    for (int dk = -r; dk <= r; dk += stride)
+      for (int dj = -r; dj <= r; dj += stride)
+        for (int di = -r; di <= r; di += stride) {
           if (di * di + dj * dj + dk * dk > rCells * rCells) continue;
           int a = i + di, b = j + dj, e = k + dk;
           if (a < 0 || b < 0 || e < 0 || a >= g.n[0] || b >= g.n[1] || e >= g.n[2]) continue;
@@ -398,7 +401,7 @@ std::vector<FitSphere> fitInscribed(const TriMesh& m, const Samples& s, int coun
           ++n;
           if (mark) covered[q] = 1;
         }
-    return n;
+    return n * static_cast<size_t>(stride * stride * stride);
   };
   // Lazy greedy: a candidate's gain only falls as spheres are added.
   std::priority_queue<std::pair<double, int64_t>> queue;  // (gain, -candidate) for determinism
@@ -411,7 +414,9 @@ std::vector<FitSphere> fitInscribed(const TriMesh& m, const Samples& s, int coun
     auto [stale, neg] = queue.top();
     queue.pop();
     uint32_t p = candidates[static_cast<size_t>(-neg)];
-    double fresh = static_cast<double>(gain(p, radiusCells(p), false));
+    // Scored one cell inside its radius: a sphere a cell beside a chosen one would otherwise
+    // score the thin crescent between them, which on a large sphere is many samples.
+    double fresh = static_cast<double>(gain(p, std::max(0.5, radiusCells(p) - 1.0), false));
     if (fresh <= 0) continue;
     if (!queue.empty() && fresh < queue.top().first) { queue.push({fresh, neg}); continue; }
     gain(p, radiusCells(p), true);
@@ -426,7 +431,7 @@ std::vector<FitSphere> fitInscribed(const TriMesh& m, const Samples& s, int coun
 }  // namespace
 
 const ParamSpec& sphereCountSpec() { return kSphereCount; }
-const char* sphereFitMethods() { return "bisect|inscribed"; }
+const char* sphereFitMethods() { return "inscribed|bisect"; }
 
 double sampledVolume(const TriMesh& m, bool closed, int resolution) {
   if (m.indices.empty()) return 0;

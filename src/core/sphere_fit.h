@@ -9,17 +9,21 @@
 // closed mesh gives exact parity. An open mesh takes the majority of six votes (rays along
 // +x, -x, +y, -y, +z, -z), after Nooruddin and Turk's volumetric repair.
 //
-// Methods (fitSpheres, by name):
-//   "bisect" (default)  recursive bisection, an octree that splits only where needed: start
+// Methods (fitSpheres, by name; README "Sphere sets from meshes" has the measurements behind
+// the default: on the fish at 8 and 16 spheres the inscribed sets misplace far less volume,
+// (1 - coverage) + excess x union / mesh, and make a wave nearer the hand-placed set's):
+//   "inscribed" (default)  a greedy medial-axis set: spheres inside the mesh, centred on its
+//       medial ridge (samples at a local maximum of the distance to the outside along some
+//       axis), each chosen (lazy greedy) to cover the most samples no earlier sphere covers,
+//       its radius the exact distance from its centre to the surface. Excess is 0 up to the
+//       float rounding; coverage grows with N, and the set for N is the first N of N + 1.
+//   "bisect"  recursive bisection, an octree that splits only where needed: start
 //       with one cell holding the whole mesh; repeatedly take the cell whose sphere has the
 //       most volume beyond the mesh volume it holds, split it at the middle of its longest
 //       axis, until N cells. Each cell's sphere bounds what of the mesh the cell holds (its
 //       inside samples and the mesh vertices in it): centre at the middle of their bounding
 //       box, radius the largest distance to them. Coverage is therefore 1 on the fit's own
 //       samples for every N; excess falls as N grows.
-//   "inscribed"  a greedy medial-axis set: spheres inside the mesh, centred on its medial axis
-//       (the samples farthest from the surface), each chosen to cover the most samples that no
-//       earlier sphere covers. Excess is near 0; coverage grows with N.
 #pragma once
 
 #include <string>
@@ -46,7 +50,7 @@ struct SphereSetQuality {
 
 struct SphereFitOptions {
   int count = 8;                    // 1..64 (sphereCountSpec)
-  std::string method = "bisect";    // sphereFitMethods()
+  std::string method = "inscribed"; // sphereFitMethods()
   int resolution = 64;              // sample cells along the mesh's largest extent, 8..256
 };
 
@@ -59,7 +63,7 @@ struct SphereFit {
 
 // The sphere count: an integer in [1, 64]; "sphereCount" in messages.
 const ParamSpec& sphereCountSpec();
-// "bisect|inscribed"; the first is the default.
+// "inscribed|bisect"; the first is the default.
 const char* sphereFitMethods();
 
 // Fits in the mesh's own frame (no centring or scaling).
@@ -83,7 +87,8 @@ std::vector<bool> insidePoints(const TriMesh& mesh, const std::vector<glm::vec3>
 // closed tube with caps and the fins are two-sided sheets whose faces share their corners
 // (zero volume, no sphere goes there).
 TriMesh fishTriMesh();
-// Generated sets for the fish, `bisect`, resolution 96, n in [1, 64]; computed once per n.
+// Generated sets for the fish, the default method, resolution 96, n in [1, 64] (clamped);
+// computed once per n. As BoundingSphere: {s.centre, s.radius} (the fish mesh is in the body frame).
 const std::vector<FitSphere>& fishSphereSet(int n);
 
 }  // namespace sumyeon

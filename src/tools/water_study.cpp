@@ -2,13 +2,18 @@
 // section 3, conditions 1-4) and prints the README's table. Every number comes from runs of
 // the core's Scene: energy once the body stops touching, the Figure 5 t+1 departure, the
 // time the impact point takes to come back near rest, the crater depth, the speckle ratio.
+// --spheres: the fish's sphere sets fitted to its mesh against the hand-placed one (README,
+// "Sphere sets from meshes").
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include <ctime>
+
 #include "core/scene.h"
+#include "core/sphere_fit.h"
 
 using namespace sumyeon;
 
@@ -109,6 +114,132 @@ Result run(const Case& c, Params p, int speckleStep, int steps, float settle) {
 
 bool parseForm(const char* s, Params& p) { return p.setText(ParamId::AfForm, s).empty(); }
 
+// --spheres: the fish's hand-placed set against sets fitted to its mesh (sphere_fit.h): their
+// coverage and excess, and the wave each makes in the fish preset: the energy once the fish
+// has gone back under (at Dp 1, where it is one number), and the highest |h| over the run
+// anywhere and at a probe 1.5 m beyond the re-entry, at the preset's Dp.
+struct FishWave {
+  double energy = 0;
+  float peak = 0, probe = 0;
+};
+
+FishWave fishWave(const Params& preset, const std::vector<BoundingSphere>& spheres, float probeZ) {
+  FishWave w;
+  for (int pass = 0; pass < 2; ++pass) {
+    Params p = preset;
+    if (pass == 0) p.set(ParamId::Damping, 1.0);
+    Scene s(p);
+    Body b = makeFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+    b.spheres = spheres;
+    int id = s.addBody(b);
+    std::vector<float> h;
+    bool was = false;
+    for (int k = 0; k < 400; ++k) {
+      s.step();
+      const Body& body = s.history()[static_cast<size_t>(id)];
+      bool touching = body.alive && body.touching;
+      if (pass == 0 && was && !touching)
+        w.energy = waveEnergy(s.water().readState().current, s.water().readState().previous, p.grid(),
+                              p.kernel(), p.filterWeights().data());
+      was = touching;
+      if (pass == 1) {
+        s.heights(h);
+        for (float v : h) w.peak = std::max(w.peak, std::fabs(v));
+        w.probe = std::max(w.probe, std::fabs(at(h, p, 0.0f, probeZ)));
+      }
+    }
+  }
+  return w;
+}
+
+// Process CPU time: the fits are single-threaded, and the machine may be shared.
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+int sphereStudy(int grid) {
+  Params p;
+  p.set(ParamId::Grid, grid);
+  applyScenarioPreset(p, Scenario::Fish);
+  TriMesh fish = fishTriMesh();
+  std::vector<BoundingSphere> hand = makeFish(fishFrom(p, 0, 0, 0)).spheres;
+  // The re-entry: where the hand-placed fish first touches the water on its way down.
+  float entryZ = 0;
+  {
+    Scene s(p);
+    Body b = makeFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+    int id = s.addBody(b);
+    bool was = true, up = false;
+    for (int k = 0; k < 400; ++k) {
+      s.step();
+      const Body& body = s.history()[static_cast<size_t>(id)];
+      if (!body.touching && body.position.y > 0) up = true;
+      if (up && body.touching && !was) { entryZ = body.position.z; break; }
+      was = body.touching;
+    }
+  }
+  float probeZ = entryZ + 1.5f;
+  std::printf("fish: %zu triangles closed part (of makeFishMesh), volume %.5f m^3; grid %d, size %g m, "
+              "probe at (0, %.2f) m, re-entry z %.2f m\n", fish.triangles(), signedVolume(fish), grid, p.size(), probeZ, entryZ);
+  std::printf("| set | spheres | coverage | excess | fit (CPU ms) | energy after the dive | peak abs h (m) | peak abs h at probe (m) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  auto row = [&](const char* name, const std::vector<BoundingSphere>& set, double ms) {
+    std::vector<FitSphere> f;
+    for (const BoundingSphere& b : set) f.push_back({b.offset, b.radius});
+    SphereSetQuality q = measureSpheres(fish, f, 128);
+    FishWave w = fishWave(p, set, probeZ);
+    std::printf("| %s | %zu | %.3f | %.3f | %s | %.4g | %.4f | %.4f |\n", name, set.size(), q.coverage, q.excess,
+                ms < 0 ? "-" : std::to_string(static_cast<int>(std::lround(ms))).c_str(), w.energy, w.peak, w.probe);
+  };
+  row("hand-placed (bodies.cpp)", hand, -1);
+  for (const char* method : {"bisect", "inscribed"})
+    for (int n : {3, 8, 16}) {
+      SphereFitOptions o;
+      o.count = n;
+      o.method = method;
+      o.resolution = 96;
+      double t0 = cpuSeconds();
+      SphereFit fit = fitSpheres(fish, o);
+      double ms = 1000 * (cpuSeconds() - t0);
+      std::vector<BoundingSphere> set;
+      for (const FitSphere& s : fit.spheres) set.push_back({s.centre, s.radius});
+      row((std::string(method) + (std::string(method) == "bisect" ? " (default)" : "")).c_str(), set, ms);
+    }
+  // Fit speed on a mesh the page might get: a 5,000-triangle body of revolution.
+  TriMesh m;
+  int rings = 51, segs = 50;
+  m.positions.push_back({-0.5f, 0, 0});
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < segs; ++j) {
+      double t = 3.14159265358979 * (rings - i) / rings, a = 2 * 3.14159265358979 * j / segs;
+      m.positions.push_back({static_cast<float>(0.5 * std::cos(t)), static_cast<float>(0.5 * std::sin(t) * std::cos(a)),
+                             static_cast<float>(0.3 * std::sin(t) * std::sin(a))});
+    }
+  m.positions.push_back({0.5f, 0, 0});
+  auto ring = [&](int i, int j) { return static_cast<uint32_t>(1 + (i - 1) * segs + j % segs); };
+  uint32_t tip = static_cast<uint32_t>(m.positions.size() - 1);
+  for (int j = 0; j < segs; ++j) m.indices.insert(m.indices.end(), {0u, ring(1, j + 1), ring(1, j)});
+  for (int i = 1; i + 1 < rings; ++i)
+    for (int j = 0; j < segs; ++j)
+      m.indices.insert(m.indices.end(), {ring(i, j), ring(i + 1, j + 1), ring(i + 1, j), ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
+  for (int j = 0; j < segs; ++j) m.indices.insert(m.indices.end(), {tip, ring(rings - 1, j), ring(rings - 1, j + 1)});
+  for (const char* method : {"bisect", "inscribed"})
+    for (int res : {64, 96}) {
+      SphereFitOptions o;
+      o.count = 16;
+      o.method = method;
+      o.resolution = res;
+      double best = 1e9;
+      SphereFit fit;
+      for (int k = 0; k < 3; ++k) {
+        double t0 = cpuSeconds();
+        fit = fitSpheres(m, o);
+        best = std::min(best, cpuSeconds() - t0);
+      }
+      std::printf("fit 16 spheres (%s, resolution %d) of a %zu-triangle ellipsoid: %.0f ms (CPU time, best of 3, measure included); "
+                  "coverage %.3f, excess %.3f\n", method, res, m.triangles(), 1000 * best, fit.quality.coverage, fit.quality.excess);
+    }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,7 +247,7 @@ int main(int argc, char** argv) {
   float softness = 3.0f;
   int grid = 256;
   std::string volume = "keep";
-  bool speckleOnly = false;
+  bool speckleOnly = false, spheres = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--forms") && i + 1 < argc) {
       forms.clear();
@@ -132,11 +263,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc) grid = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--volume") && i + 1 < argc) volume = argv[++i];
     else if (!std::strcmp(argv[i], "--speckle")) speckleOnly = true;
+    else if (!std::strcmp(argv[i], "--spheres")) spheres = true;
     else {
-      std::fprintf(stderr, "usage: water-study [--forms a,b] [--softness C] [--grid N] [--volume keep|free] [--speckle]\n");
+      std::fprintf(stderr, "usage: water-study [--forms a,b] [--softness C] [--grid N] [--volume keep|free] [--speckle] [--spheres]\n");
       return 2;
     }
   }
+  if (spheres) return sphereStudy(grid);
   const Case cases[] = {{"drop r 0.25", Scenario::Drop, 0.25f, 0},
                         {"drop r 0.5", Scenario::Drop, 0.5f, 0},
                         {"cannon 30 deg", Scenario::Cannon, 0.25f, 30},
