@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-${FUZZ_SECONDS:-20}}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_cli fuzz_query fuzz_values)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_cli fuzz_query fuzz_values fuzz_mesh)
 bash scripts/build.sh fuzz >/dev/null || { echo "fuzz: build failed"; exit 1; }
 status=0
 mkdir -p build/fuzz/artifacts
@@ -22,7 +22,10 @@ for t in "${targets[@]}"; do
     status=1; continue
   fi
   # NOTE: -rss_limit_mb stays well below the machine; the first corpus folder gets new inputs.
-  if build/fuzz/$t -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=512 -timeout=10 \
+  # Mesh files need more room than a command line (a glTF seed is about 1 KB).
+  maxlen=512
+  [ "$t" = fuzz_mesh ] && maxlen=4096
+  if build/fuzz/$t -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=$maxlen -timeout=10 \
       -print_final_stats=1 -artifact_prefix=build/fuzz/artifacts/$t- "$work" "$seeds" \
       >build/fuzz/$t.log 2>&1; then
     echo "fuzz: $t: $(grep -E '^stat::number_of_executed_units' build/fuzz/$t.log | awk '{print $2}') inputs in ${seconds} s, no failure"

@@ -179,18 +179,20 @@ int sphereStudy(int grid) {
   float probeZ = entryZ + 1.5f;
   std::printf("fish: %zu triangles closed part (of makeFishMesh), volume %.5f m^3; grid %d, size %g m, "
               "probe at (0, %.2f) m, re-entry z %.2f m\n", fish.triangles(), signedVolume(fish), grid, p.size(), probeZ, entryZ);
-  std::printf("| set | spheres | coverage | excess | fit (CPU ms) | energy after the dive | peak abs h (m) | peak abs h at probe (m) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| set | spheres | coverage | excess | misplaced | fit (CPU ms) | energy after the dive | peak abs h (m) | peak abs h at probe (m) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   auto row = [&](const char* name, const std::vector<BoundingSphere>& set, double ms) {
     std::vector<FitSphere> f;
     for (const BoundingSphere& b : set) f.push_back({b.offset, b.radius});
     SphereSetQuality q = measureSpheres(fish, f, 128);
     FishWave w = fishWave(p, set, probeZ);
-    std::printf("| %s | %zu | %.3f | %.3f | %s | %.4g | %.4f | %.4f |\n", name, set.size(), q.coverage, q.excess,
+    // The share of the mesh's volume the set gets wrong: missed, plus sphere volume outside.
+    double misplaced = (1.0 - q.coverage) + q.excess * q.unionVolume / q.meshVolume;
+    std::printf("| %s | %zu | %.3f | %.3f | %.3f | %s | %.4g | %.4f | %.4f |\n", name, set.size(), q.coverage, q.excess, misplaced,
                 ms < 0 ? "-" : std::to_string(static_cast<int>(std::lround(ms))).c_str(), w.energy, w.peak, w.probe);
   };
   row("hand-placed (bodies.cpp)", hand, -1);
-  for (const char* method : {"bisect", "inscribed"})
+  for (const char* method : {"inscribed", "bisect"})
     for (int n : {3, 8, 16}) {
       SphereFitOptions o;
       o.count = n;
@@ -201,7 +203,7 @@ int sphereStudy(int grid) {
       double ms = 1000 * (cpuSeconds() - t0);
       std::vector<BoundingSphere> set;
       for (const FitSphere& s : fit.spheres) set.push_back({s.centre, s.radius});
-      row((std::string(method) + (std::string(method) == "bisect" ? " (default)" : "")).c_str(), set, ms);
+      row((std::string(method) + (std::string(method) == "inscribed" ? " (default)" : "")).c_str(), set, ms);
     }
   // Fit speed on a mesh the page might get: a 5,000-triangle body of revolution.
   TriMesh m;
