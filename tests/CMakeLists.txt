@@ -10,6 +10,9 @@ add_executable(core_tests
   test_mesh_import.cpp
   test_sphere_fit.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
+if(SUMYEON_SANITIZE)
+  target_compile_definitions(core_tests PRIVATE SUMYEON_SANITIZED=1)  # looser time bounds
+endif()
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 # water-sim's command-line interface, on the native build and on the WASM build under node,

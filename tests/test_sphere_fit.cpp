@@ -3,7 +3,8 @@
 // sampling (the capsule's own distance function, not its mesh).
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <cstdio>
+#include <ctime>
 
 #include "core/fish_mesh.h"
 #include "core/sphere_fit.h"
@@ -75,6 +76,43 @@ TEST(InsideTest, RaysThroughSharedEdgesAndVerticesCountOnce) {
   // The same answers from the open-mesh vote on the closed mesh.
   for (bool v : insidePoints(o, in, false)) EXPECT_TRUE(v);
   for (bool v : insidePoints(o, out, false)) EXPECT_FALSE(v);
+}
+
+TEST(InsideTest, RaysThroughAFanOfEdgesCountOnce) {
+  // Rays along x through the tips of a body of revolution meet a vertex where `segments` edges
+  // fan out in every direction, and rays through the rings' vertices meet two vertices: each
+  // must count one crossing per surface they pass (the tie-break is one consistent shift).
+  for (int segs : {5, 7, 12, 13}) {
+    Profile p = sphereProfile(1.0, 6);
+    TriMesh m = revolve(p, segs);
+    std::vector<glm::vec3> in = {{0, 0, 0}, {0.5f, 0, 0}, {-0.9f, 0, 0}};
+    std::vector<glm::vec3> out = {{1.5f, 0, 0}, {-1.5f, 0, 0}};
+    for (int j = 0; j < segs; ++j) in.push_back({0.0f, m.positions[1 + size_t(j)].y, m.positions[1 + size_t(j)].z});
+    for (bool v : insidePoints(m, in, true)) EXPECT_TRUE(v) << segs;
+    for (bool v : insidePoints(m, out, true)) EXPECT_FALSE(v) << segs;
+  }
+}
+
+TEST(InsideTest, OpenMeshesTakeTheMajorityOfSixVotes) {
+  // A box without its +x and +y faces: a point inside has 4 of 6 votes (x: 1, y: 1, z: 2),
+  // so the vote keeps the box's volume. Without +x, +y and +z: 3 of 6, not a majority.
+  TriMesh b = box(1, 1, 1), two, three;
+  two.positions = three.positions = b.positions;
+  for (size_t t = 0; t < b.indices.size(); t += 3) {
+    bool px = true, py = true, pz = true;
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 v = b.positions[b.indices[t + size_t(k)]];
+      px = px && v.x > 0;
+      py = py && v.y > 0;
+      pz = pz && v.z > 0;
+    }
+    if (!px && !py) two.indices.insert(two.indices.end(), b.indices.begin() + long(t), b.indices.begin() + long(t) + 3);
+    if (!px && !py && !pz) three.indices.insert(three.indices.end(), b.indices.begin() + long(t), b.indices.begin() + long(t) + 3);
+  }
+  ASSERT_EQ(two.triangles(), 8u);
+  ASSERT_EQ(three.triangles(), 6u);
+  EXPECT_NEAR(sampledVolume(two, false, 32), 1.0, 1e-9);
+  EXPECT_EQ(sampledVolume(three, false, 32), 0.0);
 }
 
 TEST(InsideTest, SampledVolumeConvergesToTheClosedForm) {
@@ -182,9 +220,8 @@ TEST(SphereFit, BisectedCapsuleMatchesItsSlicesClosedForm) {
 }
 
 TEST(SphereFit, InscribedCapsuleSpheresLieOnTheAxisInside) {
-  // Inscribed spheres on a capsule: centres on the axis, radius r (up to the 64-gon's inner
-  // radius r cos(pi/64) and a cell), no excess; coverage grows and reaches the union's
-  // closed form for spheres of radius r spread along the axis.
+  // Inscribed spheres on a capsule: centres on the axis, radius the analytic distance to the
+  // surface, no excess; coverage grows, bounded by n balls' volume.
   double r = 0.1, L = 0.8;
   Profile p = capsuleProfile(r, L, 16);
   TriMesh m = revolve(p, 64);
@@ -195,9 +232,15 @@ TEST(SphereFit, InscribedCapsuleSpheresLieOnTheAxisInside) {
     SphereFit f = fit(m, n, "inscribed", res);
     ASSERT_EQ(f.spheres.size(), size_t(n));
     for (const FitSphere& s : f.spheres) {
-      EXPECT_LT(std::hypot(s.centre.y, s.centre.z), 1.01 * h);
-      EXPECT_LE(s.radius, r);
-      EXPECT_GT(s.radius, r * std::cos(kPi / 64) - 1.5 * h);
+      // On the medial axis up to the grid (its samples straddle the axis), and the radius is
+      // the distance to the surface: r minus the distance to the axis segment, less at most
+      // the tessellation's deficit (the 64-gon's and the 16-ring caps').
+      EXPECT_LT(std::hypot(s.centre.y, s.centre.z), 2 * h);
+      double cx = std::clamp(double(s.centre.x), -0.5 * L, 0.5 * L);
+      double dseg = std::sqrt((s.centre.x - cx) * (s.centre.x - cx) + double(s.centre.y) * s.centre.y +
+                              double(s.centre.z) * s.centre.z);
+      EXPECT_LE(s.radius, r - dseg + 1e-6);
+      EXPECT_GE(s.radius, r - dseg - r * (2 - std::cos(kPi / 64) - std::cos(kPi / 32)) - 1e-5);
     }
     EXPECT_LT(f.quality.excess, 0.01) << n;
     EXPECT_GE(f.quality.coverage, prev) << n;  // greedy sets nest: n spheres are the first n of n+1
@@ -298,16 +341,22 @@ TEST(SphereFit, FishMeshIsClosedAndItsSetsCoverIt) {
 }
 
 TEST(SphereFit, SixteenSpheresOfFiveThousandTrianglesInUnderASecond) {
-  // The page fits on drop. A 5,000-triangle sphere-ish mesh (50 x 50 bands); the bound is
-  // loose so that the sanitizer build passes too; water-study prints the release timing.
+  // The page fits on drop. A 5,000-triangle sphere (51 bands of 50), resolution 64, CPU time
+  // (the machine may be shared): under 1 s each, 20 s under the sanitizers.
   Profile p = sphereProfile(0.5, 51);
   TriMesh m = revolve(p, 50);
   ASSERT_NEAR(double(m.triangles()), 5000, 100);
+#ifdef SUMYEON_SANITIZED
+  const double limit = 20.0;
+#else
+  const double limit = 1.0;
+#endif
   for (const char* method : {"inscribed", "bisect"}) {
-    auto t0 = std::chrono::steady_clock::now();
+    std::clock_t t0 = std::clock();
     SphereFit f = fit(m, 16, method, 64);
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
     EXPECT_EQ(f.spheres.size(), 16u);
-    EXPECT_LT(s, 5.0) << method;
+    EXPECT_LT(s, limit) << method;
+    std::printf("16 spheres (%s) of %zu triangles: %.0f ms CPU\n", method, m.triangles(), 1000 * s);
   }
 }

@@ -375,19 +375,23 @@ std::vector<FitSphere> fitInscribed(const TriMesh& m, const Samples& s, int coun
     size_t c = s.cells[p];
     int i = static_cast<int>(c % g.n[0]), j = static_cast<int>(c / g.n[0] % g.n[1]), k = static_cast<int>(c / g.n[0] / g.n[1]);
     double d = d2[c];
-    bool ridge = (d2At(i - 1, j, k) <= d && d2At(i + 1, j, k) <= d) || (d2At(i, j - 1, k) <= d && d2At(i, j + 1, k) <= d) ||
-                 (d2At(i, j, k - 1) <= d && d2At(i, j, k + 1) <= d);
+    // At least both neighbours, above one of them (a plateau is not a ridge; a ridge two
+    // samples wide keeps both).
+    auto peak = [d](double a, double b) { return a <= d && b <= d && (a < d || b < d); };
+    bool ridge = peak(d2At(i - 1, j, k), d2At(i + 1, j, k)) || peak(d2At(i, j - 1, k), d2At(i, j + 1, k)) ||
+                 peak(d2At(i, j, k - 1), d2At(i, j, k + 1));
     if (ridge) candidates.push_back(p);
   }
   auto radiusCells = [&](uint32_t p) { return std::max(0.5, std::sqrt(d2[s.cells[p]]) - 0.5); };
   std::vector<uint8_t> covered(g.size(), 0);
   // Uncovered inside samples within rCells of candidate p; scoring (not marking) a large
-  // sphere counts every stride-th sample in each direction, weighted by stride^3.
+  // sphere counts every stride-th sample in each direction (at most 9 a side), weighted by
+  // stride^3.
   auto gain = [&](uint32_t p, double rCells, bool mark) {
     size_t c = s.cells[p];
     int i = static_cast<int>(c % g.n[0]), j = static_cast<int>(c / g.n[0] % g.n[1]), k = static_cast<int>(c / g.n[0] / g.n[1]);
     int r = static_cast<int>(std::floor(rCells));
-    int stride = mark ? 1 : std::max(1, r / 8);
+    int stride = mark ? 1 : std::max(1, (r + 3) / 4);
     r -= r % stride;
     size_t n = 0;
     for (int dk = -r; dk <= r; dk += stride)
@@ -410,16 +414,24 @@ std::vector<FitSphere> fitInscribed(const TriMesh& m, const Samples& s, int coun
     queue.push({sphereVolume(r + 0.87), -static_cast<int64_t>(ci)});  // at least its sample count
   }
   std::vector<FitSphere> out;
+  std::vector<uint32_t> chosen;  // their candidates
   while (static_cast<int>(out.size()) < count && !queue.empty()) {
     auto [stale, neg] = queue.top();
     queue.pop();
     uint32_t p = candidates[static_cast<size_t>(-neg)];
+    // Wholly inside a chosen sphere (in cells): nothing to gain, no need to count.
+    double rp = radiusCells(p);
+    bool inside = false;
+    for (size_t k = 0; k < chosen.size() && !inside; ++k)
+      inside = glm::length(s.points[p] - s.points[chosen[k]]) / g.h + rp <= radiusCells(chosen[k]);
+    if (inside) continue;
     // Scored one cell inside its radius: a sphere a cell beside a chosen one would otherwise
     // score the thin crescent between them, which on a large sphere is many samples.
     double fresh = static_cast<double>(gain(p, std::max(0.5, radiusCells(p) - 1.0), false));
     if (fresh <= 0) continue;
     if (!queue.empty() && fresh < queue.top().first) { queue.push({fresh, neg}); continue; }
     gain(p, radiusCells(p), true);
+    chosen.push_back(p);
     // The sphere's radius: the exact distance from its centre to the surface.
     glm::dvec3 centre(glm::vec3(s.points[p]));
     double r = distanceToSurface(m, centre);
