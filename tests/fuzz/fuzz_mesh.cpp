@@ -3,6 +3,7 @@
 // the sphere fit on what it accepts. A refusal is one printable line naming the file; an
 // acceptance is a finite, centred mesh of the chosen size with valid indices and a positive
 // volume, and its fitted spheres are finite with coverage and excess in [0, 1].
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
