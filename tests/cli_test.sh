@@ -147,5 +147,21 @@ import json, sys
 kinds = [b["kind"] for b in json.load(open(sys.argv[1]))["bodies"]]
 sys.exit(kinds != ["buoy", "boat", "duck", "shell"])' "$tmp/float.json"
 
+# Your own object: --mesh FILE (a closed 1 x 0.5 x 0.4 box, scaled to 2 m: 1.6 m^3), dropped at
+# (0, 0) from 1 m; its kind is "mesh"; bad files and options are refused naming the problem.
+printf 'v -0.5 -0.25 -0.2\nv 0.5 -0.25 -0.2\nv 0.5 0.25 -0.2\nv -0.5 0.25 -0.2\nv -0.5 -0.25 0.2\nv 0.5 -0.25 0.2\nv 0.5 0.25 0.2\nv -0.5 0.25 0.2\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n' >"$tmp/box.obj"
+"${sim[@]}" --grid 64 --mesh "$tmp/box.obj" --mesh-size 2 --mesh-density 400 --mesh-spheres 6 --steps 60 --json \
+  >"$tmp/mesh.json" 2>"$tmp/mesh.err"
+check "--mesh: the box dropped in as kind mesh, its volume and mass reported" python3 -c '
+import json, re, sys
+b = json.load(open(sys.argv[1]))["bodies"]
+m = re.search(r"obj, 12 triangles, ([0-9.]+) m\^3, ([0-9.]+) kg, 6 spheres", open(sys.argv[2]).read())
+sys.exit(not (len(b) == 1 and b[0]["kind"] == "mesh" and b[0]["impact"] and m and abs(float(m.group(1)) - 1.6) < 1e-3 and abs(float(m.group(2)) - 640) < 0.5))' "$tmp/mesh.json" "$tmp/mesh.err"
+printf 'not a mesh\n' >"$tmp/bad.obj"
+check "--mesh: a file without triangles" bad "--mesh: $tmp/bad.obj: the file holds no triangles" --mesh "$tmp/bad.obj"
+check "--mesh: a missing file" bad "--mesh: cannot read '$tmp/none.obj'" --mesh "$tmp/none.obj"
+check "--mesh-spheres range" bad "--mesh-spheres: '65' is out of range [1, 64]" --mesh "$tmp/box.obj" --mesh-spheres 65
+check "--mesh-density range" bad "--mesh-density: '5' is out of range [10, 20000] kg/m^3" --mesh "$tmp/box.obj" --mesh-density 5
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -14,6 +14,19 @@
     for (const text of playground.messages) SumyeonPanel.showMessage(messages, text, false, lang);
     window.panel = SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
       { lang, embedUrl: new URL('embed.html', location.href).href });
+    // Your own object: drop a mesh file on the view; it falls into the water where the shot lands.
+    const view = document.getElementById('view');
+    view.addEventListener('dragover', (event) => { event.preventDefault(); });
+    view.addEventListener('drop', (event) => {
+      event.preventDefault();
+      const file = event.dataTransfer && event.dataTransfer.files[0];
+      if (!file) return;
+      playground.loadMesh(file).then((info) => {
+        const at = playground.shotLine().landing || { x: 0, z: 0 };
+        playground.add({ kind: 'mesh', x: at.x, z: at.z, height: 1.5 });
+        for (const w of info.warnings) SumyeonPanel.showMessage(messages, file.name + ': ' + w, false, lang);
+      }, (err) => SumyeonPanel.showMessage(messages, String(err.message || err), true, lang));
+    });
   } catch (error) {
     SumyeonPanel.showMessage(messages, String(error.message || error), true, lang);
     window.playgroundError = String(error.message || error);

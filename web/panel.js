@@ -242,8 +242,9 @@
         const angle = 2.4 * placedCount++, reach = Math.min(2.5, 0.2 * size), edge = 0.5 * size - 1.5;
         const clamp = (v) => Math.max(-edge, Math.min(edge, v));
         try {
-          p.add({ kind: select.value, x: clamp(at.x + reach * Math.cos(angle)), z: clamp(at.z + reach * Math.sin(angle)),
-            heading: (angle * 57.3) % 360 });
+          // Your own object is dropped in from 1.5 m; the others are set down at their draft.
+          p.add(Object.assign({ kind: select.value, x: clamp(at.x + reach * Math.cos(angle)),
+            z: clamp(at.z + reach * Math.sin(angle)), heading: (angle * 57.3) % 360 }, select.value === 'mesh' ? { height: 1.5 } : {}));
           say(t.placed + ': ' + select.options[select.selectedIndex].text);
         } catch (err) { say(err.message); }
       };

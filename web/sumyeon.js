@@ -420,6 +420,34 @@
       this._check(live.add(kind, values));
       return live.lastId();
     }
+    /**
+     * Your own object: a mesh file (a File or Blob, an ArrayBuffer or a Uint8Array; OBJ, STL,
+     * glTF with embedded buffers or GLB) and {name, size (m, largest extent; default 1),
+     * density (kg/m^3; default 500, below 1000 it floats), spheres (1..64; default 8)}.
+     * Resolves to {format, triangles, closed, volume, mass, spheres, coverage, excess,
+     * warnings}; then p.add({kind: 'mesh', ...}) places it. A bad or huge file rejects with a
+     * RangeError naming the problem and changes nothing.
+     */
+    async loadMesh(file, opts) {
+      const o = opts === undefined ? {} : readObject(opts, 'loadMesh');
+      let name = typeof o.name === 'string' ? o.name : (file && typeof file.name === 'string' ? file.name : 'mesh');
+      const num = (key, def) => {
+        if (!(key in o)) return def;
+        if (typeof o[key] !== 'number') throw new RangeError(key + ': ' + describe(o[key]) + ' is not a number');
+        return o[key];
+      };
+      const size = num('size', 1), density = num('density', 500), spheres = num('spheres', 8);
+      let bytes;
+      if (file instanceof ArrayBuffer) bytes = new Uint8Array(file);
+      else if (ArrayBuffer.isView(file)) bytes = new Uint8Array(file.buffer, file.byteOffset, file.byteLength);
+      else if (file && typeof file.arrayBuffer === 'function') {
+        if (file.size > 32 * 1024 * 1024) throw new RangeError('mesh: ' + name + ' is ' + file.size + ' bytes; the limit is 33554432 (32 MiB)');
+        bytes = new Uint8Array(await file.arrayBuffer());
+      } else throw new TypeError('loadMesh: expected a File, a Blob, an ArrayBuffer or a Uint8Array, got ' + describe(file));
+      const live = this._live();
+      this._check(live.loadMesh(bytes, name, size, density, spheres));
+      return Object.assign({}, live.lastMesh(), { warnings: toArray(live.lastMesh().warnings) });
+    }
     /** The body kinds: [{name, label, labelKo, motion, placeable, spheres, mass, help}]. */
     kinds() { return toArray(this._live().kinds()).map((k) => Object.assign({}, k)); }
     /** A smooth cosine dent started from rest ({x, z, depth, radius} in metres; all optional). */

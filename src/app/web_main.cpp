@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "app/actions.h"
+#include "core/custom_object.h"
 #include "app/app.h"
 #include "app/web_values.h"
 #include "gpu/gpu_targets.h"
@@ -126,6 +127,32 @@ class WebPlayground {
     return "";
   }
   int lastId() const { return lastId_; }
+  // Your own object from a file's bytes (embind takes an ArrayBuffer or a Uint8Array for the
+  // string): "" (what was made in lastMesh()) or the message; a bad file changes nothing.
+  std::string loadMesh(std::string bytes, std::string name, double size, double density, int spheres) {
+    CustomObjectOptions o;
+    o.size = size;
+    o.density = density;
+    o.spheres = spheres;
+    CustomObject obj = makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o);
+    if (!obj.error.empty()) return obj.error;
+    val info = val::object();
+    info.set("format", obj.format);
+    info.set("triangles", static_cast<double>(obj.triangles));
+    info.set("closed", obj.closed);
+    info.set("volume", obj.volume);
+    info.set("mass", obj.mass);
+    info.set("spheres", static_cast<int>(obj.spheres.size()));
+    info.set("coverage", obj.quality.coverage);
+    info.set("excess", obj.quality.excess);
+    val warnings = val::array();
+    for (const std::string& w : obj.warnings) warnings.call<void>("push", w);
+    info.set("warnings", warnings);
+    lastMesh_ = info;
+    app_->setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
+    return "";
+  }
+  val lastMesh() const { return lastMesh_; }
   // The kinds, for menus: [{name, label, labelKo, motion, placeable, spheres, mass, help}].
   val kinds() const { return kindsValue(); }
   std::string dent(val opts) {
@@ -191,6 +218,7 @@ class WebPlayground {
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx_ = 0;
   std::unique_ptr<App> app_;
   int lastId_ = -1;
+  val lastMesh_ = val::null();
   std::vector<float> heights_;
 };
 
@@ -214,6 +242,8 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("drop", &WebPlayground::drop)
       .function("add", &WebPlayground::add)
       .function("lastId", &WebPlayground::lastId)
+      .function("loadMesh", &WebPlayground::loadMesh)
+      .function("lastMesh", &WebPlayground::lastMesh)
       .function("kinds", &WebPlayground::kinds)
       .function("step", &WebPlayground::step)
       .function("pause", &WebPlayground::pause)

@@ -3,6 +3,7 @@
 add_library(sumyeon_core STATIC
   bodies.cpp
   body_kinds.cpp
+  custom_object.cpp
   filter.cpp
   fish_mesh.cpp
   height_field.cpp

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/det_math.h"
+#include "core/sphere_fit.h"
 
 namespace sumyeon {
 namespace {
@@ -265,6 +266,10 @@ Body makeFish(const FishSpec& f) {
   b.motion = Motion::Leap;
   // Figure 9: spheres cover only part of the fish (head, middle, rear), not its tail.
   b.spheres = kindDef(BodyKind::Fish).spheres;
+  if (f.sphereSet > 0) {
+    b.spheres.clear();
+    for (const FitSphere& s : fishSphereSet(f.sphereSet)) b.spheres.push_back({s.centre, s.radius});
+  }
   b.mass = kFishMass;
   b.spawnY = -0.7f;
   b.position = {f.x, b.spawnY, f.z};
@@ -318,7 +323,7 @@ ShotSpec shotFrom(const Params& p) {
 
 FishSpec fishFrom(const Params& p, float x, float z, float headingDeg) {
   return {x, z, headingDeg, static_cast<float>(p.value(ParamId::FishSpeed)),
-          static_cast<float>(p.value(ParamId::FishAngle))};
+          static_cast<float>(p.value(ParamId::FishAngle)), p.fishSphereCount()};
 }
 
 Trajectory predictShot(const ShotSpec& shot, float size, double dt) {

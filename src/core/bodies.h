@@ -77,6 +77,7 @@ struct ShotSpec {
 };
 struct FishSpec {
   float x, z, headingDeg, speed, angleDeg;
+  int sphereSet = 0;  // 0: the paper's three spheres; n: the set of n fitted to its mesh
 };
 struct SphereDropSpec {
   float x, z, radius, height, density;

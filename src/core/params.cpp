@@ -71,6 +71,8 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "speed at which the fish leaves its start point"},
     {P::FishAngle, "fishAngle", "fish-angle", "deg", 60, 10, 85, false, nullptr,
      "fish leap angle above the horizon"},
+    {P::FishSpheres, "fishSpheres", "fish-spheres", "", 0, 0, 3, true, "paper|fit3|fit8|fit16",
+     "the fish's bounding spheres: the paper's three (Figure 9), or 3, 8 or 16 fitted to its mesh"},
     {P::StepsPerFrame, "stepsPerFrame", "steps-per-frame", "steps", 8, 1, 64, true, nullptr,
      "fixed-step clock: most steps taken for one displayed frame"},
     {P::Backend, "backend", "backend", "", 0, 0, 2, true, "auto|gpu|cpu",

@@ -40,6 +40,7 @@ enum class ParamId {
   Material,        // custom (density above) | a named material with its density
   FishSpeed,       // fish leap speed, m/s
   FishAngle,       // fish leap angle, degrees above the horizon
+  FishSpheres,     // paper | fit3 | fit8 | fit16: the fish's bounding spheres (issue 10)
   StepsPerFrame,   // fixed-step clock cap
   Backend,         // auto | gpu | cpu (front ends only; the core ignores it)
   Resolution,      // drawing-buffer scale of devicePixelRatio, 0 = adaptive (front ends only)
@@ -134,6 +135,12 @@ class Params {
   AfForm afForm() const { return static_cast<AfForm>(choice(ParamId::AfForm)); }
   float softness() const { return static_cast<float>(value(ParamId::Softness)); }
   bool keepVolume() const { return choice(ParamId::Volume) == 0; }
+  // The fish's sphere set: 0 for the paper's three hand-placed spheres (Figure 9), else the
+  // count of a set fitted to its mesh (3, 8 or 16; sphere_fit.h).
+  int fishSphereCount() const {
+    static constexpr int kCounts[] = {0, 3, 8, 16};
+    return kCounts[choice(ParamId::FishSpheres)];
+  }
   Material material() const { return static_cast<Material>(choice(ParamId::Material)); }
   // The shell density: the material's, or the `density` parameter for custom.
   double shellDensity() const;

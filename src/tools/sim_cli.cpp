@@ -1,6 +1,8 @@
 // water-sim argument parsing (see sim_cli.h).
 #include "tools/sim_cli.h"
 
+#include "core/custom_object.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -130,10 +132,11 @@ bool repeatable(const std::string& flag) {
 
 const char* kLateFlags[] = {"drop", "probe", "drop-sphere", "fish", "float"};
 
+// The options of --mesh, with the core's ranges (custom_object.h, mesh_import.h, sphere_fit.h).
 ParamSpec meshOptionSpec(const std::string& flag) {
-  if (flag == "mesh-size") return {ParamId::Count, "mesh-size", "mesh-size", "m", 1, 0.05, 5, false, nullptr, ""};
-  if (flag == "mesh-density") return {ParamId::Count, "mesh-density", "mesh-density", "kg/m^3", 500, 10, 20000, false, nullptr, ""};
-  return {ParamId::Count, "mesh-spheres", "mesh-spheres", "", 8, 1, 64, true, nullptr, ""};
+  if (flag == "mesh-size") return meshSizeSpec();
+  if (flag == "mesh-density") return meshDensitySpec();
+  return sphereCountSpec();
 }
 
 bool isLate(const std::string& flag) {

@@ -27,7 +27,7 @@ struct SimOptions {
   std::optional<SphereDropSpec> sphereDrop;  // --drop-sphere
   std::vector<FloatSpec> floats;   // --float KIND,X,Z[,HEADING] (repeatable)
   std::string mesh;                // --mesh FILE: "your own object" (kind mesh)
-  float meshSize = 1.0f;           // --mesh-size M: its largest extent, metres
+  float meshSize = 1.0f;           // --mesh-size M: its largest extent, metres [0.01, 100]
   float meshDensity = 500.0f;      // --mesh-density D: kg/m^3 (below 1000 floats)
   int meshSpheres = 8;             // --mesh-spheres N: its fitted sphere set, 1..64
   float fishX = 0.0f, fishZ = 0.0f, fishHeading = 0.0f;

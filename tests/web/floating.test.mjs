@@ -106,3 +106,62 @@ test('the panel places the chosen kind and shows what it did', async () => {
   assert.match(await page.textContent('#objects-status'), /Placed: Boat/);
   assert.deepEqual(problems(console), []);
 });
+
+// A closed unit box as OBJ text (outward faces), 1 x 0.5 x 0.4 before scaling.
+const BOX_OBJ = ['v -0.5 -0.25 -0.2', 'v 0.5 -0.25 -0.2', 'v 0.5 0.25 -0.2', 'v -0.5 0.25 -0.2',
+  'v -0.5 -0.25 0.2', 'v 0.5 -0.25 0.2', 'v 0.5 0.25 0.2', 'v -0.5 0.25 0.2',
+  'f 1 4 3 2', 'f 5 6 7 8', 'f 1 2 6 5', 'f 2 3 7 6', 'f 3 4 8 7', 'f 4 1 5 8'].join('\n');
+
+test('your own object: loadMesh() from bytes, the panel and a drop on the view; bad files change nothing', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64');
+  const info = await page.evaluate(async (text) => {
+    const p = window.playground;
+    p.pause();
+    const info = await p.loadMesh(new TextEncoder().encode(text), { name: 'box.obj', size: 2, density: 400, spheres: 6 });
+    p.add({ kind: 'mesh', x: 1, z: 1, height: 1 });
+    return info;
+  }, BOX_OBJ);
+  // Scaled to 2 m: 2 x 1 x 0.8 = 1.6 m^3, 640 kg at 400 kg/m^3.
+  assert.equal(info.format, 'obj');
+  assert.equal(info.closed, true);
+  assert.ok(Math.abs(info.volume - 1.6) < 1e-3, `volume ${info.volume}`);
+  assert.ok(Math.abs(info.mass - 640) < 1, `mass ${info.mass}`);
+  assert.equal(info.spheres, 6);
+  assert.ok(info.coverage > 0.4 && info.coverage <= 1 && info.excess >= 0 && info.excess < 0.05, JSON.stringify(info));
+  let bodies = await page.evaluate(() => window.playground.bodies());
+  assert.deepEqual(bodies.map((b) => [b.kind, b.spheres]), [['mesh', 6]]);
+  // It falls in and floats (400 kg/m^3): after 6 s its centre of mass is near the surface.
+  const y = await page.evaluate(() => { window.playground.step(360); return window.playground.bodies()[0].y; });
+  assert.ok(Math.abs(y) < 0.4, `floating at ${y}`);
+  const bad = await page.evaluate(async () => {
+    const p = window.playground, out = [];
+    for (const [data, opts] of [[new TextEncoder().encode('not a mesh'), { name: 'x.obj' }],
+      [new Uint8Array(10), { name: 'x.stl' }], [new TextEncoder().encode('v 0 0 0'), { name: 'a.obj', size: 500 }],
+      [new Uint8Array(4), { name: 'a.obj', spheres: 100 }], [42, {}]]) {
+      try { await p.loadMesh(data, opts); out.push('no error'); } catch (e) { out.push(e.name + ': ' + e.message); }
+    }
+    return out;
+  });
+  assert.match(bad[0], /RangeError: .*x\.obj/);
+  assert.match(bad[1], /RangeError: .*stl/i);
+  assert.match(bad[2], /meshSize: '500' is out of range \[0\.01, 100\]/);
+  assert.match(bad[3], /sphereCount: '100' is out of range \[1, 64\]/);
+  assert.match(bad[4], /TypeError: loadMesh: expected a File/);
+  bodies = await page.evaluate(() => window.playground.bodies());
+  assert.equal(bodies.length, 1);
+  // The panel's file input, then Place: the object is dropped in.
+  await page.setInputFiles('#mesh-file', { name: 'crate.obj', mimeType: 'text/plain', buffer: Buffer.from(BOX_OBJ) });
+  await page.waitForFunction(() => /Loaded: crate\.obj/.test(document.querySelector('#objects-status').textContent));
+  assert.equal(await page.inputValue('#kind'), 'mesh');
+  await page.click('#place');
+  // A drop on the view loads and throws it in where the shot lands.
+  await page.evaluate((text) => {
+    const data = new DataTransfer();
+    data.items.add(new File([text], 'dropped.obj'));
+    document.getElementById('view').dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+  }, BOX_OBJ);
+  await page.waitForFunction(() => window.playground.bodies().length === 3);
+  bodies = await page.evaluate(() => window.playground.bodies());
+  assert.deepEqual(bodies.map((b) => b.kind), ['mesh', 'mesh', 'mesh']);
+  assert.deepEqual(errorsOf(console), []);
+});

@@ -1,0 +1,41 @@
+// "Your own object" (issue 10): an imported mesh (mesh_import.h) made into a body of kind
+// `mesh`: its sphere set fitted (sphere_fit.h), its mass from a density and its volume, and
+// mesh and spheres moved so that the body frame's origin is its centre of mass.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/body_kinds.h"
+#include "core/mesh_import.h"
+#include "core/sphere_fit.h"
+
+namespace sumyeon {
+
+struct CustomObjectOptions {
+  double size = 1.0;        // largest extent, metres (meshSizeSpec)
+  double density = 500.0;   // kg/m^3 (meshDensitySpec): below 1000 it floats
+  int spheres = 8;          // 1..64 (sphereCountSpec)
+};
+
+struct CustomObject {
+  Mesh mesh;                          // drawn: centre of mass at the origin, smooth normals
+  std::vector<BoundingSphere> spheres;
+  float mass = 0.0f;                  // kg
+  double volume = 0.0;                // m^3
+  SphereSetQuality quality;           // the fitted set's coverage and excess
+  std::string format;
+  size_t triangles = 0;
+  bool closed = false;
+  std::vector<std::string> warnings;
+  std::string error;                  // one line naming the problem; "" on success
+};
+
+// The density: [10, 20000] kg/m^3; "density" in messages.
+const ParamSpec& meshDensitySpec();
+// Imports, checks the options (the message names the option and its range), fits, weighs.
+// A bad or huge file gives the importer's message and nothing else.
+CustomObject makeCustomObject(const uint8_t* data, size_t size, const std::string& fileName,
+                              const CustomObjectOptions& options);
+
+}  // namespace sumyeon
