@@ -44,3 +44,58 @@ vec2 skyUv(vec3 d) { return vec2(atan(d.x, d.z) / 6.2831853 + 0.5, asin(clamp(d.
 
 // The soft tone map of every lit surface.
 vec3 toneMap(vec3 color) { return 1.0 - exp(-1.2 * color); }
+
+// --- Drawing: the water's heights, the pool's tiles, the caustics and the water's colour ---
+
+// Water's refractive index (air 1): refract(d, n, 1.0 / WATER_IOR) enters the water.
+const float WATER_IOR = 1.333;
+
+// h[t] at texel p of a height texture (r), the border clamped.
+float heightTexel(sampler2D field, ivec2 p) {
+  ivec2 n = textureSize(field, 0);
+  return texelFetch(field, clamp(p, ivec2(0), n - 1), 0).r;
+}
+
+// NOTE: float textures need not be filterable (OES_texture_float_linear): bilinear by hand,
+// so a mesh coarser than the field still follows it. uv in [0, 1]^2 over the field.
+float heightBilinear(sampler2D field, vec2 uv) {
+  vec2 p = uv * vec2(textureSize(field, 0) - 1);
+  ivec2 i = ivec2(floor(p));
+  vec2 f = p - vec2(i);
+  float a = heightTexel(field, i), b = heightTexel(field, i + ivec2(1, 0));
+  float c = heightTexel(field, i + ivec2(0, 1)), d = heightTexel(field, i + ivec2(1, 1));
+  return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
+}
+
+// Square tiles of side `scale` with darker grout between them (the pool's floor and walls).
+vec3 tiles(vec2 p, float scale) {
+  vec2 f = abs(fract(p / scale) - 0.5);
+  float grout = smoothstep(0.47, 0.49, max(f.x, f.y));
+  vec2 cell = floor(p / scale);
+  float shade = 0.94 + 0.06 * fract(sin(dot(cell, vec2(12.9898, 78.233))) * 43758.5453);
+  return mix(vec3(0.80, 0.86, 0.84) * shade, vec3(0.42, 0.48, 0.50), grout);
+}
+
+// Where sunlight through flat water meets the floor, relative to where it entered (x, z):
+// the caustics texture is stored shifted by this, so flat water maps the square onto itself.
+vec2 causticShift(vec3 sun, float depth) {
+  vec3 r = refract(-sun, vec3(0.0, 1.0, 0.0), 1.0 / WATER_IOR);
+  return r.xz * (depth / -r.y);
+}
+
+// The caustics' brightness (1 = flat water) at floor point xz of a pool of side `size`:
+// `decode` undoes the texture's scale (1 for a float texture, 4 for RGBA8). Outside the
+// stored square the light comes through water the texture does not hold: 1.
+float causticAt(sampler2D caustics, vec2 xz, float size, vec2 shift, float decode) {
+  vec2 uv = (xz - shift) / size + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
+  return decode * texture(caustics, uv).r;
+}
+
+// Light through `travel` metres of water loses red first: teal, then the deep colour.
+vec3 waterAbsorb(float travel) { return exp(-travel * vec3(0.42, 0.11, 0.08)); }
+const vec3 WATER_DEEP = vec3(0.015, 0.12, 0.17);
+vec3 throughWater(vec3 color, float travel) {
+  vec3 absorb = waterAbsorb(travel);
+  return color * absorb + WATER_DEEP * (1.0 - absorb);
+}

@@ -10,6 +10,7 @@ uniform float u_shine;    // specular strength
 uniform vec3 u_eye;
 uniform vec3 u_sun;       // unit vector toward the sun
 uniform float u_halfSize; // half the pool's side, metres
+uniform int u_underwater; // 1: the eye is below the surface (water, not air, to the eye)
 
 out vec4 o_color;
 
@@ -38,8 +39,12 @@ void main() {
   float sky = 0.5 + 0.5 * n.y;
   vec3 color = base * (vec3(0.30, 0.34, 0.40) * sky + vec3(1.0, 0.93, 0.82) * diffuse);
   color += u_shine * pow(max(dot(reflect(view, n), u_sun), 0.0), 40.0);
-  float fog = 1.0 - exp(-length(v_world - u_eye) / (12.0 * u_halfSize));
-  color = mix(color, vec3(0.78, 0.86, 0.94), fog);  // the sky map's horizon
+  if (u_underwater == 1) {
+    color = throughWater(color, length(v_world - u_eye));
+  } else {
+    float fog = 1.0 - exp(-length(v_world - u_eye) / (12.0 * u_halfSize));
+    color = mix(color, vec3(0.78, 0.86, 0.94), fog);  // the sky map's horizon
+  }
   color = toneMap(color);
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
 }

@@ -10,21 +10,8 @@ uniform int u_meshCells;     // cells per side of this grid mesh
 out vec3 v_world;
 out vec3 v_normal;
 
-float texelHeight(ivec2 p) {
-  ivec2 n = textureSize(u_height, 0);
-  return texelFetch(u_height, clamp(p, ivec2(0), n - 1), 0).r;
-}
-
-// NOTE: float textures need not be filterable (OES_texture_float_linear): bilinear by hand,
-// so a mesh coarser than the field still follows it.
-float heightAt(vec2 uv) {
-  vec2 p = uv * vec2(textureSize(u_height, 0) - 1);
-  ivec2 i = ivec2(floor(p));
-  vec2 f = p - vec2(i);
-  float a = texelHeight(i), b = texelHeight(i + ivec2(1, 0));
-  float c = texelHeight(i + ivec2(0, 1)), d = texelHeight(i + ivec2(1, 1));
-  return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
-}
+float texelHeight(ivec2 p) { return heightTexel(u_height, p); }
+float heightAt(vec2 uv) { return heightBilinear(u_height, uv); }
 
 void main() {
   vec2 uv = a_position.xz;

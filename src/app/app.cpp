@@ -48,6 +48,7 @@ App::App(const Params& params, const GlCaps& caps) : caps_(caps) {
   makeScene(params);
   if (caps_.webgl2) error_ = renderer_.build();
   camera_.frame(params.size());
+  camera_.allowUnderwater(params.value(ParamId::Underwater) == 1);
 }
 
 App::~App() = default;
@@ -92,6 +93,7 @@ void App::setParams(const Params& next) {
     fallBackIfGpuFailed("at grid " + std::to_string(next.grid()));
   }
   if (newSize) camera_.frame(next.size());
+  camera_.allowUnderwater(next.value(ParamId::Underwater) == 1);
 }
 
 void App::fallBackIfGpuFailed(const std::string& when) {
@@ -147,6 +149,8 @@ void App::frame(double seconds, int width, int height) {
   view.eye = camera_.eye();
   view.width = width_;
   view.height = height_;
+  draw_.caustics = params().value(ParamId::Caustics) == 1;
+  draw_.underwater = params().value(ParamId::Underwater) == 1;
   renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
   if (syncTiming_) waitForGpu();
   auto t2 = Clock::now();

@@ -43,6 +43,8 @@ enum class ParamId {
   StepsPerFrame,   // fixed-step clock cap
   Backend,         // auto | gpu | cpu (front ends only; the core ignores it)
   Resolution,      // drawing-buffer scale of devicePixelRatio, 0 = adaptive (front ends only)
+  Caustics,        // off | on: the sun's light focused by the waves on the pool floor (drawing only)
+  Underwater,      // off | on: the camera may dip below the surface and sees the pool from inside
   Count
 };
 

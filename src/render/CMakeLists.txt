@@ -4,6 +4,7 @@
 # included) come from the GPU path's library.
 add_library(sumyeon_render STATIC
   camera.cpp
+  caustics.cpp
   gpu_mesh.cpp
   line_renderer.cpp
   mesh_shapes.cpp

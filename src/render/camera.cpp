@@ -6,13 +6,43 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render/mesh_shapes.h"
+
 namespace sumyeon {
 namespace {
 constexpr float kPi = 3.14159265f;
 // NOTE: the water is drawn from above only; below 5 degrees the grazing view shows the edge.
 constexpr float kMinPitch = 5.0f * kPi / 180.0f;
 constexpr float kMaxPitch = 85.0f * kPi / 180.0f;
+// With the underwater view on: down to 60 degrees below the horizon, looking up at the surface.
+constexpr float kUnderwaterPitch = -60.0f * kPi / 180.0f;
+constexpr float kWallMargin = 0.05f;  // metres between an underwater eye and the pool's faces
 }  // namespace
+
+float OrbitCamera::minPitch() const { return underwater_ ? kUnderwaterPitch : kMinPitch; }
+
+void OrbitCamera::allowUnderwater(bool on) {
+  if (on == underwater_) return;
+  underwater_ = on;
+  pitch = std::clamp(pitch, minPitch(), kMaxPitch);
+  keepInPool();
+}
+
+void OrbitCamera::keepInPool() {
+  if (!underwater_ || pitch >= 0.0f) return;
+  float h = 0.5f * poolSize_ - kWallMargin, floor = -kPoolDepth + kWallMargin;
+  // NOTE: a target outside the pool (a square so large that it lies under the floor) cannot
+  // be looked at from inside: the view stays above the horizon.
+  if (std::abs(target.x) >= h || std::abs(target.z) >= h || target.y <= floor || target.y >= 0.0f) {
+    pitch = kMinPitch;
+    return;
+  }
+  glm::vec3 o(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  float exit = (floor - target.y) / o.y;  // o.y < 0: the floor
+  if (std::abs(o.x) > 1e-6f) exit = std::min(exit, ((o.x > 0 ? h : -h) - target.x) / o.x);
+  if (std::abs(o.z) > 1e-6f) exit = std::min(exit, ((o.z > 0 ? h : -h) - target.z) / o.z);
+  distance = std::min(distance, std::max(exit, 0.05f));
+}
 
 void OrbitCamera::frame(float size) {
   // Behind the cannon (south wall, -z) and a little to its left, looking across the water.
@@ -22,22 +52,26 @@ void OrbitCamera::frame(float size) {
   target = {0.04f * size, -0.04f * size, 0.0f};
   minDistance_ = 0.12f * size;
   maxDistance_ = 4.0f * size;
+  poolSize_ = size;
 }
 
 void OrbitCamera::orbit(float dx, float dy) {
   yaw -= dx * kPi;
-  pitch = std::clamp(pitch + dy * kPi * 0.5f, kMinPitch, kMaxPitch);
+  pitch = std::clamp(pitch + dy * kPi * 0.5f, minPitch(), kMaxPitch);
+  keepInPool();
 }
 
 void OrbitCamera::place(float y, float p, float d) {
   if (std::isfinite(y)) yaw = std::remainder(y, 2.0f * kPi);
-  if (std::isfinite(p)) pitch = std::clamp(p, kMinPitch, kMaxPitch);
+  if (std::isfinite(p)) pitch = std::clamp(p, minPitch(), kMaxPitch);
   if (std::isfinite(d)) distance = std::clamp(d, minDistance_, maxDistance_);
+  keepInPool();
 }
 
 void OrbitCamera::zoom(float factor) {
   if (!(factor > 0.0f)) return;
   distance = std::clamp(distance * factor, minDistance_, maxDistance_);
+  keepInPool();
 }
 
 glm::vec3 OrbitCamera::eye() const {

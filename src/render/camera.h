@@ -23,6 +23,12 @@ class OrbitCamera {
   // shared link restores the view with it).
   void place(float yawRadians, float pitchRadians, float distanceMetres);
 
+  // On: the pitch may go below the horizon (to -kUnderwaterPitch) so the eye dips under the
+  // water; below it the distance is cut so the eye stays inside the pool (its walls and floor).
+  // Off: the view from above only (pitch at least 5 degrees), as before.
+  void allowUnderwater(bool on);
+  bool underwaterAllowed() const { return underwater_; }
+
   glm::mat4 view() const;
   glm::mat4 projection(float aspect) const;
   glm::vec3 eye() const;
@@ -33,7 +39,13 @@ class OrbitCamera {
   glm::vec3 target{0.0f};
 
  private:
+  float minPitch() const;
+  // Keeps an eye below the horizon inside the pool (see allowUnderwater).
+  void keepInPool();
+
   float minDistance_ = 1.0f, maxDistance_ = 100.0f;
+  float poolSize_ = 1.0f;
+  bool underwater_ = false;
 };
 
 }  // namespace sumyeon

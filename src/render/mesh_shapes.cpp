@@ -118,6 +118,17 @@ MeshData makePool(float size) {
   return m;
 }
 
+MeshData makePoolInterior(float size, float inset) {
+  MeshData m;
+  float h = 0.5f * size - inset, floor = -kPoolDepth + inset, y = 0.0f;
+  addQuad(m, {-h, floor, -h}, {-h, floor, h}, {h, floor, h}, {h, floor, -h}, {0, 1, 0});
+  addQuad(m, {-h, floor, -h}, {-h, y, -h}, {h, y, -h}, {h, floor, -h}, {0, 0, 1});
+  addQuad(m, {h, floor, h}, {h, y, h}, {-h, y, h}, {-h, floor, h}, {0, 0, -1});
+  addQuad(m, {-h, floor, h}, {-h, y, h}, {-h, y, -h}, {-h, floor, -h}, {1, 0, 0});
+  addQuad(m, {h, floor, -h}, {h, y, -h}, {h, y, h}, {h, floor, h}, {-1, 0, 0});
+  return m;
+}
+
 MeshData makeWireSphere(int segments) {
   MeshData m;
   addCircle(m, segments, {1, 0, 0}, {0, 1, 0});

@@ -21,6 +21,9 @@ MeshData makeGrid(int cells);
 // The deck around a pool of side `size`, the pool's inner walls down to the floor, and the
 // cannon's platform on the south side.
 MeshData makePool(float size);
+// The pool's floor and walls up to the rest level, facing inward, set `inset` metres inside
+// the pool's faces (so from under the water they lie in front of the walls of makePool).
+MeshData makePoolInterior(float size, float inset);
 // Three unit great circles (the bounding-sphere wireframe), as GL_LINES.
 MeshData makeWireSphere(int segments);
 // A unit circle in the xz plane, as GL_LINES.

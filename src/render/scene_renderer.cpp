@@ -1,6 +1,8 @@
 // The frame's draw order (solids, water, sky, lines) and the solids (see scene_renderer.h).
 #include "render/scene_renderer.h"
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -33,6 +35,8 @@ std::string SceneRenderer::build() {
   std::string error = sky_.build("render_sky_vs", "render_sky_fs");
   if (error.empty()) error = skyMapper_.build("render_sky_vs", "render_skymap_fs");
   if (error.empty()) error = solid_.build("render_mesh_vs", "render_mesh_fs");
+  if (error.empty()) error = poolInside_.build("render_mesh_vs", "render_pool_fs");
+  if (error.empty()) error = caustics_.build();
   if (error.empty()) error = water_.build();
   if (error.empty()) error = lines_.build();
   if (error.empty()) error = splash_.build();
@@ -136,14 +140,46 @@ void SceneRenderer::drawBodies(const std::vector<Body>& bodies) const {
   }
 }
 
+bool SceneRenderer::eyeUnderwater(const glm::vec3& eye, float size) {
+  float h = 0.5f * size;
+  return std::abs(eye.x) < h && std::abs(eye.z) < h && eye.y < 0.0f && eye.y > -kPoolDepth;
+}
+
+void SceneRenderer::drawPoolInterior(const FrameView& view, float size, const WaterLook& look) const {
+  poolInside_.use();
+  glm::mat4 identity(1.0f);
+  glUniformMatrix4fv(poolInside_.uniform("u_model"), 1, GL_FALSE, glm::value_ptr(identity));
+  glUniformMatrix4fv(poolInside_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
+  glUniform3fv(poolInside_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
+  glUniform3fv(poolInside_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  glUniform1f(poolInside_.uniform("u_size"), size);
+  glUniform1f(poolInside_.uniform("u_depth"), kPoolDepth);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, look.caustics);
+  glUniform1i(poolInside_.uniform("u_caustics"), 0);
+  glUniform1i(poolInside_.uniform("u_causticsOn"), look.caustics ? 1 : 0);
+  glUniform1f(poolInside_.uniform("u_causticDecode"), look.causticDecode);
+  poolInterior_.draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heightTexture,
                          const Trajectory& shot, const DrawOptions& options) {
   const Params& params = scene.params();
   if (poolSize_ != params.size()) {
     pool_.upload(makePool(params.size()));
+    // NOTE: 2 mm inside the walls of pool_, so the depth test keeps these in front of them.
+    poolInterior_.upload(makePoolInterior(params.size(), 0.002f));
     poolSize_ = params.size();
   }
   water_.setField(params.grid(), params.size());
+  WaterLook look;
+  look.underwater = options.underwater && eyeUnderwater(view.eye, params.size());
+  if (options.caustics && heightTexture) {
+    caustics_.update(view, heightTexture, params.grid(), params.size(), kPoolDepth);
+    look.caustics = caustics_.texture();
+    look.causticDecode = 1.0f / caustics_.encode();
+  }
   glViewport(0, 0, view.width, view.height);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -155,11 +191,13 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   glUniform3fv(solid_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(solid_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
   glUniform1f(solid_.uniform("u_halfSize"), 0.5f * params.size());
+  glUniform1i(solid_.uniform("u_underwater"), look.underwater ? 1 : 0);
   drawSolid(pool_, glm::mat4(1.0f), glm::vec3(0.6f), kGround, 0.05f);
   drawCannon(params);
   drawBodies(scene.bodies());
+  if (look.underwater) drawPoolInterior(view, params.size(), look);
 
-  water_.draw(view, heightTexture, skyMap_.texture);
+  water_.draw(view, heightTexture, skyMap_.texture, look);
   // NOTE: the sky last, at the far plane: the depth test skips every pixel already covered,
   // which a software rasteriser (SwiftShader, llvmpipe) feels most.
   drawSky(view);
@@ -185,7 +223,9 @@ void SceneRenderer::release() {
   skyMapper_.release();
   destroyTarget(skyMap_);
   solid_.release();
-  for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->release();
+  poolInside_.release();
+  caustics_.release();
+  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->release();
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
   emptyVao_ = 0;
   water_.release();
@@ -198,7 +238,9 @@ void SceneRenderer::abandon() {
   skyMapper_.abandon();
   abandonTarget(skyMap_);
   solid_.abandon();
-  for (GpuMesh* m : {&pool_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->abandon();
+  poolInside_.abandon();
+  caustics_.abandon();
+  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &sphere_, &fish_, &cheek_}) m->abandon();
   emptyVao_ = 0;
   water_.abandon();
   lines_.abandon();

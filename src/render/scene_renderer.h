@@ -7,6 +7,7 @@
 
 #include "core/scene.h"
 #include "gpu/gpu_targets.h"
+#include "render/caustics.h"
 #include "render/line_renderer.h"
 #include "render/splash.h"
 #include "render/water_renderer.h"
@@ -16,6 +17,8 @@ namespace sumyeon {
 struct DrawOptions {
   bool showSpheres = false;     // the bounding-sphere wireframes (Figure 9)
   bool showTrajectory = true;   // the predicted shot and its landing ring
+  bool caustics = true;         // the sun's caustics on the pool floor (render/caustics.h)
+  bool underwater = true;       // an eye below the surface sees the pool from inside
 };
 
 class SceneRenderer {
@@ -27,6 +30,10 @@ class SceneRenderer {
   std::string build();
   WaterRenderer& water() { return water_; }
   Splash& splash() { return splash_; }
+  Caustics& caustics() { return caustics_; }
+  // Whether an eye at `eye` sees the pool from under the water: inside the pool's walls,
+  // between its floor and the rest level.
+  static bool eyeUnderwater(const glm::vec3& eye, float size);
   void draw(const FrameView& view, const Scene& scene, GLuint heightTexture,
             const Trajectory& shot, const DrawOptions& options);
 
@@ -41,10 +48,12 @@ class SceneRenderer {
                  int pattern, float shine) const;
   void drawCannon(const Params& params) const;
   void drawBodies(const std::vector<Body>& bodies) const;
+  void drawPoolInterior(const FrameView& view, float size, const WaterLook& look) const;
 
-  GlProgram sky_, skyMapper_, solid_;
+  GlProgram sky_, skyMapper_, solid_, poolInside_;
   RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
-  GpuMesh pool_, barrel_, base_, sphere_, fish_, cheek_;
+  GpuMesh pool_, poolInterior_, barrel_, base_, sphere_, fish_, cheek_;
+  Caustics caustics_;
   GLuint emptyVao_ = 0;
   WaterRenderer water_;
   LineRenderer lines_;

@@ -19,7 +19,8 @@ void WaterRenderer::setField(int n, float size) {
   meshCells_ = cells;
 }
 
-void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint skyMap) const {
+void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint skyMap,
+                         const WaterLook& look) const {
   if (!program_.id() || !heightTexture) return;
   program_.use();
   glActiveTexture(GL_TEXTURE0);
@@ -34,7 +35,15 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
   glUniform1f(program_.uniform("u_depth"), kPoolDepth);
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, look.caustics);
+  glUniform1i(program_.uniform("u_caustics"), 2);
+  glUniform1i(program_.uniform("u_causticsOn"), look.caustics ? 1 : 0);
+  glUniform1f(program_.uniform("u_causticDecode"), look.causticDecode);
+  glUniform1i(program_.uniform("u_underwater"), look.underwater ? 1 : 0);
   grid_.draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, 0);

@@ -13,6 +13,13 @@
 
 namespace sumyeon {
 
+// How the surface is lit and from which side (scene_renderer.cpp fills it each frame).
+struct WaterLook {
+  GLuint caustics = 0;        // the floor's brightness (render/caustics.h), 0: none
+  float causticDecode = 1.0f; // 1 / Caustics::encode()
+  bool underwater = false;    // the eye is below the surface
+};
+
 class WaterRenderer {
  public:
   WaterRenderer() = default;
@@ -24,7 +31,7 @@ class WaterRenderer {
   // The CPU backend's h[t] (n * n, row-major) into this renderer's own R32F texture.
   void uploadHeights(const std::vector<float>& heights, int n) { uploader_.upload(heights, n); }
   GLuint uploadedTexture() const { return uploader_.texture(); }
-  void draw(const FrameView& view, GLuint heightTexture, GLuint skyMap) const;
+  void draw(const FrameView& view, GLuint heightTexture, GLuint skyMap, const WaterLook& look) const;
 
   void release();
   void abandon();

@@ -6,11 +6,12 @@ if(NOT TARGET sumyeon_gpu_headless)
 endif()
 add_executable(gpu_tests
   test_gpu_convolve.cpp
+  test_gpu_caustics.cpp
   test_gpu_contact.cpp
   test_gpu_scene.cpp
   test_gpu_state.cpp
   gpu_equivalence.cpp)
-target_link_libraries(gpu_tests PRIVATE sumyeon_tools sumyeon_gpu_headless GTest::gtest GTest::gtest_main)
+target_link_libraries(gpu_tests PRIVATE sumyeon_tools sumyeon_render sumyeon_gpu_headless GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 
 # water-sim --backend gpu natively against cpu, and the WASM build's refusal of gpu.

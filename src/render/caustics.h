@@ -1,0 +1,56 @@
+// The caustics on the pool floor (after Evan Wallace's webgl-water): sunlight refracted by
+// the height field down to the floor, its brightness the ratio of a grid triangle's area at
+// the surface to its area on the floor (flat water: 1), summed into a small texture that the
+// floor's shading samples (render_caustics_*.glsl, causticAt() in shaders/prelude.glsl).
+#pragma once
+
+#include <string>
+
+#include "gpu/gpu_targets.h"
+#include "gpu/gl_program.h"
+#include "render/frame_view.h"
+#include "render/gpu_mesh.h"
+
+namespace sumyeon {
+
+class Caustics {
+ public:
+  Caustics() = default;
+  ~Caustics() { release(); }
+
+  std::string build();
+  // The pass's sizes for a field of n vertices a side seen in a viewport of w x h pixels:
+  // the grid follows the field up to kMaxCells cells (a finer field is sampled bilinearly);
+  // the texture has two texels per cell, a power of two in [64, 256], and at most half the
+  // viewport's larger side (a small view needs no finer floor).
+  static int meshCellsFor(int n) { return n - 1 < kMaxCells ? n - 1 : kMaxCells; }
+  static int textureSideFor(int n, int width, int height);
+  // Draws the caustics of `heightTexture` into the texture (restores the default framebuffer;
+  // the caller sets its viewport again).
+  void update(const FrameView& view, GLuint heightTexture, int n, float size, float depth);
+
+  GLuint texture() const { return target_.texture; }
+  int side() const { return target_.width; }
+  // What the texture holds per unit brightness: 1 (half float) or 1/4 (RGBA8, when float
+  // targets are not renderable: brightness up to 4).
+  float encode() const { return encode_; }
+  // The texture read back as brightness (side x side, row = floor z, column = floor x, the
+  // floor shifted by causticShift); for tests.
+  void readBrightness(std::vector<float>& out) const;
+
+  void release();
+  void abandon();
+
+ private:
+  static constexpr int kMaxCells = 128;
+  static constexpr float kMargin = 0.125f;  // the grid's overhang past each edge, of the side
+  std::string makeTarget(int side);
+
+  GlProgram program_;
+  GpuMesh grid_;
+  RenderTarget target_;
+  int cells_ = 0;
+  float encode_ = 1.0f;
+};
+
+}  // namespace sumyeon
