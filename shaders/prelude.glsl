@@ -92,6 +92,14 @@ float causticAt(sampler2D caustics, vec2 xz, float size, vec2 shift, float decod
   return decode * texture(caustics, uv).r;
 }
 
+// The floor's light: the sky's and the sun's (0.55 + 0.45 sun.y, the look without caustics),
+// of which the sun's share, SUN_SHARE, comes through the caustics (brightness 1: unchanged).
+// NOTE: under a clear sky the sun gives about three quarters of the light on the ground.
+const float SUN_SHARE = 0.75;
+float floorLight(float sunHeight, float caustic) {
+  return (0.55 + 0.45 * sunHeight) * mix(1.0, caustic, SUN_SHARE);
+}
+
 // Light through `travel` metres of water loses red first: teal, then the deep colour.
 vec3 waterAbsorb(float travel) { return exp(-travel * vec3(0.42, 0.11, 0.08)); }
 const vec3 WATER_DEEP = vec3(0.015, 0.12, 0.17);

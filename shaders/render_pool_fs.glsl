@@ -23,7 +23,7 @@ void main() {
     float edge = min(h - abs(p.x), h - abs(p.z));  // as render_water_fs.glsl's poolColor
     float caustic = u_causticsOn == 1
         ? causticAt(u_caustics, p.xz, u_size, causticShift(u_sun, u_depth), u_causticDecode) : 1.0;
-    color = tiles(p.xz, 1.0) * (0.80 + 0.20 * smoothstep(0.0, 2.0, edge)) * (0.55 + 0.45 * sun * caustic);
+    color = tiles(p.xz, 1.0) * (0.80 + 0.20 * smoothstep(0.0, 2.0, edge)) * floorLight(sun, caustic);
   } else {
     color = tiles(abs(v_normal.x) > 0.5 ? p.zy : p.xy, 1.0) * 0.75 * (0.55 + 0.45 * sun);
   }

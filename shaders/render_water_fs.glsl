@@ -34,7 +34,7 @@ vec3 poolColor(vec3 origin, vec3 dir, out float travel) {
     float edge = min(h - abs(p.x), h - abs(p.z));  // darker where the walls meet the floor
     float caustic = u_causticsOn == 1
         ? causticAt(u_caustics, p.xz, u_size, causticShift(u_sun, u_depth), u_causticDecode) : 1.0;
-    return tiles(p.xz, 1.0) * (0.80 + 0.20 * smoothstep(0.0, 2.0, edge)) * (0.55 + 0.45 * sun * caustic);
+    return tiles(p.xz, 1.0) * (0.80 + 0.20 * smoothstep(0.0, 2.0, edge)) * floorLight(sun, caustic);
   }
   vec2 wall = travel == t3.x ? p.zy : p.xy;
   return tiles(wall, 1.0) * 0.75 * (0.55 + 0.45 * sun);

@@ -18,7 +18,8 @@
       fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
       afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
       isoSpeed: 'iso speed c', iwaveGain: 'iWave gain', allowUnstable: 'Allow unstable filter',
-      resolution: 'Resolution (0 = adaptive)',
+      resolution: 'Resolution (0 = adaptive)', caustics: 'Caustics on the floor', underwater: 'Underwater view',
+      look: 'Light and view',
       cannon: 'Cannon', water: 'Water', simulation: 'Simulation', section: 'Cross-section along the shot',
       more: 'More parameters', share: 'Share', fire: 'Fire (Space)', fish: 'Fish jump', pause: 'Pause',
       resume: 'Resume', step: 'Step', reset: 'Reset', spheres: 'Bounding spheres', trajectory: 'Predicted trajectory',
@@ -37,7 +38,8 @@
       fishAngle: '물고기 도약각', stepsPerFrame: '프레임당 스텝', afForm: '식 (3)의 형태',
       afRef: 'AF 0 운동량', softness: '자국 가장자리', volume: '수량 보존', material: '포탄 재질',
       isoSpeed: 'iso 속도 c', iwaveGain: 'iWave 이득', allowUnstable: '불안정한 필터 허용',
-      resolution: '해상도 (0 = 자동)',
+      resolution: '해상도 (0 = 자동)', caustics: '바닥의 빛무늬 (커스틱)', underwater: '수중 시점',
+      look: '빛과 시점',
       cannon: '대포', water: '수면', simulation: '시뮬레이션', section: '발사 방향 단면',
       more: '추가 매개변수', share: '공유', fire: '발사 (Space)', fish: '물고기 점프', pause: '일시정지',
       resume: '계속', step: '한 스텝', reset: '초기화', spheres: '경계 구', trajectory: '예상 궤적',
@@ -190,7 +192,7 @@
       const p = this.playground, t = this.t, make = (name) => this.control(name);
       const lab = global.SumyeonDispersion && global.SumyeonDispersion.panelGroup;  // web/dispersion.js
       const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
-        'kernel', 'boundary', 'grid', 'backend'].concat(lab ? global.SumyeonDispersion.labParams : []);
+        'kernel', 'boundary', 'grid', 'backend', 'caustics', 'underwater'].concat(lab ? global.SumyeonDispersion.labParams : []);
       const register = (c) => { this.controls.push(c); return c; };
       this.pauseButton = this.button('pause', () => { if (p.stats().paused) p.resume(); else p.pause(); },
         { id: this.id('pause'), 'aria-pressed': 'false' });
@@ -212,6 +214,7 @@
               this.button('reset', () => p.reset(), { id: this.id('reset') })]),
             this.checkbox('spheres', false, (on) => p.view({ spheres: on })),
             this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))]),
+          this.group('look', [make('caustics'), make('underwater')]),
           this.group('section', [this.section]),
           this.shareGroup(),
           this.group('more', [...this.specs.keys()].filter((k) => !shown.includes(k)).map(make), true),
