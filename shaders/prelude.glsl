@@ -76,16 +76,11 @@ vec3 tiles(vec2 p, float scale) {
   return mix(vec3(0.80, 0.86, 0.84) * shade, vec3(0.42, 0.48, 0.50), grout);
 }
 
-// Where sunlight through flat water meets the floor, relative to where it entered (x, z):
-// the caustics texture is stored shifted by this, so flat water maps the square onto itself.
-vec2 causticShift(vec3 sun, float depth) {
-  vec3 r = refract(-sun, vec3(0.0, 1.0, 0.0), 1.0 / WATER_IOR);
-  return r.xz * (depth / -r.y);
-}
-
-// The caustics' brightness (1 = flat water) at floor point xz of a pool of side `size`:
-// `decode` undoes the texture's scale (1 for a float texture, 4 for RGBA8). Outside the
-// stored square the light comes through water the texture does not hold: 1.
+// The caustics' brightness (1 = flat water) at floor point xz of a pool of side `size`. The
+// texture's square is the floor shifted by `shift`, where sunlight through flat water lands
+// relative to where it entered (Caustics::flatShift), so flat water maps the square onto
+// itself; `decode` undoes the texture's scale (1 for a float texture, 4 for RGBA8). Outside
+// the stored square the light comes through water the texture does not hold: 1.
 float causticAt(sampler2D caustics, vec2 xz, float size, vec2 shift, float decode) {
   vec2 uv = (xz - shift) / size + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;

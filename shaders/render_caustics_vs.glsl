@@ -1,7 +1,7 @@
 // The caustics pass (after Evan Wallace's webgl-water): a grid over the water square (and a
 // margin around it) whose vertices follow a sunlight ray refracted at the surface down to
 // the floor. Drawn into the caustics texture, whose square is the floor shifted by where
-// flat water would send the light (causticShift), so flat water draws the grid unchanged.
+// flat water would send the light (u_shift), so flat water draws the grid unchanged.
 layout(location = 0) in vec3 a_position;  // (u, 0, v) in [0, 1]
 
 uniform sampler2D u_height;  // r = h[t], one texel per field vertex
@@ -9,6 +9,7 @@ uniform float u_size;        // side of the square, metres
 uniform float u_depth;       // floor below the rest level, metres
 uniform float u_margin;      // the grid spans [-margin, 1 + margin] of the square
 uniform vec3 u_sun;          // unit vector toward the sun
+uniform vec2 u_shift;        // where flat water sends the light, from its entry (Caustics::flatShift)
 
 out vec2 v_before;  // where the light meets the floor through flat water (shifted back)
 out vec2 v_after;   // where it meets the floor through these waves (shifted back)
@@ -25,6 +26,6 @@ void main() {
   // From the surface point (entry, h) down to the floor at -depth.
   vec2 floorHit = entry + ray.xz * ((h + u_depth) / max(-ray.y, 1e-3));
   v_before = entry;
-  v_after = floorHit - causticShift(u_sun, u_depth);
+  v_after = floorHit - u_shift;
   gl_Position = vec4(v_after / (0.5 * u_size), 0.0, 1.0);
 }

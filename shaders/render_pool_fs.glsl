@@ -12,6 +12,7 @@ uniform float u_depth;  // floor below the rest level, metres
 uniform sampler2D u_caustics;
 uniform int u_causticsOn;
 uniform float u_causticDecode;
+uniform vec2 u_causticShift;  // Caustics::flatShift
 
 out vec4 o_color;
 
@@ -22,7 +23,7 @@ void main() {
   if (abs(v_normal.y) > 0.5) {
     float edge = min(h - abs(p.x), h - abs(p.z));  // as render_water_fs.glsl's poolColor
     float caustic = u_causticsOn == 1
-        ? causticAt(u_caustics, p.xz, u_size, causticShift(u_sun, u_depth), u_causticDecode) : 1.0;
+        ? causticAt(u_caustics, p.xz, u_size, u_causticShift, u_causticDecode) : 1.0;
     color = tiles(p.xz, 1.0) * (0.80 + 0.20 * smoothstep(0.0, 2.0, edge)) * floorLight(sun, caustic);
   } else {
     color = tiles(abs(v_normal.x) > 0.5 ? p.zy : p.xy, 1.0) * 0.75 * (0.55 + 0.45 * sun);

@@ -13,6 +13,7 @@ uniform sampler2D u_skyMap;
 uniform sampler2D u_caustics;  // r = the floor's brightness (render_caustics_fs.glsl)
 uniform int u_causticsOn;      // 0: the floor lit evenly (brightness 1)
 uniform float u_causticDecode; // the caustics texture's scale (1 float, 4 RGBA8)
+uniform vec2 u_causticShift;   // where flat water sends the sunlight (Caustics::flatShift)
 uniform int u_underwater;      // 1: the eye is below the surface
 
 out vec4 o_color;
@@ -33,7 +34,7 @@ vec3 poolColor(vec3 origin, vec3 dir, out float travel) {
   if (travel == t3.y) {
     float edge = min(h - abs(p.x), h - abs(p.z));  // darker where the walls meet the floor
     float caustic = u_causticsOn == 1
-        ? causticAt(u_caustics, p.xz, u_size, causticShift(u_sun, u_depth), u_causticDecode) : 1.0;
+        ? causticAt(u_caustics, p.xz, u_size, u_causticShift, u_causticDecode) : 1.0;
     return tiles(p.xz, 1.0) * (0.80 + 0.20 * smoothstep(0.0, 2.0, edge)) * floorLight(sun, caustic);
   }
   vec2 wall = travel == t3.x ? p.zy : p.xy;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/mesh_shapes.h"
@@ -16,6 +17,11 @@ int Caustics::textureSideFor(int n, int width, int height) {
   int side = 64;
   while (side < want && side < 256) side *= 2;
   return side;
+}
+
+glm::vec2 Caustics::flatShift(const glm::vec3& sun, float depth) {
+  glm::vec3 ray = glm::refract(-sun, glm::vec3(0.0f, 1.0f, 0.0f), 1.0f / kWaterIor);
+  return glm::vec2(ray.x, ray.z) * (depth / -ray.y);
 }
 
 std::string Caustics::makeTarget(int side) {
@@ -61,6 +67,8 @@ void Caustics::update(const FrameView& view, GLuint heightTexture, int n, float 
   glUniform1f(program_.uniform("u_depth"), depth);
   glUniform1f(program_.uniform("u_margin"), kMargin);
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  glm::vec2 shift = flatShift(view.sun, depth);
+  glUniform2fv(program_.uniform("u_shift"), 1, glm::value_ptr(shift));
   glUniform1f(program_.uniform("u_encode"), encode_);
   grid_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);

@@ -25,6 +25,11 @@ class Caustics {
   // viewport's larger side (a small view needs no finer floor).
   static int meshCellsFor(int n) { return n - 1 < kMaxCells ? n - 1 : kMaxCells; }
   static int textureSideFor(int n, int width, int height);
+  // Where sunlight through flat water meets a floor `depth` below, relative to where it
+  // entered (x, z metres): the texture's square is the floor shifted by it.
+  static glm::vec2 flatShift(const glm::vec3& sun, float depth);
+  // Water's refractive index (air 1), as shaders/prelude.glsl WATER_IOR.
+  static constexpr float kWaterIor = 1.333f;
   // Draws the caustics of `heightTexture` into the texture (restores the default framebuffer;
   // the caller sets its viewport again).
   void update(const FrameView& view, GLuint heightTexture, int n, float size, float depth);

@@ -159,6 +159,7 @@ void SceneRenderer::drawPoolInterior(const FrameView& view, float size, const Wa
   glUniform1i(poolInside_.uniform("u_caustics"), 0);
   glUniform1i(poolInside_.uniform("u_causticsOn"), look.caustics ? 1 : 0);
   glUniform1f(poolInside_.uniform("u_causticDecode"), look.causticDecode);
+  glUniform2fv(poolInside_.uniform("u_causticShift"), 1, glm::value_ptr(look.causticShift));
   poolInterior_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);
 }
@@ -179,6 +180,7 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
     caustics_.update(view, heightTexture, params.grid(), params.size(), kPoolDepth);
     look.caustics = caustics_.texture();
     look.causticDecode = 1.0f / caustics_.encode();
+    look.causticShift = Caustics::flatShift(view.sun, kPoolDepth);
   }
   glViewport(0, 0, view.width, view.height);
   glEnable(GL_DEPTH_TEST);

@@ -40,6 +40,7 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
   glUniform1i(program_.uniform("u_caustics"), 2);
   glUniform1i(program_.uniform("u_causticsOn"), look.caustics ? 1 : 0);
   glUniform1f(program_.uniform("u_causticDecode"), look.causticDecode);
+  glUniform2fv(program_.uniform("u_causticShift"), 1, glm::value_ptr(look.causticShift));
   glUniform1i(program_.uniform("u_underwater"), look.underwater ? 1 : 0);
   grid_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);

@@ -17,6 +17,7 @@ namespace sumyeon {
 struct WaterLook {
   GLuint caustics = 0;        // the floor's brightness (render/caustics.h), 0: none
   float causticDecode = 1.0f; // 1 / Caustics::encode()
+  glm::vec2 causticShift{0.0f};  // Caustics::flatShift
   bool underwater = false;    // the eye is below the surface
 };
 
