@@ -6,19 +6,22 @@ import { pathToFileURL } from 'node:url';
 import { launch, repo, artifacts } from '../page_helpers.mjs';
 
 // The default page at 1024 x 768 with `query`, the default scene with a shell fired every
-// 2.5 s: the median interval between frames over the last two thirds of about 6 s.
+// 2.5 s: the median interval between frames over the last two thirds of at least 8 s and
+// 24 frames (a loaded machine draws few frames a second), at most 400 frames or 90 s.
 async function pageFrames(browser, query) {
   const p = await browser.newPage({ viewport: { width: 1024, height: 768 } });
   await p.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + query);
   await p.waitForFunction(() => window.playground);
   const f = await p.evaluate(() => new Promise((resolve) => {
     const pg = window.playground, gaps = [];
-    let last = 0, shot = 0;
+    let last = 0, shot = 0, start = 0;
     const tick = (t) => {
       if (last) gaps.push(t - last);
+      else start = t;
       last = t;
       if (t - shot > 2500) { pg.fire(); shot = t; }
-      if (gaps.length < 400 && t < 9000 + gaps.length) requestAnimationFrame(tick);
+      const enough = t - start >= 8000 && gaps.length >= 24;
+      if (gaps.length < 400 && !enough && t - start < 90000) requestAnimationFrame(tick);
       else {
         const settled = gaps.slice(Math.floor(gaps.length / 3)).sort((a, b) => a - b);
         resolve({ medianMs: settled[Math.floor(settled.length / 2)], frames: gaps.length, scale: pg.stats().resolution,
@@ -53,17 +56,39 @@ try {
       line('adaptive resolution', frames[0]) + '\n');
     result.adaptive = { fixed: frames[1], adaptive: frames[0] };
   }
-  // Caustics on against off at the same quality: the fixed full-size buffer, same scene;
-  // each pair twice, interleaved, so a drift of the machine shows.
-  const runs = { on: [], off: [] };
-  for (let k = 0; k < 2; ++k)
-    for (const c of ['off', 'on']) runs[c].push(await pageFrames(browser, '?resolution=1&caustics=' + c));
-  const median = (list) => list.map((f) => f.medianMs).sort((a, b) => a - b)[Math.floor(list.length / 2)];
-  const ratio = median(runs.on) / median(runs.off);
-  process.stdout.write('\ncaustics at 1024 x 768, resolution 1 (' + (result.renderer || 'SwiftShader') + ')\n' +
-    runs.off.map((f) => line('caustics off', f)).join('\n') + '\n' + runs.on.map((f) => line('caustics on ', f)).join('\n') +
-    '\nratio on / off (medians of the runs): ' + ratio.toFixed(3) + '\n');
-  result.caustics = { off: runs.off, on: runs.on, ratio };
+  // Caustics on against off at the same quality: one page (1024 x 768, resolution 1, the
+  // default scene, a shell every 2.5 s) that switches caustics every 6 frames, so both see
+  // the same scene and the same load of the machine; the 2 intervals after each switch are
+  // left out, the median of the rest per setting.
+  const c = await browser.newPage({ viewport: { width: 1024, height: 768 } });
+  await c.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + '?resolution=1');
+  await c.waitForFunction(() => window.playground);
+  const caustics = await c.evaluate(() => new Promise((resolve) => {
+    const pg = window.playground, gaps = { on: [], off: [] };
+    let last = 0, shot = 0, start = 0, frame = 0, mode = 'on';
+    const tick = (t) => {
+      if (last && frame % 6 >= 2) gaps[mode].push(t - last);
+      if (!last) start = t;
+      last = t;
+      if (t - shot > 2500) { pg.fire(); shot = t; }
+      if (++frame % 6 === 0) { mode = mode === 'on' ? 'off' : 'on'; pg.set({ caustics: mode }); }
+      const enough = t - start >= 20000 && gaps.on.length >= 40 && gaps.off.length >= 40;
+      if (!enough && t - start < 150000) requestAnimationFrame(tick);
+      else {
+        const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
+        resolve({ onMs: median(gaps.on), offMs: median(gaps.off), frames: { on: gaps.on.length, off: gaps.off.length },
+          backend: pg.stats().backend, scale: pg.stats().resolution });
+      }
+    };
+    setTimeout(() => requestAnimationFrame(tick), 1000);
+  }));
+  await c.close();
+  caustics.ratio = caustics.onMs / caustics.offMs;
+  process.stdout.write('\ncaustics at 1024 x 768, resolution 1 (' + (result.renderer || 'SwiftShader') + ', ' + caustics.backend + ')\n' +
+    `caustics off: median frame ${caustics.offMs.toFixed(1)} ms (${caustics.frames.off} frames)\n` +
+    `caustics on:  median frame ${caustics.onMs.toFixed(1)} ms (${caustics.frames.on} frames)\n` +
+    `ratio on / off: ${caustics.ratio.toFixed(3)}\n`);
+  result.caustics = caustics;
   writeFileSync(path.join(artifacts, only === 'caustics' ? 'bench-caustics.json' : 'bench.json'), JSON.stringify(result, null, 2) + '\n');
 } finally {
   await browser.close();
