@@ -57,23 +57,27 @@ try {
     result.adaptive = { fixed: frames[1], adaptive: frames[0] };
   }
   // Caustics on against off at the same quality: one page (1024 x 768, resolution 1, the
-  // default scene, a shell every 2.5 s) that switches caustics every 6 frames, so both see
-  // the same scene and the same load of the machine; the 2 intervals after each switch are
-  // left out, the median of the rest per setting.
+  // default scene with two dents ringing out) that switches caustics every 6 frames, so both
+  // see the same scene and the same load of the machine; the 2 intervals after each switch
+  // are left out, the median of the rest per setting.
+  // NOTE: no shell every 2.5 s here: at 0.4 s a frame that is nearly the switching period, and
+  // the shots' own work would fall on one setting more than the other.
   const c = await browser.newPage({ viewport: { width: 1024, height: 768 } });
   await c.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + '?resolution=1');
   await c.waitForFunction(() => window.playground);
   const caustics = await c.evaluate(() => new Promise((resolve) => {
     const pg = window.playground, gaps = { on: [], off: [] };
-    let last = 0, shot = 0, start = 0, frame = 0, mode = 'on';
+    pg.set({ dp: 0.999 });
+    pg.dent({ x: 1, z: 1, depth: 0.3, radius: 0.9 });
+    pg.dent({ x: -3, z: 2.5, depth: 0.2, radius: 0.6 });
+    let last = 0, start = 0, frame = 0, mode = 'on';
     const tick = (t) => {
       if (last && frame % 6 >= 2) gaps[mode].push(t - last);
       if (!last) start = t;
       last = t;
-      if (t - shot > 2500) { pg.fire(); shot = t; }
       if (++frame % 6 === 0) { mode = mode === 'on' ? 'off' : 'on'; pg.set({ caustics: mode }); }
-      const enough = t - start >= 20000 && gaps.on.length >= 40 && gaps.off.length >= 40;
-      if (!enough && t - start < 150000) requestAnimationFrame(tick);
+      const enough = t - start >= 30000 && gaps.on.length >= 80 && gaps.off.length >= 80;
+      if (!enough && t - start < 240000) requestAnimationFrame(tick);
       else {
         const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
         resolve({ onMs: median(gaps.on), offMs: median(gaps.off), frames: { on: gaps.on.length, off: gaps.off.length },
