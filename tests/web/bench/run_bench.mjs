@@ -5,46 +5,95 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launch, repo, artifacts } from '../page_helpers.mjs';
 
+// The default page at 1024 x 768 with `query`, the default scene with a shell fired every
+// 2.5 s: the median interval between frames over the last two thirds of at least 8 s and
+// 24 frames (a loaded machine draws few frames a second), at most 400 frames or 90 s.
+async function pageFrames(browser, query) {
+  const p = await browser.newPage({ viewport: { width: 1024, height: 768 } });
+  await p.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + query);
+  await p.waitForFunction(() => window.playground);
+  const f = await p.evaluate(() => new Promise((resolve) => {
+    const pg = window.playground, gaps = [];
+    let last = 0, shot = 0, start = 0;
+    const tick = (t) => {
+      if (last) gaps.push(t - last);
+      else start = t;
+      last = t;
+      if (t - shot > 2500) { pg.fire(); shot = t; }
+      const enough = t - start >= 8000 && gaps.length >= 24;
+      if (gaps.length < 400 && !enough && t - start < 90000) requestAnimationFrame(tick);
+      else {
+        const settled = gaps.slice(Math.floor(gaps.length / 3)).sort((a, b) => a - b);
+        resolve({ medianMs: settled[Math.floor(settled.length / 2)], frames: gaps.length, scale: pg.stats().resolution,
+          backend: pg.stats().backend, drawMs: pg.stats().drawMs });
+      }
+    };
+    setTimeout(() => requestAnimationFrame(tick), 500);
+  }));
+  await p.close();
+  return f;
+}
+const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${f.frames} frames, scale ${f.scale.toFixed(2)}, ${f.backend}, draw ${Number(f.drawMs).toFixed(1)} ms)`;
+
+// `npm run bench -- caustics`: only the caustics comparison (below).
+const only = process.argv[2];
 const browser = await launch();
 try {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
-  page.on('console', (m) => { if (m.type() === 'error') process.stderr.write('console: ' + m.text() + '\n'); });
-  await page.goto(pathToFileURL(path.join(repo, 'build/web/bench.html')).href);
-  await page.waitForFunction(() => window.benchResult, null, { timeout: 300000 });
-  const result = await page.evaluate(() => window.benchResult);
-  process.stdout.write(await page.textContent('#out') + '\n');
-  writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
-  if (result.error) process.exitCode = 1;
-  // Adaptive resolution against a fixed full-size buffer: the default page at 1024 x 768,
-  // the default scene with a shell in flight, the median interval between frames over 6 s.
-  const frames = {};
-  for (const resolution of [1, 0]) {
-    const p = await browser.newPage({ viewport: { width: 1024, height: 768 } });
-    await p.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + '?resolution=' + resolution);
-    await p.waitForFunction(() => window.playground);
-    frames[resolution] = await p.evaluate(() => new Promise((resolve) => {
-      const pg = window.playground, gaps = [];
-      let last = 0, shot = 0;
-      const tick = (t) => {
-        if (last) gaps.push(t - last);
-        last = t;
-        if (t - shot > 2500) { pg.fire(); shot = t; }
-        if (gaps.length < 400 && t < 9000 + gaps.length) requestAnimationFrame(tick);
-        else {
-          const settled = gaps.slice(Math.floor(gaps.length / 3)).sort((a, b) => a - b);
-          resolve({ medianMs: settled[Math.floor(settled.length / 2)], frames: gaps.length, scale: pg.stats().resolution,
-            backend: pg.stats().backend });
-        }
-      };
-      setTimeout(() => requestAnimationFrame(tick), 500);
-    }));
-    await p.close();
+  let result = {};
+  if (only !== 'caustics') {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+    page.on('console', (m) => { if (m.type() === 'error') process.stderr.write('console: ' + m.text() + '\n'); });
+    await page.goto(pathToFileURL(path.join(repo, 'build/web/bench.html')).href);
+    await page.waitForFunction(() => window.benchResult, null, { timeout: 300000 });
+    result = await page.evaluate(() => window.benchResult);
+    process.stdout.write(await page.textContent('#out') + '\n');
+    writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
+    if (result.error) process.exitCode = 1;
+    // Adaptive resolution against a fixed full-size buffer.
+    const frames = {};
+    for (const resolution of [1, 0]) frames[resolution] = await pageFrames(browser, '?resolution=' + resolution);
+    process.stdout.write('\ndefault page at 1024 x 768 (' + result.renderer + ')\n' + line('fixed resolution 1', frames[1]) + '\n' +
+      line('adaptive resolution', frames[0]) + '\n');
+    result.adaptive = { fixed: frames[1], adaptive: frames[0] };
   }
-  const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${f.frames} frames, scale ${f.scale.toFixed(2)}, ${f.backend})`;
-  process.stdout.write('\ndefault page at 1024 x 768 (' + result.renderer + ')\n' + line('fixed resolution 1', frames[1]) + '\n' +
-    line('adaptive resolution', frames[0]) + '\n');
-  result.adaptive = { fixed: frames[1], adaptive: frames[0] };
-  writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
+  // Caustics on against off at the same quality: one page (1024 x 768, resolution 1, the
+  // default scene with two dents ringing out) that switches caustics every 6 frames, so both
+  // see the same scene and the same load of the machine; the 2 intervals after each switch
+  // are left out, the median of the rest per setting.
+  // NOTE: no shell every 2.5 s here: at 0.4 s a frame that is nearly the switching period, and
+  // the shots' own work would fall on one setting more than the other.
+  const c = await browser.newPage({ viewport: { width: 1024, height: 768 } });
+  await c.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + '?resolution=1');
+  await c.waitForFunction(() => window.playground);
+  const caustics = await c.evaluate(() => new Promise((resolve) => {
+    const pg = window.playground, gaps = { on: [], off: [] };
+    pg.set({ dp: 0.999 });
+    pg.dent({ x: 1, z: 1, depth: 0.3, radius: 0.9 });
+    pg.dent({ x: -3, z: 2.5, depth: 0.2, radius: 0.6 });
+    let last = 0, start = 0, frame = 0, mode = 'on';
+    const tick = (t) => {
+      if (last && frame % 6 >= 2) gaps[mode].push(t - last);
+      if (!last) start = t;
+      last = t;
+      if (++frame % 6 === 0) { mode = mode === 'on' ? 'off' : 'on'; pg.set({ caustics: mode }); }
+      const enough = t - start >= 30000 && gaps.on.length >= 80 && gaps.off.length >= 80;
+      if (!enough && t - start < 240000) requestAnimationFrame(tick);
+      else {
+        const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
+        resolve({ onMs: median(gaps.on), offMs: median(gaps.off), frames: { on: gaps.on.length, off: gaps.off.length },
+          backend: pg.stats().backend, scale: pg.stats().resolution });
+      }
+    };
+    setTimeout(() => requestAnimationFrame(tick), 1000);
+  }));
+  await c.close();
+  caustics.ratio = caustics.onMs / caustics.offMs;
+  process.stdout.write('\ncaustics at 1024 x 768, resolution 1 (' + (result.renderer || 'SwiftShader') + ', ' + caustics.backend + ')\n' +
+    `caustics off: median frame ${caustics.offMs.toFixed(1)} ms (${caustics.frames.off} frames)\n` +
+    `caustics on:  median frame ${caustics.onMs.toFixed(1)} ms (${caustics.frames.on} frames)\n` +
+    `ratio on / off: ${caustics.ratio.toFixed(3)}\n`);
+  result.caustics = caustics;
+  writeFileSync(path.join(artifacts, only === 'caustics' ? 'bench-caustics.json' : 'bench.json'), JSON.stringify(result, null, 2) + '\n');
 } finally {
   await browser.close();
 }
