@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/scene.h"
+#include "core/sphere_fit.h"
 #include "test_util.h"
 
 using namespace sumyeon;
@@ -265,4 +266,30 @@ TEST(Floating, TwentyFloatersUnderFireStayFinite) {
     EXPECT_LT(std::fabs(b.position.y), 1.0f);
   }
   EXPECT_EQ(floaters, 20);
+}
+
+// The page's choice of the fish's sphere set (Figure 9's view shows whichever is chosen): the
+// paper's three by default, else the set fitted to the fish's mesh, inside its body (excess 0
+// measured against the mesh, independently of the fit's own bookkeeping), and it still makes
+// a wave.
+TEST(BodyKinds, TheFishTakesTheChosenSphereSet) {
+  Params p;
+  EXPECT_EQ(makeFish(fishFrom(p, 0, 0, 0)).spheres.size(), 3u);
+  for (auto [choice, n] : {std::pair<const char*, size_t>{"fit3", 3}, {"fit8", 8}, {"fit16", 16}}) {
+    ASSERT_EQ(p.setText(ParamId::FishSpheres, choice), "");
+    Body fish = makeFish(fishFrom(p, 0, 0, 0));
+    ASSERT_EQ(fish.spheres.size(), n) << choice;
+    std::vector<FitSphere> set;
+    for (const BoundingSphere& s : fish.spheres) set.push_back({s.offset, s.radius});
+    SphereSetQuality q = measureSpheres(fishTriMesh(), set, 96);
+    EXPECT_LT(q.excess, 0.02) << choice;
+    EXPECT_GT(q.coverage, 0.25) << choice;
+    Scene s(ParamsBuilder().set(ParamId::Grid, 128).build());
+    s.addBody(fish);
+    std::vector<float> h;
+    float peak = 0.0f;
+    for (int k = 0; k < 120; ++k) { s.step(); s.heights(h); peak = std::max(peak, maxAbs(h)); }
+    EXPECT_GT(peak, 0.02f) << choice;
+  }
+  EXPECT_NE(p.setText(ParamId::FishSpheres, "fit5"), "");
 }

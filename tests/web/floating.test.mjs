@@ -165,3 +165,23 @@ test('your own object: loadMesh() from bytes, the panel and a drop on the view; 
   assert.deepEqual(bodies.map((b) => b.kind), ['mesh', 'mesh', 'mesh']);
   assert.deepEqual(errorsOf(console), []);
 });
+
+test('fishSpheres switches the fish between the paper\'s spheres and sets fitted to its mesh, shown in the spheres view', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64');
+  const counts = await page.evaluate(async () => {
+    const p = window.playground, out = [];
+    p.view({ spheres: true });
+    for (const set of ['paper', 'fit3', 'fit8', 'fit16']) {
+      p.reset();
+      p.set({ fishSpheres: set });
+      p.jumpFish();
+      out.push(p.bodies().find((b) => b.kind === 'fish').spheres);
+      await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    }
+    return out;
+  });
+  assert.deepEqual(counts, [3, 3, 8, 16]);
+  const e = await page.evaluate(() => { try { window.playground.set({ fishSpheres: 'fit5' }); return null; } catch (e) { return e.message; } });
+  assert.match(e, /fishSpheres: 'fit5' is not one of paper\|fit3\|fit8\|fit16/);
+  assert.deepEqual(errorsOf(console), []);
+});
