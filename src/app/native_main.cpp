@@ -1,7 +1,7 @@
 // The native glue: a GLFW window with an OpenGL ES 3.0 context (EGL) and a while loop, keys
 // and mouse fed to the App. Mirrors web_main.cpp: both only create a context and call
 // App::frame(). Usage: sumyeon-app [--name value ...] [--fire] [--fish] [--frames N]
-// [--float] [--screenshot FILE.png], parameters by their API names. Keys: Space fires, F the
+// [--float] [--mesh FILE] [--screenshot FILE.png], parameters by their API names. Keys: Space fires, F the
 // fish, O places a floater (the kinds in turn), B the bounding spheres, P pause, N step, R reset.
 #include <GLFW/glfw3.h>
 
@@ -10,12 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <vector>
 #include <set>
 #include <string>
 
 #include "app/actions.h"
 #include "app/app.h"
+#include "core/custom_object.h"
 #include "core/png_image.h"
 #include "gpu/gpu_targets.h"
 
@@ -34,6 +37,7 @@ struct Script {
   int frames = -1;  // -1: until the window closes
   bool fire = false, fish = false, floaters = false;
   std::string screenshot;
+  std::string mesh;  // --mesh FILE: your own object (the O key places it in turn)
 };
 State state;
 
@@ -122,6 +126,7 @@ std::string parseArgs(int argc, char** argv, Params& params, Script& script) {
       continue;
     }
     if (key == "screenshot") { script.screenshot = value; continue; }
+    if (key == "mesh") { script.mesh = value; continue; }
     auto id = findParam(key);
     if (!id) return "--" + key + ": not a parameter";
     if (std::string e = params.setText(*id, value); !e.empty()) return withFlagNames(e);
@@ -171,6 +176,16 @@ int main(int argc, char** argv) {
     App app(params, caps);
     if (!app.error().empty()) { std::fprintf(stderr, "sumyeon-app: %s\n", app.error().c_str()); return 1; }
     state.app = &app;
+    if (!script.mesh.empty()) {
+      std::ifstream file(script.mesh, std::ios::binary);
+      std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      CustomObject obj = makeCustomObject(bytes.data(), bytes.size(), script.mesh, CustomObjectOptions{});
+      if (!file || !obj.error.empty()) {
+        std::fprintf(stderr, "sumyeon-app: --mesh: %s\n", file ? obj.error.c_str() : ("cannot read '" + printable(script.mesh) + "'").c_str());
+        return 2;
+      }
+      app.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
+    }
     glfwSetKeyCallback(state.window, onKey);
     glfwSetMouseButtonCallback(state.window, onButton);
     glfwSetCursorPosCallback(state.window, onMove);
