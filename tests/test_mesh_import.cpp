@@ -235,7 +235,7 @@ TEST(MeshImport, BadInputIsRefusedWithItsMessage) {
       {"r.obj", bytes("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "uses vertex 9 of 3"},
       {"j.gltf", bytes("{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [\n{]"), "glTF: "},
       {"o.gltf", bytes(outside), "lie outside its buffer view"},
-      {"x.gltf", bytes(external), "glTF: "},
+      {"x.gltf", bytes(external), "glTF: the file refers to an external file"},
       {"c.glb", glbCut, "GLB: "},
       {"n.gltf", bytes("{\"asset\": {\"version\": \"2.0\"}}"), "the file holds no triangles"},
   };

@@ -306,7 +306,13 @@ std::string readGltf(const uint8_t* d, size_t n, bool binary, size_t maxTriangle
                    : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(d),
                                                 static_cast<unsigned int>(n), "");
   const char* label = binary ? "GLB: " : "glTF: ";
-  if (!ok) return label + oneLine(err.empty() ? "tinygltf failed" : err);
+  if (!ok) {
+    // Without a file system (none is ever opened) tinygltf says "FS callback[s] not set".
+    if (err.find("FS callback") != std::string::npos)
+      return std::string(label) + "the file refers to an external file (a buffer or image by URI); only embedded data "
+                     "(base64 data URIs, or a .glb) can be read";
+    return label + oneLine(err.empty() ? "tinygltf failed" : err);
+  }
   if (!warn.empty()) out.warnings.push_back(label + oneLine(warn));
   // The default scene's nodes with their transforms; without scenes, every root node.
   std::vector<int> roots;
