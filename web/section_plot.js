@@ -5,33 +5,34 @@
 
   let scale = 0.05;  // metres shown above and below rest; follows the field, never below 5 cm
 
-  // h at world (x, z) by bilinear interpolation of the row-major field.
-  function sample(h, n, size, x, z) {
-    const fx = (x / size + 0.5) * (n - 1), fz = (z / size + 0.5) * (n - 1);
-    if (fx < 0 || fz < 0 || fx > n - 1 || fz > n - 1) return null;
-    const i = Math.min(Math.floor(fx), n - 2), j = Math.min(Math.floor(fz), n - 2);
-    const u = fx - i, v = fz - j;
-    const at = (a, b) => h[b * n + a];
-    return (at(i, j) * (1 - u) + at(i + 1, j) * u) * (1 - v) + (at(i, j + 1) * (1 - u) + at(i + 1, j + 1) * u) * v;
-  }
-
+  // NOTE: issue 11: the plot reads only its line (playground.lineAsync: a strided read on the
+  // cpu backend, a 1 x N gather pass read back through a fence on the GPU), never the field.
+  const pending = new WeakMap();  // canvas -> a read under way: one at a time
   function draw(canvas, playground) {
-    const p = playground.get(), line = playground.shotLine(), h = playground.heights();
-    const n = p.grid, size = p.size, az = p.azimuth * Math.PI / 180;
+    if (pending.get(canvas)) return;
+    const p = playground.get(), line = playground.shotLine();
+    const size = p.size, az = p.azimuth * Math.PI / 180;
     const dir = [Math.sin(az), Math.cos(az)], start = [line.start[0], line.start[2]];
     // The line runs from the cannon to where it leaves the square.
     const exit = (o, d) => (d > 1e-6 ? (size / 2 - o) / d : d < -1e-6 ? (-size / 2 - o) / d : Infinity);
     const reach = Math.max(1, Math.min(exit(start[0], dir[0]), exit(start[1], dir[1])));
-    const samples = 240, points = [];
-    let peak = 0;
-    for (let k = 0; k <= samples; ++k) {
-      const t = (k / samples) * reach, y = sample(h, n, size, start[0] + dir[0] * t, start[1] + dir[1] * t);
-      if (y === null) continue;
-      points.push([t, y]);
-      peak = Math.max(peak, Math.abs(y));
-    }
-    scale = Math.max(0.05, 0.8 * scale + 0.2 * peak * 1.2);
-    render(canvas, points, reach, line.landing ? Math.hypot(line.landing.x - start[0], line.landing.z - start[1]) : null);
+    const samples = 241;
+    const landingT = line.landing ? Math.hypot(line.landing.x - start[0], line.landing.z - start[1]) : null;
+    pending.set(canvas, true);
+    playground.lineAsync({ x0: start[0], z0: start[1], x1: start[0] + dir[0] * reach, z1: start[1] + dir[1] * reach, samples })
+      .then((ys) => {
+        pending.delete(canvas);
+        const points = [];
+        let peak = 0;
+        for (let k = 0; k < samples; ++k) {
+          const y = ys[k];
+          if (!Number.isFinite(y)) continue;
+          points.push([(k / (samples - 1)) * reach, y]);
+          peak = Math.max(peak, Math.abs(y));
+        }
+        scale = Math.max(0.05, 0.8 * scale + 0.2 * peak * 1.2);
+        render(canvas, points, reach, landingT);
+      }, () => { pending.delete(canvas); });
   }
 
   function render(canvas, points, reach, landingT) {

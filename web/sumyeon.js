@@ -87,6 +87,28 @@
     return values;
   }
 
+  // line()'s spec as the core's arguments: (kind 0 row | 1 column | 2 segment, index, x0, z0,
+  // x1, z1, samples); a wrong shape or type throws a RangeError naming it.
+  function lineArgs(spec, what) {
+    if (spec === null || typeof spec !== 'object') throw new TypeError(what + ': expected {row}, {column} or {x0, z0, x1, z1, samples}');
+    const keys = Object.keys(spec);
+    const int = (key) => {
+      const v = spec[key];
+      if (!Number.isInteger(v)) throw new RangeError(what + ': ' + key + ' ' + describe(v) + ' is not an integer');
+      return v;
+    };
+    if (keys.length === 1 && keys[0] === 'row') return [0, int('row'), 0, 0, 0, 0, 0];
+    if (keys.length === 1 && keys[0] === 'column') return [1, int('column'), 0, 0, 0, 0, 0];
+    const want = ['x0', 'z0', 'x1', 'z1', 'samples'];
+    for (const key of keys) if (!want.includes(key)) throw new RangeError(what + ": '" + key + "' is not row, column, x0, z0, x1, z1 or samples");
+    for (const key of want) {
+      if (!(key in spec)) throw new RangeError(what + ': ' + key + ' is missing (give {row}, {column} or {x0, z0, x1, z1, samples})');
+      if (key !== 'samples' && !Number.isFinite(spec[key])) throw new RangeError(what + ': ' + key + ' ' + describe(spec[key]) + ' is not a finite number (metres)');
+    }
+    int('samples');
+    return [2, 0, spec.x0, spec.z0, spec.x1, spec.z1, spec.samples];
+  }
+
   const VIEW_KEYS = ['spheres', 'trajectory'];
   function plainView(view) {
     if (view === undefined) return {};
@@ -421,6 +443,60 @@
     /** A copy of h[t]: grid x grid floats, row-major (row = z, column = x), metres from rest. */
     heights() { return new Float32Array(this._live().heights()); }
     /**
+     * One line of h[t], reading only its vertices (a strided read on the cpu backend, a small
+     * gather pass on the GPU): {row: r} or {column: c} gives the grid's own floats of that row
+     * (z index) or column (x index) as a Float32Array of grid values; {x0, z0, x1, z1, samples}
+     * gives `samples` points from (x0, z0) to (x1, z1) in metres, both ends included, each the
+     * bilinear mix of the four vertices around it, as a Float64Array (NaN off the square).
+     */
+    line(spec) {
+      const args = lineArgs(spec, 'line');
+      const r = this._live().line(...args);
+      if (typeof r === 'string') throw new RangeError(r);
+      return args[0] === 2 ? r : Float32Array.from(r);
+    }
+    /**
+     * line(spec) without waiting for the GPU: the gather pass's texels come back through a
+     * pixel-pack buffer behind a fence, checked after each frame (a frame or a few late).
+     * Resolves with what line(spec) returns at the time of the request.
+     */
+    lineAsync(spec) {
+      const args = lineArgs(spec, 'lineAsync');
+      const finish = (r) => (args[0] === 2 ? r : Float32Array.from(r));
+      if (this._state !== 'running' || this._lineWait) {
+        // Nothing polls a suspended loop; a request already pending answers first.
+        if (this._state !== 'running') return Promise.resolve(this.line(spec));
+        return this._lineWait.promise.then(() => this.lineAsync(spec));
+      }
+      const e = this._live().requestLine(...args);
+      if (e === 'busy') return Promise.resolve(this.line(spec));
+      if (e) return Promise.reject(new RangeError(e));
+      let resolve;
+      const promise = new Promise((r) => { resolve = r; });
+      this._lineWait = { promise, resolve: (r) => resolve(finish(r)), spec, frames: 0 };
+      this._pollLine();
+      return promise;
+    }
+    _pollLine() {
+      const w = this._lineWait;
+      if (!w || !this._core) return;
+      const r = this._core.pollLine();
+      if (typeof r === 'number' && r === 0) { w.frames++; return; }
+      this._lineWait = null;
+      this.lineFrames = w.frames;  // frames the last async line read took (benchmarks, tests)
+      w.resolve(typeof r === 'number' ? this._core.line(...lineArgs(w.spec, 'lineAsync')) : r);
+    }
+    /**
+     * Memory the playground holds: {wasmBytes, snapshotBytes, gpuBytes, snapshotSeconds}:
+     * the WebAssembly heap, the context-loss snapshot in it, the GPU water's targets (from
+     * their sizes) and the interval between snapshots at this grid, seconds.
+     */
+    memory() {
+      const m = this._live().memory();
+      return { wasmBytes: m.wasmBytes, snapshotBytes: m.snapshotBytes,
+        gpuBytes: m.gpuBytes, snapshotSeconds: m.snapshotSeconds };
+    }
+    /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
      * paused, impacts, lastImpact, stopped, resolution, context, contextNote}: resolution is the
      * drawing buffer's share of devicePixelRatio now; stopped says why an allowed
@@ -582,6 +658,7 @@
       this._adapt(seconds);
       const [w, h] = this._fitCanvas();
       this._core.frame(Math.min(seconds, 0.25), w, h);
+      if (this._lineWait) this._pollLine();
       if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
       for (const fn of this._frameHooks) { try { fn(this); } catch (e) { this._frameHooks.delete(fn); } }
     }

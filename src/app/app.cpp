@@ -21,7 +21,16 @@ constexpr bool kGpuBuilt = false;
 // NOTE: issue 4 asks for a state at most one second old after a lost context: a snapshot
 // every half second of wall time or of simulated time, whichever passes first (a slow page's
 // clock catches up several steps a frame), so its cost stays a few readbacks a second.
+// Issue 11: at large grids the interval grows with the cells (0.5 s per 2^20 cells: 16 s at
+// grid 4096), and the state is read asynchronously a band of kSnapshotBandCells a frame, so the
+// snapshot costs a few ms a second at any grid; the price is a state up to that old after a loss.
 constexpr double kSnapshotSeconds = 0.5;
+constexpr double kSnapshotCells = 1 << 20;
+constexpr int kSnapshotBandCells = 1 << 20;
+// Grids up to this keep the chunked snapshot's rows apart from the last complete one; above,
+// the rows go into it in place (24 B a cell would not fit the 400 MiB budget at 4096) and a
+// loss during those frames restarts the water at rest.
+constexpr int kSeparateSnapshotGrid = 2048;
 
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
 // implementations may return from at once; a one-pixel readback cannot.
@@ -71,8 +80,21 @@ void App::makeScene(const Params& params) {
   }
 #endif
   scene_ = std::make_unique<Scene>(params, std::move(water));
-  snapshotStep_ = -1;
-  takeSnapshot();
+  restSnapshot();
+}
+
+void App::restSnapshot() {
+  // A water just made or reset is at rest: its snapshot needs no readback.
+  snapshotting_ = false;
+  if (!gpu_) return;
+  size_t cells = static_cast<size_t>(params().grid()) * params().grid();
+  snapshot_.n = params().grid();
+  snapshot_.current.assign(cells, 0.0f);
+  snapshot_.previous.assign(cells, 0.0f);
+  snapshot_.fixHeight.assign(cells, 0.0f);
+  snapshotValid_ = true;
+  snapshotStep_ = scene_->steps();
+  snapshotTime_ = Clock::now();
 }
 
 void App::setParams(const Params& next) {
@@ -126,8 +148,42 @@ void App::simulate(double seconds) {
   // NOTE: wall time or simulated time, whichever passes half a second first: a slow page's
   // fixed-step clock catches up several steps a frame, so simulated time can run ahead.
   double simSince = (scene_->steps() - snapshotStep_) * params().dt();
-  if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= kSnapshotSeconds || simSince >= kSnapshotSeconds))
-    takeSnapshot();
+  double interval = snapshotInterval();
+  if (snapshotting_) pumpSnapshot();
+  else if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+#ifdef SUMYEON_HAVE_GPU
+    bool separate = params().grid() <= kSeparateSnapshotGrid;
+    if (!separate) { pending_ = FieldState(); snapshotValid_ = false; }
+    gpu_->startSnapshot(separate ? pending_ : snapshot_);
+    snapshotting_ = true;
+    pendingStep_ = scene_->steps();
+    pendingTime_ = Clock::now();
+    pumpSnapshot();
+#endif
+  }
+}
+
+double App::snapshotInterval() const {
+  double cells = static_cast<double>(params().grid()) * params().grid();
+  return kSnapshotSeconds * std::max(1.0, cells / kSnapshotCells);
+}
+
+void App::pumpSnapshot() {
+#ifdef SUMYEON_HAVE_GPU
+  if (!gpu_ || !snapshotting_) return;
+  bool separate = params().grid() <= kSeparateSnapshotGrid;
+  FieldState& into = separate ? pending_ : snapshot_;
+  int rows = std::max(1, kSnapshotBandCells / std::max(params().grid(), 1));
+  int r = gpu_->pumpSnapshot(into, rows);
+  if (r == 0) return;
+  snapshotting_ = false;
+  if (r < 0) { snapshotTime_ = Clock::time_point{}; return; }  // overwritten: again next frame
+  if (separate) std::swap(snapshot_, pending_);
+  snapshotValid_ = true;
+  scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
+  snapshotStep_ = pendingStep_;
+  snapshotTime_ = pendingTime_;
+#endif
 }
 
 void App::frame(double seconds, int width, int height) {
@@ -175,6 +231,59 @@ void App::heights(std::vector<float>& out) {
   else scene_->heights(out);
 }
 
+std::vector<double> App::line(const LineSpec& spec) {
+  LinePlan plan = planLine(spec, params().grid(), params().size());
+  std::vector<float> corners;
+  if (lost_ && gpu_) cornersFromField(snapshot_.current.data(), snapshot_.n, plan.cells, corners);
+  else scene_->water().readCorners(plan.cells, corners);
+  return finishLine(plan, corners);
+}
+
+bool App::requestLine(const LineSpec& spec) {
+  if (lineState_ == 0) return false;
+  linePlan_ = planLine(spec, params().grid(), params().size());
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_ && !lost_) {
+    if (!gpu_->requestCorners(linePlan_.cells)) return false;
+    lineState_ = 0;
+    return true;
+  }
+#endif
+  lineReady_ = line(spec);
+  lineState_ = 1;
+  return true;
+}
+
+int App::pollLine(std::vector<double>& out) {
+#ifdef SUMYEON_HAVE_GPU
+  if (lineState_ == 0) {
+    std::vector<float> corners;
+    int r = gpu_ && !lost_ ? gpu_->pollCorners(corners) : -1;
+    if (r == 0) return 0;
+    if (r < 0) { lineState_ = -1; return -1; }  // the backend changed or the context went
+    lineReady_ = finishLine(linePlan_, corners);
+    lineState_ = 1;
+  }
+#endif
+  if (lineState_ != 1) return -1;
+  out.swap(lineReady_);
+  lineState_ = -1;
+  return 1;
+}
+
+App::Memory App::memory() const {
+  Memory m;
+  auto bytes = [](const FieldState& s) {
+    return 4.0 * static_cast<double>(s.current.capacity() + s.previous.capacity() + s.fixHeight.capacity());
+  };
+  m.snapshotBytes = bytes(snapshot_) + bytes(pending_);
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) m.gpuBytes = static_cast<double>(gpu_->targetBytes());
+#endif
+  m.snapshotSeconds = snapshotInterval();
+  return m;
+}
+
 void App::dent(float x, float z, float depth, float radius) {
   if (lost_ && gpu_) return;
   scene_->addDent(x, z, depth, radius);
@@ -190,14 +299,17 @@ double App::energy() {
 void App::reset() {
   scene_->reset();
   renderer_.splash().clear();
-  snapshotStep_ = -1;
-  takeSnapshot();
+  restSnapshot();
 }
 
 void App::takeSnapshot() {
   // The CPU backend's field lives in memory a lost context cannot take.
   if (!gpu_) return;
-  snapshot_ = gpu_->readState();
+#ifdef SUMYEON_HAVE_GPU
+  snapshotting_ = false;  // a band read under way is dropped: this one is complete and newer
+  gpu_->readStateInto(snapshot_);
+  snapshotValid_ = true;
+#endif
   scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
   snapshotStep_ = scene_->steps();
   snapshotTime_ = Clock::now();
@@ -242,7 +354,10 @@ std::string App::contextRestored() {
     gpu_->abandonGlObjects();
     // The water goes on from the last snapshot; the bodies never left the core. A rebuild
     // that fails leaves gpu_ not ok(): the fall-back below takes the water to the CPU.
-    if (gpu_->rebuild() && snapshot_.n == params().grid()) gpu_->writeState(snapshot_);
+    // NOTE: a chunked snapshot cut short by the loss (grids above kSeparateSnapshotGrid)
+    // holds rows of two times: the water restarts at rest instead.
+    snapshotting_ = false;
+    if (gpu_->rebuild() && snapshotValid_ && snapshot_.n == params().grid()) gpu_->writeState(snapshot_);
   }
 #endif
   lost_ = false;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/backend_choice.h"
+#include "core/line_read.h"
 #include "core/scene.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
@@ -53,6 +54,18 @@ class App {
   void reset();
   // h[t]; while a lost context holds the GPU water, its last snapshot.
   void heights(std::vector<float>& out);
+  // The line read (issue 11, core/line_read.h): a row, a column or a segment's samples of
+  // h[t], reading only those vertices (a small gather pass and readback on the GPU). The
+  // caller checks the spec (checkLine). While a lost context holds the GPU water: its snapshot.
+  std::vector<double> line(const LineSpec& spec);
+  // The same without waiting for the GPU: requestLine() asks (false while one is pending),
+  // pollLine() gives the samples once they are there (1), 0 while pending, -1 if none asked.
+  // On the CPU backend, or with the context lost, the answer is there at once.
+  bool requestLine(const LineSpec& spec);
+  int pollLine(std::vector<double>& out);
+  // Memory the water holds, bytes: the snapshot and its band copy (CPU), the GPU targets.
+  struct Memory { double snapshotBytes = 0, gpuBytes = 0, snapshotSeconds = 0; };
+  Memory memory() const;
   AppStats stats() const;
   const std::vector<Body>& bodies() const { return scene_->bodies(); }
   Trajectory predictedShot() const;
@@ -86,6 +99,9 @@ class App {
   void fallBackIfGpuFailed(const std::string& when);
   void simulate(double seconds);
   void takeSnapshot();
+  void restSnapshot();
+  void pumpSnapshot();
+  double snapshotInterval() const;
   GLuint heightTexture();
 
   GlCaps caps_;
@@ -97,6 +113,13 @@ class App {
   DrawOptions draw_;
   std::string error_;
   FieldState snapshot_;
+  FieldState pending_;      // the chunked snapshot's rows, while it goes on (grids up to 2048)
+  bool snapshotValid_ = true, snapshotting_ = false;
+  int pendingStep_ = -1;
+  std::chrono::steady_clock::time_point pendingTime_;
+  LinePlan linePlan_;
+  std::vector<double> lineReady_;
+  int lineState_ = -1;      // -1 nothing asked, 0 pending on the GPU, 1 ready in lineReady_
   int snapshotStep_ = -1;
   std::chrono::steady_clock::time_point snapshotTime_;
   std::vector<float> upload_;

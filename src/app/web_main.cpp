@@ -4,6 +4,7 @@
 // so the page runs under a strict Content-Security-Policy.
 #include <emscripten/bind.h>
 #include <emscripten/emscripten.h>
+#include <emscripten/heap.h>
 #include <emscripten/html5.h>
 #include <emscripten/val.h>
 
@@ -134,6 +135,40 @@ class WebPlayground {
     app_->heights(heights_);
     return val(emscripten::typed_memory_view(heights_.size(), heights_.data()));
   }
+  // The line read (core/line_read.h): kind 0 row, 1 column, 2 segment. A Float64Array of the
+  // samples, or the error string naming the parameter.
+  val line(int kind, int index, double x0, double z0, double x1, double z1, int samples) {
+    LineSpec spec;
+    std::string e = lineSpec(kind, index, x0, z0, x1, z1, samples, spec);
+    if (!e.empty()) return val(e);
+    current();
+    return samplesOf(app_->line(spec));
+  }
+  // The same asynchronously: "" once asked, "busy" while one is pending, or the error.
+  std::string requestLine(int kind, int index, double x0, double z0, double x1, double z1, int samples) {
+    LineSpec spec;
+    std::string e = lineSpec(kind, index, x0, z0, x1, z1, samples, spec);
+    if (!e.empty()) return e;
+    current();
+    return app_->requestLine(spec) ? "" : "busy";
+  }
+  // A Float64Array once the samples are there, 0 while pending, -1 if nothing was asked.
+  val pollLine() {
+    current();
+    std::vector<double> out;
+    int r = app_->pollLine(out);
+    if (r != 1) return val(r);
+    return samplesOf(out);
+  }
+  val memory() const {
+    App::Memory m = app_->memory();
+    val o = val::object();
+    o.set("snapshotBytes", m.snapshotBytes);
+    o.set("gpuBytes", m.gpuBytes);
+    o.set("snapshotSeconds", m.snapshotSeconds);
+    o.set("wasmBytes", static_cast<double>(emscripten_get_heap_size()));
+    return o;
+  }
   val stats() const { return statsOf(app_->stats()); }
   val shotLine() const { return shotLineOf(app_->predictedShot(), app_->params()); }
   val camera() const { return cameraOf(app_->camera()); }
@@ -172,6 +207,19 @@ class WebPlayground {
 
  private:
   static constexpr const char* kCanvas = "!canvas";
+  std::string lineSpec(int kind, int index, double x0, double z0, double x1, double z1, int samples, LineSpec& spec) const {
+    if (kind < 0 || kind > 2) return "line: give {row}, {column} or {x0, z0, x1, z1, samples}";
+    spec.kind = kind == 0 ? LineSpec::Kind::Row : kind == 1 ? LineSpec::Kind::Column : LineSpec::Kind::Segment;
+    spec.index = index;
+    spec.x0 = x0; spec.z0 = z0; spec.x1 = x1; spec.z1 = z1;
+    spec.samples = samples;
+    return checkLine(spec, app_->params().grid(), "line");
+  }
+  static val samplesOf(const std::vector<double>& v) {
+    // NOTE: a copy into a JS-owned array: the view into WASM memory would not outlive the call.
+    val view(emscripten::typed_memory_view(v.size(), v.data()));
+    return val::global("Float64Array").new_(view);
+  }
   void current() { if (ctx_ > 0) emscripten_webgl_make_context_current(ctx_); }
 
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx_ = 0;
@@ -202,6 +250,10 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("reset", &WebPlayground::reset)
       .function("heights", &WebPlayground::heights)
       .function("stats", &WebPlayground::stats)
+      .function("line", &WebPlayground::line)
+      .function("requestLine", &WebPlayground::requestLine)
+      .function("pollLine", &WebPlayground::pollLine)
+      .function("memory", &WebPlayground::memory)
       .function("shotLine", &WebPlayground::shotLine)
       .function("setDrawOption", &WebPlayground::setDrawOption)
       .function("setSyncTiming", &WebPlayground::setSyncTiming)

@@ -5,6 +5,7 @@ add_library(sumyeon_core STATIC
   filter.cpp
   fish_mesh.cpp
   height_field.cpp
+  line_read.cpp
   params.cpp
   png_image.cpp
   row_pool.cpp

@@ -32,6 +32,20 @@ FieldState CpuWater::readState() {
   return FieldState{field_.n(), field_.current(), field_.previous(), fix_};
 }
 
+void WaterBackend::readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) {
+  std::vector<float> field;
+  readHeights(field);
+  int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(field.size()))));
+  cornersFromField(field.data(), n, cells, out);
+}
+
+std::vector<double> readLine(WaterBackend& water, const LineSpec& spec, int n, float size) {
+  LinePlan plan = planLine(spec, n, size);
+  std::vector<float> corners;
+  water.readCorners(plan.cells, corners);
+  return finishLine(plan, corners);
+}
+
 std::string checkState(const FieldState& s) {
   size_t cells = s.n >= 2 ? static_cast<size_t>(s.n) * s.n : 0;
   if (s.n < 2 || s.current.size() != cells || s.previous.size() != cells || s.fixHeight.size() != cells)

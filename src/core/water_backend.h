@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/height_field.h"
+#include "core/line_read.h"
 #include "core/sphere_contact.h"
 
 namespace sumyeon {
@@ -35,6 +36,9 @@ class WaterBackend {
                        const ImprintOptions& options = {}) = 0;         // steps 4 and 6
   virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
   virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
+  // The line read: h[t] at the four corners of each cell (line_read.h), 4 floats a cell.
+  // This fallback reads the whole field; the backends read only those vertices.
+  virtual void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out);
   // The largest |h[t]| (infinity if a value is not finite) where that is cheap to know (the
   // CPU field, scanned in place); -1 where it would cost a readback (the GPU).
   virtual float peakAbs() { return -1.0f; }
@@ -44,6 +48,10 @@ class WaterBackend {
   // working, and the message says why; "" on success.
   virtual std::string writeState(const FieldState& state) = 0;
 };
+
+// A row, a column or a segment's samples (line_read.h) of h[t] on `water`, an n x n grid of
+// side `size`; the caller checks the spec first (checkLine).
+std::vector<double> readLine(WaterBackend& water, const LineSpec& spec, int n, float size);
 
 // The check every writeState() makes first: "" or the message.
 std::string checkState(const FieldState& state);
@@ -58,6 +66,9 @@ class CpuWater final : public WaterBackend {
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
+  void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) override {
+    cornersFromField(field_.current().data(), field_.n(), cells, out);  // strided, in place
+  }
   float peakAbs() override;
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;

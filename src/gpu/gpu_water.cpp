@@ -4,11 +4,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include "core/bodies.h"
 #include "gpu/gl_program.h"
 #include "gpu/glsl_shared.h"
 #include "gpu/gpu_pass.h"
+
+#ifdef __EMSCRIPTEN__
+// WebGL2's getBufferSubData, which emscripten binds but GLES3/gl3.h does not declare.
+extern "C" void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data);
+#endif
 
 namespace sumyeon {
 namespace {
@@ -16,10 +22,49 @@ namespace {
 // The shaders' u_kernel: the presets' fast sums (4, 8), or 0 for the weights u_weights.
 GLint kernelCode(Kernel k) { return k == Kernel::Eight ? 8 : k == Kernel::Four ? 4 : 0; }
 
-constexpr int kProgramCount = 8;
+constexpr int kProgramCount = 10;
 constexpr const char* kPrograms[kProgramCount] = {"convolve", "capture", "imprint", "copy",
                                                   "imprint_prev", "imprint_rows",
-                                                  "imprint_total", "imprint_rim"};
+                                                  "imprint_total", "imprint_rim", "gather",
+                                                  "snapshot_pack"};
+constexpr int kGatherWidth = 1024;  // the gather target wraps at this width
+
+// A pixel-pack buffer's bytes into `out`: getBufferSubData in WebGL2, a mapped range in ES 3.0.
+void readPackBuffer(GLuint buffer, size_t bytes, void* out) {
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+#ifdef __EMSCRIPTEN__
+  glGetBufferSubData(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(bytes), out);
+#else
+  void* p = glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
+  if (p) { std::memcpy(out, p, bytes); glUnmapBuffer(GL_PIXEL_PACK_BUFFER); }
+#endif
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+}
+
+// glReadPixels of rows [row, row + rows) of `t` into `buffer` (RGBA floats), then a fence.
+GLsync readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer) {
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+  size_t bytes = static_cast<size_t>(t.width) * rows * 16;
+  glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(bytes), nullptr, GL_STREAM_READ);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glReadPixels(0, row, t.width, rows, GL_RGBA, GL_FLOAT, nullptr);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
+  return fence;
+}
+
+// Whether the GPU passed `fence` (never waits). NOTE: WebGL updates a fence's status only
+// between tasks, so the answer comes a frame later at the earliest.
+bool fencePassed(GLsync fence) {
+  GLenum r = glClientWaitSync(fence, 0, 0);
+  return r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED || r == GL_WAIT_FAILED;
+}
 constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
 
 }  // namespace
@@ -27,11 +72,19 @@ constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
 struct GpuWater::Impl {
   RenderTarget state[2], fix[2];
   RenderTarget aux, rows, total;  // the imprint's working texels, the rim's row and total sums
+  RenderTarget gather;            // the line read's corners (RGBA), sized to the last request
+  GLuint cellsTexture = 0;        // RG32I: the cells the gather pass reads
+  GLuint lineBuffer = 0, snapBuffer = 0;  // pixel-pack buffers of the async reads
+  GLsync lineFence = nullptr, snapFence = nullptr;
+  size_t lineCount = 0;
+  int snapRow = -1, snapRows = 0, snapNext = 0;  // band in flight (snapRow, snapRows), next to ask
+  unsigned imprints = 0, packedAt = 0;           // aux generation: an imprint overwrites the pack
   int cur = 0, fixCur = 0;
   GlProgram programs[kProgramCount];
   GlProgram &convolve = programs[0], &capture = programs[1], &imprint = programs[2],
             &copy = programs[3], &imprintPrev = programs[4], &imprintRows = programs[5],
-            &imprintTotal = programs[6], &imprintRim = programs[7];
+            &imprintTotal = programs[6], &imprintRim = programs[7], &gatherProgram = programs[8],
+            &snapshotPack = programs[9];
   GLuint vertexArray = 0;
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
   int spongeWidth = 0;
@@ -39,7 +92,21 @@ struct GpuWater::Impl {
   int spongeForN = -1;
 
   GlProgram& program(int i) { return programs[i]; }
-  RenderTarget* targets[7] = {&state[0], &state[1], &fix[0], &fix[1], &aux, &rows, &total};
+  RenderTarget* targets[8] = {&state[0], &state[1], &fix[0], &fix[1], &aux, &rows, &total, &gather};
+  void dropAsync(bool deleteObjects) {
+    if (deleteObjects) {
+      if (lineFence) glDeleteSync(lineFence);
+      if (snapFence) glDeleteSync(snapFence);
+      if (lineBuffer) glDeleteBuffers(1, &lineBuffer);
+      if (snapBuffer) glDeleteBuffers(1, &snapBuffer);
+      if (cellsTexture) glDeleteTextures(1, &cellsTexture);
+    }
+    lineFence = snapFence = nullptr;
+    lineBuffer = snapBuffer = cellsTexture = 0;
+    lineCount = 0;
+    snapRow = -1;
+    snapNext = 0;
+  }
   RenderTarget& curState() { return state[cur]; }
   RenderTarget& nextState() { return state[1 - cur]; }
 };
@@ -52,6 +119,7 @@ GpuWater::GpuWater(int n, float size, GpuPrecision precision)
 GpuWater::~GpuWater() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).release();
   for (RenderTarget* t : impl_->targets) destroyTarget(*t);
+  impl_->dropAsync(true);
   if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
 }
 
@@ -74,6 +142,7 @@ bool GpuWater::rebuild() {
 void GpuWater::abandonGlObjects() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).abandon();
   for (RenderTarget* t : impl_->targets) abandonTarget(*t);
+  impl_->dropAsync(false);
   impl_->vertexArray = 0;
 }
 
@@ -81,6 +150,9 @@ void GpuWater::reset(int n, float size) {
   n_ = n;
   size_ = size;
   impl_->cur = impl_->fixCur = 0;
+  ++impl_->imprints;   // a snapshot under way reads a target that is gone
+  impl_->snapRow = -1;
+  if (impl_->snapFence) { glDeleteSync(impl_->snapFence); impl_->snapFence = nullptr; }
   const char* what = precision_ == GpuPrecision::Float32 ? "32-bit" : "16-bit";
   for (int i = 0; i < 2; ++i) {
     std::string e = createTarget(impl_->state[i], n, n, stateFormat(precision_), GL_RG, nullptr);
@@ -138,6 +210,7 @@ void GpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOption
   }
   const GLsizei slots = static_cast<GLsizei>(list.size() * kImprintSlots);
   Impl& im = *impl_;
+  ++im.imprints;  // the working texels are the snapshot's packed copy: it starts again
   PassScope scope;
   RenderTarget& before = im.curState();
   {  // Table 1, steps 3 and 4, and the first half of step 6: into the working texels.
@@ -235,14 +308,188 @@ void GpuWater::readHeights(std::vector<float>& out) {
 }
 
 FieldState GpuWater::readState() {
-  FieldState s = FieldState::atRest(n_);
-  size_t cells = s.current.size();
-  if (!ok()) return s;
-  std::vector<float> rg;
-  readTarget(impl_->curState(), 2, rg);
-  for (size_t i = 0; i < cells; ++i) { s.current[i] = rg[2 * i]; s.previous[i] = rg[2 * i + 1]; }
-  readTarget(impl_->fix[impl_->fixCur], 1, s.fixHeight);
+  FieldState s;
+  readStateInto(s);
   return s;
+}
+
+namespace {
+// Rows [row, row + rows) of an RGBA read (`rgba`, width n) into the three fields of `s`:
+// r = h[t], g = h[t-1] from the state, or all three from the snapshot's packed copy.
+void unpackRows(const float* rgba, int n, int row, int rows, FieldState& s, bool packed) {
+  size_t first = static_cast<size_t>(row) * n, count = static_cast<size_t>(rows) * n;
+  for (size_t i = 0; i < count; ++i) {
+    s.current[first + i] = rgba[4 * i];
+    s.previous[first + i] = rgba[4 * i + 1];
+    if (packed) s.fixHeight[first + i] = rgba[4 * i + 2];
+  }
+}
+void sizeState(FieldState& s, int n) {
+  size_t cells = static_cast<size_t>(n) * n;
+  s.n = n;
+  s.current.resize(cells);
+  s.previous.resize(cells);
+  s.fixHeight.resize(cells);
+}
+// Rows of `t` read now into `rgba`, a band at a time of at most kBandCells texels.
+constexpr size_t kBandCells = size_t{1} << 20;
+int bandRows(int n) { return std::max(1, static_cast<int>(kBandCells / static_cast<size_t>(n))); }
+void readRows(const RenderTarget& t, int row, int rows, std::vector<float>& rgba) {
+  rgba.resize(static_cast<size_t>(t.width) * rows * 4);
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glReadPixels(0, row, t.width, rows, GL_RGBA, GL_FLOAT, rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+}
+}  // namespace
+
+void GpuWater::readStateInto(FieldState& s) {
+  sizeState(s, n_);
+  if (!ok()) {
+    std::fill(s.current.begin(), s.current.end(), 0.0f);
+    std::fill(s.previous.begin(), s.previous.end(), 0.0f);
+    std::fill(s.fixHeight.begin(), s.fixHeight.end(), 0.0f);
+    return;
+  }
+  std::vector<float> rgba;
+  int band = bandRows(n_);
+  for (int row = 0; row < n_; row += band) {
+    int rows = std::min(band, n_ - row);
+    readRows(impl_->curState(), row, rows, rgba);
+    unpackRows(rgba.data(), n_, row, rows, s, false);
+    readRows(impl_->fix[impl_->fixCur], row, rows, rgba);
+    size_t first = static_cast<size_t>(row) * n_, count = static_cast<size_t>(rows) * n_;
+    for (size_t i = 0; i < count; ++i) s.fixHeight[first + i] = rgba[4 * i];
+  }
+}
+
+size_t GpuWater::targetBytes() const {
+  size_t bytes = 0;
+  for (const RenderTarget* t : impl_->targets) {
+    if (!t->texture) continue;
+    size_t texel = 16;
+    if (t == &impl_->state[0] || t == &impl_->state[1]) texel = precision_ == GpuPrecision::Float32 ? 8 : 4;
+    else if (t == &impl_->fix[0] || t == &impl_->fix[1]) texel = precision_ == GpuPrecision::Float32 ? 4 : 2;
+    else texel = precision_ == GpuPrecision::Float32 ? 16 : 8;
+    bytes += texel * static_cast<size_t>(t->width) * t->height;
+  }
+  return bytes;
+}
+
+namespace {
+// The gather pass's cells as an RG32I texture, and a target with a texel per cell.
+std::string gatherInto(GpuWater::Impl& im, GLuint vertexArray, const std::vector<GridCell>& cells, int n,
+                       GpuPrecision precision) {
+  int width = std::min(static_cast<int>(cells.size()), kGatherWidth);
+  int height = static_cast<int>((cells.size() + kGatherWidth - 1) / kGatherWidth);
+  std::vector<GLint> packed(static_cast<size_t>(width) * height * 2, 0);
+  for (size_t k = 0; k < cells.size(); ++k) { packed[2 * k] = cells[k].col; packed[2 * k + 1] = cells[k].row; }
+  if (im.gather.width != width || im.gather.height != height) {
+    std::string e = createTarget(im.gather, width, height, auxFormat(precision), GL_RGBA, nullptr);
+    if (!e.empty()) return e;
+  }
+  GLint previous = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+  if (!im.cellsTexture) glGenTextures(1, &im.cellsTexture);
+  glBindTexture(GL_TEXTURE_2D, im.cellsTexture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32I, width, height, 0, GL_RG_INTEGER, GL_INT, packed.data());
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+  PassScope scope;
+  GlProgram& p = im.gatherProgram;
+  p.use();
+  bindTexture(p.uniform("u_state"), 0, im.curState().texture);
+  bindTexture(p.uniform("u_cells"), 1, im.cellsTexture);
+  glUniform1i(p.uniform("u_n"), n);
+  glUniform1i(p.uniform("u_width"), width);
+  glUniform1i(p.uniform("u_count"), static_cast<GLint>(cells.size()));
+  drawInto(im.gather, vertexArray);
+  return "";
+}
+}  // namespace
+
+void GpuWater::readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) {
+  out.assign(cells.size() * 4, 0.0f);
+  if (!ok() || cells.empty()) return;
+  if (!gatherInto(*impl_, impl_->vertexArray, cells, n_, precision_).empty()) return;
+  std::vector<float> rgba;
+  readTarget(impl_->gather, 4, rgba);
+  std::copy(rgba.begin(), rgba.begin() + static_cast<std::ptrdiff_t>(out.size()), out.begin());
+}
+
+bool GpuWater::requestCorners(const std::vector<GridCell>& cells) {
+  Impl& im = *impl_;
+  if (!ok() || cells.empty() || im.lineFence) return false;
+  if (!gatherInto(im, im.vertexArray, cells, n_, precision_).empty()) return false;
+  if (!im.lineBuffer) glGenBuffers(1, &im.lineBuffer);
+  im.lineFence = readRowsAsync(im.gather, 0, im.gather.height, im.lineBuffer);
+  im.lineCount = cells.size();
+  return im.lineFence != nullptr;
+}
+
+int GpuWater::pollCorners(std::vector<float>& out) {
+  Impl& im = *impl_;
+  if (!im.lineFence) return -1;
+  if (!fencePassed(im.lineFence)) return 0;
+  glDeleteSync(im.lineFence);
+  im.lineFence = nullptr;
+  std::vector<float> rgba(static_cast<size_t>(im.gather.width) * im.gather.height * 4);
+  readPackBuffer(im.lineBuffer, rgba.size() * sizeof(float), rgba.data());
+  out.assign(rgba.begin(), rgba.begin() + static_cast<std::ptrdiff_t>(im.lineCount * 4));
+  return 1;
+}
+
+void GpuWater::startSnapshot(FieldState& into) {
+  Impl& im = *impl_;
+  if (!ok()) return;
+  sizeState(into, n_);
+  {
+    PassScope scope;
+    GlProgram& p = im.snapshotPack;
+    p.use();
+    bindTexture(p.uniform("u_state"), 0, im.curState().texture);
+    bindTexture(p.uniform("u_fix"), 1, im.fix[im.fixCur].texture);
+    drawInto(im.aux, im.vertexArray);
+  }
+  if (im.snapFence) { glDeleteSync(im.snapFence); im.snapFence = nullptr; }
+  im.packedAt = im.imprints;
+  im.snapRow = -1;
+  im.snapNext = 0;
+}
+
+bool GpuWater::snapshotting() const { return impl_->snapRow >= 0 || (impl_->snapNext > 0 && impl_->snapNext < n_); }
+
+int GpuWater::pumpSnapshot(FieldState& into, int rows) {
+  Impl& im = *impl_;
+  if (!ok() || into.n != n_) return -1;
+  if (im.packedAt != im.imprints) {  // an imprint (or a reset) wrote over the packed copy
+    if (im.snapFence) { glDeleteSync(im.snapFence); im.snapFence = nullptr; }
+    im.snapRow = -1;
+    return -1;
+  }
+  if (im.snapRow >= 0) {
+    if (!fencePassed(im.snapFence)) return 0;
+    glDeleteSync(im.snapFence);
+    im.snapFence = nullptr;
+    std::vector<float> rgba(static_cast<size_t>(n_) * im.snapRows * 4);
+    readPackBuffer(im.snapBuffer, rgba.size() * sizeof(float), rgba.data());
+    unpackRows(rgba.data(), n_, im.snapRow, im.snapRows, into, true);
+    im.snapRow = -1;
+    if (im.snapNext >= n_) { im.snapNext = 0; return 1; }
+  }
+  if (!im.snapBuffer) glGenBuffers(1, &im.snapBuffer);
+  int band = std::min(std::max(rows, 1), n_ - im.snapNext);
+  im.snapFence = readRowsAsync(im.aux, im.snapNext, band, im.snapBuffer);
+  im.snapRow = im.snapNext;
+  im.snapRows = band;
+  im.snapNext += band;
+  return 0;
 }
 
 std::string GpuWater::writeState(const FieldState& s) {

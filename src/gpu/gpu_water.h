@@ -38,11 +38,31 @@ class GpuWater final : public WaterBackend {
 
   const char* name() const override { return "gpu"; }
   void reset(int n, float size) override;
+  // GPU memory of the water's targets, bytes (texel size x count, as allocated).
+  size_t targetBytes() const;
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override;
   void readHeights(std::vector<float>& out) override;
   FieldState readState() override;
+  // readState() into `s`, reusing its storage, a band of rows at a time (no field-sized temporary).
+  void readStateInto(FieldState& s);
+  // The line read: a gather pass into a 1 x N (wrapped) target, N texels read back now.
+  void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) override;
+  // The same, asynchronously: the texels go into a pixel-pack buffer behind a fence;
+  // pollCorners() gives them once the GPU is done (1), 0 while pending, -1 with nothing asked.
+  // One request at a time (requestCorners() returns false while one is pending).
+  bool requestCorners(const std::vector<GridCell>& cells);
+  int pollCorners(std::vector<float>& out);
+
+  // The chunked snapshot (issue 11): startSnapshot() packs h[t], h[t-1] and fixHeight into
+  // the imprint's working target (one full-grid pass, no readback); each pumpSnapshot() then
+  // copies the band read behind the last fence into `into` and asks for the next band of
+  // `rows` rows (a pixel-pack buffer and a fence: no stall). Returns 1 when every row is in
+  // `into`, 0 while going on, -1 when an imprint overwrote the packed copy (start again).
+  void startSnapshot(FieldState& into);
+  int pumpSnapshot(FieldState& into, int rows);
+  bool snapshotting() const;
   std::string writeState(const FieldState& state) override;
 
   // For the renderer: the current state texture (r = h[t]); the water shader takes its
@@ -64,8 +84,9 @@ class GpuWater final : public WaterBackend {
   int n() const { return n_; }
   float size() const { return size_; }
 
+  struct Impl;  // the GL objects (gpu_water.cpp)
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   int n_;
   float size_;

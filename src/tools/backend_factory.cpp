@@ -27,6 +27,7 @@ class HeadlessGpuWater final : public WaterBackend {
   void imprint(const std::vector<Imprint>& i, const ImprintOptions& o) override { water_->imprint(i, o); }
   void convolve(const StepOptions& o) override { water_->convolve(o); }
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
+  void readCorners(const std::vector<GridCell>& c, std::vector<float>& out) override { water_->readCorners(c, out); }
   FieldState readState() override { return water_->readState(); }
   std::string writeState(const FieldState& s) override { return water_->writeState(s); }
 
