@@ -6,7 +6,8 @@ add_executable(core_tests
   test_bodies.cpp
   test_af.cpp
   test_filter.cpp
-  test_reference.cpp)
+  test_reference.cpp
+  test_line_read.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 

@@ -441,7 +441,11 @@
     resume() { this._live().pause(false); this._changed(); }
     reset() { this._live().reset(); this._changed(); }
     /** A copy of h[t]: grid x grid floats, row-major (row = z, column = x), metres from rest. */
-    heights() { return new Float32Array(this._live().heights()); }
+    heights() {
+      const core = this._live(), copy = new Float32Array(core.heights());
+      core.releaseHeights();
+      return copy;
+    }
     /**
      * One line of h[t], reading only its vertices (a strided read on the cpu backend, a small
      * gather pass on the GPU): {row: r} or {column: c} gives the grid's own floats of that row
@@ -487,14 +491,16 @@
       w.resolve(typeof r === 'number' ? this._core.line(...lineArgs(w.spec, 'lineAsync')) : r);
     }
     /**
-     * Memory the playground holds: {wasmBytes, snapshotBytes, gpuBytes, snapshotSeconds}:
-     * the WebAssembly heap, the context-loss snapshot in it, the GPU water's targets (from
-     * their sizes) and the interval between snapshots at this grid, seconds.
+     * Memory the playground holds: {wasmBytes, snapshotBytes, gpuBytes, snapshotSeconds,
+     * snapshots, snapshotMsPerSecond}: the WebAssembly heap, the context-loss snapshot in it,
+     * the GPU water's targets (from their sizes), the interval between snapshots at this
+     * grid (seconds), how many were taken and the time they cost per second of the water's life.
      */
     memory() {
       const m = this._live().memory();
       return { wasmBytes: m.wasmBytes, snapshotBytes: m.snapshotBytes,
-        gpuBytes: m.gpuBytes, snapshotSeconds: m.snapshotSeconds };
+        gpuBytes: m.gpuBytes, snapshotSeconds: m.snapshotSeconds,
+        snapshots: m.snapshots, snapshotStep: m.snapshotStep, snapshotWorstMs: m.snapshotWorstMs, snapshotMsPerSecond: m.seconds > 0 ? m.snapshotMs / m.seconds : 0 };
     }
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,

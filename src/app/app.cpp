@@ -149,8 +149,12 @@ void App::simulate(double seconds) {
   // fixed-step clock catches up several steps a frame, so simulated time can run ahead.
   double simSince = (scene_->steps() - snapshotStep_) * params().dt();
   double interval = snapshotInterval();
-  if (snapshotting_) pumpSnapshot();
-  else if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+  auto s0 = Clock::now();
+  if (snapshotting_) {
+    pumpSnapshot();
+    snapshotMs_ += ms(s0, Clock::now());
+    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
+  } else if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
 #ifdef SUMYEON_HAVE_GPU
     bool separate = params().grid() <= kSeparateSnapshotGrid;
     if (!separate) { pending_ = FieldState(); snapshotValid_ = false; }
@@ -159,6 +163,8 @@ void App::simulate(double seconds) {
     pendingStep_ = scene_->steps();
     pendingTime_ = Clock::now();
     pumpSnapshot();
+    snapshotMs_ += ms(s0, Clock::now());
+    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
 #endif
   }
 }
@@ -173,16 +179,25 @@ void App::pumpSnapshot() {
   if (!gpu_ || !snapshotting_) return;
   bool separate = params().grid() <= kSeparateSnapshotGrid;
   FieldState& into = separate ? pending_ : snapshot_;
-  int rows = std::max(1, kSnapshotBandCells / std::max(params().grid(), 1));
+  int band = snapshotBand_ > 0 ? snapshotBand_ : kSnapshotBandCells;
+  int rows = std::max(1, band / std::max(params().grid(), 1));
   int r = gpu_->pumpSnapshot(into, rows);
   if (r == 0) return;
   snapshotting_ = false;
-  if (r < 0) { snapshotTime_ = Clock::time_point{}; return; }  // overwritten: again next frame
+  if (r < 0) {
+    // An imprint wrote over the packed copy: again next frame. NOTE: a body that stays in
+    // contact would keep it from ever finishing: the third failure in a row reads it now.
+    if (++snapshotAborts_ >= 3) { snapshotAborts_ = 0; takeSnapshot(); return; }
+    snapshotTime_ = Clock::time_point{};
+    return;
+  }
+  snapshotAborts_ = 0;
   if (separate) std::swap(snapshot_, pending_);
   snapshotValid_ = true;
   scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
   snapshotStep_ = pendingStep_;
   snapshotTime_ = pendingTime_;
+  ++snapshots_;
 #endif
 }
 
@@ -215,8 +230,15 @@ GLuint App::heightTexture() {
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) return gpu_->stateTexture();  // r = h[t], never read back for drawing
 #endif
-  scene_->heights(upload_);
-  renderer_.water().uploadHeights(upload_, params().grid());
+  // NOTE: issue 11: the CPU field is uploaded in place, no copy (4 B a cell less at any grid).
+  const float* h = scene_->water().currentData();
+  size_t cells = static_cast<size_t>(params().grid()) * params().grid();
+  if (h) {
+    renderer_.water().uploadHeights(h, cells, params().grid());
+  } else {
+    scene_->heights(upload_);
+    renderer_.water().uploadHeights(upload_, params().grid());
+  }
   return renderer_.water().uploadedTexture();
 }
 
@@ -281,6 +303,11 @@ App::Memory App::memory() const {
   if (gpu_) m.gpuBytes = static_cast<double>(gpu_->targetBytes());
 #endif
   m.snapshotSeconds = snapshotInterval();
+  m.snapshotMs = snapshotMs_;
+  m.snapshots = snapshots_;
+  m.snapshotStep = snapshotStep_;
+  m.snapshotWorstMs = snapshotWorstMs_;
+  m.seconds = std::chrono::duration<double>(Clock::now() - madeAt_).count();
   return m;
 }
 
@@ -306,9 +333,12 @@ void App::takeSnapshot() {
   // The CPU backend's field lives in memory a lost context cannot take.
   if (!gpu_) return;
 #ifdef SUMYEON_HAVE_GPU
+  auto t0 = Clock::now();
   snapshotting_ = false;  // a band read under way is dropped: this one is complete and newer
   gpu_->readStateInto(snapshot_);
   snapshotValid_ = true;
+  snapshotMs_ += ms(t0, Clock::now());
+  ++snapshots_;
 #endif
   scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
   snapshotStep_ = scene_->steps();

@@ -64,7 +64,11 @@ class App {
   bool requestLine(const LineSpec& spec);
   int pollLine(std::vector<double>& out);
   // Memory the water holds, bytes: the snapshot and its band copy (CPU), the GPU targets.
-  struct Memory { double snapshotBytes = 0, gpuBytes = 0, snapshotSeconds = 0; };
+  // snapshotMs: the time spent taking snapshots (passes, reads, copies) since the water was
+  // made, over `seconds` of it; snapshots: how many completed.
+  // snapshotStep: the step the last complete snapshot holds.
+  struct Memory { double snapshotBytes = 0, gpuBytes = 0, snapshotSeconds = 0, snapshotMs = 0, seconds = 0; int snapshots = 0, snapshotStep = -1;
+                  double snapshotWorstMs = 0; };  // the most one frame spent on it
   Memory memory() const;
   AppStats stats() const;
   const std::vector<Body>& bodies() const { return scene_->bodies(); }
@@ -79,6 +83,8 @@ class App {
   // NOTE: for benchmarks: waits for the GPU (a one-pixel readback) after simulating and
   // after drawing, so the timings split the frame truthfully; it stalls the pipeline.
   void setSyncTiming(bool on) { syncTiming_ = on; }
+  // NOTE: for tests: the chunked snapshot's band, in cells (rounded to whole rows; 0: the default).
+  void setSnapshotBand(int cells) { snapshotBand_ = cells; }
   // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
   // -1 on the CPU backend. Leaves the field changed: reset() after.
   double benchmarkPass(bool copy, int iterations);
@@ -116,6 +122,10 @@ class App {
   FieldState pending_;      // the chunked snapshot's rows, while it goes on (grids up to 2048)
   bool snapshotValid_ = true, snapshotting_ = false;
   int pendingStep_ = -1;
+  double snapshotMs_ = 0, snapshotWorstMs_ = 0;
+  int snapshotBand_ = 0, snapshotAborts_ = 0;
+  int snapshots_ = 0;
+  std::chrono::steady_clock::time_point madeAt_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point pendingTime_;
   LinePlan linePlan_;
   std::vector<double> lineReady_;

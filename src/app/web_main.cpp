@@ -135,6 +135,9 @@ class WebPlayground {
     app_->heights(heights_);
     return val(emscripten::typed_memory_view(heights_.size(), heights_.data()));
   }
+  // NOTE: issue 11: heights() hands JS a view; JS copies it and this frees the copy's source
+  // (4 B a cell that would otherwise stay allocated until the next call).
+  void releaseHeights() { std::vector<float>().swap(heights_); }
   // The line read (core/line_read.h): kind 0 row, 1 column, 2 segment. A Float64Array of the
   // samples, or the error string naming the parameter.
   val line(int kind, int index, double x0, double z0, double x1, double z1, int samples) {
@@ -166,6 +169,11 @@ class WebPlayground {
     o.set("snapshotBytes", m.snapshotBytes);
     o.set("gpuBytes", m.gpuBytes);
     o.set("snapshotSeconds", m.snapshotSeconds);
+    o.set("snapshotMs", m.snapshotMs);
+    o.set("snapshots", m.snapshots);
+    o.set("snapshotStep", m.snapshotStep);
+    o.set("snapshotWorstMs", m.snapshotWorstMs);
+    o.set("seconds", m.seconds);
     o.set("wasmBytes", static_cast<double>(emscripten_get_heap_size()));
     return o;
   }
@@ -178,6 +186,7 @@ class WebPlayground {
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
   }
   void setSyncTiming(bool on) { app_->setSyncTiming(on); }
+  void setSnapshotBand(int cells) { app_->setSnapshotBand(cells); }
   double benchmarkPass(bool copy, int iterations) { current(); return app_->benchmarkPass(copy, iterations); }
   void pointerDown(int id, float u, float v) { app_->pointerDown(id, u, v); }
   void pointerMove(int id, float u, float v) { app_->pointerMove(id, u, v); }
@@ -250,6 +259,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("reset", &WebPlayground::reset)
       .function("heights", &WebPlayground::heights)
       .function("stats", &WebPlayground::stats)
+      .function("releaseHeights", &WebPlayground::releaseHeights)
       .function("line", &WebPlayground::line)
       .function("requestLine", &WebPlayground::requestLine)
       .function("pollLine", &WebPlayground::pollLine)
@@ -257,6 +267,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("shotLine", &WebPlayground::shotLine)
       .function("setDrawOption", &WebPlayground::setDrawOption)
       .function("setSyncTiming", &WebPlayground::setSyncTiming)
+      .function("setSnapshotBand", &WebPlayground::setSnapshotBand)
       .function("benchmarkPass", &WebPlayground::benchmarkPass)
       .function("pointerDown", &WebPlayground::pointerDown)
       .function("pointerMove", &WebPlayground::pointerMove)

@@ -8,9 +8,16 @@
 namespace sumyeon {
 
 void CpuWater::reset(int n, float size) {
-  field_ = HeightField(n, size);
+  // NOTE: issue 11: the fields are cleared in place, or freed before the new ones are made, so
+  // a reset never holds two grids' fields at once (water-sim at 4096 peaked at 28 B a cell).
+  if (field_.n() == n && field_.size() == size) {
+    field_.clear();
+  } else {
+    field_ = HeightField(2, size);
+    field_ = HeightField(n, size);
+  }
   fix_.assign(static_cast<size_t>(n) * n, 0.0f);
-  scratch_.clear();
+  std::vector<float>().swap(scratch_);
 }
 
 void CpuWater::capture(const std::vector<CaptureDisk>& disks) { applyCaptures(field_, fix_, disks); }

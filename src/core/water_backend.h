@@ -42,6 +42,9 @@ class WaterBackend {
   // The largest |h[t]| (infinity if a value is not finite) where that is cheap to know (the
   // CPU field, scanned in place); -1 where it would cost a readback (the GPU).
   virtual float peakAbs() { return -1.0f; }
+  // h[t] in place (n * n floats) where the field lives in memory (the CPU), else nullptr: lets
+  // a reader hash, draw or write it without a copy. Valid until the next step or reset.
+  virtual const float* currentData() const { return nullptr; }
   virtual FieldState readState() = 0;
   // Replaces the whole state. One contract for every backend: a state whose three fields do
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
@@ -70,11 +73,15 @@ class CpuWater final : public WaterBackend {
     cornersFromField(field_.current().data(), field_.n(), cells, out);  // strided, in place
   }
   float peakAbs() override;
+  const float* currentData() const override { return field_.current().data(); }
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 
   HeightField& field() { return field_; }
   const std::vector<float>& fixHeight() const { return fix_; }
+  // The imprint's working memory now, bytes: proportional to the cells the bodies' footprint
+  // box covers, not to the grid (0 before any contact).
+  size_t scratchBytes() const { return scratch_.capacity() * sizeof(float); }
 
  private:
   HeightField field_;

@@ -47,11 +47,8 @@ std::string createTarget(RenderTarget& t, int width, int height, GLenum internal
                          GLenum format, const float* data) {
   destroyTarget(t);
   while (glGetError() != GL_NO_ERROR) {}
-  std::vector<float> zeros;
-  if (!data) {
-    zeros.assign(static_cast<size_t>(width) * height * channelsOf(format), 0.0f);
-    data = zeros.data();
-  }
+  // NOTE: issue 11: no data means zeros, cleared on the GPU after the framebuffer is made,
+  // not uploaded from a zero-filled copy (268 MB of WASM heap for an RGBA32F target at 4096).
   glGenTextures(1, &t.texture);
   glBindTexture(GL_TEXTURE_2D, t.texture);
   // NOTE: NEAREST and texelFetch only: filtering 32-bit floats needs OES_texture_float_linear.
@@ -64,11 +61,24 @@ std::string createTarget(RenderTarget& t, int width, int height, GLenum internal
   GLenum type = internal == GL_RGBA8 ? GL_UNSIGNED_BYTE : GL_FLOAT;
   glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), width, height, 0, format, type,
                type == GL_FLOAT ? data : nullptr);
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   glGenFramebuffers(1, &t.framebuffer);
   glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture, 0);
   GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (!data && status == GL_FRAMEBUFFER_COMPLETE) {
+    GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    GLboolean mask[4];
+    glGetBooleanv(GL_COLOR_WRITEMASK, mask);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glColorMask(mask[0], mask[1], mask[2], mask[3]);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   t.width = width;
   t.height = height;
   GLenum err = glGetError();

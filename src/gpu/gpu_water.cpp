@@ -302,11 +302,6 @@ void GpuWater::convolve(const StepOptions& o) {
   impl_->cur = 1 - impl_->cur;
 }
 
-void GpuWater::readHeights(std::vector<float>& out) {
-  if (!ok()) { out.assign(static_cast<size_t>(n_) * n_, 0.0f); return; }
-  readTarget(impl_->curState(), 1, out);
-}
-
 FieldState GpuWater::readState() {
   FieldState s;
   readStateInto(s);
@@ -363,6 +358,21 @@ void GpuWater::readStateInto(FieldState& s) {
     readRows(impl_->fix[impl_->fixCur], row, rows, rgba);
     size_t first = static_cast<size_t>(row) * n_, count = static_cast<size_t>(rows) * n_;
     for (size_t i = 0; i < count; ++i) s.fixHeight[first + i] = rgba[4 * i];
+  }
+}
+
+void GpuWater::readHeights(std::vector<float>& out) {
+  out.resize(static_cast<size_t>(n_) * n_);
+  if (!ok()) { std::fill(out.begin(), out.end(), 0.0f); return; }
+  // NOTE: issue 11: a band of rows at a time, so the RGBA read's temporary is at most
+  // kBandCells texels (16 MiB), not the whole field's 16 B a cell.
+  std::vector<float> rgba;
+  int band = bandRows(n_);
+  for (int row = 0; row < n_; row += band) {
+    int rows = std::min(band, n_ - row);
+    readRows(impl_->curState(), row, rows, rgba);
+    size_t first = static_cast<size_t>(row) * n_, count = static_cast<size_t>(rows) * n_;
+    for (size_t i = 0; i < count; ++i) out[first + i] = rgba[4 * i];
   }
 }
 

@@ -23,6 +23,7 @@ class WaterRenderer {
   void setField(int n, float size);
   // The CPU backend's h[t] (n * n, row-major) into this renderer's own R32F texture.
   void uploadHeights(const std::vector<float>& heights, int n) { uploader_.upload(heights, n); }
+  void uploadHeights(const float* heights, size_t count, int n) { uploader_.upload(heights, count, n); }
   GLuint uploadedTexture() const { return uploader_.texture(); }
   void draw(const FrameView& view, GLuint heightTexture, GLuint skyMap) const;
 

@@ -179,15 +179,18 @@ int main(int argc, char** argv) {
     if (csv) csv->row(scene);
     if (perStep && isPngStep(o, scene.steps()) && !writeFigure(scene, o, true)) return 1;
   }
-  std::vector<float> h;
-  scene.heights(h);
+  // NOTE: issue 11: the CPU field is hashed and written in place (no 4 B a cell copy).
+  std::vector<float> copy;
+  const float* h = scene.water().currentData();
+  size_t cells = static_cast<size_t>(scene.params().grid()) * scene.params().grid();
+  if (!h) { scene.heights(copy); h = copy.data(); cells = copy.size(); }
   if (!o.out.empty()) {
     std::ofstream f(o.out, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(h.data()), static_cast<std::streamsize>(h.size() * 4));
+    f.write(reinterpret_cast<const char*>(h), static_cast<std::streamsize>(cells * 4));
     if (!f) { std::fprintf(stderr, "water-sim: cannot write %s\n", o.out.c_str()); return 1; }
   }
   if (!o.png.empty() && !perStep && !writeFigure(scene, o, false)) return 1;
-  std::string hash = hex16(fnv1a64(h.data(), h.size() * sizeof(float)));
+  std::string hash = hex16(fnv1a64(h, cells * sizeof(float)));
   if (o.hash) std::cout << hash << "\n";
   if (o.json) std::cout << jsonReport(scene, o, hash) << "\n";
   if (!scene.stopped().empty()) {

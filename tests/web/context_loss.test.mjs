@@ -108,6 +108,47 @@ test('while running, the water continues from a snapshot at most one second old,
   await page.context().close();
 });
 
+// Issue 11: the periodic snapshot is read asynchronously, a band of rows a frame behind a
+// fence, from a copy packed at one step. Here the band is 4 rows of a 64 grid (16 bands, one
+// a frame), so the water moves on while the bands come in; restored after a loss, the field
+// must be the state of the step the snapshot was packed at, every row of it.
+test('the chunked async snapshot restores the state of the step it was taken at', async () => {
+  const { page, console } = await openPage(browser, '?grid=64&boundary=reflect&dp=1');
+  const run = await page.evaluate(async () => {
+    const p = window.playground;
+    p._core.setSnapshotBand(4 * 64);
+    p.pause();
+    p.reset();
+    p.drop({ x: 1, z: -1, radius: 0.4 });
+    p.drop({ x: -2, z: 2.5, radius: 0.3 });
+    const before = p.memory().snapshots;
+    p.resume();
+    // Two chunked snapshots complete while the water runs (the first may have begun before the drop).
+    while (p.memory().snapshots < before + 2) await new Promise((r) => setTimeout(r, 20));
+    p.pause();
+    const m = p.memory();
+    return { steps: p.stats().steps, snapshotStep: m.snapshotStep, snapshots: m.snapshots - before };
+  });
+  assert.ok(run.snapshotStep > 0 && run.snapshotStep < run.steps, `the snapshot is of a step before the last (${JSON.stringify(run)})`);
+  const ctx = await loseAndRestore(page);
+  assert.deepEqual(ctx, { wasLost: true, isLost: false });
+  const restored = await page.evaluate(() => Array.from(window.playground.heights()));
+  const cpu = await page.evaluate((steps) => {
+    const p = window.playground;
+    p.set({ backend: 'cpu' });
+    p.drop({ x: 1, z: -1, radius: 0.4 });
+    p.drop({ x: -2, z: 2.5, radius: 0.3 });
+    p.step(steps);
+    return Array.from(p.heights());
+  }, run.snapshotStep);
+  const { d, peak } = maxDiff(restored, cpu);
+  assert.ok(peak > 0.01, `waves to compare (peak ${peak})`);
+  // Every row band: rows of another step would differ by far more than rounding.
+  assert.ok(d <= 1e-5 * peak, `restored vs cpu at step ${run.snapshotStep}: max diff ${d} for peak ${peak}`);
+  assert.deepEqual(browserNotes(console), []);
+  await page.context().close();
+});
+
 test('cpu backend: the view is rebuilt after a context loss and the water never stops', async () => {
   const { page, console } = await openPage(browser, '?backend=cpu&grid=64&sponge=8');
   await page.evaluate(() => { const p = window.playground; p.pause(); p.drop({ x: 0, z: 0, radius: 0.4 }); p.step(60); });
