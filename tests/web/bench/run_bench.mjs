@@ -1,9 +1,10 @@
 // `npm run bench`: opens build/web/bench.html in headless Chromium (SwiftShader), waits for
 // its figures and prints them; also writes build/test-artifacts/bench.json. Not a test.
-import { writeFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launch, repo, artifacts } from '../page_helpers.mjs';
+import { largeGrid, formatLargeGrid } from './large_grid.mjs';
 
 const browser = await launch();
 try {
@@ -47,4 +48,14 @@ try {
   writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
 } finally {
   await browser.close();
+}
+// Issue 11: large grids (SUMYEON_BENCH_GRID, default 4096; 0 skips): memory, worst frame,
+// the snapshot's cost per second, the cross-section's read (tests/web/bench/large_grid.mjs).
+const bigGrid = Number(process.env.SUMYEON_BENCH_GRID ?? 4096);
+if (bigGrid > 0) {
+  const large = await largeGrid(bigGrid);
+  process.stdout.write('\nlarge grid (tests/web/bench/large_grid.mjs)\n' + formatLargeGrid(large) + '\n');
+  const all = JSON.parse(readFileSync(path.join(artifacts, 'bench.json'), 'utf8'));
+  all.largeGrid = large;
+  writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(all, null, 2) + '\n');
 }
