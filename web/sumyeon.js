@@ -663,10 +663,8 @@
       if (this._state === 'suspended' || this._state === 'waiting') return;
       this._adapt(seconds);
       const [w, h] = this._fitCanvas();
-      // NOTE: the line's texels are taken before this frame's passes are queued: reading the
-      // buffer back waits for every GPU command before it.
-      if (this._lineWait) this._pollLine();
       this._core.frame(Math.min(seconds, 0.25), w, h);
+      if (this._lineWait) this._pollLine();
       if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
       for (const fn of this._frameHooks) { try { fn(this); } catch (e) { this._frameHooks.delete(fn); } }
     }

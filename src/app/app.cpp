@@ -31,6 +31,9 @@ constexpr int kSnapshotBandCells = 1 << 20;
 // the rows go into it in place (24 B a cell would not fit the 400 MiB budget at 4096) and a
 // loss during those frames restarts the water at rest.
 constexpr int kSeparateSnapshotGrid = 2048;
+// Up to this grid the snapshot is read at once, as before issue 11 (a 512 grid's state is 3 MiB);
+// above it (or with a test's setSnapshotBand) it is read in bands behind fences.
+constexpr int kSyncSnapshotGrid = 512;
 
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
 // implementations may return from at once; a one-pixel readback cannot.
@@ -136,14 +139,6 @@ void App::fallBackIfGpuFailed(const std::string& when) {
 }
 
 void App::simulate(double seconds) {
-  // NOTE: issue 11: the band read behind last frame's fence is taken before this frame's
-  // steps are queued: reading a buffer back waits for every GPU command queued before it.
-  auto s0 = Clock::now();
-  if (snapshotting_) {
-    pumpSnapshot();
-    snapshotMs_ += ms(s0, Clock::now());
-    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
-  }
   auto t0 = Clock::now();
   int steps = paused_ ? 0 : scene_->advanceFrame(seconds);
   renderer_.splash().update(scene_->bodies(), paused_ ? 0.0f : static_cast<float>(seconds));
@@ -153,22 +148,31 @@ void App::simulate(double seconds) {
   if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
   if (steps > 0) fallBackIfGpuFailed("during a step");
   double sinceSnapshot = std::chrono::duration<double>(Clock::now() - snapshotTime_).count();
-  // NOTE: wall time or simulated time, whichever passes the interval first: a slow page's
+  // NOTE: wall time or simulated time, whichever passes half a second first: a slow page's
   // fixed-step clock catches up several steps a frame, so simulated time can run ahead.
   double simSince = (scene_->steps() - snapshotStep_) * params().dt();
   double interval = snapshotInterval();
-  if (!snapshotting_ && gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+  auto s0 = Clock::now();
+  if (snapshotting_) {
+    pumpSnapshot();
+    snapshotMs_ += ms(s0, Clock::now());
+    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
+  } else if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
 #ifdef SUMYEON_HAVE_GPU
-    auto s1 = Clock::now();
+    if (params().grid() <= kSyncSnapshotGrid && snapshotBand_ == 0) {
+      takeSnapshot();  // small grids: read at once, as before (a few ms), never older than the interval
+      snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
+      return;
+    }
     bool separate = params().grid() <= kSeparateSnapshotGrid;
     if (!separate) { pending_ = FieldState(); snapshotValid_ = false; }
-    gpu_->startSnapshot(separate ? pending_ : snapshot_);  // the pack pass, queued
+    gpu_->startSnapshot(separate ? pending_ : snapshot_);
     snapshotting_ = true;
     pendingStep_ = scene_->steps();
     pendingTime_ = Clock::now();
-    pumpSnapshot();  // the first band's read, queued behind its fence
-    snapshotMs_ += ms(s1, Clock::now());
-    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s1, Clock::now()));
+    pumpSnapshot();
+    snapshotMs_ += ms(s0, Clock::now());
+    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
 #endif
   }
 }

@@ -51,7 +51,8 @@ export async function largeGrid(grid = 4096, backends = ['gpu', 'cpu'], stepsPer
             resolve({ frames: gaps.length, worstMs: sorted[sorted.length - 1], medianMs: sorted[Math.floor(sorted.length / 2)],
               p95Ms: sorted[Math.floor(sorted.length * 0.95)], backend: pg.stats().backend, renderer: pg.stats().renderer,
               steps: pg.stats().steps, memory: pg.memory ? pg.memory() : null,
-              jsHeapMiB: performance.memory ? performance.memory.usedJSHeapSize / 1048576 : null });
+              jsHeapMiB: performance.memory ? performance.memory.usedJSHeapSize / 1048576 : null,
+              wasmMiB: pg._parts.module.HEAPU8.buffer.byteLength / 1048576 });
           }
         };
         setTimeout(() => requestAnimationFrame(tick), 1000);
@@ -88,6 +89,7 @@ export async function largeGrid(grid = 4096, backends = ['gpu', 'cpu'], stepsPer
         if (pg._core && pg._core.snapshotNow) out.snapshotNowMs = time(() => pg._core.snapshotNow());
         if (pg.memory) out.memoryAfter = pg.memory();
         out.jsHeapAfterMiB = performance.memory ? performance.memory.usedJSHeapSize / 1048576 : null;
+        out.wasmAfterMiB = pg._parts.module.HEAPU8.buffer.byteLength / 1048576;
         return out;
       }));
       results.push(Object.assign({ grid }, r));
@@ -107,13 +109,13 @@ export function formatLargeGrid(results) {
       (r.memory ? `; WASM heap ${(m.wasmBytes / MiB).toFixed(0)} MiB (snapshot ${(m.snapshotBytes / MiB).toFixed(0)} MiB, every ` +
         `${m.snapshotSeconds.toFixed(1)} s), GPU targets ${(m.gpuBytes / MiB).toFixed(0)} MiB` +
         (m.snapshotMsPerSecond !== undefined ? `, snapshot ${m.snapshotMsPerSecond.toFixed(2)} ms/s (${m.snapshots} taken, ` +
-          `worst frame ${m.snapshotWorstMs.toFixed(1)} ms)` : '') : '') + `; JS heap ${r.jsHeapMiB === null ? '?' : r.jsHeapMiB.toFixed(0)} MiB` +
+          `worst frame ${m.snapshotWorstMs.toFixed(1)} ms)` : '') : '') + `; JS heap ${r.jsHeapMiB === null ? '?' : r.jsHeapMiB.toFixed(0)} MiB, WASM memory ${r.wasmMiB.toFixed(0)} MiB` +
       (r.cdpHeap ? `; CDP heap used ${(r.cdpHeap.usedSize / MiB).toFixed(0)} MiB` +
         (r.cdpHeap.backingStorageSize !== undefined ? `, backing stores ${(r.cdpHeap.backingStorageSize / MiB).toFixed(0)} MiB` : '') : '') +
       `; heights() ${r.heightsMs.toFixed(0)} ms` +
       (r.lineMs !== undefined ? `, line() ${r.lineMs.toFixed(2)} ms, lineAsync ${r.lineAsyncFrames} frames (request ${r.lineAsyncRequestMs.toFixed(2)} ms)` : '') +
       (r.snapshotNowMs !== undefined ? `, one synchronous snapshot ${r.snapshotNowMs.toFixed(0)} ms` : '') +
-      (r.memoryAfter ? `; after these reads: WASM heap ${(r.memoryAfter.wasmBytes / MiB).toFixed(0)} MiB, JS heap ${r.jsHeapAfterMiB.toFixed(0)} MiB` : '');
+      `; after these reads: WASM memory ${r.wasmAfterMiB.toFixed(0)} MiB, JS heap ${r.jsHeapAfterMiB.toFixed(0)} MiB`;
   }).join('\n');
 }
 
