@@ -399,7 +399,7 @@ std::string gatherInto(GpuWater::Impl& im, GLuint vertexArray, const std::vector
   for (size_t k = 0; k < cells.size(); ++k) { packed[2 * k] = cells[k].col; packed[2 * k + 1] = cells[k].row; }
   if (im.gather.width != width || im.gather.height != height) {
     std::string e = createTarget(im.gather, width, height, auxFormat(precision), GL_RGBA, nullptr);
-    if (!e.empty()) return e;
+    if (!e.empty()) { destroyTarget(im.gather); return e; }  // asked again next time
   }
   GLint previous = 0;
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
@@ -427,7 +427,10 @@ std::string gatherInto(GpuWater::Impl& im, GLuint vertexArray, const std::vector
 void GpuWater::readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) {
   out.assign(cells.size() * 4, 0.0f);
   if (!ok() || cells.empty()) return;
-  if (!gatherInto(*impl_, impl_->vertexArray, cells, n_, precision_).empty()) return;
+  if (!gatherInto(*impl_, impl_->vertexArray, cells, n_, precision_).empty()) {
+    WaterBackend::readCorners(cells, out);  // no gather target: the whole field, as before
+    return;
+  }
   std::vector<float> rgba;
   readTarget(impl_->gather, 4, rgba);
   std::copy(rgba.begin(), rgba.begin() + static_cast<std::ptrdiff_t>(out.size()), out.begin());
