@@ -9,7 +9,8 @@ add_executable(core_tests
   test_filter.cpp
   test_reference.cpp
   test_mesh_import.cpp
-  test_sphere_fit.cpp)
+  test_sphere_fit.cpp
+  test_line_read.cpp)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 if(SUMYEON_SANITIZE)
   target_compile_definitions(core_tests PRIVATE SUMYEON_SANITIZED=1)  # looser time bounds

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/backend_choice.h"
+#include "core/line_read.h"
 #include "core/scene.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
@@ -58,6 +59,22 @@ class App {
   void reset();
   // h[t]; while a lost context holds the GPU water, its last snapshot.
   void heights(std::vector<float>& out);
+  // The line read (issue 11, core/line_read.h): a row, a column or a segment's samples of
+  // h[t], reading only those vertices (a small gather pass and readback on the GPU). The
+  // caller checks the spec (checkLine). While a lost context holds the GPU water: its snapshot.
+  std::vector<double> line(const LineSpec& spec);
+  // The same without waiting for the GPU: requestLine() asks (false while one is pending),
+  // pollLine() gives the samples once they are there (1), 0 while pending, -1 if none asked.
+  // On the CPU backend, or with the context lost, the answer is there at once.
+  bool requestLine(const LineSpec& spec);
+  int pollLine(std::vector<double>& out);
+  // Memory the water holds, bytes: the snapshot and its band copy (CPU), the GPU targets.
+  // snapshotMs: the time spent taking snapshots (passes, reads, copies) since the water was
+  // made, over `seconds` of it; snapshots: how many completed.
+  // snapshotStep: the step the last complete snapshot holds.
+  struct Memory { double snapshotBytes = 0, gpuBytes = 0, snapshotSeconds = 0, snapshotMs = 0, seconds = 0; int snapshots = 0, snapshotStep = -1;
+                  double snapshotWorstMs = 0; };  // the most one frame spent on it
+  Memory memory() const;
   AppStats stats() const;
   const std::vector<Body>& bodies() const { return scene_->bodies(); }
   Trajectory predictedShot() const;
@@ -71,6 +88,8 @@ class App {
   // NOTE: for benchmarks: waits for the GPU (a one-pixel readback) after simulating and
   // after drawing, so the timings split the frame truthfully; it stalls the pipeline.
   void setSyncTiming(bool on) { syncTiming_ = on; }
+  // NOTE: for tests: the chunked snapshot's band, in cells (rounded to whole rows; 0: the default).
+  void setSnapshotBand(int cells) { snapshotBand_ = cells; }
   // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
   // -1 on the CPU backend. Leaves the field changed: reset() after.
   double benchmarkPass(bool copy, int iterations);
@@ -95,6 +114,9 @@ class App {
   void fallBackIfGpuFailed(const std::string& when);
   void simulate(double seconds);
   void takeSnapshot();
+  void restSnapshot();
+  void pumpSnapshot();
+  double snapshotInterval() const;
   GLuint heightTexture();
 
   GlCaps caps_;
@@ -106,6 +128,17 @@ class App {
   DrawOptions draw_;
   std::string error_;
   FieldState snapshot_;
+  FieldState pending_;      // the chunked snapshot's rows, while it goes on (grids up to 2048)
+  bool snapshotValid_ = true, snapshotting_ = false;
+  int pendingStep_ = -1;
+  double snapshotMs_ = 0, snapshotWorstMs_ = 0;
+  int snapshotBand_ = 0, snapshotAborts_ = 0;
+  int snapshots_ = 0;
+  std::chrono::steady_clock::time_point madeAt_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point pendingTime_;
+  LinePlan linePlan_;
+  std::vector<double> lineReady_;
+  int lineState_ = -1;      // -1 nothing asked, 0 pending on the GPU, 1 ready in lineReady_
   int snapshotStep_ = -1;
   std::chrono::steady_clock::time_point snapshotTime_;
   std::vector<float> upload_;

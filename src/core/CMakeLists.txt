@@ -7,6 +7,7 @@ add_library(sumyeon_core STATIC
   filter.cpp
   fish_mesh.cpp
   height_field.cpp
+  line_read.cpp
   mesh_import.cpp
   params.cpp
   png_image.cpp

@@ -8,9 +8,16 @@
 namespace sumyeon {
 
 void CpuWater::reset(int n, float size) {
-  field_ = HeightField(n, size);
+  // NOTE: issue 11: the fields are cleared in place, or freed before the new ones are made, so
+  // a reset never holds two grids' fields at once (water-sim at 4096 peaked at 28 B a cell).
+  if (field_.n() == n && field_.size() == size) {
+    field_.clear();
+  } else {
+    field_ = HeightField(2, size);
+    field_ = HeightField(n, size);
+  }
   fix_.assign(static_cast<size_t>(n) * n, 0.0f);
-  scratch_.clear();
+  std::vector<float>().swap(scratch_);
 }
 
 void CpuWater::capture(const std::vector<CaptureDisk>& disks) { applyCaptures(field_, fix_, disks); }
@@ -54,6 +61,20 @@ void CpuWater::requestSamples(const std::vector<glm::vec2>& points) {
 bool CpuWater::takeSamples(std::vector<float>& out, bool) {
   out = samples_;
   return true;
+}
+
+void WaterBackend::readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) {
+  std::vector<float> field;
+  readHeights(field);
+  int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(field.size()))));
+  cornersFromField(field.data(), n, cells, out);
+}
+
+std::vector<double> readLine(WaterBackend& water, const LineSpec& spec, int n, float size) {
+  LinePlan plan = planLine(spec, n, size);
+  std::vector<float> corners;
+  water.readCorners(plan.cells, corners);
+  return finishLine(plan, corners);
 }
 
 std::string checkState(const FieldState& s) {

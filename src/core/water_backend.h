@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "core/height_field.h"
+#include "core/line_read.h"
 #include "core/sphere_contact.h"
 
 namespace sumyeon {
@@ -37,6 +38,9 @@ class WaterBackend {
                        const ImprintOptions& options = {}) = 0;         // steps 4 and 6
   virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
   virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
+  // The line read: h[t] at the four corners of each cell (line_read.h), 4 floats a cell.
+  // This fallback reads the whole field; the backends read only those vertices.
+  virtual void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out);
   // The largest |h[t]| (infinity if a value is not finite) where that is cheap to know (the
   // CPU field, scanned in place); -1 where it would cost a readback (the GPU).
   virtual float peakAbs() { return -1.0f; }
@@ -46,11 +50,15 @@ class WaterBackend {
   // The CPU answers at once. The GPU gathers the points in a small pass and reads them back
   // asynchronously (a pixel-pack buffer and a fence); with wait it blocks until they are
   // there (the tools and tests, for results that do not depend on timing), without it the
-  // page's frame loop never stalls and uses them a frame late.
-  virtual void requestSamples(const std::vector<glm::vec2>& points) = 0;
-  virtual bool takeSamples(std::vector<float>& out, bool wait) = 0;
+  // page's frame loop never stalls and uses them a frame late. A backend that does not sample
+  // (a test's stand-in) answers never: its floaters feel calm water at rest.
+  virtual void requestSamples(const std::vector<glm::vec2>& points) { (void)points; }
+  virtual bool takeSamples(std::vector<float>& out, bool wait) { (void)out; (void)wait; return false; }
   // A request is on its way (false once taken, or lost with a GL context).
   virtual bool samplesInFlight() const { return false; }
+  // h[t] in place (n * n floats) where the field lives in memory (the CPU), else nullptr: lets
+  // a reader hash, draw or write it without a copy. Valid until the next step or reset.
+  virtual const float* currentData() const { return nullptr; }
   virtual FieldState readState() = 0;
   // Replaces the whole state. One contract for every backend: a state whose three fields do
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
@@ -61,6 +69,9 @@ class WaterBackend {
 // The bilinear height of an n x n field over a square of side `size` at world (x, z),
 // clamped to the square: the one formula of every sampler (the GPU gather shader too).
 float sampleHeight(const float* h, int n, float size, float x, float z);
+// A row, a column or a segment's samples (line_read.h) of h[t] on `water`, an n x n grid of
+// side `size`; the caller checks the spec first (checkLine).
+std::vector<double> readLine(WaterBackend& water, const LineSpec& spec, int n, float size);
 
 // The check every writeState() makes first: "" or the message.
 std::string checkState(const FieldState& state);
@@ -75,14 +86,21 @@ class CpuWater final : public WaterBackend {
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
+  void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) override {
+    cornersFromField(field_.current().data(), field_.n(), cells, out);  // strided, in place
+  }
   float peakAbs() override;
   void requestSamples(const std::vector<glm::vec2>& points) override;
   bool takeSamples(std::vector<float>& out, bool wait) override;
+  const float* currentData() const override { return field_.current().data(); }
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 
   HeightField& field() { return field_; }
   const std::vector<float>& fixHeight() const { return fix_; }
+  // The imprint's working memory now, bytes: proportional to the cells the bodies' footprint
+  // box covers, not to the grid (0 before any contact).
+  size_t scratchBytes() const { return scratch_.capacity() * sizeof(float); }
 
  private:
   HeightField field_;

@@ -12,7 +12,7 @@
 namespace sumyeon {
 
 std::string GpuGather::build() {
-  return program_.build("fullscreen", "gather");
+  return program_.build("fullscreen", "float_samples");
 }
 
 void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::vec2>& points,
