@@ -23,11 +23,6 @@ float minRadius(const Body& b) {
   return r;
 }
 
-float capVolume(float r, float d) {
-  d = std::clamp(d, 0.0f, 2.0f * r);
-  return kSpherePi * d * d * (3.0f * r - d) / 3.0f;
-}
-
 // The water plane the last samples gave, at a world point.
 float waterAt(const Body& b, float x, float z) {
   return b.waterLevel + b.waterSlope.x * (x - b.position.x) + b.waterSlope.y * (z - b.position.z);
@@ -63,7 +58,7 @@ void integrateFloat(Body& b, float h, float size) {
     glm::vec3 c = b.position + arm;
     float d = waterAt(b, c.x, c.z) - (c.y - s.radius);
     if (!(d > 0.0f)) continue;
-    float v = capVolume(s.radius, d);
+    float v = sphereCapVolume(s.radius, d);
     float share = v / ((4.0f / 3.0f) * kSpherePi * s.radius * s.radius * s.radius);
     float lift = kWaterDensity * kGravity * v;
     // The slope's push fades out with the samples' age (the GPU's come a frame late; a slow
@@ -386,7 +381,7 @@ float restHeight(const std::vector<BoundingSphere>& spheres, float mass) {
   }
   auto lift = [&](float y) {
     float v = 0.0f;
-    for (const BoundingSphere& s : spheres) v += capVolume(s.radius, -(y + s.offset.y - s.radius));
+    for (const BoundingSphere& s : spheres) v += sphereCapVolume(s.radius, -(y + s.offset.y - s.radius));
     return kWaterDensity * v;
   };
   if (lift(lo) < mass) return lo - 0.01f;  // it sinks

@@ -1,6 +1,7 @@
 // The table of body kinds (see body_kinds.h).
 #include "core/body_kinds.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sumyeon {
@@ -9,18 +10,12 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 constexpr float kRho = 1000.0f;  // water, kg/m^3 (bodies.h: kWaterDensity)
 
-// Volume of a sphere of radius r immersed to depth d (0 <= d <= 2r): the spherical cap.
-float capVolume(float r, float d) {
-  d = std::fmin(std::fmax(d, 0.0f), 2.0f * r);
-  return kPi * d * d * (3.0f * r - d) / 3.0f;
-}
-
 // The mass that floats a kind upright on flat water with its body-frame plane y = level at
 // the waterline, by the model's own buoyancy (each sphere's cap, bodies.cpp). The tests
 // check the resulting draft against Archimedes computed independently.
 float massFloatingAt(const std::vector<BoundingSphere>& spheres, float level) {
   float v = 0.0f;
-  for (const BoundingSphere& s : spheres) v += capVolume(s.radius, level - (s.offset.y - s.radius));
+  for (const BoundingSphere& s : spheres) v += sphereCapVolume(s.radius, level - (s.offset.y - s.radius));
   return kRho * v;
 }
 
@@ -89,6 +84,11 @@ const std::vector<BodyKindDef>& table() {
 }  // namespace
 
 const std::vector<BodyKindDef>& bodyKinds() { return table(); }
+
+float sphereCapVolume(float r, float d) {
+  d = std::clamp(d, 0.0f, 2.0f * r);
+  return kPi * d * d * (3.0f * r - d) / 3.0f;
+}
 
 const char* motionName(Motion m) {
   switch (m) {

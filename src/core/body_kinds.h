@@ -58,7 +58,12 @@ struct BodyKindDef {
   const char* help;
 };
 
-const char* motionName(Motion motion);  // "ballistic" | "leap" | "drop" | "float"
+const char* motionName(Motion motion);
+
+// The volume of a sphere of radius r below a plane d above its lowest point (d clamped to
+// [0, 2r]): the spherical cap pi d^2 (3r - d) / 3. The floaters' buoyancy (bodies.cpp) and
+// the kinds' masses (body_kinds.cpp) both take it from here.
+float sphereCapVolume(float r, float d);  // "ballistic" | "leap" | "drop" | "float"
 
 const std::vector<BodyKindDef>& bodyKinds();
 const BodyKindDef& kindDef(BodyKind kind);
