@@ -2,8 +2,12 @@
 // (PAPER.md sections 2 and 7).
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "core/fixed_clock.h"
 #include "core/fnv_hash.h"
+#include "core/row_pool.h"
+#include "core/step_isa.h"
 #include "test_util.h"
 
 using namespace sumyeon;
@@ -243,4 +247,77 @@ TEST(HeightField, RowBandsOnSeveralThreadsGiveTheSameBits) {
         EXPECT_EQ(one.current(), odd.current()) << "n " << n;
         EXPECT_EQ(one.previous(), many.previous());
       }
+}
+
+TEST(HeightField, EveryVectorWidthGivesTheSameBits) {
+  // Issue 11: the native step is compiled for SSE2, AVX2 and AVX-512 and runs the widest the
+  // CPU has. Lanes do the same operations in the same order (no FMA), so every width must give
+  // the base build's field bit for bit, at sizes whose rows end in every kind of remainder.
+  std::vector<StepIsa> widths;
+  for (StepIsa isa : {StepIsa::Avx2, StepIsa::Avx512})
+    if (stepIsaSupported(isa)) widths.push_back(isa);
+  if (widths.empty()) GTEST_SKIP() << "this CPU runs only the base width";
+  const StepIsa chosen = stepIsa();
+  for (int n : {8, 23, 64, 100, 257, 1031})
+    for (Kernel k : {Kernel::Four, Kernel::Eight, Kernel::Custom})
+      for (Boundary b : {Boundary::Absorb, Boundary::Reflect}) {
+        HeightField start(n, 10.0f);
+        unsigned seed = 12345u + static_cast<unsigned>(n);
+        for (std::vector<float>* f : {&start.current(), &start.previous()})
+          for (float& h : *f) {  // every cell distinct, so a lane mix-up shows
+            seed = seed * 1664525u + 1013904223u;
+            h = static_cast<float>(seed >> 8) / 16777216.0f - 0.5f;
+          }
+        StepOptions o = options(k, 0.99f, b, std::min(16, n / 3));
+        if (k == Kernel::Custom) o.weights = {0.1f, 0.2f, 0.15f, 0.25f, 0.05f, 0.2f, 0.12f, 0.22f, 0.1f};
+        o.threads = n > 1000 ? 2 : 1;
+        HeightField base = start;
+        ASSERT_TRUE(setStepIsa(StepIsa::Base));
+        for (int s = 0; s < 6; ++s) base.step(o);
+        for (StepIsa isa : widths) {
+          HeightField wide = start;
+          ASSERT_TRUE(setStepIsa(isa));
+          for (int s = 0; s < 6; ++s) wide.step(o);
+          EXPECT_EQ(base.current(), wide.current()) << stepIsaName(isa) << " n " << n;
+          EXPECT_EQ(base.previous(), wide.previous()) << stepIsaName(isa) << " n " << n;
+        }
+        ASSERT_GT(maxAbs(base.current()), 1e-3f);
+      }
+  setStepIsa(chosen);
+}
+
+TEST(HeightField, VectorWidthNamesAndTheMachinesChoice) {
+  StepIsa isa = StepIsa::Base;
+  EXPECT_TRUE(stepIsaByName("avx2", isa));
+  EXPECT_EQ(isa, StepIsa::Avx2);
+  EXPECT_TRUE(stepIsaByName("avx512", isa));
+  EXPECT_EQ(isa, StepIsa::Avx512);
+  EXPECT_FALSE(stepIsaByName("avx1024", isa));
+  EXPECT_TRUE(stepIsaSupported(StepIsa::Base));
+  EXPECT_TRUE(stepIsaSupported(bestStepIsa()));
+  EXPECT_EQ(stepIsa(), bestStepIsa());  // nothing in this test binary set it before
+  // AVX-512 implies AVX2 on every x86 CPU, so the best width is the widest supported one.
+  if (stepIsaSupported(StepIsa::Avx512)) {
+    EXPECT_EQ(bestStepIsa(), StepIsa::Avx512);
+  } else if (stepIsaSupported(StepIsa::Avx2)) {
+    EXPECT_EQ(bestStepIsa(), StepIsa::Avx2);
+  }
+}
+
+TEST(RowPool, EveryRowOnceInEveryJobOfALongRun) {
+  // The pool hands out chunks of rows to whichever thread is free; a job must run each row
+  // exactly once, also when jobs follow each other faster than a worker wakes.
+  for (int rows : {2, 17, 300, 1031})
+    for (int threads : {2, 3, 8}) {
+      std::vector<std::atomic<int>> visits(static_cast<size_t>(rows));
+      int bad = 0;
+      for (int job = 0; job < 400; ++job) {
+        for (auto& v : visits) v.store(0);
+        forRowBands(rows, threads, [&](int first, int last) {
+          for (int r = first; r < last; ++r) visits[static_cast<size_t>(r)].fetch_add(1);
+        });
+        for (auto& v : visits) bad += v.load() != 1;
+      }
+      EXPECT_EQ(bad, 0) << rows << " rows, " << threads << " threads";
+    }
 }

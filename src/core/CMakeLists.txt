@@ -12,6 +12,7 @@ add_library(sumyeon_core STATIC
   params.cpp
   png_image.cpp
   row_pool.cpp
+  step_isa.cpp
   scene.cpp
   sphere_fit.cpp
   sphere_contact.cpp

@@ -2,6 +2,7 @@
 #include "core/height_field.h"
 
 #include "core/row_pool.h"
+#include "core/step_isa.h"
 
 #include <algorithm>
 
@@ -11,6 +12,19 @@
 
 namespace sumyeon {
 namespace {
+
+// The row kernels below are inlined into one copy per vector width (stepRowsAvx2 and
+// stepRowsAvx512 at the end), where the compiler vectorises them for that width.
+#if defined(__GNUC__)
+#define SUMYEON_ROW_INLINE inline __attribute__((always_inline))
+#else
+#define SUMYEON_ROW_INLINE inline
+#endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__EMSCRIPTEN__)
+#define SUMYEON_X86_WIDTHS 1
+#else
+#define SUMYEON_X86_WIDTHS 0
+#endif
 
 // NOTE: the sums are written in one fixed order everywhere (here, convolveAt, the shader) so
 // that every build rounds the same way; -ffp-contract=off keeps them from fusing.
@@ -54,7 +68,7 @@ inline float update(float t, float p, float b, float damping) {
 // the same numbers (b * t = t, 2b - 1 = 1 exactly), fewer operations.
 // Columns [from, to) of a row, all with both neighbours (1 <= from, to <= n - 1).
 template <Kernel K>
-void withFriction(const float* up, const float* mid, const float* dn, const float* prev,
+SUMYEON_ROW_INLINE void withFriction(const float* up, const float* mid, const float* dn, const float* prev,
                   float* out, int from, int to, float damping, float rowFriction,
                   const float* colFriction, const float* w) {
   for (int x = from; x < to; ++x)
@@ -63,7 +77,7 @@ void withFriction(const float* up, const float* mid, const float* dn, const floa
 }
 
 template <Kernel K>
-void plain(const float* up, const float* mid, const float* dn, const float* prev, float* out,
+SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn, const float* prev, float* out,
            int from, int to, float damping, const float* w) {
   int x = from;
 #if defined(__wasm_simd128__)
@@ -93,7 +107,7 @@ void plain(const float* up, const float* mid, const float* dn, const float* prev
 }
 
 template <Kernel K>
-void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
+SUMYEON_ROW_INLINE void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
              int n, float damping, float rowFriction, const float* colFriction, int band,
              const float* w) {
   int lo = std::max(band, 1), hi = std::min(n - band, n - 1);
@@ -108,7 +122,7 @@ void stepRow(const float* up, const float* mid, const float* dn, const float* pr
 }
 
 template <Kernel K>
-void stepRows(const float* cur, const float* prev, float* next, int n, float damping,
+SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* next, int n, float damping,
               const float* profile, const float* w, int first, int last) {
   int band = 0;
   while (band < n / 2 && profile[band] != 1.0f) ++band;
@@ -121,17 +135,48 @@ void stepRows(const float* cur, const float* prev, float* next, int n, float dam
   }
 }
 
+#if SUMYEON_X86_WIDTHS
+// The same rows compiled for AVX2 (8 lanes) and AVX-512 (16 lanes); step_isa.h picks one.
+template <Kernel K>
+__attribute__((target("avx2"))) void stepRowsAvx2(const float* cur, const float* prev, float* next, int n,
+                                                  float damping, const float* profile, const float* w,
+                                                  int first, int last) {
+  stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
+}
+template <Kernel K>
+__attribute__((target("avx512f,avx512vl,prefer-vector-width=512"))) void stepRowsAvx512(
+    const float* cur, const float* prev, float* next, int n, float damping, const float* profile,
+    const float* w, int first, int last) {
+  stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
+}
+#endif
+
+template <Kernel K>
+void stepRowsWith(StepIsa isa, const float* cur, const float* prev, float* next, int n, float damping,
+                  const float* profile, const float* w, int first, int last) {
+#if SUMYEON_X86_WIDTHS
+  if (isa == StepIsa::Avx512) return stepRowsAvx512<K>(cur, prev, next, n, damping, profile, w, first, last);
+  if (isa == StepIsa::Avx2) return stepRowsAvx2<K>(cur, prev, next, n, damping, profile, w, first, last);
+#else
+  (void)isa;
+#endif
+  stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
+}
+
 // Every row, in bands over `threads` threads: each row reads only h[t] and h[t-1], so the
 // bands are independent and give the same bits as one thread.
-constexpr int kThreadedGrid = 1024;
+constexpr int kThreadedGrid = 256;
 
 template <Kernel K>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
              const float* profile, const float* w, int threads) {
   // NOTE: measured on 2 vCPUs (README, Benchmarks): below 1024 x 1024 a step is too short
   // for handing half of it to another thread to pay.
-  if (threads <= 1 || n < kThreadedGrid) { stepRows<K>(cur, prev, next, n, damping, profile, w, 0, n); return; }
-  forRowBands(n, threads, [&](int first, int last) { stepRows<K>(cur, prev, next, n, damping, profile, w, first, last); });
+  StepIsa isa = stepIsa();
+  if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K>(isa, cur, prev, next, n, damping, profile, w, 0, n); return; }
+  forRowBands(n, threads, [&](int first, int last) {
+    stepRowsWith<K>(isa, cur, prev, next, n, damping, profile, w, first, last);
+  });
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 
 #ifndef __EMSCRIPTEN__
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -24,88 +26,114 @@ int defaultThreads() {
 }
 int gThreads = defaultThreads();
 
-// Workers wait for a new generation of work, run their band, and count themselves done. A
-// step at grid 512 takes about 0.1 ms: waking a sleeping thread can cost as much, so both
-// sides spin a little (kSpins polls) before they sleep on the condition variable.
-constexpr int kSpins = 20000;
+void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
 
+// A job's rows are cut into chunks (a few per thread) that the calling thread and the workers
+// claim one at a time. The caller never waits for a worker to wake: if none has, it runs every
+// chunk itself, so a busy machine (another process on the second core) costs at most one
+// thread's time, never a sleeping thread's wake-up. A worker that wakes late finds nothing left.
+//
+// `claim_` packs the job's number (high 32 bits) with the next chunk (low 32), so a worker
+// still holding the previous job's description can never claim a chunk of the next one.
 class Pool {
  public:
   explicit Pool(int workers) {
-    for (int i = 0; i < workers; ++i) threads_.emplace_back([this, i] { loop(i + 1); });
+    for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { loop(); });
   }
   ~Pool() {
     {
       std::lock_guard<std::mutex> lock(m_);
       quit_ = true;
-      generation_.fetch_add(1);
+      job_.fetch_add(1);
     }
     wake_.notify_all();
     for (std::thread& t : threads_) t.join();
   }
   int workers() const { return static_cast<int>(threads_.size()); }
 
-  // Band 0 runs on the calling thread, bands 1..bands-1 on the workers.
-  void run(int rows, int bands, const std::function<void(int, int)>& band) {
+  void run(int rows, int chunks, const std::function<void(int, int)>& band) {
+    uint32_t job;
     {
       std::lock_guard<std::mutex> lock(m_);
       rows_ = rows;
-      bands_ = bands;
+      chunks_ = chunks;
       band_ = &band;
-      pending_.store(bands - 1);
-      generation_.fetch_add(1);
+      done_.store(0);
+      job = job_.load() + 1;
+      claim_.store(static_cast<uint64_t>(job) << 32);
+      job_.store(job);
     }
-    wake_.notify_all();
-    runBand(0);
-    for (int i = 0; i < kSpins && pending_.load() != 0; ++i) relax();
-    if (pending_.load() != 0) {
-      std::unique_lock<std::mutex> lock(m_);
-      done_.wait(lock, [this] { return pending_.load() == 0; });
+    if (sleepers_.load() > 0) wake_.notify_all();
+    int mine = work(job, rows, chunks, band);
+    // Only chunks a worker has already claimed are left: each is a few rows long.
+    for (int spins = 0; done_.load() < chunks - mine; ++spins) {
+      if (spins < 4096) relax();
+      else std::this_thread::yield();
     }
-    band_ = nullptr;
   }
 
  private:
-  static void relax() {
-#if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#endif
-  }
-  void runBand(int b) {
-    int first = static_cast<int>(static_cast<long long>(rows_) * b / bands_);
-    int last = static_cast<int>(static_cast<long long>(rows_) * (b + 1) / bands_);
-    if (first < last) (*band_)(first, last);
-  }
-  void loop(int index) {
-    unsigned long long seen = 0;
+  // Claims and runs chunks of `job` until none is left; returns how many it ran.
+  int work(uint32_t job, int rows, int chunks, const std::function<void(int, int)>& band) {
+    int ran = 0;
     for (;;) {
-      for (int i = 0; i < kSpins && generation_.load() == seen; ++i) relax();
-      if (generation_.load() == seen) {
-        std::unique_lock<std::mutex> lock(m_);
-        wake_.wait(lock, [&] { return generation_.load() != seen; });
+      uint64_t c = claim_.load();
+      if (static_cast<uint32_t>(c >> 32) != job) return ran;
+      int chunk = static_cast<int>(c & 0xffffffffu);
+      if (chunk >= chunks) return ran;
+      if (!claim_.compare_exchange_weak(c, c + 1)) continue;
+      int first = static_cast<int>(static_cast<long long>(rows) * chunk / chunks);
+      int last = static_cast<int>(static_cast<long long>(rows) * (chunk + 1) / chunks);
+      if (first < last) band(first, last);
+      ++ran;
+    }
+  }
+
+  void loop() {
+    uint32_t seen = 0;
+    for (;;) {
+      // Spin a little (a step at grid 512 takes tens of microseconds), then sleep.
+      auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(200);
+      while (job_.load() == seen) {
+        for (int i = 0; i < 64; ++i) relax();
+        if (std::chrono::steady_clock::now() > until) break;
       }
-      int bands;
+      if (job_.load() == seen) {
+        std::unique_lock<std::mutex> lock(m_);
+        sleepers_.fetch_add(1);
+        wake_.wait(lock, [&] { return job_.load() != seen; });
+        sleepers_.fetch_sub(1);
+      }
+      uint32_t job;
+      int rows, chunks;
+      const std::function<void(int, int)>* band;
       {
         std::lock_guard<std::mutex> lock(m_);  // pairs with run()'s writes of the job
-        seen = generation_.load();
         if (quit_) return;
-        bands = bands_;
+        job = seen = job_.load();
+        rows = rows_;
+        chunks = chunks_;
+        band = band_;
       }
-      if (index >= bands) continue;  // fewer bands than workers this time
-      runBand(index);
-      if (pending_.fetch_sub(1) == 1) {
-        std::lock_guard<std::mutex> lock(m_);
-        done_.notify_one();
-      }
+      // The job cannot end while this worker holds a claimed chunk (run() waits for done_),
+      // so `band` stays valid for every chunk it claims.
+      int ran = work(job, rows, chunks, *band);
+      if (ran > 0) done_.fetch_add(ran);
     }
   }
 
   std::vector<std::thread> threads_;
   std::mutex m_;
-  std::condition_variable wake_, done_;
-  std::atomic<unsigned long long> generation_{0};
-  std::atomic<int> pending_{0};
-  int rows_ = 0, bands_ = 1;
+  std::condition_variable wake_;
+  std::atomic<uint32_t> job_{0};
+  std::atomic<uint64_t> claim_{0};
+  std::atomic<int> done_{0};
+  std::atomic<int> sleepers_{0};
+  int rows_ = 0, chunks_ = 1;
   const std::function<void(int, int)>* band_ = nullptr;
   bool quit_ = false;
 };
@@ -135,7 +163,9 @@ void forRowBands(int rows, int threads, const std::function<void(int, int)>& ban
   if (bands > 1) {
     static std::mutex one;  // one band job at a time through the shared pool
     std::lock_guard<std::mutex> lock(one);
-    pool(bands - 1).run(rows, bands, band);
+    // A few chunks a thread, so whoever is free takes the next one (at least 16 rows each).
+    int chunks = std::clamp(rows / 16, bands, 4 * bands);
+    pool(bands - 1).run(rows, chunks, band);
     return;
   }
 #else
