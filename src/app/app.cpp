@@ -169,11 +169,8 @@ void App::simulate(double seconds) {
   double simSince = (scene_->steps() - snapshotStep_) * params().dt();
   double interval = snapshotInterval();
   auto s0 = Clock::now();
-  if (snapshotting_) {
-    pumpSnapshot();
-    snapshotMs_ += ms(s0, Clock::now());
-    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
-  } else if (gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+  // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
+  if (!snapshotting_ && gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
 #ifdef SUMYEON_HAVE_GPU
     if (params().grid() <= kSyncSnapshotGrid && snapshotBand_ == 0) {
       takeSnapshot();  // small grids: read at once, as before (a few ms), never older than the interval
@@ -191,6 +188,14 @@ void App::simulate(double seconds) {
     snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
 #endif
   }
+}
+
+void App::readSnapshotBand() {
+  if (!snapshotting_) return;
+  auto s0 = Clock::now();
+  pumpSnapshot();
+  snapshotMs_ += ms(s0, Clock::now());
+  snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
 }
 
 double App::snapshotInterval() const {
@@ -232,6 +237,7 @@ void App::frame(double seconds, int width, int height) {
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) gpu_->newFrame();
 #endif
+  readSnapshotBand();  // first, before this frame's passes: the GPU has nothing queued for it
   simulate(seconds);
   if (!caps_.webgl2 || lost_) return;  // nothing to draw with: the water runs, unseen
   auto t1 = Clock::now();
@@ -248,6 +254,9 @@ void App::frame(double seconds, int width, int height) {
   draw_.caustics = params().value(ParamId::Caustics) == 1;
   draw_.underwater = params().value(ParamId::Underwater) == 1;
   renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) gpu_->endFrame();
+#endif
   if (syncTiming_) waitForGpu();
   auto t2 = Clock::now();
   smooth(stats_.drawMs, ms(t1, t2));

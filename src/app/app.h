@@ -116,6 +116,7 @@ class App {
   void takeSnapshot();
   void restSnapshot();
   void pumpSnapshot();
+  void readSnapshotBand();  // a snapshot in progress: its next band, at the frame's start
   double snapshotInterval() const;
   GLuint heightTexture();
 

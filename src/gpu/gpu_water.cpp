@@ -42,8 +42,9 @@ void readPackBuffer(GLuint buffer, size_t bytes, void* out) {
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
 }
 
-// glReadPixels of rows [row, row + rows) of `t` into `buffer` (RGBA floats), then a fence.
-GLsync readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer) {
+// glReadPixels of rows [row, row + rows) of `t` into `buffer` (RGBA floats), then a fence
+// (none when `fence` is false: the caller sets one later).
+GLsync readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer, bool fence = true) {
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
@@ -55,9 +56,9 @@ GLsync readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer) {
   glReadPixels(0, row, t.width, rows, GL_RGBA, GL_FLOAT, nullptr);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-  GLsync fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  GLsync sync = fence ? glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0) : nullptr;
   glFlush();
-  return fence;
+  return sync;
 }
 
 // Whether the GPU passed `fence` (never waits). NOTE: WebGL updates a fence's status only
@@ -67,6 +68,7 @@ bool fencePassed(GLsync fence) {
   return r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED || r == GL_WAIT_FAILED;
 }
 constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
+constexpr int kSnapPatience = 120;  // frames a snapshot band waits for an idle GPU (pumpSnapshot)
 
 }  // namespace
 
@@ -79,6 +81,7 @@ struct GpuWater::Impl {
   GLsync lineFence = nullptr, snapFence = nullptr;
   size_t lineCount = 0;
   int snapRow = -1, snapRows = 0, snapNext = 0;  // band in flight (snapRow, snapRows), next to ask
+  int snapFrames = 0;                            // frames ended since the band was asked for
   unsigned imprints = 0, packedAt = 0;           // aux generation: an imprint overwrites the pack
   int cur = 0, fixCur = 0;
   GlProgram programs[kProgramCount];
@@ -318,6 +321,17 @@ bool GpuWater::takeSamples(std::vector<float>& out, bool wait) {
 bool GpuWater::samplesInFlight() const { return ok() && impl_->floatSamples.pending(); }
 void GpuWater::newFrame() { impl_->floatSamples.newFrame(); }
 
+void GpuWater::endFrame() {
+  Impl& im = *impl_;
+  if (im.snapRow < 0) return;
+  // A fresh fence after every frame while a band waits: once the newest has passed, the GPU
+  // has nothing of this page queued, and the read-back at the next frame's start is a copy.
+  if (im.snapFence) glDeleteSync(im.snapFence);
+  im.snapFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
+  ++im.snapFrames;
+}
+
 FieldState GpuWater::readState() {
   FieldState s;
   readStateInto(s);
@@ -503,7 +517,15 @@ int GpuWater::pumpSnapshot(FieldState& into, int rows) {
     return -1;
   }
   if (im.snapRow >= 0) {
-    if (!fencePassed(im.snapFence)) return 0;
+    if (!im.snapFence) {  // no endFrame() since the band was asked for: fence it here
+      im.snapFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+      glFlush();
+      return 0;
+    }
+    // NOTE: a renderer that is always a frame or more behind (SwiftShader at grid 4096) may
+    // never show an idle GPU at a frame's start: after kSnapPatience frames the band is read
+    // anyway, and that read waits for the frames in flight.
+    if (!fencePassed(im.snapFence) && im.snapFrames < kSnapPatience) return 0;
     glDeleteSync(im.snapFence);
     im.snapFence = nullptr;
     std::vector<float> rgba(static_cast<size_t>(n_) * im.snapRows * 4);
@@ -514,9 +536,14 @@ int GpuWater::pumpSnapshot(FieldState& into, int rows) {
   }
   if (!im.snapBuffer) glGenBuffers(1, &im.snapBuffer);
   int band = std::min(std::max(rows, 1), n_ - im.snapNext);
-  im.snapFence = readRowsAsync(im.aux, im.snapNext, band, im.snapBuffer);
+  // NOTE: no fence yet: endFrame() sets one after each frame's last pass, so that once the
+  // newest has passed, the band's read-back (at the start of the next frame, before any of its
+  // passes) has no GPU work left to wait for. Fenced right after glReadPixels instead, the read
+  // waited for every frame issued since: 0.75-3.7 s at grid 4096 on SwiftShader.
+  im.snapFence = readRowsAsync(im.aux, im.snapNext, band, im.snapBuffer, false);
   im.snapRow = im.snapNext;
   im.snapRows = band;
+  im.snapFrames = 0;
   im.snapNext += band;
   return 0;
 }

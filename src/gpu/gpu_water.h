@@ -48,6 +48,7 @@ class GpuWater final : public WaterBackend {
   bool takeSamples(std::vector<float>& out, bool wait) override;
   bool samplesInFlight() const override;
   void newFrame();  // the frame loop's tick (GpuGather::newFrame)
+  void endFrame();  // after the frame's last draw: fences a snapshot band asked for this frame
   FieldState readState() override;
   // readState() into `s`, reusing its storage, a band of rows at a time (no field-sized temporary).
   void readStateInto(FieldState& s);
@@ -62,8 +63,11 @@ class GpuWater final : public WaterBackend {
   // The chunked snapshot (issue 11): startSnapshot() packs h[t], h[t-1] and fixHeight into
   // the imprint's working target (one full-grid pass, no readback); each pumpSnapshot() then
   // copies the band read behind the last fence into `into` and asks for the next band of
-  // `rows` rows (a pixel-pack buffer and a fence: no stall). Returns 1 when every row is in
-  // `into`, 0 while going on, -1 when an imprint overwrote the packed copy (start again).
+  // `rows` rows (a pixel-pack buffer, fenced anew after each frame by endFrame(): a band is
+  // read once a frame has ended with the GPU idle, or after 120 frames). Call it at the start
+  // of a frame, before the frame's passes, so the read-back finds nothing to wait for.
+  // Returns 1 when every row is in `into`, 0 while going on, -1 when an imprint overwrote the
+  // packed copy (start again).
   void startSnapshot(FieldState& into);
   int pumpSnapshot(FieldState& into, int rows);
   bool snapshotting() const;
