@@ -237,7 +237,9 @@ void App::frame(double seconds, int width, int height) {
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) gpu_->newFrame();
 #endif
-  readSnapshotBand();  // first, before this frame's passes: the GPU has nothing queued for it
+  // First, before this frame's passes, the reads that wait for an idle GPU.
+  readSnapshotBand();
+  collectLine();
   simulate(seconds);
   if (!caps_.webgl2 || lost_) return;  // nothing to draw with: the water runs, unseen
   auto t1 = Clock::now();
@@ -314,17 +316,25 @@ bool App::requestLine(const LineSpec& spec) {
   return true;
 }
 
-int App::pollLine(std::vector<double>& out) {
+void App::collectLine() {
 #ifdef SUMYEON_HAVE_GPU
   if (lineState_ == 0) {
     std::vector<float> corners;
     int r = gpu_ && !lost_ ? gpu_->pollCorners(corners) : -1;
-    if (r == 0) return 0;
-    if (r < 0) { lineState_ = -1; return -1; }  // the backend changed or the context went
+    if (r == 0) return;
+    if (r < 0) { lineState_ = -1; return; }  // the backend changed or the context went
     lineReady_ = finishLine(linePlan_, corners);
     lineState_ = 1;
   }
 #endif
+}
+
+int App::pollLine(std::vector<double>& out) {
+  // NOTE: App::frame() collects a pending line at its start, when the GPU has nothing queued;
+  // here (after a frame, in the same task) a fence cannot have passed since, so this reads only
+  // where no frame runs (tests driving the backend directly).
+  collectLine();
+  if (lineState_ == 0) return 0;
   if (lineState_ != 1) return -1;
   out.swap(lineReady_);
   lineState_ = -1;

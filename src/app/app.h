@@ -117,6 +117,7 @@ class App {
   void restSnapshot();
   void pumpSnapshot();
   void readSnapshotBand();  // a snapshot in progress: its next band, at the frame's start
+  void collectLine();       // a pending line read's texels, once the GPU has them
   double snapshotInterval() const;
   GLuint heightTexture();
 

@@ -69,6 +69,10 @@ bool fencePassed(GLsync fence) {
 }
 constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
 constexpr int kSnapPatience = 120;  // frames a snapshot band waits for an idle GPU (pumpSnapshot)
+// and a line read (pollCorners), which a plot waits for. NOTE: SwiftShader runs a frame
+// behind even at grid 128, so its GPU is rarely idle at a frame's start; a line is read by the
+// third frame and then waits for the frame still in flight (grid 4096 there: 0.2-2 s).
+constexpr int kLinePatience = 2;
 
 }  // namespace
 
@@ -82,6 +86,8 @@ struct GpuWater::Impl {
   size_t lineCount = 0;
   int snapRow = -1, snapRows = 0, snapNext = 0;  // band in flight (snapRow, snapRows), next to ask
   int snapFrames = 0;                            // frames ended since the band was asked for
+  bool linePending = false;                      // a line read asked for, not yet read back
+  int lineFrames = 0;                            // frames ended since it was asked for
   unsigned imprints = 0, packedAt = 0;           // aux generation: an imprint overwrites the pack
   int cur = 0, fixCur = 0;
   GlProgram programs[kProgramCount];
@@ -109,6 +115,7 @@ struct GpuWater::Impl {
     lineFence = snapFence = nullptr;
     lineBuffer = snapBuffer = cellsTexture = 0;
     lineCount = 0;
+    linePending = false;
     snapRow = -1;
     snapNext = 0;
   }
@@ -323,13 +330,16 @@ void GpuWater::newFrame() { impl_->floatSamples.newFrame(); }
 
 void GpuWater::endFrame() {
   Impl& im = *impl_;
-  if (im.snapRow < 0) return;
-  // A fresh fence after every frame while a band waits: once the newest has passed, the GPU
+  // A fresh fence after every frame while a read waits: once the newest has passed, the GPU
   // has nothing of this page queued, and the read-back at the next frame's start is a copy.
-  if (im.snapFence) glDeleteSync(im.snapFence);
-  im.snapFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-  glFlush();
-  ++im.snapFrames;
+  auto refence = [](GLsync& fence, int& frames) {
+    if (fence) glDeleteSync(fence);
+    fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    ++frames;
+  };
+  if (im.snapRow >= 0) refence(im.snapFence, im.snapFrames);
+  if (im.linePending) refence(im.lineFence, im.lineFrames);
+  if (im.snapRow >= 0 || im.linePending) glFlush();
 }
 
 FieldState GpuWater::readState() {
@@ -468,20 +478,29 @@ void GpuWater::readCorners(const std::vector<GridCell>& cells, std::vector<float
 
 bool GpuWater::requestCorners(const std::vector<GridCell>& cells) {
   Impl& im = *impl_;
-  if (!ok() || cells.empty() || im.lineFence) return false;
+  if (!ok() || cells.empty() || im.linePending) return false;
   if (!gatherInto(im, im.vertexArray, cells, n_, precision_).empty()) return false;
   if (!im.lineBuffer) glGenBuffers(1, &im.lineBuffer);
-  im.lineFence = readRowsAsync(im.gather, 0, im.gather.height, im.lineBuffer);
+  // Fenced by endFrame(), like a snapshot band: read once a frame has ended with the GPU idle.
+  readRowsAsync(im.gather, 0, im.gather.height, im.lineBuffer, false);
   im.lineCount = cells.size();
-  return im.lineFence != nullptr;
+  im.linePending = true;
+  im.lineFrames = 0;
+  return true;
 }
 
 int GpuWater::pollCorners(std::vector<float>& out) {
   Impl& im = *impl_;
-  if (!im.lineFence) return -1;
-  if (!fencePassed(im.lineFence)) return 0;
+  if (!im.linePending) return -1;
+  if (!im.lineFence) {  // no endFrame() since the request: fence it here
+    im.lineFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    glFlush();
+    return 0;
+  }
+  if (!fencePassed(im.lineFence) && im.lineFrames < kLinePatience) return 0;
   glDeleteSync(im.lineFence);
   im.lineFence = nullptr;
+  im.linePending = false;
   std::vector<float> rgba(static_cast<size_t>(im.gather.width) * im.gather.height * 4);
   readPackBuffer(im.lineBuffer, rgba.size() * sizeof(float), rgba.data());
   out.assign(rgba.begin(), rgba.begin() + static_cast<std::ptrdiff_t>(im.lineCount * 4));
