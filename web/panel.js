@@ -329,7 +329,7 @@
           readouts.textContent = [
             format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
             'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms' +
-              ' · resolution ' + Math.round(s.resolution * 100) + '%',
+              ' · resolution ' + Math.round(s.resolution * 100) + '%' + (s.meshCells ? ' · mesh ' + s.meshCells + '²' : ''),
             s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
             s.contextNote || s.reason, s.renderer].concat(s.stopped ? [s.stopped] : []).join('\n');
         }

@@ -17,9 +17,18 @@
   // beyond; the registry keeps its playgrounds under this many, leaving the page some.
   const CONTEXT_BUDGET = 12;
   const FIRE_INTERVAL_MS = 250;  // a held Space fires at most four shells a second
-  // Adaptive resolution: below ADAPT_FLOOR x devicePixelRatio the view blurs; a frame slower
-  // than ADAPT_SLOW_MS (under 40 fps) shrinks the buffer, one faster than ADAPT_FAST_MS grows it.
+  // Adaptive resolution (README, Benchmarks: Adaptive resolution): the frame's cost is cut in
+  // steps, each [drawing-buffer scale, water-mesh level] (a level halves the water's and the
+  // caustics' mesh cells a side); the floor is ADAPT_FLOOR x devicePixelRatio, below which the
+  // view blurs. A frame slower than ADAPT_SLOW_MS (under 40 fps) takes a step down; frames
+  // faster than ADAPT_FAST_MS for ADAPT_UP_WAIT_MS take one up. A step up that proves slow
+  // doubles the wait before that step is tried again (up to ADAPT_UP_WAIT_MAX_MS), so the
+  // controller settles instead of swinging between two steps.
   const ADAPT_FLOOR = 0.5, ADAPT_SLOW_MS = 25, ADAPT_FAST_MS = 18;
+  const ADAPT_STEPS = [[1, 0], [0.85, 0], [0.85, 1], [0.7, 1], [0.7, 2], [0.6, 2], [ADAPT_FLOOR, 2], [ADAPT_FLOOR, 3]];
+  const ADAPT_WINDOW_MS = 400;     // frame time averaged over this much of it (and 3 frames) per decision
+  const ADAPT_UP_WAIT_MS = 1000, ADAPT_UP_WAIT_MAX_MS = 32000;
+  const ADAPT_PROVE_MS = 2500;     // a step up slow within this long counts against that step
 
   const registry = global.__sumyeonRegistry || (global.__sumyeonRegistry = {
     canvases: new WeakMap(),  // canvas -> playground (or 'starting')
@@ -374,6 +383,7 @@
       this._frameHooks = new Set();
       this._scale = 1;
       this._resolution = 0;
+      this._adaptReset();
       /** Messages about options that were left out (bad URL values), for the page to show. */
       this.messages = parts.messages;
       this.canvas = parts.canvas;
@@ -412,8 +422,10 @@
       this._changed();
     }
     _syncResolution() {
+      const before = this._resolution;
       this._resolution = this._live().get().resolution || 0;
       if (this._resolution > 0) this._scale = this._resolution;
+      else if (before > 0) this._adaptReset();  // adaptive again: from the full view
     }
     /** Fires a shell with the current launch parameters, or with those given ({elevation, ...}). */
     fire(shot) { const v = plainNumbers(shot, 'fire'); this._check(this._live().fire(v)); }
@@ -559,14 +571,18 @@
     }
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
-     * paused, impacts, lastImpact, stopped, resolution, context, contextNote}: resolution is the
-     * drawing buffer's share of devicePixelRatio now; stopped says why an allowed
+     * paused, impacts, lastImpact, stopped, resolution, meshLevel, meshCells, adaptStep,
+     * context, contextNote}: resolution is the drawing buffer's share of devicePixelRatio now;
+     * meshLevel the water mesh's coarsening (0 = full; each level halves its cells a side),
+     * meshCells its cells a side, adaptStep the adaptive controller's step (0 = full quality;
+     * 0 whenever `resolution` is fixed); stopped says why an allowed
      * unstable filter was stopped ("" while it runs); context is running | suspended | waiting |
      * lost | no-webgl.
      */
     stats() {
       const s = this._live().stats();
       s.resolution = this._scale;
+      s.adaptStep = this._resolution > 0 ? 0 : this._adaptState.step;
       s.context = this._state;
       s.contextNote = this._contextNote;
       return s;
@@ -724,18 +740,68 @@
       for (const fn of this._frameHooks) { try { fn(this); } catch (e) { this._frameHooks.delete(fn); } }
     }
     // The drawing buffer follows the canvas's CSS size times devicePixelRatio times the
-    // resolution scale: fixed (the `resolution` parameter), or with resolution 0 adapted to
-    // the measured frame time, between 0.5 and 1 (README, Benchmarks: Adaptive resolution).
+    // resolution scale: fixed (the `resolution` parameter, with the full water mesh), or with
+    // resolution 0 adapted to the measured frame time in ADAPT_STEPS (README, Benchmarks:
+    // Adaptive resolution). The controller runs on its own clock, the sum of the frame
+    // intervals it was given, so a test can give it made-up ones (_fakeFrameMs).
     _adapt(seconds) {
       const fixed = this._resolution;
-      if (fixed > 0) { this._scale = fixed; return; }
-      if (!(seconds > 0) || seconds > 0.5) return;  // the first frame, or back from a pause
-      this._frameAvg = this._frameAvg ? 0.85 * this._frameAvg + 0.15 * seconds * 1000 : seconds * 1000;
-      const now = performance.now();
-      if (now - (this._adaptedAt || 0) < 400) return;
-      this._adaptedAt = now;
-      if (this._frameAvg > ADAPT_SLOW_MS && this._scale > ADAPT_FLOOR) this._scale = Math.max(ADAPT_FLOOR, this._scale * 0.85);
-      else if (this._frameAvg < ADAPT_FAST_MS && this._scale < 1) this._scale = Math.min(1, this._scale * 1.08);
+      if (fixed > 0) {
+        this._scale = fixed;
+        if (this._adaptState.step !== 0) this._adaptReset();
+        this._applyMeshLevel(0);
+        return;
+      }
+      // NOTE: the first frame, or back from a pause or a hidden tab (a slow renderer's frames
+      // may take over half a second: those still count).
+      if (!(seconds > 0) || seconds > 2) return;
+      const a = this._adaptState;
+      const ms = this._fakeFrameMs > 0 ? this._fakeFrameMs : seconds * 1000;
+      if (a.skip > 0) { a.skip--; return; }  // the frames after a change pay for it (a new buffer, a new mesh)
+      a.clock += ms;
+      a.sum += ms;
+      a.frames++;
+      if (a.clock - a.windowStart < ADAPT_WINDOW_MS || a.frames < 3) return;
+      const avg = a.sum / a.frames, span = a.clock - a.windowStart;
+      a.sum = 0;
+      a.frames = 0;
+      a.windowStart = a.clock;
+      a.frameMs = avg;
+      if (avg > ADAPT_SLOW_MS && a.step < ADAPT_STEPS.length - 1) {
+        // The step up to here was too much: wait longer before trying it again.
+        if (a.upTo === a.step && a.clock - a.upAt < ADAPT_PROVE_MS) a.wait[a.step] = Math.min(ADAPT_UP_WAIT_MAX_MS, a.wait[a.step] * 2);
+        a.fastFor = 0;
+        // NOTE: far too slow (a software renderer at full size): two steps at once.
+        this._adaptTo(Math.min(ADAPT_STEPS.length - 1, a.step + (avg > 3 * ADAPT_SLOW_MS ? 2 : 1)));
+      } else if (avg < ADAPT_FAST_MS && a.step > 0) {
+        a.fastFor += span;
+        if (a.fastFor >= a.wait[a.step - 1]) {
+          a.fastFor = 0;
+          a.upTo = a.step - 1;
+          a.upAt = a.clock;
+          this._adaptTo(a.step - 1);
+        }
+      } else {
+        a.fastFor = 0;
+      }
+    }
+    _adaptTo(step) {
+      const a = this._adaptState;
+      a.step = step;
+      a.changes++;
+      a.skip = 2;
+      this._scale = ADAPT_STEPS[step][0];
+      this._applyMeshLevel(ADAPT_STEPS[step][1]);
+    }
+    _adaptReset() {
+      this._adaptState = { step: 0, clock: 0, windowStart: 0, sum: 0, frames: 0, skip: 0, fastFor: 0,
+        upTo: -1, upAt: 0, changes: 0, frameMs: 0, wait: ADAPT_STEPS.map(() => ADAPT_UP_WAIT_MS) };
+      if (this._resolution === 0) this._scale = ADAPT_STEPS[0][0];
+    }
+    _applyMeshLevel(level) {
+      if (this._meshLevel === level || !this._core) return;
+      this._meshLevel = level;
+      this._core.setMeshLevel(level);
     }
     _fitCanvas() {
       const c = this._canvas;

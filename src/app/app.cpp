@@ -388,6 +388,8 @@ AppStats App::stats() const {
   s.impactStep = scene_->lastImpact().step;
   s.paused = paused_;
   s.stopped = scene_->stopped();
+  s.meshLevel = draw_.meshLevel;
+  s.meshCells = WaterRenderer::meshCellsFor(params().grid(), draw_.meshLevel);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <emscripten/html5.h>
 #include <emscripten/val.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -227,6 +228,8 @@ class WebPlayground {
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
   }
   void setSyncTiming(bool on) { app_->setSyncTiming(on); }
+  // The adaptive frame budget's water-mesh level (0 = full; README: Adaptive resolution).
+  void setMeshLevel(int level) { app_->drawOptions().meshLevel = std::clamp(level, 0, sumyeon::WaterRenderer::kMaxMeshLevel); }
   void setSnapshotBand(int cells) { app_->setSnapshotBand(cells); }
   double benchmarkPass(bool copy, int iterations) { current(); return app_->benchmarkPass(copy, iterations); }
   void pointerDown(int id, float u, float v) { app_->pointerDown(id, u, v); }
@@ -315,6 +318,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("shotLine", &WebPlayground::shotLine)
       .function("setDrawOption", &WebPlayground::setDrawOption)
       .function("setSyncTiming", &WebPlayground::setSyncTiming)
+      .function("setMeshLevel", &WebPlayground::setMeshLevel)
       .function("setSnapshotBand", &WebPlayground::setSnapshotBand)
       .function("benchmarkPass", &WebPlayground::benchmarkPass)
       .function("pointerDown", &WebPlayground::pointerDown)

@@ -139,6 +139,8 @@ val statsOf(const AppStats& s) {
     out.set("lastImpact", val::null());
   }
   out.set("stopped", s.stopped);
+  out.set("meshLevel", s.meshLevel);
+  out.set("meshCells", s.meshCells);
   return out;
 }
 

@@ -12,8 +12,14 @@ namespace sumyeon {
 
 std::string Caustics::build() { return program_.build("render_caustics_vs", "render_caustics_fs"); }
 
-int Caustics::textureSideFor(int n, int width, int height) {
-  int want = std::min(2 * meshCellsFor(n), std::max(width, height) / 2);
+int Caustics::meshCellsFor(int n, int level) {
+  int cells = std::min(n - 1, kMaxCells);
+  for (int i = 0; i < level && cells > kMinCells; ++i) cells = std::max(kMinCells, cells / 2);
+  return cells;
+}
+
+int Caustics::textureSideFor(int n, int width, int height, int level) {
+  int want = std::min(2 * meshCellsFor(n, level), std::max(width, height) / 2);
   int side = 64;
   while (side < want && side < 256) side *= 2;
   return side;
@@ -43,11 +49,12 @@ std::string Caustics::makeTarget(int side) {
   return "";
 }
 
-void Caustics::update(const FrameView& view, GLuint heightTexture, int n, float size, float depth) {
+void Caustics::update(const FrameView& view, GLuint heightTexture, int n, float size, float depth,
+                      int level) {
   if (!program_.id() || !heightTexture) return;
-  int side = textureSideFor(n, view.width, view.height);
+  int side = textureSideFor(n, view.width, view.height, level);
   if (side != target_.width && !makeTarget(side).empty()) return;
-  int cells = meshCellsFor(n);
+  int cells = meshCellsFor(n, level);
   if (cells != cells_ || grid_.empty()) {
     grid_.upload(makeGrid(static_cast<int>(cells * (1.0f + 2.0f * kMargin))));
     cells_ = cells;

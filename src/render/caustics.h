@@ -23,8 +23,10 @@ class Caustics {
   // the grid follows the field up to kMaxCells cells (a finer field is sampled bilinearly);
   // the texture has two texels per cell, a power of two in [64, 256], and at most half the
   // viewport's larger side (a small view needs no finer floor).
-  static int meshCellsFor(int n) { return n - 1 < kMaxCells ? n - 1 : kMaxCells; }
-  static int textureSideFor(int n, int width, int height);
+  // `level` (the water mesh's, WaterRenderer::setField) halves the cells a side per level,
+  // down to kMinCells.
+  static int meshCellsFor(int n, int level = 0);
+  static int textureSideFor(int n, int width, int height, int level = 0);
   // Where sunlight through flat water meets a floor `depth` below, relative to where it
   // entered (x, z metres): the texture's square is the floor shifted by it.
   static glm::vec2 flatShift(const glm::vec3& sun, float depth);
@@ -32,7 +34,7 @@ class Caustics {
   static constexpr float kWaterIor = 1.333f;
   // Draws the caustics of `heightTexture` into the texture (restores the default framebuffer;
   // the caller sets its viewport again).
-  void update(const FrameView& view, GLuint heightTexture, int n, float size, float depth);
+  void update(const FrameView& view, GLuint heightTexture, int n, float size, float depth, int level = 0);
 
   GLuint texture() const { return target_.texture; }
   int side() const { return target_.width; }
@@ -48,6 +50,7 @@ class Caustics {
 
  private:
   static constexpr int kMaxCells = 128;
+  static constexpr int kMinCells = 32;
   static constexpr float kMargin = 0.125f;  // the grid's overhang past each edge, of the side
   std::string makeTarget(int side);
 

@@ -196,11 +196,11 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
     poolInterior_.upload(makePoolInterior(params.size(), 0.002f));
     poolSize_ = params.size();
   }
-  water_.setField(params.grid(), params.size());
+  water_.setField(params.grid(), params.size(), options.meshLevel);
   WaterLook look;
   look.underwater = options.underwater && eyeUnderwater(view.eye, params.size());
   if (options.caustics && heightTexture) {
-    caustics_.update(view, heightTexture, params.grid(), params.size(), kPoolDepth);
+    caustics_.update(view, heightTexture, params.grid(), params.size(), kPoolDepth, options.meshLevel);
     look.caustics = caustics_.texture();
     look.causticDecode = 1.0f / caustics_.encode();
     look.causticShift = Caustics::flatShift(view.sun, kPoolDepth);

@@ -11,9 +11,16 @@ namespace sumyeon {
 
 std::string WaterRenderer::build() { return program_.build("render_water_vs", "render_water_fs"); }
 
-void WaterRenderer::setField(int n, float size) {
-  size_ = size;
+int WaterRenderer::meshCellsFor(int n, int level) {
   int cells = std::min(n - 1, kMaxMeshCells);
+  for (int i = 0; i < std::clamp(level, 0, kMaxMeshLevel) && cells > kMinMeshCells; ++i)
+    cells = std::max(kMinMeshCells, cells / 2);
+  return cells;
+}
+
+void WaterRenderer::setField(int n, float size, int level) {
+  size_ = size;
+  int cells = meshCellsFor(n, level);
   if (cells == meshCells_ && !grid_.empty()) return;
   grid_.upload(makeGrid(cells));
   meshCells_ = cells;

@@ -28,7 +28,12 @@ class WaterRenderer {
 
   std::string build();
   // The mesh follows the field up to kMaxMeshCells; a finer field is sampled bilinearly.
-  void setField(int n, float size);
+  // `level` coarsens it (the adaptive frame budget, README: Adaptive resolution): each level
+  // halves the cells a side, down to kMinMeshCells; level 0 is the full mesh.
+  void setField(int n, float size, int level = 0);
+  static int meshCellsFor(int n, int level);
+  int meshCells() const { return meshCells_; }
+  static constexpr int kMaxMeshLevel = 3;
   // The CPU backend's h[t] (n * n, row-major) into this renderer's own R32F texture.
   void uploadHeights(const std::vector<float>& heights, int n) { uploader_.upload(heights, n); }
   void uploadHeights(const float* heights, size_t count, int n) { uploader_.upload(heights, count, n); }
@@ -40,6 +45,7 @@ class WaterRenderer {
 
  private:
   static constexpr int kMaxMeshCells = 511;
+  static constexpr int kMinMeshCells = 32;
   GlProgram program_;
   GpuMesh grid_;
   FieldUploader uploader_;

@@ -7,8 +7,9 @@ import { launch, repo, artifacts } from '../page_helpers.mjs';
 import { largeGrid, formatLargeGrid } from './large_grid.mjs';
 
 // The default page at 1024 x 768 with `query`, the default scene with a shell fired every
-// 2.5 s: the median interval between frames over the last two thirds of at least 8 s and
-// 24 frames (a loaded machine draws few frames a second), at most 400 frames or 90 s.
+// 2.5 s: after 4 s of frames (the adaptive controller's settling; the same for a fixed run),
+// the median interval between frames over the last two thirds of at least 8 s and 24 frames
+// (a loaded machine draws few frames a second), at most 400 frames or 90 s.
 async function pageFrames(browser, query) {
   const p = await browser.newPage({ viewport: { width: 1024, height: 768 } });
   await p.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + query);
@@ -25,19 +26,35 @@ async function pageFrames(browser, query) {
       if (gaps.length < 400 && !enough && t - start < 90000) requestAnimationFrame(tick);
       else {
         const settled = gaps.slice(Math.floor(gaps.length / 3)).sort((a, b) => a - b);
-        resolve({ medianMs: settled[Math.floor(settled.length / 2)], frames: gaps.length, scale: pg.stats().resolution,
-          backend: pg.stats().backend, drawMs: pg.stats().drawMs });
+        const s = pg.stats();
+        resolve({ medianMs: settled[Math.floor(settled.length / 2)], frames: gaps.length, scale: s.resolution,
+          meshCells: s.meshCells, adaptStep: s.adaptStep, backend: s.backend, drawMs: s.drawMs });
       }
     };
-    setTimeout(() => requestAnimationFrame(tick), 500);
+    setTimeout(() => requestAnimationFrame(tick), 4000);
   }));
   await p.close();
   return f;
 }
-const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${f.frames} frames, scale ${f.scale.toFixed(2)}, ${f.backend}, draw ${Number(f.drawMs).toFixed(1)} ms)`;
+const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${f.frames} frames, scale ${f.scale.toFixed(2)}, ` +
+  `water mesh ${f.meshCells}², ${f.backend}, draw ${Number(f.drawMs).toFixed(1)} ms)`;
 
-// `npm run bench -- caustics`: only the caustics comparison (below).
+// `npm run bench -- caustics`: only the caustics comparison (below); `npm run bench --
+// adaptive`: only the default page's adaptive resolution against a fixed one.
 const only = process.argv[2];
+if (only === 'adaptive') {
+  const browser = await launch();
+  try {
+    const frames = {};
+    for (const resolution of [1, 0]) frames[resolution] = await pageFrames(browser, '?resolution=' + resolution);
+    process.stdout.write('default page at 1024 x 768\n' + line('fixed resolution 1', frames[1]) + '\n' +
+      line('adaptive resolution', frames[0]) + '\n');
+    writeFileSync(path.join(artifacts, 'bench-adaptive.json'), JSON.stringify({ fixed: frames[1], adaptive: frames[0] }, null, 2) + '\n');
+  } finally {
+    await browser.close();
+  }
+  process.exit(0);
+}
 const browser = await launch();
 try {
   let result = {};
