@@ -1,6 +1,7 @@
 // Shapes for the renderer (see mesh_shapes.h).
 #include "render/mesh_shapes.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sumyeon {
@@ -86,16 +87,38 @@ MeshData makeCylinder(float r0, float r1, float length, int segments) {
 }
 
 MeshData makeGrid(int cells) {
-  MeshData m;
+  // NOTE: the order is for a software rasteriser's vertex cache (README, Benchmarks: Adaptive
+  // resolution): SwiftShader keeps a vertex's result in a 64-entry direct-mapped cache
+  // (slot = index mod 64) within a batch of 128 triangles. Row-major 256-vertex rows put a
+  // vertex and the one below it in the same slot, so nearly every index was shaded again.
+  // Here rows are kPitch apart (32 mod 64: two neighbouring rows never share a slot; the
+  // padding vertices are never drawn), and the quads go in 8 x 8 patches of 128 triangles,
+  // the full patches first so each fills one batch. The same triangles, each wound as before.
+  constexpr uint32_t kPatch = 8;
   uint32_t side = static_cast<uint32_t>(cells) + 1;
+  uint32_t pitch = side + (32u + 64u - side % 64u) % 64u;
+  if (side <= 32) pitch = side;  // a small grid fits the cache anyway
+  MeshData m;
+  m.positions.assign(static_cast<size_t>(pitch) * side, glm::vec3(0.0f));
   for (uint32_t row = 0; row < side; ++row)
     for (uint32_t col = 0; col < side; ++col)
-      m.positions.push_back({static_cast<float>(col) / cells, 0.0f, static_cast<float>(row) / cells});
-  for (uint32_t row = 0; row + 1 < side; ++row)
-    for (uint32_t col = 0; col + 1 < side; ++col) {
-      uint32_t a = row * side + col, b = a + 1, c = a + side, d = c + 1;
-      m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
-    }
+      m.positions[row * pitch + col] = {static_cast<float>(col) / cells, 0.0f, static_cast<float>(row) / cells};
+  m.indices.reserve(static_cast<size_t>(cells) * cells * 6);
+  uint32_t n = static_cast<uint32_t>(cells);
+  auto patch = [&](uint32_t r0, uint32_t c0) {
+    for (uint32_t row = r0; row < std::min(n, r0 + kPatch); ++row)
+      for (uint32_t col = c0; col < std::min(n, c0 + kPatch); ++col) {
+        uint32_t a = row * pitch + col, b = a + 1, c = a + pitch, d = c + 1;
+        m.indices.insert(m.indices.end(), {a, c, b, b, c, d});
+      }
+  };
+  uint32_t full = n / kPatch * kPatch;
+  for (uint32_t r0 = 0; r0 < full; r0 += kPatch)
+    for (uint32_t c0 = 0; c0 < full; c0 += kPatch) patch(r0, c0);
+  if (full < n) {
+    for (uint32_t r0 = 0; r0 < full; r0 += kPatch) patch(r0, full);  // the last column of patches
+    for (uint32_t c0 = 0; c0 < n; c0 += kPatch) patch(full, c0);     // the last row
+  }
   return m;
 }
 

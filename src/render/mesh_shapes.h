@@ -17,6 +17,8 @@ MeshData makeBox(const glm::vec3& lo, const glm::vec3& hi);
 // Along +z from z = 0 to z = length, radius r0 at the start and r1 at the end, capped.
 MeshData makeCylinder(float r0, float r1, float length, int segments);
 // (cells + 1)^2 vertices at (u, 0, v), u and v in [0, 1]; the water shader displaces them.
+// Rows are padded with unused vertices and the triangles ordered in patches, for a software
+// rasteriser's vertex cache (mesh_shapes.cpp).
 MeshData makeGrid(int cells);
 // The deck around a pool of side `size`, the pool's inner walls down to the floor, and the
 // cannon's platform on the south side.
