@@ -756,7 +756,10 @@
       // may take over half a second: those still count).
       if (!(seconds > 0) || seconds > 2) return;
       const a = this._adaptState;
-      const ms = this._fakeFrameMs > 0 ? this._fakeFrameMs : seconds * 1000;
+      // NOTE: tests only: _fakeFrameMs, a number or a function of the step, stands for the
+      // measured interval (tests/web/adaptive.test.mjs).
+      const fake = typeof this._fakeFrameMs === 'function' ? this._fakeFrameMs(a.step) : this._fakeFrameMs;
+      const ms = fake > 0 ? fake : seconds * 1000;
       if (a.skip > 0) { a.skip--; return; }  // the frames after a change pay for it (a new buffer, a new mesh)
       a.clock += ms;
       a.sum += ms;
@@ -797,6 +800,7 @@
       this._adaptState = { step: 0, clock: 0, windowStart: 0, sum: 0, frames: 0, skip: 0, fastFor: 0,
         upTo: -1, upAt: 0, changes: 0, frameMs: 0, wait: ADAPT_STEPS.map(() => ADAPT_UP_WAIT_MS) };
       if (this._resolution === 0) this._scale = ADAPT_STEPS[0][0];
+      this._applyMeshLevel(ADAPT_STEPS[0][1]);
     }
     _applyMeshLevel(level) {
       if (this._meshLevel === level || !this._core) return;
