@@ -6,6 +6,7 @@ uniform sampler2D u_height;  // r = h[t], one texel per field vertex, row = z, c
 uniform mat4 u_viewProj;
 uniform float u_size;        // side of the square, metres
 uniform int u_meshCells;     // cells per side of this grid mesh
+uniform float u_normalDu;    // a coarser mesh's normals: differences over its spacing (uv)
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -26,6 +27,7 @@ void main() {
     dz = texelHeight(p + ivec2(0, 1)) - texelHeight(p - ivec2(0, 1));
   } else {
     h = heightAt(uv);
+    du = u_normalDu;
     dx = heightAt(uv + vec2(du, 0.0)) - heightAt(uv - vec2(du, 0.0));
     dz = heightAt(uv + vec2(0.0, du)) - heightAt(uv - vec2(0.0, du));
   }

@@ -7,6 +7,9 @@
 #ifdef SUMYEON_HAVE_GPU
 #include "gpu/gpu_water.h"
 #endif
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5_webgl.h>
+#endif
 
 namespace sumyeon {
 namespace {
@@ -44,6 +47,18 @@ void waitForGpu() {
   unsigned char pixel[4];
   glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
+}
+
+// Whether the current WebGL context is lost now. NOTE: WEBGL_lose_context (or a GPU reset)
+// loses it at once, but the page hears of it (contextLost()) only in a later task: a frame
+// or a snapshot in between would read zeros from the GPU water and keep them as its state.
+bool contextGone() {
+#ifdef __EMSCRIPTEN__
+  EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx = emscripten_webgl_get_current_context();
+  return ctx > 0 && emscripten_is_webgl_context_lost(ctx);
+#else
+  return false;
+#endif
 }
 
 double ms(Clock::time_point a, Clock::time_point b) {
@@ -226,6 +241,7 @@ void App::pumpSnapshot() {
 }
 
 void App::frame(double seconds, int width, int height) {
+  if (!lost_ && contextGone()) lost_ = true;  // before its event: nothing is read from it
   // NOTE: with the context lost the GPU water is frozen at its snapshot; CPU water runs on.
   if (lost_ && gpu_) return;
   auto t0 = Clock::now();
@@ -272,6 +288,7 @@ GLuint App::heightTexture() {
 }
 
 void App::step(int n) {
+  if (!lost_ && gpu_ && contextGone()) lost_ = true;
   if (lost_ && gpu_) return;  // the GPU water waits for its context to come back
   for (int i = 0; i < n; ++i) scene_->step();
   if (gpu_ && n > 0) takeSnapshot();
@@ -341,6 +358,7 @@ App::Memory App::memory() const {
 }
 
 void App::dent(float x, float z, float depth, float radius) {
+  if (!lost_ && gpu_ && contextGone()) lost_ = true;
   if (lost_ && gpu_) return;
   scene_->addDent(x, z, depth, radius);
   if (gpu_) takeSnapshot();

@@ -21,6 +21,9 @@ int WaterRenderer::meshCellsFor(int n, int level) {
 void WaterRenderer::setField(int n, float size, int level) {
   size_ = size;
   int cells = meshCellsFor(n, level);
+  // NOTE: a coarsened mesh takes its normals over its own spacing, not the field's, so they
+  // follow the surface it draws instead of aliasing ripples it cannot show.
+  normalDu_ = level > 0 ? 1.0f / static_cast<float>(cells) : 1.0f / static_cast<float>(std::max(n - 1, 1));
   if (cells == meshCells_ && !grid_.empty()) return;
   grid_.upload(makeGrid(cells));
   meshCells_ = cells;
@@ -39,6 +42,7 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
   glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
   glUniform1f(program_.uniform("u_size"), size_);
   glUniform1i(program_.uniform("u_meshCells"), meshCells_);
+  glUniform1f(program_.uniform("u_normalDu"), normalDu_);
   glUniform1f(program_.uniform("u_depth"), kPoolDepth);
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));

@@ -50,6 +50,7 @@ class WaterRenderer {
   GpuMesh grid_;
   FieldUploader uploader_;
   int meshCells_ = 0;
+  float normalDu_ = 1.0f;  // the normals' central differences span 2 normalDu_ of uv
   float size_ = 1.0f;
 };
 
