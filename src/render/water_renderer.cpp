@@ -11,9 +11,19 @@ namespace sumyeon {
 
 std::string WaterRenderer::build() { return program_.build("render_water_vs", "render_water_fs"); }
 
-void WaterRenderer::setField(int n, float size) {
-  size_ = size;
+int WaterRenderer::meshCellsFor(int n, int level) {
   int cells = std::min(n - 1, kMaxMeshCells);
+  for (int i = 0; i < std::clamp(level, 0, kMaxMeshLevel) && cells > kMinMeshCells; ++i)
+    cells = std::max(kMinMeshCells, cells / 2);
+  return cells;
+}
+
+void WaterRenderer::setField(int n, float size, int level) {
+  size_ = size;
+  int cells = meshCellsFor(n, level);
+  // NOTE: a coarsened mesh takes its normals over its own spacing, not the field's, so they
+  // follow the surface it draws instead of aliasing ripples it cannot show.
+  normalDu_ = level > 0 ? 1.0f / static_cast<float>(cells) : 1.0f / static_cast<float>(std::max(n - 1, 1));
   if (cells == meshCells_ && !grid_.empty()) return;
   grid_.upload(makeGrid(cells));
   meshCells_ = cells;
@@ -32,6 +42,7 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
   glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
   glUniform1f(program_.uniform("u_size"), size_);
   glUniform1i(program_.uniform("u_meshCells"), meshCells_);
+  glUniform1f(program_.uniform("u_normalDu"), normalDu_);
   glUniform1f(program_.uniform("u_depth"), kPoolDepth);
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
