@@ -170,8 +170,8 @@ constexpr int kThreadedGrid = 256;
 template <Kernel K>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
              const float* profile, const float* w, int threads) {
-  // NOTE: measured on 2 vCPUs (README, Benchmarks): below 1024 x 1024 a step is too short
-  // for handing half of it to another thread to pay.
+  // NOTE: measured on 2 vCPUs (README, Benchmarks): below 256 x 256 a step (tens of
+  // microseconds) is too short for sharing it to pay.
   StepIsa isa = stepIsa();
   if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K>(isa, cur, prev, next, n, damping, profile, w, 0, n); return; }
   forRowBands(n, threads, [&](int first, int last) {
