@@ -25,6 +25,13 @@ namespace {
 #else
 #define SUMYEON_X86_WIDTHS 0
 #endif
+// NOTE: gcc vectorises an AVX-512 function 256 bits wide unless told otherwise; clang has no
+// such option in the target attribute (it ignores the whole attribute if given one).
+#if defined(__clang__)
+#define SUMYEON_AVX512 __attribute__((target("avx512f,avx512vl")))
+#else
+#define SUMYEON_AVX512 __attribute__((target("avx512f,avx512vl,prefer-vector-width=512")))
+#endif
 
 // NOTE: the sums are written in one fixed order everywhere (here, convolveAt, the shader) so
 // that every build rounds the same way; -ffp-contract=off keeps them from fusing.
@@ -144,7 +151,7 @@ __attribute__((target("avx2"))) void stepRowsAvx2(const float* cur, const float*
   stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
 }
 template <Kernel K>
-__attribute__((target("avx512f,avx512vl,prefer-vector-width=512"))) void stepRowsAvx512(
+SUMYEON_AVX512 void stepRowsAvx512(
     const float* cur, const float* prev, float* next, int n, float damping, const float* profile,
     const float* w, int first, int last) {
   stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
