@@ -16,8 +16,6 @@ std::string glErrorText(GLenum e) {
   return buf;
 }
 
-int channelsOf(GLenum format) { return format == GL_RG ? 2 : format == GL_RED ? 1 : 4; }
-
 std::string stringOf(GLenum name) {
   const GLubyte* s = glGetString(name);
   return s ? reinterpret_cast<const char*>(s) : "";
