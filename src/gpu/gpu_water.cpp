@@ -42,9 +42,9 @@ void readPackBuffer(GLuint buffer, size_t bytes, void* out) {
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
 }
 
-// glReadPixels of rows [row, row + rows) of `t` into `buffer` (RGBA floats), then a fence
-// (none when `fence` is false: the caller sets one later).
-GLsync readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer, bool fence = true) {
+// glReadPixels of rows [row, row + rows) of `t` into `buffer` (RGBA floats), without waiting:
+// an IdleRead (below) says when the buffer may be read.
+void readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer) {
   GLint previous = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
   glBindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
@@ -56,9 +56,7 @@ GLsync readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer, bo
   glReadPixels(0, row, t.width, rows, GL_RGBA, GL_FLOAT, nullptr);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-  GLsync sync = fence ? glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0) : nullptr;
   glFlush();
-  return sync;
 }
 
 // Whether the GPU passed `fence` (never waits). NOTE: WebGL updates a fence's status only
@@ -74,6 +72,44 @@ constexpr int kSnapPatience = 120;  // frames a snapshot band waits for an idle 
 // third frame and then waits for the frame still in flight (grid 4096 there: 0.2-2 s).
 constexpr int kLinePatience = 2;
 
+// A read-back that waits for a frame to end with the GPU idle: fenced anew after every frame
+// (frameEnded(), from GpuWater::endFrame()), so once the newest fence has passed, the GPU has
+// nothing of this page queued and the read at the next frame's start is a copy.
+struct IdleRead {
+  GLsync fence = nullptr;
+  int frames = 0;        // frames ended since it was asked for
+  bool pending = false;  // asked for, not yet read back
+
+  void ask() { drop(); pending = true; }
+  void drop() {
+    if (fence) glDeleteSync(fence);
+    forget();
+  }
+  void forget() {  // also after a lost context took the fence
+    fence = nullptr;
+    frames = 0;
+    pending = false;
+  }
+  void frameEnded() {
+    if (!pending) return;
+    if (fence) glDeleteSync(fence);
+    fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    ++frames;
+  }
+  // Whether it may be read now: the newest fence has passed, or `patience` frames went by (the
+  // read then waits for the frames in flight). With no frame ended since it was asked for, it
+  // is fenced here and read at a later call.
+  bool ready(int patience) {
+    if (!pending) return false;
+    if (!fence) {
+      fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+      glFlush();
+      return false;
+    }
+    return fencePassed(fence) || frames >= patience;
+  }
+};
+
 }  // namespace
 
 struct GpuWater::Impl {
@@ -82,12 +118,9 @@ struct GpuWater::Impl {
   RenderTarget gather;            // the line read's corners (RGBA), sized to the last request
   GLuint cellsTexture = 0;        // RG32I: the cells the gather pass reads
   GLuint lineBuffer = 0, snapBuffer = 0;  // pixel-pack buffers of the async reads
-  GLsync lineFence = nullptr, snapFence = nullptr;
+  IdleRead lineRead, snapRead;  // the line's texels, the snapshot's band in flight
   size_t lineCount = 0;
   int snapRow = -1, snapRows = 0, snapNext = 0;  // band in flight (snapRow, snapRows), next to ask
-  int snapFrames = 0;                            // frames ended since the band was asked for
-  bool linePending = false;                      // a line read asked for, not yet read back
-  int lineFrames = 0;                            // frames ended since it was asked for
   unsigned imprints = 0, packedAt = 0;           // aux generation: an imprint overwrites the pack
   int cur = 0, fixCur = 0;
   GlProgram programs[kProgramCount];
@@ -106,16 +139,16 @@ struct GpuWater::Impl {
   RenderTarget* targets[8] = {&state[0], &state[1], &fix[0], &fix[1], &aux, &rows, &total, &gather};
   void dropAsync(bool deleteObjects) {
     if (deleteObjects) {
-      if (lineFence) glDeleteSync(lineFence);
-      if (snapFence) glDeleteSync(snapFence);
+      lineRead.drop();
+      snapRead.drop();
       if (lineBuffer) glDeleteBuffers(1, &lineBuffer);
       if (snapBuffer) glDeleteBuffers(1, &snapBuffer);
       if (cellsTexture) glDeleteTextures(1, &cellsTexture);
     }
-    lineFence = snapFence = nullptr;
+    lineRead.forget();
+    snapRead.forget();
     lineBuffer = snapBuffer = cellsTexture = 0;
     lineCount = 0;
-    linePending = false;
     snapRow = -1;
     snapNext = 0;
   }
@@ -166,7 +199,7 @@ void GpuWater::reset(int n, float size) {
   impl_->cur = impl_->fixCur = 0;
   ++impl_->imprints;   // a snapshot under way reads a target that is gone
   impl_->snapRow = -1;
-  if (impl_->snapFence) { glDeleteSync(impl_->snapFence); impl_->snapFence = nullptr; }
+  impl_->snapRead.drop();
   const char* what = precision_ == GpuPrecision::Float32 ? "32-bit" : "16-bit";
   for (int i = 0; i < 2; ++i) {
     std::string e = createTarget(impl_->state[i], n, n, stateFormat(precision_), GL_RG, nullptr);
@@ -330,16 +363,9 @@ void GpuWater::newFrame() { impl_->floatSamples.newFrame(); }
 
 void GpuWater::endFrame() {
   Impl& im = *impl_;
-  // A fresh fence after every frame while a read waits: once the newest has passed, the GPU
-  // has nothing of this page queued, and the read-back at the next frame's start is a copy.
-  auto refence = [](GLsync& fence, int& frames) {
-    if (fence) glDeleteSync(fence);
-    fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-    ++frames;
-  };
-  if (im.snapRow >= 0) refence(im.snapFence, im.snapFrames);
-  if (im.linePending) refence(im.lineFence, im.lineFrames);
-  if (im.snapRow >= 0 || im.linePending) glFlush();
+  im.snapRead.frameEnded();
+  im.lineRead.frameEnded();
+  if (im.snapRead.pending || im.lineRead.pending) glFlush();
 }
 
 FieldState GpuWater::readState() {
@@ -478,29 +504,21 @@ void GpuWater::readCorners(const std::vector<GridCell>& cells, std::vector<float
 
 bool GpuWater::requestCorners(const std::vector<GridCell>& cells) {
   Impl& im = *impl_;
-  if (!ok() || cells.empty() || im.linePending) return false;
+  if (!ok() || cells.empty() || im.lineRead.pending) return false;
   if (!gatherInto(im, im.vertexArray, cells, n_, precision_).empty()) return false;
   if (!im.lineBuffer) glGenBuffers(1, &im.lineBuffer);
   // Fenced by endFrame(), like a snapshot band: read once a frame has ended with the GPU idle.
-  readRowsAsync(im.gather, 0, im.gather.height, im.lineBuffer, false);
+  readRowsAsync(im.gather, 0, im.gather.height, im.lineBuffer);
   im.lineCount = cells.size();
-  im.linePending = true;
-  im.lineFrames = 0;
+  im.lineRead.ask();
   return true;
 }
 
 int GpuWater::pollCorners(std::vector<float>& out) {
   Impl& im = *impl_;
-  if (!im.linePending) return -1;
-  if (!im.lineFence) {  // no endFrame() since the request: fence it here
-    im.lineFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-    glFlush();
-    return 0;
-  }
-  if (!fencePassed(im.lineFence) && im.lineFrames < kLinePatience) return 0;
-  glDeleteSync(im.lineFence);
-  im.lineFence = nullptr;
-  im.linePending = false;
+  if (!im.lineRead.pending) return -1;
+  if (!im.lineRead.ready(kLinePatience)) return 0;
+  im.lineRead.drop();
   std::vector<float> rgba(static_cast<size_t>(im.gather.width) * im.gather.height * 4);
   readPackBuffer(im.lineBuffer, rgba.size() * sizeof(float), rgba.data());
   out.assign(rgba.begin(), rgba.begin() + static_cast<std::ptrdiff_t>(im.lineCount * 4));
@@ -519,7 +537,7 @@ void GpuWater::startSnapshot(FieldState& into) {
     bindTexture(p.uniform("u_fix"), 1, im.fix[im.fixCur].texture);
     drawInto(im.aux, im.vertexArray);
   }
-  if (im.snapFence) { glDeleteSync(im.snapFence); im.snapFence = nullptr; }
+  im.snapRead.drop();
   im.packedAt = im.imprints;
   im.snapRow = -1;
   im.snapNext = 0;
@@ -531,22 +549,16 @@ int GpuWater::pumpSnapshot(FieldState& into, int rows) {
   Impl& im = *impl_;
   if (!ok() || into.n != n_) return -1;
   if (im.packedAt != im.imprints) {  // an imprint (or a reset) wrote over the packed copy
-    if (im.snapFence) { glDeleteSync(im.snapFence); im.snapFence = nullptr; }
+    im.snapRead.drop();
     im.snapRow = -1;
     return -1;
   }
   if (im.snapRow >= 0) {
-    if (!im.snapFence) {  // no endFrame() since the band was asked for: fence it here
-      im.snapFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-      glFlush();
-      return 0;
-    }
     // NOTE: a renderer that is always a frame or more behind (SwiftShader at grid 4096) may
     // never show an idle GPU at a frame's start: after kSnapPatience frames the band is read
     // anyway, and that read waits for the frames in flight.
-    if (!fencePassed(im.snapFence) && im.snapFrames < kSnapPatience) return 0;
-    glDeleteSync(im.snapFence);
-    im.snapFence = nullptr;
+    if (!im.snapRead.ready(kSnapPatience)) return 0;
+    im.snapRead.drop();
     std::vector<float> rgba(static_cast<size_t>(n_) * im.snapRows * 4);
     readPackBuffer(im.snapBuffer, rgba.size() * sizeof(float), rgba.data());
     unpackRows(rgba.data(), n_, im.snapRow, im.snapRows, into, true);
@@ -559,10 +571,10 @@ int GpuWater::pumpSnapshot(FieldState& into, int rows) {
   // newest has passed, the band's read-back (at the start of the next frame, before any of its
   // passes) has no GPU work left to wait for. Fenced right after glReadPixels instead, the read
   // waited for every frame issued since: 0.75-3.7 s at grid 4096 on SwiftShader.
-  im.snapFence = readRowsAsync(im.aux, im.snapNext, band, im.snapBuffer, false);
+  readRowsAsync(im.aux, im.snapNext, band, im.snapBuffer);
+  im.snapRead.ask();
   im.snapRow = im.snapNext;
   im.snapRows = band;
-  im.snapFrames = 0;
   im.snapNext += band;
   return 0;
 }
