@@ -177,12 +177,7 @@ void SceneRenderer::drawPoolInterior(const FrameView& view, float size, const Wa
   glUniform3fv(poolInside_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
   glUniform1f(poolInside_.uniform("u_size"), size);
   glUniform1f(poolInside_.uniform("u_depth"), kPoolDepth);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, look.caustics);
-  glUniform1i(poolInside_.uniform("u_caustics"), 0);
-  glUniform1i(poolInside_.uniform("u_causticsOn"), look.caustics ? 1 : 0);
-  glUniform1f(poolInside_.uniform("u_causticDecode"), look.causticDecode);
-  glUniform2fv(poolInside_.uniform("u_causticShift"), 1, glm::value_ptr(look.causticShift));
+  bindCaustics(poolInside_, look, 0);
   poolInterior_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);
 }

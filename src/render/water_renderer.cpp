@@ -9,6 +9,15 @@
 
 namespace sumyeon {
 
+void bindCaustics(const GlProgram& program, const WaterLook& look, int unit) {
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D, look.caustics);
+  glUniform1i(program.uniform("u_caustics"), unit);
+  glUniform1i(program.uniform("u_causticsOn"), look.caustics ? 1 : 0);
+  glUniform1f(program.uniform("u_causticDecode"), look.causticDecode);
+  glUniform2fv(program.uniform("u_causticShift"), 1, glm::value_ptr(look.causticShift));
+}
+
 std::string WaterRenderer::build() { return program_.build("render_water_vs", "render_water_fs"); }
 
 int WaterRenderer::meshCellsFor(int n, int level) {
@@ -46,12 +55,7 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
   glUniform1f(program_.uniform("u_depth"), kPoolDepth);
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
-  glActiveTexture(GL_TEXTURE2);
-  glBindTexture(GL_TEXTURE_2D, look.caustics);
-  glUniform1i(program_.uniform("u_caustics"), 2);
-  glUniform1i(program_.uniform("u_causticsOn"), look.caustics ? 1 : 0);
-  glUniform1f(program_.uniform("u_causticDecode"), look.causticDecode);
-  glUniform2fv(program_.uniform("u_causticShift"), 1, glm::value_ptr(look.causticShift));
+  bindCaustics(program_, look, 2);
   glUniform1i(program_.uniform("u_underwater"), look.underwater ? 1 : 0);
   grid_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);

@@ -21,6 +21,11 @@ struct WaterLook {
   bool underwater = false;    // the eye is below the surface
 };
 
+// Binds the caustics texture on texture unit `unit` and sets the caustic uniforms (u_caustics,
+// u_causticsOn, u_causticDecode, u_causticShift) of `program`, in use: the water and the
+// pool's inside read the floor's light alike.
+void bindCaustics(const GlProgram& program, const WaterLook& look, int unit);
+
 class WaterRenderer {
  public:
   WaterRenderer() = default;
