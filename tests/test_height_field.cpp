@@ -254,10 +254,14 @@ TEST(HeightField, EveryVectorWidthGivesTheSameBits) {
   // CPU has. Lanes do the same operations in the same order (no FMA), so every width must give
   // the base build's field bit for bit, at sizes whose rows end in every kind of remainder.
   std::vector<StepIsa> widths;
-  for (StepIsa isa : {StepIsa::Avx2, StepIsa::Avx512})
-    if (stepIsaSupported(isa)) widths.push_back(isa);
-  if (widths.empty()) GTEST_SKIP() << "this CPU runs only the base width";
   const StepIsa chosen = stepIsa();
+  for (StepIsa isa : {StepIsa::Avx2, StepIsa::Avx512}) {
+    if (stepIsaSupported(isa)) widths.push_back(isa);
+    else EXPECT_FALSE(setStepIsa(isa)) << stepIsaName(isa) << ": a width this CPU lacks is refused";
+  }
+  EXPECT_EQ(stepIsa(), chosen);
+  // NOTE: on a CPU with the base width only, nothing below has a width to compare; the
+  // refusals above are what this test checks there (this machine and CI's have AVX-512).
   for (int n : {8, 23, 64, 100, 257, 1031})
     for (Kernel k : {Kernel::Four, Kernel::Eight, Kernel::Custom})
       for (Boundary b : {Boundary::Absorb, Boundary::Reflect}) {
