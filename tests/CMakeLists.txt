@@ -10,7 +10,11 @@ add_executable(core_tests
   test_reference.cpp
   test_mesh_import.cpp
   test_sphere_fit.cpp
-  test_line_read.cpp)
+  test_line_read.cpp
+  test_backend_choice.cpp
+  # NOTE: the backend decision alone: plain logic over core/params.h, no GL (src/app around it).
+  ${PROJECT_SOURCE_DIR}/src/app/backend_choice.cpp)
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 if(SUMYEON_SANITIZE)
   target_compile_definitions(core_tests PRIVATE SUMYEON_SANITIZED=1)  # looser time bounds

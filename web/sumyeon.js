@@ -161,9 +161,10 @@
   }
 
   // The WebGL2 context the core will draw with (emscripten gets this same one). A software
-  // rasteriser (SwiftShader, llvmpipe) draws without multisampling: 4x MSAA costs it 4x.
-  function makeContext(canvas, renderer) {
-    const software = /SwiftShader|llvmpipe|softpipe|Software/i.test(renderer);
+  // rasteriser (SwiftShader, llvmpipe: the core's isSoftwareRenderer, which also makes backend
+  // auto take the CPU core there) draws without multisampling: 4x MSAA costs it 4x.
+  function makeContext(module, canvas, renderer) {
+    const software = module.isSoftwareRenderer(renderer);
     return canvas.getContext('webgl2', {
       alpha: false, antialias: !software, depth: true, stencil: false, premultipliedAlpha: false,
     });
@@ -299,7 +300,7 @@
       const { values, messages } = gatherValues(module, options, specs);
       makeRoom(null);
       const renderer = probeRenderer(canvas.ownerDocument);
-      const gl = renderer && makeContext(canvas, renderer);
+      const gl = renderer && makeContext(module, canvas, renderer);
       if (!gl) {
         canvas.style.display = 'none';
         note = showNote(canvas, 'This browser offers no WebGL2, so the 3D view of the water cannot be ' +

@@ -34,9 +34,13 @@ constexpr int kSnapshotBandCells = 1 << 20;
 // the rows go into it in place (24 B a cell would not fit the 400 MiB budget at 4096) and a
 // loss during those frames restarts the water at rest.
 constexpr int kSeparateSnapshotGrid = 2048;
-// Up to this grid the snapshot is read at once, as before issue 11 (a 512 grid's state is 3 MiB);
-// above it (or with a test's setSnapshotBand) it is read in bands behind fences.
-constexpr int kSyncSnapshotGrid = 512;
+// NOTE: every periodic snapshot is read behind fences at a frame's start, never at once in
+// the middle of a frame: a read waits for all the GPU work queued before it, which on a
+// software rasteriser is a whole frame (30-60 ms on SwiftShader at grid 256, read twice a
+// second: a frame in six lost). Where the interval is kSnapshotSeconds (grids up to 1024) a
+// band waits for an idle GPU at most this long, so a lost context still finds a state at most
+// kSnapshotSeconds + this (and a frame) old: issue 4's one second.
+constexpr double kSnapshotPatienceSeconds = 0.3;
 
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
 // implementations may return from at once; a one-pixel readback cannot.
@@ -187,11 +191,6 @@ void App::simulate(double seconds) {
   // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
   if (!snapshotting_ && gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
 #ifdef SUMYEON_HAVE_GPU
-    if (params().grid() <= kSyncSnapshotGrid && snapshotBand_ == 0) {
-      takeSnapshot();  // small grids: read at once, as before (a few ms), never older than the interval
-      snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
-      return;
-    }
     bool separate = params().grid() <= kSeparateSnapshotGrid;
     if (!separate) { pending_ = FieldState(); snapshotValid_ = false; }
     gpu_->startSnapshot(separate ? pending_ : snapshot_);
@@ -225,7 +224,8 @@ void App::pumpSnapshot() {
   FieldState& into = separate ? pending_ : snapshot_;
   int band = snapshotBand_ > 0 ? snapshotBand_ : kSnapshotBandCells;
   int rows = std::max(1, band / std::max(params().grid(), 1));
-  int r = gpu_->pumpSnapshot(into, rows);
+  double patience = snapshotInterval() <= kSnapshotSeconds ? kSnapshotPatienceSeconds : 0.0;
+  int r = gpu_->pumpSnapshot(into, rows, patience);
   if (r == 0) return;
   snapshotting_ = false;
   if (r < 0) {

@@ -1,7 +1,18 @@
 // The backend decision (see backend_choice.h).
 #include "app/backend_choice.h"
 
+#include <algorithm>
+#include <cctype>
+
 namespace sumyeon {
+
+bool isSoftwareRenderer(const std::string& renderer) {
+  std::string r = renderer;
+  std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* name : {"swiftshader", "llvmpipe", "softpipe", "basic render driver", "software"})
+    if (r.find(name) != std::string::npos) return true;
+  return false;
+}
 
 BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt) {
   BackendChoice c;
@@ -14,6 +25,9 @@ BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt
     c.reason = "cpu: " + asked + "there is no WebGL2 context";
   } else if (!gpuBuilt) {
     c.reason = "cpu: " + asked + "this build has no GPU path";
+  } else if (requested == Backend::Auto && isSoftwareRenderer(caps.renderer)) {
+    c.reason = "cpu: auto, the renderer is a software rasteriser, where the CPU core steps the water "
+               "faster than fragment passes on the same cores (backend=gpu to use them)";
   } else if (caps.floatTargets) {
     c.backend = Backend::Gpu;
     c.reason = requested == Backend::Gpu ? "gpu: asked for (backend=gpu), 32-bit float render targets work"

@@ -22,7 +22,16 @@ struct BackendChoice {
   std::string reason;
 };
 
+// Whether GL_RENDERER (or WebGL's unmasked renderer) names a software rasteriser: SwiftShader
+// (Chromium without GPU drivers, or with the GPU blocked), Mesa's llvmpipe and softpipe,
+// Microsoft's Basic Render Driver. The page also draws without multisampling there.
+bool isSoftwareRenderer(const std::string& renderer);
+
 // gpuBuilt: this build contains the GPU path (src/gpu).
+// NOTE: `auto` takes the CPU core on a software rasteriser: its fragment passes run on the same
+// CPU cores as the page, 10-20x slower than the WASM core's step (about 70 Mcells/s against
+// 1 Gcells/s on SwiftShader here), and every read-back waits for a whole frame of them.
+// `gpu` still takes the GPU path there.
 BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt);
 
 }  // namespace sumyeon

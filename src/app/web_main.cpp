@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "app/actions.h"
+#include "app/backend_choice.h"
 #include "core/custom_object.h"
 #include "app/app.h"
 #include "app/web_values.h"
@@ -291,6 +292,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
   function("checkValues", &sumyeon::checkValues);
   function("checkValue", &sumyeon::checkValue);
   function("presets", &sumyeon::presetsValue);
+  function("isSoftwareRenderer", &sumyeon::isSoftwareRenderer);
   class_<WebPlayground>("WebPlayground")
       .constructor<>()
       .function("start", &WebPlayground::start)

@@ -79,8 +79,13 @@ struct IdleRead {
   GLsync fence = nullptr;
   int frames = 0;        // frames ended since it was asked for
   bool pending = false;  // asked for, not yet read back
+  std::chrono::steady_clock::time_point askedAt;
 
-  void ask() { drop(); pending = true; }
+  void ask() {
+    drop();
+    pending = true;
+    askedAt = std::chrono::steady_clock::now();
+  }
   void drop() {
     if (fence) glDeleteSync(fence);
     forget();
@@ -96,17 +101,19 @@ struct IdleRead {
     fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     ++frames;
   }
-  // Whether it may be read now: the newest fence has passed, or `patience` frames went by (the
-  // read then waits for the frames in flight). With no frame ended since it was asked for, it
-  // is fenced here and read at a later call.
-  bool ready(int patience) {
+  // Whether it may be read now: the newest fence has passed, or `patience` frames went by, or
+  // (when > 0) `patienceSeconds` since it was asked for (the read then waits for the frames in
+  // flight). With no frame ended since it was asked for, it is fenced here and read later.
+  bool ready(int patience, double patienceSeconds = 0.0) {
     if (!pending) return false;
     if (!fence) {
       fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
       glFlush();
       return false;
     }
-    return fencePassed(fence) || frames >= patience;
+    if (fencePassed(fence) || frames >= patience) return true;
+    return patienceSeconds > 0.0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - askedAt).count() >= patienceSeconds;
   }
 };
 
@@ -545,19 +552,22 @@ void GpuWater::startSnapshot(FieldState& into) {
 
 bool GpuWater::snapshotting() const { return impl_->snapRow >= 0 || (impl_->snapNext > 0 && impl_->snapNext < n_); }
 
-int GpuWater::pumpSnapshot(FieldState& into, int rows) {
+int GpuWater::pumpSnapshot(FieldState& into, int rows, double patienceSeconds) {
   Impl& im = *impl_;
   if (!ok() || into.n != n_) return -1;
-  if (im.packedAt != im.imprints) {  // an imprint (or a reset) wrote over the packed copy
+  // NOTE: a band already asked for is safe in its pixel-pack buffer (GL keeps the order of
+  // commands): only the bands still to be read from the packed copy are lost to an imprint.
+  bool lastBandAsked = im.snapRow >= 0 && im.snapNext >= n_;
+  if (im.packedAt != im.imprints && !lastBandAsked) {  // an imprint (or a reset) wrote over the packed copy
     im.snapRead.drop();
     im.snapRow = -1;
     return -1;
   }
   if (im.snapRow >= 0) {
-    // NOTE: a renderer that is always a frame or more behind (SwiftShader at grid 4096) may
-    // never show an idle GPU at a frame's start: after kSnapPatience frames the band is read
-    // anyway, and that read waits for the frames in flight.
-    if (!im.snapRead.ready(kSnapPatience)) return 0;
+    // NOTE: a renderer that is always a frame or more behind (SwiftShader) may never show an
+    // idle GPU at a frame's start: after kSnapPatience frames (or patienceSeconds) the band is
+    // read anyway, and that read waits for the frames in flight.
+    if (!im.snapRead.ready(kSnapPatience, patienceSeconds)) return 0;
     im.snapRead.drop();
     std::vector<float> rgba(static_cast<size_t>(n_) * im.snapRows * 4);
     readPackBuffer(im.snapBuffer, rgba.size() * sizeof(float), rgba.data());

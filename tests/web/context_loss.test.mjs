@@ -40,7 +40,7 @@ function maxDiff(a, b) {
 }
 
 test('a shell in flight goes on after a context loss; the field matches the cpu run', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
   assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
   await page.evaluate(() => { const p = window.playground; p.pause(); p.reset(); p.fire(); p.step(25); });
   assert.equal(await page.evaluate(() => window.playground.stats().bodies), 1, 'the shell is in flight');
@@ -68,7 +68,7 @@ test('a shell in flight goes on after a context loss; the field matches the cpu 
 });
 
 test('while running, the water continues from a snapshot at most one second old, and draws', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
   const run = await page.evaluate(async () => {
     const p = window.playground;
     p.pause();
@@ -113,7 +113,7 @@ test('while running, the water continues from a snapshot at most one second old,
 // a frame), so the water moves on while the bands come in; restored after a loss, the field
 // must be the state of the step the snapshot was packed at, every row of it.
 test('the chunked async snapshot restores the state of the step it was taken at', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&boundary=reflect&dp=1');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&boundary=reflect&dp=1');
   const run = await page.evaluate(async () => {
     const p = window.playground;
     p._core.setSnapshotBand(4 * 64);

@@ -30,7 +30,7 @@ after(async () => {
 });
 
 test('gpu and cpu backends agree through the page for each filter, border and preset', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
   assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
   for (const c of CASES) {
     const r = await page.evaluate(({ c, steps }) => {

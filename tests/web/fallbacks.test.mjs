@@ -54,8 +54,36 @@ test('no WebGL2: the page says so where the canvas would be and the water still 
   await page.context().close();
 });
 
+// Issue 11: on a software rasteriser the GPU path's fragment passes run on the page's own CPU
+// cores, far slower than the WASM core: `auto` takes the cpu backend there and says why.
+test('auto takes the cpu core on a software rasteriser, with the reason; backend=gpu still runs the GPU path', async () => {
+  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const r = await page.evaluate(() => {
+    const p = window.playground, auto = p.stats();
+    p.set({ backend: 'gpu' });
+    const gpu = p.stats();
+    p.pause();
+    p.drop({ x: 0, z: 0, radius: 0.4 });
+    p.step(60);
+    const peak = Math.max(...p.heights().map(Math.abs));
+    p.set({ backend: 'auto' });
+    return { auto, gpu, peak, again: p.stats() };
+  });
+  const software = /SwiftShader|llvmpipe|softpipe/i.test(r.auto.renderer);
+  assert.ok(r.auto.renderer.length > 0, 'the renderer is named');
+  assert.equal(r.auto.backend, software ? 'cpu' : 'gpu', `${r.auto.renderer}: ${r.auto.reason}`);
+  if (software) assert.match(r.auto.reason, /software rasteriser.*backend=gpu/);
+  assert.equal(r.gpu.backend, 'gpu', r.gpu.reason);
+  assert.match(r.gpu.reason, /asked for/);
+  assert.ok(r.peak > 1e-3, `the GPU water runs (peak ${r.peak} m)`);
+  assert.equal(r.again.backend, r.auto.backend, 'auto again: the same choice');
+  await page.waitForFunction((b) => new RegExp('^' + b + ' ', 'm').test(document.getElementById('readouts').textContent), r.again.backend);
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
 test('no 32-bit float targets: half float where it works, the reason shown', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8', { init: [hideExtensions, ['EXT_color_buffer_float']] });
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8', { init: [hideExtensions, ['EXT_color_buffer_float']] });
   const r = await page.evaluate(() => ({
     s: window.playground.stats(),
     halfOffered: document.createElement('canvas').getContext('webgl2').getSupportedExtensions().includes('EXT_color_buffer_half_float'),
@@ -77,7 +105,7 @@ test('no 32-bit float targets: half float where it works, the reason shown', asy
 
 test('no float targets at all: the cpu backend, with the reason in the readouts', async () => {
   const hidden = ['EXT_color_buffer_float', 'EXT_color_buffer_half_float'];
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8', { init: [hideExtensions, hidden] });
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8', { init: [hideExtensions, hidden] });
   const s = await page.evaluate(() => window.playground.stats());
   assert.equal(s.backend, 'cpu');
   assert.match(s.reason, /no float render targets/);
@@ -96,7 +124,7 @@ test('a grid whose GPU targets cannot be allocated falls back to the cpu with th
       return real.apply(this, args);
     };
   };
-  const { page, console } = await openPage(browser, '?grid=128&sponge=8', { init });
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=128&sponge=8', { init });
   assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
   const r = await page.evaluate(() => {
     const p = window.playground;
@@ -128,7 +156,7 @@ test('a grid whose GPU targets cannot be allocated falls back to the cpu with th
 });
 
 test('while the context is lost: a new grid shows at once, a backend toggled off and on again comes back', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
   const r = await page.evaluate(async () => {
     const p = window.playground, canvas = p.canvas, gl = canvas.getContext('webgl2');
     const ext = gl.getExtension('WEBGL_lose_context');

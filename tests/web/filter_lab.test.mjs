@@ -21,7 +21,7 @@ function thrown(page, fn) {
 }
 
 test('custom weights through set() and get(); custom with the weights of 8 is kernel 8; gpu = cpu for every new filter', async () => {
-  const { page, console } = await openPage(browser, '?grid=64&sponge=8');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
   assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
   const r = await page.evaluate(({ EIGHT, SKEW }) => {
     const p = window.playground;
