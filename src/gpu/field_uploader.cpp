@@ -15,7 +15,11 @@ std::string FieldUploader::upload(const float* heights, size_t count, int n) {
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  if (!texture_ || n != n_) {
+  // NOTE: glGetError() is a round trip that waits for every command queued before it (a whole
+  // frame of a software rasteriser's work: 30-50 ms a frame on SwiftShader): only the
+  // allocation, which can run out of memory, is checked; a same-size update of it cannot fail.
+  bool allocate = !texture_ || n != n_;
+  if (allocate) {
     release();
     glGenTextures(1, &texture_);
     glBindTexture(GL_TEXTURE_2D, texture_);
@@ -31,6 +35,7 @@ std::string FieldUploader::upload(const float* heights, size_t count, int n) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n, n, GL_RED, GL_FLOAT, heights);
   }
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+  if (!allocate) return "";
   GLenum err = glGetError();
   if (err == GL_NO_ERROR) return "";
   char buf[64];

@@ -10,9 +10,11 @@ import { largeGrid, formatLargeGrid } from './large_grid.mjs';
 // 2.5 s: after 4 s of frames (the adaptive controller's settling; the same for a fixed run),
 // the median interval between frames over the last two thirds of at least 8 s and 24 frames
 // (a loaded machine draws few frames a second), at most 400 frames or 90 s.
+// SUMYEON_WEB: another build's folder (a base commit's build/web), for a before/after.
+const webDir = process.env.SUMYEON_WEB || path.join(repo, 'build/web');
 async function pageFrames(browser, query) {
   const p = await browser.newPage({ viewport: { width: 1024, height: 768 } });
-  await p.goto(pathToFileURL(path.join(repo, 'build/web/index.html')).href + query);
+  await p.goto(pathToFileURL(path.join(webDir, 'index.html')).href + query);
   await p.waitForFunction(() => window.playground);
   const f = await p.evaluate(() => new Promise((resolve) => {
     const pg = window.playground, gaps = [];
@@ -38,6 +40,16 @@ async function pageFrames(browser, query) {
 }
 const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${f.frames} frames, scale ${f.scale.toFixed(2)}, ` +
   `water mesh ${f.meshCells}², ${f.backend}, draw ${Number(f.drawMs).toFixed(1)} ms)`;
+// The default page (backend auto) at fixed resolution 1 and adaptive, and adaptive with the
+// GPU path asked for (auto takes the cpu core on a software rasteriser such as SwiftShader).
+const adaptiveRuns = [['fixed resolution 1', '?resolution=1'], ['adaptive resolution', '?resolution=0'],
+  ['adaptive, backend=gpu', '?resolution=0&backend=gpu']];
+async function adaptiveFrames(browser) {
+  const frames = {};
+  for (const [name, query] of adaptiveRuns) frames[name] = await pageFrames(browser, query);
+  return frames;
+}
+const adaptiveText = (frames) => adaptiveRuns.map(([name]) => line(name, frames[name])).join('\n') + '\n';
 
 // `npm run bench -- caustics`: only the caustics comparison (below); `npm run bench --
 // adaptive`: only the default page's adaptive resolution against a fixed one.
@@ -45,11 +57,9 @@ const only = process.argv[2];
 if (only === 'adaptive') {
   const browser = await launch();
   try {
-    const frames = {};
-    for (const resolution of [1, 0]) frames[resolution] = await pageFrames(browser, '?resolution=' + resolution);
-    process.stdout.write('default page at 1024 x 768\n' + line('fixed resolution 1', frames[1]) + '\n' +
-      line('adaptive resolution', frames[0]) + '\n');
-    writeFileSync(path.join(artifacts, 'bench-adaptive.json'), JSON.stringify({ fixed: frames[1], adaptive: frames[0] }, null, 2) + '\n');
+    const frames = await adaptiveFrames(browser);
+    process.stdout.write('default page at 1024 x 768\n' + adaptiveText(frames));
+    writeFileSync(path.join(artifacts, 'bench-adaptive.json'), JSON.stringify(frames, null, 2) + '\n');
   } finally {
     await browser.close();
   }
@@ -68,11 +78,9 @@ try {
     writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(result, null, 2) + '\n');
     if (result.error) process.exitCode = 1;
     // Adaptive resolution against a fixed full-size buffer.
-    const frames = {};
-    for (const resolution of [1, 0]) frames[resolution] = await pageFrames(browser, '?resolution=' + resolution);
-    process.stdout.write('\ndefault page at 1024 x 768 (' + result.renderer + ')\n' + line('fixed resolution 1', frames[1]) + '\n' +
-      line('adaptive resolution', frames[0]) + '\n');
-    result.adaptive = { fixed: frames[1], adaptive: frames[0] };
+    const frames = await adaptiveFrames(browser);
+    process.stdout.write('\ndefault page at 1024 x 768 (' + result.renderer + ')\n' + adaptiveText(frames));
+    result.adaptive = frames;
   }
   // Caustics on against off at the same quality: one page (1024 x 768, resolution 1, the
   // default scene with two dents ringing out) that switches caustics every 6 frames, so both
