@@ -24,8 +24,11 @@
   // faster than ADAPT_FAST_MS for ADAPT_UP_WAIT_MS take one up. A step up that proves slow
   // doubles the wait before that step is tried again (up to ADAPT_UP_WAIT_MAX_MS), so the
   // controller settles instead of swinging between two steps.
-  const ADAPT_FLOOR = 0.5, ADAPT_SLOW_MS = 25, ADAPT_FAST_MS = 18;
-  const ADAPT_STEPS = [[1, 0], [0.85, 0], [0.85, 1], [0.7, 1], [0.7, 2], [0.6, 2], [ADAPT_FLOOR, 2], [ADAPT_FLOOR, 3]];
+  // NOTE: the last step, 0.4 with the coarsest mesh, only a software rasteriser reaches: there
+  // the pixels' shading is most of a frame, and 0.4 against 0.5 took the default page's frame
+  // from 32-36 to 25-27 ms on SwiftShader (README, Benchmarks: Adaptive resolution).
+  const ADAPT_FLOOR = 0.4, ADAPT_SLOW_MS = 25, ADAPT_FAST_MS = 18;
+  const ADAPT_STEPS = [[1, 0], [0.85, 0], [0.85, 1], [0.7, 1], [0.7, 2], [0.6, 2], [0.5, 2], [0.5, 3], [ADAPT_FLOOR, 3]];
   const ADAPT_WINDOW_MS = 400;     // frame time averaged over this much of it (and 3 frames) per decision
   const ADAPT_UP_WAIT_MS = 1000, ADAPT_UP_WAIT_MAX_MS = 32000;
   const ADAPT_PROVE_MS = 2500;     // a step up slow within this long counts against that step

@@ -21,7 +21,7 @@ const state = (page) => page.evaluate(() => {
     changes: p._adaptState.changes, readouts: document.getElementById('readouts').textContent };
 });
 
-test('adaptive: slow frames take it to the floor (half scale, coarsest mesh), fast ones back to the full view', async () => {
+test('adaptive: slow frames take it to the floor (scale 0.4, coarsest mesh), fast ones back to the full view', async () => {
   const { page, console } = await openPage(browser, '?backend=cpu&grid=128&sponge=8', VIEWPORT);
   await page.waitForFunction(() => window.playground.stats().steps > 2);
   // NOTE: the real frames here are slow (SwiftShader): fast made-up ones from the full view.
@@ -34,18 +34,18 @@ test('adaptive: slow frames take it to the floor (half scale, coarsest mesh), fa
   assert.equal(start.meshCells, 127);
 
   await page.evaluate(() => { window.playground._fakeFrameMs = 80; });
-  await page.waitForFunction(() => window.playground.stats().adaptStep === 7, null, { timeout: 60000 });
+  await page.waitForFunction(() => window.playground.stats().adaptStep === 8, null, { timeout: 60000 });
   await page.waitForFunction(() => window.playground.canvas.width < window.playground.canvas.clientWidth * 0.6);
   const floor = await state(page);
-  assert.equal(floor.scale, 0.5, JSON.stringify(floor));
+  assert.equal(floor.scale, 0.4, JSON.stringify(floor));
   assert.equal(floor.meshLevel, 3);
   assert.equal(floor.meshCells, 32);  // 127 -> 63 -> 32 (the smallest)
-  assert.ok(Math.abs(floor.width - Math.round(floor.cssWidth * floor.dpr * 0.5)) <= 1, JSON.stringify(floor));
-  await page.waitForFunction(() => /resolution 50% · mesh 32²/.test(document.getElementById('readouts').textContent), null, { timeout: 10000 });
-  // Still slow: it stays at the floor (never below half).
+  assert.ok(Math.abs(floor.width - Math.round(floor.cssWidth * floor.dpr * 0.4)) <= 1, JSON.stringify(floor));
+  await page.waitForFunction(() => /resolution 40% · mesh 32²/.test(document.getElementById('readouts').textContent), null, { timeout: 10000 });
+  // Still slow: it stays at the floor (never below 0.4).
   await page.waitForFunction((c) => window.playground._adaptState.clock > c + 3000, floor.clock, { timeout: 60000 });
-  assert.equal((await state(page)).step, 7);
-  assert.equal((await state(page)).scale, 0.5);
+  assert.equal((await state(page)).step, 8);
+  assert.equal((await state(page)).scale, 0.4);
 
   // Fast frames (10 ms): back up, one step after each second of them. NOTE: driven here, in
   // one go, through the controller itself (as the frame loop calls it), so the test need not
@@ -59,7 +59,7 @@ test('adaptive: slow frames take it to the floor (half scale, coarsest mesh), fa
     }
     return seen;
   });
-  assert.deepEqual(steps, [7, 6, 5, 4, 3, 2, 1, 0]);
+  assert.deepEqual(steps, [8, 7, 6, 5, 4, 3, 2, 1, 0]);
   const full = await state(page);
   assert.equal(full.scale, 1, JSON.stringify(full));
   assert.equal(full.meshLevel, 0);
