@@ -110,7 +110,7 @@ test('touch works: a tap on the water drops a sphere', async () => {
   }
 });
 
-test('adaptive resolution (the default): a slow renderer gets a smaller drawing buffer, never under half', async () => {
+test('adaptive resolution (the default): a slow renderer gets a smaller drawing buffer, never under the floor (0.4)', async () => {
   const browser = await launch();
   try {
     // SwiftShader at devicePixelRatio 2 and 1200 x 800: far slower than 40 fps at full size.
@@ -124,7 +124,7 @@ test('adaptive resolution (the default): a slow renderer gets a smaller drawing 
       const c = window.playground.canvas, s = window.playground.stats();
       return { scale: s.resolution, w: c.width, cw: c.clientWidth, dpr: devicePixelRatio };
     });
-    assert.ok(r.scale >= 0.5 && r.scale < 1, JSON.stringify(r));
+    assert.ok(r.scale >= 0.4 && r.scale < 1, JSON.stringify(r));
     assert.ok(Math.abs(r.w - Math.round(r.cw * r.dpr * r.scale)) <= 1, JSON.stringify(r));
     assert.match(await page.textContent('#readouts'), /resolution \d+%/);
   } finally {
