@@ -38,9 +38,11 @@ constexpr int kSeparateSnapshotGrid = 2048;
 // the middle of a frame: a read waits for all the GPU work queued before it, which on a
 // software rasteriser is a whole frame (30-60 ms on SwiftShader at grid 256, read twice a
 // second: a frame in six lost). Where the interval is kSnapshotSeconds (grids up to 1024) a
-// band waits for an idle GPU at most this long, so a lost context still finds a state at most
-// kSnapshotSeconds + this (and a frame) old: issue 4's one second.
-constexpr double kSnapshotPatienceSeconds = 0.3;
+// band waits for an idle GPU at most this long, of wall or simulated time (whichever passes
+// first), and the next one is asked for a frame early (the last frame's steps ahead), so a
+// lost context still finds a state at most 0.5 s and about two frames' steps old (0.77 s at
+// 8 steps a frame, a slow machine's catch-up): issue 4's one second.
+constexpr double kSnapshotPatienceSeconds = 0.1;
 
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
 // implementations may return from at once; a one-pixel readback cannot.
@@ -187,6 +189,8 @@ void App::simulate(double seconds) {
   // fixed-step clock catches up several steps a frame, so simulated time can run ahead.
   double simSince = (scene_->steps() - snapshotStep_) * params().dt();
   double interval = snapshotInterval();
+  // Where a lost context must find a fresh state (see kSnapshotPatienceSeconds): a frame early.
+  if (interval <= kSnapshotSeconds) simSince += steps * params().dt();
   auto s0 = Clock::now();
   // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
   if (!snapshotting_ && gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
@@ -224,8 +228,13 @@ void App::pumpSnapshot() {
   FieldState& into = separate ? pending_ : snapshot_;
   int band = snapshotBand_ > 0 ? snapshotBand_ : kSnapshotBandCells;
   int rows = std::max(1, band / std::max(params().grid(), 1));
-  double patience = snapshotInterval() <= kSnapshotSeconds ? kSnapshotPatienceSeconds : 0.0;
-  int r = gpu_->pumpSnapshot(into, rows, patience);
+  bool now = false;
+  if (snapshotInterval() <= kSnapshotSeconds) {
+    double wall = std::chrono::duration<double>(Clock::now() - pendingTime_).count();
+    double simulated = (scene_->steps() - pendingStep_) * params().dt();
+    now = std::max(wall, simulated) >= kSnapshotPatienceSeconds;
+  }
+  int r = gpu_->pumpSnapshot(into, rows, now);
   if (r == 0) return;
   snapshotting_ = false;
   if (r < 0) {

@@ -79,13 +79,8 @@ struct IdleRead {
   GLsync fence = nullptr;
   int frames = 0;        // frames ended since it was asked for
   bool pending = false;  // asked for, not yet read back
-  std::chrono::steady_clock::time_point askedAt;
 
-  void ask() {
-    drop();
-    pending = true;
-    askedAt = std::chrono::steady_clock::now();
-  }
+  void ask() { drop(); pending = true; }
   void drop() {
     if (fence) glDeleteSync(fence);
     forget();
@@ -102,18 +97,16 @@ struct IdleRead {
     ++frames;
   }
   // Whether it may be read now: the newest fence has passed, or `patience` frames went by, or
-  // (when > 0) `patienceSeconds` since it was asked for (the read then waits for the frames in
-  // flight). With no frame ended since it was asked for, it is fenced here and read later.
-  bool ready(int patience, double patienceSeconds = 0.0) {
+  // the caller says it must be read now (`now`; the read then waits for the frames in flight).
+  // With no frame ended since it was asked for, it is fenced here and read at a later call.
+  bool ready(int patience, bool now = false) {
     if (!pending) return false;
     if (!fence) {
       fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
       glFlush();
       return false;
     }
-    if (fencePassed(fence) || frames >= patience) return true;
-    return patienceSeconds > 0.0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - askedAt).count() >= patienceSeconds;
+    return fencePassed(fence) || frames >= patience || now;
   }
 };
 
@@ -552,7 +545,7 @@ void GpuWater::startSnapshot(FieldState& into) {
 
 bool GpuWater::snapshotting() const { return impl_->snapRow >= 0 || (impl_->snapNext > 0 && impl_->snapNext < n_); }
 
-int GpuWater::pumpSnapshot(FieldState& into, int rows, double patienceSeconds) {
+int GpuWater::pumpSnapshot(FieldState& into, int rows, bool now) {
   Impl& im = *impl_;
   if (!ok() || into.n != n_) return -1;
   // NOTE: a band already asked for is safe in its pixel-pack buffer (GL keeps the order of
@@ -565,9 +558,9 @@ int GpuWater::pumpSnapshot(FieldState& into, int rows, double patienceSeconds) {
   }
   if (im.snapRow >= 0) {
     // NOTE: a renderer that is always a frame or more behind (SwiftShader) may never show an
-    // idle GPU at a frame's start: after kSnapPatience frames (or patienceSeconds) the band is
-    // read anyway, and that read waits for the frames in flight.
-    if (!im.snapRead.ready(kSnapPatience, patienceSeconds)) return 0;
+    // idle GPU at a frame's start: after kSnapPatience frames (or when the caller says `now`)
+    // the band is read anyway, and that read waits for the frames in flight.
+    if (!im.snapRead.ready(kSnapPatience, now)) return 0;
     im.snapRead.drop();
     std::vector<float> rgba(static_cast<size_t>(n_) * im.snapRows * 4);
     readPackBuffer(im.snapBuffer, rgba.size() * sizeof(float), rgba.data());

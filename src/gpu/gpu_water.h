@@ -64,13 +64,13 @@ class GpuWater final : public WaterBackend {
   // the imprint's working target (one full-grid pass, no readback); each pumpSnapshot() then
   // copies the band read behind the last fence into `into` and asks for the next band of
   // `rows` rows (a pixel-pack buffer, fenced anew after each frame by endFrame(): a band is
-  // read once a frame has ended with the GPU idle, or after 120 frames, or after
-  // patienceSeconds when that is > 0). Call it at the start of a frame, before the frame's
-  // passes, so the read-back finds little or nothing to wait for.
+  // read once a frame has ended with the GPU idle, or after 120 frames, or at once with `now`).
+  // Call it at the start of a frame, before the frame's passes, so the read-back finds little
+  // or nothing to wait for.
   // Returns 1 when every row is in `into`, 0 while going on, -1 when an imprint overwrote the
   // packed copy before its last band was asked for (start again).
   void startSnapshot(FieldState& into);
-  int pumpSnapshot(FieldState& into, int rows, double patienceSeconds = 0.0);
+  int pumpSnapshot(FieldState& into, int rows, bool now = false);
   bool snapshotting() const;
   std::string writeState(const FieldState& state) override;
 

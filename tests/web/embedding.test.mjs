@@ -41,7 +41,8 @@ test('a host page: keys go to editors and to the focused playground only; destro
   // Space on the page scrolls it, as a page expects.
   await page.evaluate(() => { document.activeElement.blur(); window.scrollTo(0, 0); });
   await page.keyboard.press('Space');
-  await sleep(200);
+  // NOTE: the scroll is animated: on a loaded machine it may take longer than a few frames.
+  await page.waitForFunction(() => window.scrollY > 0, null, { timeout: 5000 }).catch(() => {});
   assert.ok(await page.evaluate(() => window.scrollY) > 0, 'Space on the page scrolls it');
   assert.equal(await bodies(page, 'A') + await bodies(page, 'B'), 0);
   await page.evaluate(() => window.scrollTo(0, 0));
