@@ -563,15 +563,18 @@
     }
     /**
      * Memory the playground holds: {wasmBytes, snapshotBytes, gpuBytes, snapshotSeconds,
-     * snapshots, snapshotMsPerSecond}: the WebAssembly heap, the context-loss snapshot in it,
-     * the GPU water's targets (from their sizes), the interval between snapshots at this
-     * grid (seconds), how many were taken and the time they cost per second of the water's life.
+     * snapshots, snapshotMsPerSecond, snapshotSource}: the WebAssembly heap, the context-loss
+     * snapshot in it, the GPU water's targets (from their sizes), the interval between snapshots
+     * at this grid (seconds), how many were taken and the time they cost per second of the
+     * water's life; snapshotSource 'read' (read back from the GPU), 'mirror' (a CPU copy of the
+     * water that follows every step: its fields and steps are counted above) or '' (cpu water).
      */
     memory() {
       const m = this._live().memory();
       return { wasmBytes: m.wasmBytes, snapshotBytes: m.snapshotBytes,
         gpuBytes: m.gpuBytes, snapshotSeconds: m.snapshotSeconds,
-        snapshots: m.snapshots, snapshotStep: m.snapshotStep, snapshotWorstMs: m.snapshotWorstMs, snapshotMsPerSecond: m.seconds > 0 ? m.snapshotMs / m.seconds : 0 };
+        snapshots: m.snapshots, snapshotStep: m.snapshotStep, snapshotWorstMs: m.snapshotWorstMs, snapshotMsPerSecond: m.seconds > 0 ? m.snapshotMs / m.seconds : 0,
+        snapshotSource: m.snapshotSource };
     }
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,

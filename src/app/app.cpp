@@ -89,6 +89,8 @@ App::~App() = default;
 void App::makeScene(const Params& params) {
   choice_ = chooseBackend(params.backend(), caps_, kGpuBuilt);
   gpu_ = nullptr;
+  mirror_ = nullptr;
+  mirrorCounted_ = 0;
   fellBack_ = false;
   std::unique_ptr<WaterBackend> water;
 #ifdef SUMYEON_HAVE_GPU
@@ -98,6 +100,11 @@ void App::makeScene(const Params& params) {
     if (gpu->ok()) {
       gpu_ = gpu.get();
       water = std::move(gpu);
+      if (mirrorSnapshot(params.snapshotSource(), caps_.renderer, params.grid())) {
+        auto mirrored = std::make_unique<MirroredWater>(std::move(water), params.grid(), params.size());
+        mirror_ = mirrored.get();
+        water = std::move(mirrored);
+      }
     } else {
       choice_ = {Backend::Cpu, false, "cpu: the GPU path failed to start: " + gpu->error()};
       fellBack_ = params.backend() != Backend::Cpu;
@@ -140,13 +147,16 @@ void App::setParams(const Params& next) {
   bool newBackend = next.backend() != params().backend();
   bool newGrid = next.grid() != params().grid() || next.size() != params().size();
   bool newSize = next.size() != params().size();
+  // NOTE: a new snapshot source (asked for, or auto's across kMirrorMaxGrid) makes the water
+  // anew, like a new backend: the copy must follow it from a known state.
+  bool newSnapshot = gpu_ && mirrorSnapshot(next.snapshotSource(), caps_.renderer, next.grid()) != (mirror_ != nullptr);
   if (lost_) {
     // NOTE: no GPU object can be made while the context is lost: the water goes on (or waits)
     // on what it has, at the new grid, and the backend is chosen again once it is back.
     scene_->setParams(next);
-    if (newBackend || (gpu_ && newGrid)) rechoose_ = true;
+    if (newBackend || newSnapshot || (gpu_ && newGrid)) rechoose_ = true;
     if (gpu_ && newGrid) snapshot_ = FieldState::atRest(next.grid());
-  } else if (newBackend || (fellBack_ && newGrid)) {
+  } else if (newBackend || newSnapshot || (fellBack_ && newGrid)) {
     makeScene(next);  // a new backend, or the GPU tried again after it failed at another grid
   } else {
     scene_->setParams(next);
@@ -163,7 +173,9 @@ void App::fallBackIfGpuFailed(const std::string& when) {
   // the GPU is tried again at the next change of grid or backend.
   std::string why = gpu_->error();
   Params p = params();
+  if (mirror_) mirror_->copyMirror(snapshot_);  // the CPU copy is the freshest state there is
   gpu_ = nullptr;
+  mirror_ = nullptr;
   newScene(p, nullptr);
   choice_ = {Backend::Cpu, false, "cpu: the GPU water failed " + when + " (" + why + "); it is tried again at the next grid"};
   fellBack_ = true;
@@ -190,8 +202,17 @@ void App::simulate(double seconds) {
   double simSince = (scene_->steps() - snapshotStep_) * params().dt();
   double interval = snapshotInterval();
   // Where a lost context must find a fresh state (see kSnapshotPatienceSeconds): a frame early.
-  if (interval <= kSnapshotSeconds) simSince += steps * params().dt();
+  if (snapshotStaysFresh()) simSince += steps * params().dt();
+  double mirrorFrameMs = countMirror();
+  if (mirror_) snapshotWorstMs_ = std::max(snapshotWorstMs_, mirrorFrameMs);
   auto s0 = Clock::now();
+  if (mirror_) {
+    if (scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+      takeSnapshot();  // a copy of the CPU copy: no GPU work, no wait
+      snapshotWorstMs_ = std::max(snapshotWorstMs_, mirrorFrameMs + ms(s0, Clock::now()));
+    }
+    return;
+  }
   // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
   if (!snapshotting_ && gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
 #ifdef SUMYEON_HAVE_GPU
@@ -208,12 +229,32 @@ void App::simulate(double seconds) {
   }
 }
 
+double App::countMirror() {
+  if (!mirror_) return 0.0;
+  double spent = mirror_->mirrorMs() - mirrorCounted_;
+  mirrorCounted_ = mirror_->mirrorMs();
+  snapshotMs_ += spent;
+  return spent;
+}
+
+void App::noteLost() {
+  if (lost_) return;
+  lost_ = true;
+  // NOTE: the copy never saw the context go: it holds the water as of the last step.
+  if (mirror_) takeSnapshot();
+}
+
 void App::readSnapshotBand() {
   if (!snapshotting_) return;
   auto s0 = Clock::now();
   pumpSnapshot();
   snapshotMs_ += ms(s0, Clock::now());
   snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
+}
+
+bool App::snapshotStaysFresh() const {
+  // Issue 4's bound holds where the interval is not stretched for a large grid.
+  return snapshotInterval() <= kSnapshotSeconds;
 }
 
 double App::snapshotInterval() const {
@@ -229,7 +270,7 @@ void App::pumpSnapshot() {
   int band = snapshotBand_ > 0 ? snapshotBand_ : kSnapshotBandCells;
   int rows = std::max(1, band / std::max(params().grid(), 1));
   bool now = false;
-  if (snapshotInterval() <= kSnapshotSeconds) {
+  if (snapshotStaysFresh()) {
     double wall = std::chrono::duration<double>(Clock::now() - pendingTime_).count();
     double simulated = (scene_->steps() - pendingStep_) * params().dt();
     now = std::max(wall, simulated) >= kSnapshotPatienceSeconds;
@@ -255,7 +296,7 @@ void App::pumpSnapshot() {
 }
 
 void App::frame(double seconds, int width, int height) {
-  if (!lost_ && contextGone()) lost_ = true;  // before its event: nothing is read from it
+  if (!lost_ && contextGone()) noteLost();  // before its event: nothing is read from it
   // NOTE: with the context lost the GPU water is frozen at its snapshot; CPU water runs on.
   if (lost_ && gpu_) return;
   auto t0 = Clock::now();
@@ -308,9 +349,10 @@ GLuint App::heightTexture() {
 }
 
 void App::step(int n) {
-  if (!lost_ && gpu_ && contextGone()) lost_ = true;
+  if (!lost_ && gpu_ && contextGone()) noteLost();
   if (lost_ && gpu_) return;  // the GPU water waits for its context to come back
   for (int i = 0; i < n; ++i) scene_->step();
+  countMirror();
   if (gpu_ && n > 0) takeSnapshot();
 }
 
@@ -323,6 +365,9 @@ std::vector<double> App::line(const LineSpec& spec) {
   LinePlan plan = planLine(spec, params().grid(), params().size());
   std::vector<float> corners;
   if (lost_ && gpu_) cornersFromField(snapshot_.current.data(), snapshot_.n, plan.cells, corners);
+  // NOTE: with a CPU copy the line is read from it, in place: the GPU's read-back would wait
+  // for the frames in flight, and the copy holds the same water to float32 rounding.
+  else if (mirror_) cornersFromField(mirror_->mirror().currentData(), params().grid(), plan.cells, corners);
   else scene_->water().readCorners(plan.cells, corners);
   return finishLine(plan, corners);
 }
@@ -331,7 +376,7 @@ bool App::requestLine(const LineSpec& spec) {
   if (lineState_ == 0) return false;
   linePlan_ = planLine(spec, params().grid(), params().size());
 #ifdef SUMYEON_HAVE_GPU
-  if (gpu_ && !lost_) {
+  if (gpu_ && !lost_ && !mirror_) {
     if (!gpu_->requestCorners(linePlan_.cells)) return false;
     lineState_ = 0;
     return true;
@@ -373,6 +418,12 @@ App::Memory App::memory() const {
     return 4.0 * static_cast<double>(s.current.capacity() + s.previous.capacity() + s.fixHeight.capacity());
   };
   m.snapshotBytes = bytes(snapshot_) + bytes(pending_);
+  if (mirror_) {
+    const CpuWater& c = mirror_->mirror();
+    m.snapshotBytes += 4.0 * static_cast<double>(c.field().current().capacity() + c.field().previous().capacity() +
+                                                 c.fixHeight().capacity()) + static_cast<double>(c.scratchBytes());
+  }
+  m.snapshotSource = !gpu_ ? "" : mirror_ ? "mirror" : "read";
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) m.gpuBytes = static_cast<double>(gpu_->targetBytes());
 #endif
@@ -386,7 +437,7 @@ App::Memory App::memory() const {
 }
 
 void App::dent(float x, float z, float depth, float radius) {
-  if (!lost_ && gpu_ && contextGone()) lost_ = true;
+  if (!lost_ && gpu_ && contextGone()) noteLost();
   if (lost_ && gpu_) return;
   scene_->addDent(x, z, depth, radius);
   if (gpu_) takeSnapshot();
@@ -410,7 +461,8 @@ void App::takeSnapshot() {
 #ifdef SUMYEON_HAVE_GPU
   auto t0 = Clock::now();
   snapshotting_ = false;  // a band read under way is dropped: this one is complete and newer
-  gpu_->readStateInto(snapshot_);
+  if (mirror_) mirror_->copyMirror(snapshot_);
+  else gpu_->readStateInto(snapshot_);
   snapshotValid_ = true;
   snapshotMs_ += ms(t0, Clock::now());
   ++snapshots_;
@@ -452,7 +504,7 @@ double App::benchmarkPass(bool copy, int iterations) {
   return -1.0;
 }
 
-void App::contextLost() { lost_ = true; }
+void App::contextLost() { noteLost(); }
 
 std::string App::contextRestored() {
   renderer_.abandon();

@@ -11,6 +11,7 @@
 
 #include "app/backend_choice.h"
 #include "core/line_read.h"
+#include "core/mirrored_water.h"
 #include "core/scene.h"
 #include "render/camera.h"
 #include "render/scene_renderer.h"
@@ -75,8 +76,11 @@ class App {
   // snapshotMs: the time spent taking snapshots (passes, reads, copies) since the water was
   // made, over `seconds` of it; snapshots: how many completed.
   // snapshotStep: the step the last complete snapshot holds.
+  // snapshotSource: "read" (read-backs), "mirror" (a CPU copy that follows every step: its
+  // fields count in snapshotBytes, its steps in snapshotMs) or "" (the CPU water needs none).
   struct Memory { double snapshotBytes = 0, gpuBytes = 0, snapshotSeconds = 0, snapshotMs = 0, seconds = 0; int snapshots = 0, snapshotStep = -1;
-                  double snapshotWorstMs = 0; };  // the most one frame spent on it
+                  double snapshotWorstMs = 0;  // the most one frame spent on it
+                  std::string snapshotSource; };
   Memory memory() const;
   AppStats stats() const;
   const std::vector<Body>& bodies() const { return scene_->bodies(); }
@@ -120,14 +124,19 @@ class App {
   void restSnapshot();
   void pumpSnapshot();
   void readSnapshotBand();  // a snapshot in progress: its next band, at the frame's start
+  double countMirror();     // the mirror's time since the last count, ms (into snapshotMs_)
+  void noteLost();          // the context is gone: with a mirror, the snapshot is its state now
   void collectLine();       // a pending line read's texels, once the GPU has them
   double snapshotInterval() const;
+  bool snapshotStaysFresh() const;  // a lost context must find a state under a second old
   GLuint heightTexture();
 
   GlCaps caps_;
   BackendChoice choice_;
   std::unique_ptr<Scene> scene_;
   GpuWater* gpu_ = nullptr;  // the scene's water when it runs on the GPU
+  MirroredWater* mirror_ = nullptr;  // the scene's water when a CPU copy follows the GPU's
+  double mirrorCounted_ = 0;         // mirror_->mirrorMs() already in snapshotMs_
   SceneRenderer renderer_;
   OrbitCamera camera_;
   DrawOptions draw_;

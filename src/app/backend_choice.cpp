@@ -44,4 +44,9 @@ BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt
   return c;
 }
 
+bool mirrorSnapshot(SnapshotSource requested, const std::string& renderer, int grid) {
+  if (requested != SnapshotSource::Auto) return requested == SnapshotSource::Mirror;
+  return isSoftwareRenderer(renderer) && grid <= kMirrorMaxGrid;
+}
+
 }  // namespace sumyeon

@@ -216,6 +216,7 @@ class WebPlayground {
     o.set("snapshots", m.snapshots);
     o.set("snapshotStep", m.snapshotStep);
     o.set("snapshotWorstMs", m.snapshotWorstMs);
+    o.set("snapshotSource", m.snapshotSource);
     o.set("seconds", m.seconds);
     o.set("wasmBytes", static_cast<double>(emscripten_get_heap_size()));
     return o;

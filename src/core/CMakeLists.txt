@@ -9,6 +9,7 @@ add_library(sumyeon_core STATIC
   height_field.cpp
   line_read.cpp
   mesh_import.cpp
+  mirrored_water.cpp
   params.cpp
   png_image.cpp
   row_pool.cpp

@@ -83,6 +83,9 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "the sun's light refracted by the waves onto the pool floor, bright where they focus it (drawing only)"},
     {P::Underwater, "underwater", "underwater", "", 1, 0, 1, true, "off|on",
      "on: the camera may go below the surface (pitch under 0) and sees the pool from inside (drawing only)"},
+    {P::Snapshot, "snapshot", "snapshot", "", 0, 0, 2, true, "auto|read|mirror",
+     "the GPU water's context-loss snapshot: read back from the GPU, or a CPU copy that follows "
+     "every step (auto: the copy on a software rasteriser up to grid 512)"},
 }};
 
 // The actions' values (ActionValue order). The id is unused (ParamId::Count).

@@ -46,6 +46,7 @@ enum class ParamId {
   Resolution,      // drawing-buffer scale of devicePixelRatio, 0 = adaptive (front ends only)
   Caustics,        // off | on: the sun's light focused by the waves on the pool floor (drawing only)
   Underwater,      // off | on: the camera may dip below the surface and sees the pool from inside
+  Snapshot,        // auto | read | mirror: where the GPU water's context-loss snapshot comes from (front ends only)
   Count
 };
 
@@ -94,6 +95,9 @@ inline bool isGeneral(Kernel k) { return k != Kernel::Four && k != Kernel::Eight
 enum class Boundary { Reflect, Absorb };
 enum class AfMode { Fixed, Physical };
 enum class Backend { Auto, Gpu, Cpu };
+// The GPU water's context-loss snapshot: read back from the GPU, or a CPU copy of the water
+// that follows every step (core/mirrored_water.h); auto picks (app/backend_choice.h).
+enum class SnapshotSource { Auto, Read, Mirror };
 enum class AfForm;  // sphere_contact.h
 // Shell materials (the `material` choice); kMaterialDensity[i] in kg/m^3, 0 for custom.
 enum class Material { Custom, Brick, Stone, Iron, Steel, Lead };
@@ -148,6 +152,7 @@ class Params {
   double shellDensity() const;
   int stepsPerFrame() const { return static_cast<int>(value(ParamId::StepsPerFrame)); }
   Backend backend() const { return static_cast<Backend>(choice(ParamId::Backend)); }
+  SnapshotSource snapshotSource() const { return static_cast<SnapshotSource>(choice(ParamId::Snapshot)); }
 
  private:
   int choice(ParamId id) const { return static_cast<int>(value(id)); }

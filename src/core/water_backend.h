@@ -97,6 +97,7 @@ class CpuWater final : public WaterBackend {
   std::string writeState(const FieldState& state) override;
 
   HeightField& field() { return field_; }
+  const HeightField& field() const { return field_; }
   const std::vector<float>& fixHeight() const { return fix_; }
   // The imprint's working memory now, bytes: proportional to the cells the bodies' footprint
   // box covers, not to the grid (0 before any contact).
