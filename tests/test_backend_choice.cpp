@@ -68,3 +68,42 @@ TEST(BackendChoice, AnExplicitChoiceIsKeptWhereItCanRun) {
 
 }  // namespace
 }  // namespace sumyeon
+
+namespace sumyeon {
+namespace {
+
+// Where the GPU water's context-loss snapshot comes from (mirrorSnapshot): `auto` mirrors on
+// a software rasteriser up to grid 512 only; an explicit choice holds on every renderer.
+TEST(SnapshotChoice, AutoMirrorsOnASoftwareRasteriserUpToGrid512) {
+  for (const char* r : {kSwiftShader, kLlvmpipe}) {
+    for (int grid : {8, 128, 256, 511, 512}) EXPECT_TRUE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
+    for (int grid : {513, 1024, 4096}) EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
+  }
+  for (const char* r : {kIntel, kNvidia, ""})
+    for (int grid : {8, 256, 512, 4096}) EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
+}
+
+TEST(SnapshotChoice, AnExplicitChoiceHoldsEverywhere) {
+  for (const char* r : {kSwiftShader, kNvidia}) {
+    for (int grid : {8, 256, 4096}) {
+      EXPECT_TRUE(mirrorSnapshot(SnapshotSource::Mirror, r, grid)) << r << " " << grid;
+      EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Read, r, grid)) << r << " " << grid;
+    }
+  }
+}
+
+TEST(SnapshotChoice, TheParameterNamesItsChoices) {
+  Params p;
+  EXPECT_EQ(p.snapshotSource(), SnapshotSource::Auto);
+  EXPECT_EQ(p.setText(ParamId::Snapshot, "mirror"), "");
+  EXPECT_EQ(p.snapshotSource(), SnapshotSource::Mirror);
+  EXPECT_EQ(p.setText(ParamId::Snapshot, "read"), "");
+  EXPECT_EQ(p.snapshotSource(), SnapshotSource::Read);
+  std::string e = p.setText(ParamId::Snapshot, "copy");
+  EXPECT_NE(e.find("snapshot"), std::string::npos) << e;
+  EXPECT_NE(e.find("auto|read|mirror"), std::string::npos) << e;
+  EXPECT_EQ(p.snapshotSource(), SnapshotSource::Read) << "a refused value changes nothing";
+}
+
+}  // namespace
+}  // namespace sumyeon

@@ -365,9 +365,6 @@ std::vector<double> App::line(const LineSpec& spec) {
   LinePlan plan = planLine(spec, params().grid(), params().size());
   std::vector<float> corners;
   if (lost_ && gpu_) cornersFromField(snapshot_.current.data(), snapshot_.n, plan.cells, corners);
-  // NOTE: with a CPU copy the line is read from it, in place: the GPU's read-back would wait
-  // for the frames in flight, and the copy holds the same water to float32 rounding.
-  else if (mirror_) cornersFromField(mirror_->mirror().currentData(), params().grid(), plan.cells, corners);
   else scene_->water().readCorners(plan.cells, corners);
   return finishLine(plan, corners);
 }
@@ -376,7 +373,7 @@ bool App::requestLine(const LineSpec& spec) {
   if (lineState_ == 0) return false;
   linePlan_ = planLine(spec, params().grid(), params().size());
 #ifdef SUMYEON_HAVE_GPU
-  if (gpu_ && !lost_ && !mirror_) {
+  if (gpu_ && !lost_) {
     if (!gpu_->requestCorners(linePlan_.cells)) return false;
     lineState_ = 0;
     return true;
