@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "core/mirrored_water.h"
 #include "core/scene.h"
 #include "gpu_equivalence.h"
 #include "gpu/gpu_water.h"
@@ -89,6 +90,43 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{Scenario::Cannon, "iso", "absorb"}, Case{Scenario::Fish, "custom", "reflect"},
                       Case{Scenario::Cannon, "iwave", "reflect"}),
     [](const ::testing::TestParamInfo<Case>& info) { return caseName(info.param); });
+
+// The context-loss snapshot's CPU copy (core/mirrored_water.h) follows the GPU water: after
+// the cannon's and the fish's runs its three fields are the GPU's to the backends' rounding,
+// read back at the end (h[t], h[t-1], and fixHeight, Table 1's captured heights).
+TEST(MirroredGpu, TheCopyHoldsTheGpuStateForCannonAndFish) {
+  SUMYEON_REQUIRE_GL();
+  double fixSeen = 0.0;
+  for (Scenario s : {Scenario::Cannon, Scenario::Fish}) {
+    Params p = paramsFor(Case{s, "8", "absorb"});
+    auto gpuWater = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+    ASSERT_TRUE(gpuWater->ok()) << gpuWater->error();
+    auto owned = std::make_unique<MirroredWater>(std::move(gpuWater), p.grid(), p.size());
+    MirroredWater* water = owned.get();
+    Scene scene(p, std::move(owned));
+    startBodies(scene, s);
+    double worst[3] = {0, 0, 0}, peaks[3] = {0, 0, 0};
+    for (int k = 1; k <= 200; ++k) {
+      scene.step();
+      if (k % 50 != 0) continue;
+      FieldState gpu = water->primary().readState(), copy;
+      water->copyMirror(copy);
+      const std::vector<float>* g[] = {&gpu.current, &gpu.previous, &gpu.fixHeight};
+      const std::vector<float>* c[] = {&copy.current, &copy.previous, &copy.fixHeight};
+      for (int f = 0; f < 3; ++f) {
+        double stepPeak = maxAbs(*g[f]);
+        peaks[f] = std::max(peaks[f], stepPeak);
+        if (stepPeak > 0.0) worst[f] = std::max(worst[f], maxAbsDiff(*g[f], *c[f]) / stepPeak);
+      }
+    }
+    std::printf("[ measured ] %s: copy vs gpu, relative h[t] %.3g, h[t-1] %.3g, fix %.3g (peaks %.3g %.3g %.3g)\n",
+                scenarioName(s), worst[0], worst[1], worst[2], peaks[0], peaks[1], peaks[2]);
+    EXPECT_GT(peaks[0], 1e-3) << scenarioName(s) << ": waves to compare";
+    fixSeen = std::max(fixSeen, peaks[2]);
+    for (int f = 0; f < 3; ++f) EXPECT_LE(worst[f], kRelativeTolerance) << scenarioName(s) << " field " << f;
+  }
+  EXPECT_GT(fixSeen, 0.0) << "a body's captured heights to compare (the fish's, in contact at a sampled step)";
+}
 
 }  // namespace
 }  // namespace sumyeon::test

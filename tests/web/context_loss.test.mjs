@@ -39,9 +39,13 @@ function maxDiff(a, b) {
   return { d, peak };
 }
 
-test('a shell in flight goes on after a context loss; the field matches the cpu run', async () => {
-  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
+// Both sources of the snapshot (issue 11): read back from the GPU, or the CPU copy that follows
+// every step (the default on a software rasteriser up to grid 512).
+for (const source of ['read', 'mirror']) {
+test(`snapshot=${source}: a shell in flight goes on after a context loss; the field matches the cpu run`, async () => {
+  const { page, console } = await openPage(browser, `?backend=gpu&grid=64&sponge=8&snapshot=${source}`);
   assert.equal(await page.evaluate(() => window.playground.stats().backend), 'gpu');
+  assert.equal(await page.evaluate(() => window.playground.memory().snapshotSource), source);
   await page.evaluate(() => { const p = window.playground; p.pause(); p.reset(); p.fire(); p.step(25); });
   assert.equal(await page.evaluate(() => window.playground.stats().bodies), 1, 'the shell is in flight');
   const ctx = await loseAndRestore(page);
@@ -67,11 +71,12 @@ test('a shell in flight goes on after a context loss; the field matches the cpu 
   await page.context().close();
 });
 
-test('while running, the water continues from a snapshot at most one second old, and draws', async () => {
-  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&sponge=8');
+test(`snapshot=${source}: while running, the water continues from a snapshot at most one second old, and draws`, async () => {
+  const { page, console } = await openPage(browser, `?backend=gpu&grid=64&sponge=8&snapshot=${source}`);
   const run = await page.evaluate(async () => {
     const p = window.playground;
     p.pause();
+    p.reset();  // the clock at zero: the cpu run below drops at its step 0 too
     p.drop({ x: 1, z: -1, radius: 0.4 });
     p.resume();
     while (p.stats().steps < 140) await new Promise((r) => setTimeout(r, 50));
@@ -99,6 +104,8 @@ test('while running, the water continues from a snapshot at most one second old,
   const age = (run.steps - match.at) * run.dt;
   assert.ok(match.err <= 1e-5, `the restored field is a state of the run (relative diff ${match.err}; peak ${Math.max(...restored.map(Math.abs))}; ${JSON.stringify(ctx)} ${info})`);
   assert.ok(age >= 0 && age <= 1.0, `snapshot age ${age.toFixed(3)} s (step ${match.at} of ${run.steps})`);
+  // The copy never saw the context go: the water goes on from the very step it was paused at.
+  if (source === 'mirror') assert.equal(match.at, run.steps, `the copy's state is the last step's (${JSON.stringify(match)})`);
   // Programs and textures were rebuilt: the view draws again.
   await page.evaluate(() => { window.playground.set({ backend: 'gpu' }); window.playground.resume(); });
   await page.waitForFunction(() => window.playground.stats().steps > 30);
@@ -107,13 +114,62 @@ test('while running, the water continues from a snapshot at most one second old,
   assert.deepEqual(browserNotes(console), []);
   await page.context().close();
 });
+}
+
+test('snapshot: auto mirrors on a software rasteriser up to grid 512, reads above; bad values are refused', async () => {
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=256&sponge=8');
+  const r = await page.evaluate(() => {
+    const p = window.playground, out = {};
+    const software = /swiftshader|llvmpipe|software/i.test(p.stats().renderer);
+    out.software = software;
+    out.at256 = p.memory().snapshotSource;
+    p.set({ grid: 1024 });
+    out.at1024 = p.memory().snapshotSource;
+    p.set({ grid: 512 });
+    out.at512 = p.memory().snapshotSource;
+    p.set({ snapshot: 'read' });
+    out.read512 = p.memory().snapshotSource;
+    p.set({ snapshot: 'mirror', grid: 1024 });
+    out.mirror1024 = p.memory().snapshotSource;
+    p.set({ backend: 'cpu' });
+    out.cpu = p.memory().snapshotSource;
+    out.errors = [];
+    for (const v of ['copy', 3, -1, true]) {
+      try { p.set({ snapshot: v }); out.errors.push('accepted ' + v); } catch (e) { out.errors.push(e.message); }
+    }
+    out.kept = p.get().snapshot;
+    return out;
+  });
+  if (r.software) {
+    assert.equal(r.at256, 'mirror');
+    assert.equal(r.at512, 'mirror');
+    assert.equal(r.at1024, 'read');
+  } else {
+    assert.deepEqual([r.at256, r.at512, r.at1024], ['read', 'read', 'read']);
+  }
+  assert.equal(r.read512, 'read');
+  assert.equal(r.mirror1024, 'mirror');
+  assert.equal(r.cpu, '', 'the cpu water needs no snapshot');
+  assert.match(r.errors[0], /^snapshot: 'copy' is not one of auto\|read\|mirror$/);
+  assert.match(r.errors[1], /^snapshot: '3' is not one of auto\|read\|mirror$/);
+  assert.match(r.errors[2], /^snapshot: '-1' is not one of auto\|read\|mirror$/);
+  assert.match(r.errors[3], /^snapshot: true \(a boolean\)/);
+  assert.equal(r.kept, 'mirror', 'a refused value changes nothing');
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+  // In the URL: the page starts with the default and says which value was refused.
+  const bad = await openPage(browser, '?backend=gpu&grid=64&sponge=8&snapshot=fast');
+  const text = await bad.page.textContent('#messages');
+  assert.match(text, /snapshot: 'fast' is not one of auto\|read\|mirror/);
+  await bad.page.context().close();
+});
 
 // Issue 11: the periodic snapshot is read asynchronously, a band of rows a frame behind a
 // fence, from a copy packed at one step. Here the band is 4 rows of a 64 grid (16 bands, one
 // a frame), so the water moves on while the bands come in; restored after a loss, the field
 // must be the state of the step the snapshot was packed at, every row of it.
 test('the chunked async snapshot restores the state of the step it was taken at', async () => {
-  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&boundary=reflect&dp=1');
+  const { page, console } = await openPage(browser, '?backend=gpu&grid=64&boundary=reflect&dp=1&snapshot=read');
   const run = await page.evaluate(async () => {
     const p = window.playground;
     p._core.setSnapshotBand(4 * 64);

@@ -15,7 +15,7 @@ after(async () => { await browser.close(); });
 
 // Runs before the page's scripts: counts the calls on every WebGL2 context.
 function countGlCalls() {
-  const counts = { getError: 0, syncReadPixels: 0, finish: 0, bufferReads: 0 };
+  const counts = { getError: 0, syncReadPixels: 0, finish: 0, bufferReads: 0, fieldReads: 0 };
   window.__glCalls = counts;
   const proto = WebGL2RenderingContext.prototype;
   const wrap = (name, count) => {
@@ -24,14 +24,17 @@ function countGlCalls() {
   };
   wrap('getError', () => { counts.getError++; });
   wrap('finish', () => { counts.finish++; });
-  wrap('getBufferSubData', () => { counts.bufferReads++; });
+  // NOTE: a read of a whole 128 x 128 RGBA float field (its length, the 5th argument, as
+  // emscripten passes it) is the snapshot's; the plot's line is a few texels.
+  wrap('getBufferSubData', (args) => { counts.bufferReads++; if (args[4] >= 128 * 128 * 16) counts.fieldReads++; });
   // NOTE: a readPixels into a bound pixel-pack buffer is queued, not waited for.
   wrap('readPixels', function () { if (!this.getParameter(this.PIXEL_PACK_BUFFER_BINDING)) counts.syncReadPixels++; });
 }
 
-for (const backend of ['cpu', 'gpu']) {
-  test(`${backend}: the running page makes no synchronous GL call in its frames`, async () => {
-    const { page, console } = await openPage(browser, `?backend=${backend}&grid=128&resolution=0.5`, { init: countGlCalls });
+for (const [backend, source] of [['cpu', ''], ['gpu', 'read'], ['gpu', 'mirror']]) {
+  test(`${backend}${source ? ', snapshot=' + source : ''}: the running page makes no synchronous GL call in its frames`, async () => {
+    const query = `?backend=${backend}&grid=128&resolution=0.5` + (source ? `&snapshot=${source}` : '');
+    const { page, console } = await openPage(browser, query, { init: countGlCalls });
     const r = await page.evaluate(() => new Promise((resolve) => {
       const p = window.playground;
       p.fire();
@@ -44,12 +47,14 @@ for (const backend of ['cpu', 'gpu']) {
           if (frames < 90) { requestAnimationFrame(tick); return; }
           const c = window.__glCalls, seconds = (performance.now() - t0) / 1000;
           const d = Object.fromEntries(Object.keys(c).map((k) => [k, c[k] - start[k]]));
-          resolve({ d, frames, seconds, steps: p.stats().steps, backend: p.stats().backend, snapshots: p.memory().snapshots });
+          const m = p.memory();
+          resolve({ d, frames, seconds, steps: p.stats().steps, backend: p.stats().backend, snapshots: m.snapshots, source: m.snapshotSource });
         };
         requestAnimationFrame(tick);
       }, 1000);
     }));
     assert.equal(r.backend, backend);
+    assert.equal(r.source, source);
     const what = JSON.stringify(r);
     assert.equal(r.d.getError, 0, `getError in the frames: ${what}`);
     assert.equal(r.d.syncReadPixels, 0, `readPixels into memory in the frames: ${what}`);
@@ -59,9 +64,12 @@ for (const backend of ['cpu', 'gpu']) {
     } else {
       // The section plot's line (5 a second), the context-loss snapshot (2 a second), the
       // shell's samples: each read at a frame's start, never more than one a frame on average.
-      assert.ok(r.d.bufferReads >= 1, `the plot's line and the snapshot are read back: ${what}`);
+      assert.ok(r.d.bufferReads >= 1, `the plot's line is read back: ${what}`);
       assert.ok(r.d.bufferReads <= r.frames, what);
       assert.ok(r.snapshots >= 1, `a snapshot completed: ${what}`);
+      // The snapshot: read back from the GPU, or copied from the CPU copy with no read at all.
+      if (source === 'read') assert.ok(r.d.fieldReads >= 1, `the snapshot is read back: ${what}`);
+      else assert.equal(r.d.fieldReads, 0, `the copy's snapshot reads nothing back: ${what}`);
     }
     assert.deepEqual(problems(console), []);
     await page.context().close();
