@@ -39,7 +39,8 @@ test('a host page: keys go to editors and to the focused playground only; destro
   assert.deepEqual(typed, { ta: 'a b', ce: 'note c', si: 'd e' });
   assert.equal(await bodies(page, 'A') + await bodies(page, 'B'), 0, 'Space in an editor fires nothing');
   // Space on the page scrolls it, as a page expects.
-  await page.evaluate(() => { document.activeElement.blur(); window.scrollTo(0, 0); });
+  // NOTE: the shadow-DOM input keeps its focus when only its host (document.activeElement) is blurred.
+  await page.evaluate(() => { window.shadowInput.blur(); document.activeElement.blur(); window.scrollTo(0, 0); });
   await page.keyboard.press('Space');
   // NOTE: the scroll is animated: on a loaded machine it may take longer than a few frames.
   await page.waitForFunction(() => window.scrollY > 0, null, { timeout: 5000 }).catch(() => {});
@@ -58,6 +59,7 @@ test('a host page: keys go to editors and to the focused playground only; destro
   assert.equal(await page.evaluate(() => window.scrollY), 0);
   // A held key fires at most a few shells a second (40 key repeats in about half a second).
   await sleep(300);
+  await page.focus('#a');
   const t0 = Date.now();
   for (let i = 0; i < 40; i++) await page.keyboard.down('Space');
   await page.keyboard.up('Space');
@@ -70,9 +72,12 @@ test('a host page: keys go to editors and to the focused playground only; destro
   });
   assert.deepEqual(dup, []);
   // The shadow-DOM playground draws into its own canvas.
+  // NOTE: waits for the next frames rather than a fixed time: three canvases on a software
+  // rasteriser at full scale (before the adaptive resolution settles) may take 400 ms a frame.
+  const runs = (name, from) => page.waitForFunction(({ name, from }) => window[name].stats().steps > from,
+    { name, from }, { timeout: 5000 }).then(() => true, () => false);
   const s0 = await steps(page, 'S');
-  await sleep(400);
-  assert.ok(await steps(page, 'S') > s0, 'the shadow-DOM playground runs');
+  assert.ok(await runs('S', s0), 'the shadow-DOM playground runs');
   // destroy() A: its listeners and loop are gone, B goes on.
   const before = await page.evaluate(() => ({ canvas: listenersOn(document.getElementById('a')), doc: listenersOn(document) }));
   assert.ok(before.canvas >= 5, `A listens on its canvas (${before.canvas})`);
@@ -82,8 +87,7 @@ test('a host page: keys go to editors and to the focused playground only; destro
   assert.equal(afterA.doc, before.doc - 1, 'its one document listener (visibilitychange) is gone');
   assert.match(await page.evaluate(() => { try { window.A.stats(); return ''; } catch (e) { return e.message; } }), /destroyed/);
   const b0 = await steps(page, 'B');
-  await sleep(400);
-  assert.ok(await steps(page, 'B') > b0, 'B runs on');
+  assert.ok(await runs('B', b0), 'B runs on');
   // All of them destroyed: no frame loop left, every listener the playgrounds added is gone.
   await page.evaluate(() => { window.panelB.destroy(); window.B.destroy(); window.S.destroy(); });
   const r0 = await page.evaluate(() => window.rafCalls);
