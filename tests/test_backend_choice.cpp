@@ -73,14 +73,14 @@ namespace sumyeon {
 namespace {
 
 // Where the GPU water's context-loss snapshot comes from (mirrorSnapshot): `auto` mirrors on
-// a software rasteriser up to grid 512 only; an explicit choice holds on every renderer.
-TEST(SnapshotChoice, AutoMirrorsOnASoftwareRasteriserUpToGrid512) {
+// a software rasteriser up to grid 1024 only; an explicit choice holds on every renderer.
+TEST(SnapshotChoice, AutoMirrorsOnASoftwareRasteriserUpToGrid1024) {
   for (const char* r : {kSwiftShader, kLlvmpipe}) {
-    for (int grid : {8, 128, 256, 511, 512}) EXPECT_TRUE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
-    for (int grid : {513, 1024, 4096}) EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
+    for (int grid : {8, 128, 256, 512, 1023, 1024}) EXPECT_TRUE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
+    for (int grid : {1025, 2048, 4096}) EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
   }
   for (const char* r : {kIntel, kNvidia, ""})
-    for (int grid : {8, 256, 512, 4096}) EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
+    for (int grid : {8, 256, 1024, 4096}) EXPECT_FALSE(mirrorSnapshot(SnapshotSource::Auto, r, grid)) << r << " " << grid;
 }
 
 TEST(SnapshotChoice, AnExplicitChoiceHoldsEverywhere) {

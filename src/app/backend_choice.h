@@ -34,17 +34,19 @@ bool isSoftwareRenderer(const std::string& renderer);
 // `gpu` still takes the GPU path there.
 BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt);
 
-// The largest grid whose GPU water `snapshot=auto` mirrors on a software rasteriser.
-constexpr int kMirrorMaxGrid = 512;
+// The largest grid whose GPU water `snapshot=auto` mirrors on a software rasteriser: the
+// largest whose snapshot interval is 0.5 s (app.cpp), where reads cost the most.
+constexpr int kMirrorMaxGrid = 1024;
 
 // Whether the GPU water's context-loss snapshot comes from a CPU copy of the water that follows
 // every step (core/mirrored_water.h) rather than from read-backs: `mirror` always, `read`
 // never, `auto` on a software rasteriser at grids up to kMirrorMaxGrid.
-// NOTE: there every read-back waits for the frames in flight (the GPU process is never idle:
-// 50-130 ms a second at grids 128 and 256 on SwiftShader, measured), while the copy costs the
-// CPU step's cells a second: grid 256 at 60 steps a second is 3.9 Mcells/s, a few ms a second
-// at the WASM core's 1 Gcells/s; 16 at grid 512. On a hardware GPU the fenced read at a
-// frame's start finds it idle and costs less than a copy; above 512 the copy costs more.
+// NOTE: there every read-back waits for the frames in flight (the GPU process is never idle):
+// with backend=gpu on SwiftShader the reads cost 58-106 ms a second at grids 128 and 256,
+// 211-262 at 512 and 325-468 at 1024 (measured), the copy 2-7, 15-17 and 17. The copy costs
+// the CPU step's cells a second (grid 256 at 60 steps a second is 3.9 Mcells/s, a few ms at
+// the WASM core's 1 Gcells/s). On a hardware GPU the fenced read at a frame's start finds it
+// idle; above 1024 the interval grows with the cells (4x at 2048) and the copy's steps do not.
 bool mirrorSnapshot(SnapshotSource requested, const std::string& renderer, int grid);
 
 }  // namespace sumyeon

@@ -10,6 +10,7 @@
 // Why: on a software rasteriser every read-back waits for the frames in flight (30 to 60 ms
 // on SwiftShader at grid 256, twice a second), while the CPU step of a small grid costs a
 // few ms a second (grid 256 at 60 steps a second: 3.9 Mcells/s, about 1 Gcells/s in WASM).
+// Where it is used: app/backend_choice.h (mirrorSnapshot).
 #pragma once
 
 #include <memory>

@@ -85,7 +85,7 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "on: the camera may go below the surface (pitch under 0) and sees the pool from inside (drawing only)"},
     {P::Snapshot, "snapshot", "snapshot", "", 0, 0, 2, true, "auto|read|mirror",
      "the GPU water's context-loss snapshot: read back from the GPU, or a CPU copy that follows "
-     "every step (auto: the copy on a software rasteriser up to grid 512)"},
+     "every step (auto: the copy on a software rasteriser up to grid 1024; the page and the window)"},
 }};
 
 // The actions' values (ActionValue order). The id is unused (ParamId::Count).

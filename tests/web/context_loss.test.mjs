@@ -116,21 +116,23 @@ test(`snapshot=${source}: while running, the water continues from a snapshot at 
 });
 }
 
-test('snapshot: auto mirrors on a software rasteriser up to grid 512, reads above; bad values are refused', async () => {
+test('snapshot: auto mirrors on a software rasteriser up to grid 1024, reads above; bad values are refused', async () => {
   const { page, console } = await openPage(browser, '?backend=gpu&grid=256&sponge=8');
   const r = await page.evaluate(() => {
     const p = window.playground, out = {};
+    p.pause();  // a 2048 grid's GPU steps on a software rasteriser take seconds a frame
     const software = /swiftshader|llvmpipe|software/i.test(p.stats().renderer);
     out.software = software;
     out.at256 = p.memory().snapshotSource;
+    p.set({ grid: 2048 });
+    out.at2048 = p.memory().snapshotSource;
     p.set({ grid: 1024 });
     out.at1024 = p.memory().snapshotSource;
-    p.set({ grid: 512 });
-    out.at512 = p.memory().snapshotSource;
     p.set({ snapshot: 'read' });
-    out.read512 = p.memory().snapshotSource;
-    p.set({ snapshot: 'mirror', grid: 1024 });
-    out.mirror1024 = p.memory().snapshotSource;
+    out.read1024 = p.memory().snapshotSource;
+    p.set({ snapshot: 'mirror', grid: 2048 });
+    out.mirror2048 = p.memory().snapshotSource;
+    p.set({ grid: 64 });
     p.set({ backend: 'cpu' });
     out.cpu = p.memory().snapshotSource;
     out.errors = [];
@@ -142,13 +144,13 @@ test('snapshot: auto mirrors on a software rasteriser up to grid 512, reads abov
   });
   if (r.software) {
     assert.equal(r.at256, 'mirror');
-    assert.equal(r.at512, 'mirror');
-    assert.equal(r.at1024, 'read');
+    assert.equal(r.at1024, 'mirror');
+    assert.equal(r.at2048, 'read');
   } else {
-    assert.deepEqual([r.at256, r.at512, r.at1024], ['read', 'read', 'read']);
+    assert.deepEqual([r.at256, r.at1024, r.at2048], ['read', 'read', 'read']);
   }
-  assert.equal(r.read512, 'read');
-  assert.equal(r.mirror1024, 'mirror');
+  assert.equal(r.read1024, 'read');
+  assert.equal(r.mirror2048, 'mirror');
   assert.equal(r.cpu, '', 'the cpu water needs no snapshot');
   assert.match(r.errors[0], /^snapshot: 'copy' is not one of auto\|read\|mirror$/);
   assert.match(r.errors[1], /^snapshot: '3' is not one of auto\|read\|mirror$/);
