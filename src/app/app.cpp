@@ -373,13 +373,22 @@ bool App::requestLine(const LineSpec& spec) {
   if (lineState_ == 0) return false;
   linePlan_ = planLine(spec, params().grid(), params().size());
 #ifdef SUMYEON_HAVE_GPU
-  if (gpu_ && !lost_) {
+  if (gpu_ && !lost_ && !mirror_) {
     if (!gpu_->requestCorners(linePlan_.cells)) return false;
     lineState_ = 0;
     return true;
   }
 #endif
-  lineReady_ = line(spec);
+  if (mirror_ && !lost_) {
+    // NOTE: with the snapshot's CPU copy the async line is read from it, in place, at once:
+    // on a software rasteriser (where the copy runs) every read-back waits for the frames in
+    // flight, and the copy holds the GPU's water to float32 rounding. line() still reads the GPU.
+    std::vector<float> corners;
+    cornersFromField(mirror_->mirror().currentData(), params().grid(), linePlan_.cells, corners);
+    lineReady_ = finishLine(linePlan_, corners);
+  } else {
+    lineReady_ = line(spec);
+  }
   lineState_ = 1;
   return true;
 }

@@ -61,15 +61,17 @@ for (const [backend, source] of [['cpu', ''], ['gpu', 'read'], ['gpu', 'mirror']
     assert.equal(r.d.finish, 0, what);
     if (backend === 'cpu') {
       assert.equal(r.d.bufferReads, 0, `the cpu backend reads nothing back: ${what}`);
-    } else {
-      // The section plot's line (5 a second), the context-loss snapshot (2 a second), the
-      // shell's samples: each read at a frame's start, never more than one a frame on average.
-      assert.ok(r.d.bufferReads >= 1, `the plot's line is read back: ${what}`);
+    } else if (source === 'read') {
+      // The section plot's line (5 a second), the context-loss snapshot (2 a second): each
+      // read at a frame's start, never more than one a frame on average.
+      assert.ok(r.d.fieldReads >= 1, `the snapshot is read back: ${what}`);
+      assert.ok(r.d.bufferReads > r.d.fieldReads, `the plot's line is read back: ${what}`);
       assert.ok(r.d.bufferReads <= r.frames, what);
       assert.ok(r.snapshots >= 1, `a snapshot completed: ${what}`);
-      // The snapshot: read back from the GPU, or copied from the CPU copy with no read at all.
-      if (source === 'read') assert.ok(r.d.fieldReads >= 1, `the snapshot is read back: ${what}`);
-      else assert.equal(r.d.fieldReads, 0, `the copy's snapshot reads nothing back: ${what}`);
+    } else {
+      // With the CPU copy the snapshot and the plot's line come from it: nothing is read back.
+      assert.equal(r.d.bufferReads, 0, `the copy's snapshot and line read nothing back: ${what}`);
+      assert.ok(r.snapshots >= 1, `a snapshot completed: ${what}`);
     }
     assert.deepEqual(problems(console), []);
     await page.context().close();

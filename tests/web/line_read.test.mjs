@@ -13,11 +13,11 @@ afterEach(closeLeftovers);
 after(async () => { await browser.close(); });
 
 // In the page: a field with waves everywhere (two drops, some steps), then every check.
-async function compareLines(page, backend, grid) {
-  return page.evaluate(({ backend, grid }) => {
+async function compareLines(page, backend, grid, snapshot) {
+  return page.evaluate(({ backend, grid, snapshot }) => {
     const p = window.playground;
     p.pause();
-    p.set({ backend, grid, sponge: 4 });
+    p.set({ backend, grid, sponge: 4, snapshot });
     p.reset();
     p.drop({ x: 1, z: -1, radius: 0.4 });
     p.drop({ x: -p.get().size / 2 + 0.5, z: p.get().size / 2 - 0.7, radius: 0.3 });
@@ -67,14 +67,17 @@ async function compareLines(page, backend, grid) {
       same('segment ' + [x0, z0, x1, z1, samples].join(','), got, want);
     }
     return out;
-  }, { backend, grid });
+  }, { backend, grid, snapshot });
 }
 
-for (const backend of ['gpu', 'cpu']) {
-  test(`${backend}: line() is that line of heights(), rows, columns and segments, grids 64, 101, 256`, async () => {
+// NOTE: snapshot=read keeps the GPU's own async line read; with the snapshot's CPU copy
+// (snapshot=mirror, auto on a software rasteriser) lineAsync() answers from the copy.
+for (const [backend, snapshot] of [['gpu', 'read'], ['cpu', 'auto'], ['gpu', 'mirror']]) {
+  const label = backend === 'gpu' ? `gpu, snapshot=${snapshot}` : backend;
+  test(`${label}: line() is that line of heights(), rows, columns and segments, grids 64, 101, 256`, async () => {
     const { page, console } = await openPage(browser, '?grid=64&sponge=4');
     for (const grid of [64, 101, 256]) {
-      const r = await compareLines(page, backend, grid);
+      const r = await compareLines(page, backend, grid, snapshot);
       assert.equal(r.backend, backend);
       assert.equal(r.n, grid);
       assert.ok(r.peak > 1e-3, `waves to compare (peak ${r.peak})`);
@@ -84,12 +87,12 @@ for (const backend of ['gpu', 'cpu']) {
     await page.context().close();
   });
 
-  test(`${backend}: lineAsync() delivers the same line within a few frames, while the water runs`, async () => {
+  test(`${label}: lineAsync() delivers the same line within a few frames, while the water runs`, async () => {
     const { page, console } = await openPage(browser, '?grid=128&sponge=4');
-    const r = await page.evaluate(async (backend) => {
+    const r = await page.evaluate(async ({ backend, snapshot }) => {
       const p = window.playground;
       p.pause();
-      p.set({ backend });
+      p.set({ backend, snapshot });
       p.reset();
       p.drop({ x: 0.5, z: 0.5, radius: 0.5 });
       p.step(40);
@@ -103,16 +106,25 @@ for (const backend of ['gpu', 'cpu']) {
       const frames2 = [];
       for (let k = 0; k < 5; ++k) { await p.lineAsync({ column: 3 }); frames2.push(p.lineFrames); }
       p.pause();
+      // From the CPU copy: the GPU's water to float32 rounding (1e-5 of the peak), not its floats.
+      let peak = 0;
+      for (const v of p.heights()) peak = Math.max(peak, Math.abs(v));
+      const tol = snapshot === 'mirror' ? 1e-5 * peak : 0;
+      const close = (a, b) => Object.is(a, b) || Math.abs(a - b) <= tol;
       let diff = 0;
-      for (let k = 0; k < want.length; ++k) if (!Object.is(want[k], got[k])) diff++;
-      for (let k = 0; k < wantRow.length; ++k) if (wantRow[k] !== gotRow[k]) diff++;
-      return { diff, frames, frames2, kinds: [got.constructor.name, gotRow.constructor.name], backend: p.stats().backend };
-    }, backend);
+      for (let k = 0; k < want.length; ++k) if (!close(want[k], got[k])) diff++;
+      for (let k = 0; k < wantRow.length; ++k) if (!close(wantRow[k], gotRow[k])) diff++;
+      return { diff, frames, frames2, peak, kinds: [got.constructor.name, gotRow.constructor.name], backend: p.stats().backend,
+        source: p.memory().snapshotSource };
+    }, { backend, snapshot });
     assert.equal(r.backend, backend);
+    assert.equal(r.source, backend === 'cpu' ? '' : snapshot);
+    assert.ok(r.peak > 1e-3, `waves to compare (peak ${r.peak})`);
     assert.equal(r.diff, 0, 'the async line equals line() of the same state');
     assert.deepEqual(r.kinds, ['Float64Array', 'Float32Array']);
     for (const f of [r.frames, ...r.frames2]) assert.ok(f <= 4, `delivered after ${f} frames (${JSON.stringify(r)})`);
-    if (backend === 'gpu') assert.ok(Math.max(r.frames, ...r.frames2) >= 1, 'the GPU answer waits for its fence (a frame at least)');
+    if (snapshot === 'read') assert.ok(Math.max(r.frames, ...r.frames2) >= 1, 'the GPU answer waits for its fence (a frame at least)');
+    else assert.deepEqual([r.frames, ...r.frames2], [0, 0, 0, 0, 0, 0], 'the copy (or the cpu water) answers at once');
     assert.deepEqual(problems(console), []);
     await page.context().close();
   });
