@@ -43,7 +43,8 @@ const line = (name, f) => `${name}: median frame ${f.medianMs.toFixed(1)} ms (${
 // The default page (backend auto) at fixed resolution 1 and adaptive, and adaptive with the
 // GPU path asked for (auto takes the cpu core on a software rasteriser such as SwiftShader).
 const adaptiveRuns = [['fixed resolution 1', '?resolution=1'], ['adaptive resolution', '?resolution=0'],
-  ['adaptive, backend=gpu', '?resolution=0&backend=gpu']];
+  ['adaptive, backend=gpu', '?resolution=0&backend=gpu'],
+  ['adaptive, backend=gpu, snapshot=read', '?resolution=0&backend=gpu&snapshot=read']];
 async function adaptiveFrames(browser) {
   const frames = {};
   for (const [name, query] of adaptiveRuns) frames[name] = await pageFrames(browser, query);
