@@ -424,11 +424,7 @@ App::Memory App::memory() const {
     return 4.0 * static_cast<double>(s.current.capacity() + s.previous.capacity() + s.fixHeight.capacity());
   };
   m.snapshotBytes = bytes(snapshot_) + bytes(pending_);
-  if (mirror_) {
-    const CpuWater& c = mirror_->mirror();
-    m.snapshotBytes += 4.0 * static_cast<double>(c.field().current().capacity() + c.field().previous().capacity() +
-                                                 c.fixHeight().capacity()) + static_cast<double>(c.scratchBytes());
-  }
+  if (mirror_) m.snapshotBytes += static_cast<double>(mirror_->mirror().heapBytes());
   m.snapshotSource = !gpu_ ? "" : mirror_ ? "mirror" : "read";
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) m.gpuBytes = static_cast<double>(gpu_->targetBytes());

@@ -46,6 +46,10 @@ class HeightField {
   std::vector<float>& previous() { return prev_; }  // h[t-1]
   const std::vector<float>& current() const { return cur_; }
   const std::vector<float>& previous() const { return prev_; }
+  // The heap the fields hold, bytes (h[t-1], h[t], h[t+1] and the sponge profile).
+  size_t heapBytes() const {
+    return (prev_.capacity() + cur_.capacity() + next_.capacity() + profile_.capacity()) * sizeof(float);
+  }
   float& at(int col, int row) { return cur_[static_cast<size_t>(row) * n_ + col]; }
   float at(int col, int row) const { return cur_[static_cast<size_t>(row) * n_ + col]; }
 

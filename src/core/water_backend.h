@@ -102,6 +102,10 @@ class CpuWater final : public WaterBackend {
   // The imprint's working memory now, bytes: proportional to the cells the bodies' footprint
   // box covers, not to the grid (0 before any contact).
   size_t scratchBytes() const { return scratch_.capacity() * sizeof(float); }
+  // All it holds on the heap, bytes: the fields, fixHeight, the scratch, the samples.
+  size_t heapBytes() const {
+    return field_.heapBytes() + (fix_.capacity() + samples_.capacity()) * sizeof(float) + scratchBytes();
+  }
 
  private:
   HeightField field_;

@@ -128,8 +128,10 @@ test('snapshot: auto mirrors on a software rasteriser up to grid 1024, reads abo
     out.at2048 = p.memory().snapshotSource;
     p.set({ grid: 1024 });
     out.at1024 = p.memory().snapshotSource;
+    out.bytesMirror = p.memory().snapshotBytes;
     p.set({ snapshot: 'read' });
     out.read1024 = p.memory().snapshotSource;
+    out.bytesRead = p.memory().snapshotBytes;
     p.set({ snapshot: 'mirror', grid: 2048 });
     out.mirror2048 = p.memory().snapshotSource;
     p.set({ grid: 64 });
@@ -150,6 +152,11 @@ test('snapshot: auto mirrors on a software rasteriser up to grid 1024, reads abo
     assert.deepEqual([r.at256, r.at1024, r.at2048], ['read', 'read', 'read']);
   }
   assert.equal(r.read1024, 'read');
+  // The copy's fields (h[t-1], h[t], h[t+1], fixHeight: 16 B a cell) count in snapshotBytes.
+  if (r.software) {
+    const cells = 1024 * 1024, extra = r.bytesMirror - r.bytesRead;
+    assert.ok(extra >= 16 * cells && extra <= 17 * cells, `the copy holds ${extra / cells} B a cell`);
+  }
   assert.equal(r.mirror2048, 'mirror');
   assert.equal(r.cpu, '', 'the cpu water needs no snapshot');
   assert.match(r.errors[0], /^snapshot: 'copy' is not one of auto\|read\|mirror$/);
