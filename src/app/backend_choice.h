@@ -42,7 +42,7 @@ constexpr int kMirrorMaxGrid = 1024;
 // every step (core/mirrored_water.h) rather than from read-backs: `mirror` always, `read`
 // never, `auto` on a software rasteriser at grids up to kMirrorMaxGrid.
 // NOTE: there every read-back waits for the frames in flight (the GPU process is never idle):
-// with backend=gpu on SwiftShader the reads cost 58-106 ms a second at grids 128 and 256,
+// with backend=gpu on SwiftShader the reads cost 58-113 ms a second at grids 128 and 256,
 // 211-262 at 512 and 325-468 at 1024 (measured), the copy 2-7, 15-17 and 17. The copy costs
 // the CPU step's cells a second (grid 256 at 60 steps a second is 3.9 Mcells/s, a few ms at
 // the WASM core's 1 Gcells/s). On a hardware GPU the fenced read at a frame's start finds it
