@@ -211,10 +211,14 @@ test('twenty playgrounds: the visible ones draw, the others pause with a still, 
   assert.ok(top.slice(0, 3).every((s) => s === 'running'), `top: ${top.join(' ')}`);
   assert.ok(top.slice(6).every((s) => s === 'suspended'), `below the fold: ${top.join(' ')}`);
   assert.ok(await page.evaluate(() => document.querySelectorAll('canvas.sumyeon-still').length) >= 14, 'stills stand in');
+  // NOTE: waits for frames rather than a fixed time (a loaded machine's software rasteriser).
+  const advances = (k, from) => page.waitForFunction(({ k, from }) => window.many[k].stats().steps > from,
+    { k, from }, { timeout: 5000 }).then(() => true, () => false);
   const s0 = await page.evaluate(() => window.many.map((p) => p.stats().steps));
+  const visibleRuns = await advances(0, s0[0]);
   await sleep(500);
   const s1 = await page.evaluate(() => window.many.map((p) => p.stats().steps));
-  assert.ok(s1[0] > s0[0], 'a visible one runs');
+  assert.ok(visibleRuns, 'a visible one runs');
   assert.equal(s1[19], s0[19], 'a hidden one is paused');
   // Scrolled to the end: the last ones take a context and run; none stays lost.
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
@@ -223,8 +227,7 @@ test('twenty playgrounds: the visible ones draw, the others pause with a still, 
   assert.ok(bottom.slice(17).every((s) => s === 'running'), `bottom: ${bottom.join(' ')}`);
   assert.ok(!bottom.includes('lost'), bottom.join(' '));
   const b0 = await page.evaluate(() => window.many[19].stats().steps);
-  await sleep(400);
-  assert.ok(await page.evaluate(() => window.many[19].stats().steps) > b0, 'the last one runs now');
+  assert.ok(await advances(19, b0), 'the last one runs now');
   // Back to the top: the first ones come back.
   await page.evaluate(() => window.scrollTo(0, 0));
   await sleep(1200);
@@ -389,9 +392,13 @@ test('lecture.html from file://: every figure runs and each live number meets it
       }, { id, i });
       assert.equal(r.context, 'running', `${id} view ${i}: ${JSON.stringify(r)}`);
       if (id !== 'fig6') {
-        await sleep(400);
+        // NOTE: waits for the next frames rather than 400 ms: a loaded machine's software
+        // rasteriser may take that long for one frame of the page's views (it failed once in CI).
+        const moved = await page.waitForFunction(({ id, i, from }) =>
+          window.lecture.figures.find((x) => x.id === id).playgrounds[i].stats().steps !== from,
+        { id, i, from: r.steps }, { timeout: 5000 }).then(() => true, () => false);
         const later = await page.evaluate(({ id, i }) => window.lecture.figures.find((x) => x.id === id).playgrounds[i].stats().steps, { id, i });
-        assert.notEqual(later, r.steps, `${id} view ${i} animates (its loop may have started again)`);
+        assert.ok(moved, `${id} view ${i} animates (its loop may have started again): ${later} steps`);
       }
     }
   }
