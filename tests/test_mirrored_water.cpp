@@ -70,7 +70,8 @@ TEST_P(MirrorFollows, EveryCallOfTheCannonTheFishTheDropsAndAFloater) {
   EXPECT_GT(peak(copy.current), 1e-3) << "waves to compare";
   double fixPeak = peak(copy.fixHeight);
   EXPECT_GT(fixPeak, 0.0) << "a body's captured heights (Table 1 step 1) are in the copy";
-  EXPECT_GT(water->mirrorMs(), 0.0) << "the copy's passes are timed";
+  EXPECT_GT(water->takeMirrorMs(), 0.0) << "the copy's passes are timed";
+  EXPECT_EQ(water->takeMirrorMs(), 0.0) << "each pass is counted once";
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, MirrorFollows, ::testing::Values(48, 101, 128));

@@ -90,7 +90,6 @@ void App::makeScene(const Params& params) {
   choice_ = chooseBackend(params.backend(), caps_, kGpuBuilt);
   gpu_ = nullptr;
   mirror_ = nullptr;
-  mirrorCounted_ = 0;
   fellBack_ = false;
   std::unique_ptr<WaterBackend> water;
 #ifdef SUMYEON_HAVE_GPU
@@ -205,16 +204,17 @@ void App::simulate(double seconds) {
   if (snapshotStaysFresh()) simSince += steps * params().dt();
   double mirrorFrameMs = countMirror();
   if (mirror_) snapshotWorstMs_ = std::max(snapshotWorstMs_, mirrorFrameMs);
+  bool due = scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval);
   auto s0 = Clock::now();
   if (mirror_) {
-    if (scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+    if (due) {
       takeSnapshot();  // a copy of the CPU copy: no GPU work, no wait
       snapshotWorstMs_ = std::max(snapshotWorstMs_, mirrorFrameMs + ms(s0, Clock::now()));
     }
     return;
   }
   // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
-  if (!snapshotting_ && gpu_ && scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval)) {
+  if (!snapshotting_ && gpu_ && due) {
 #ifdef SUMYEON_HAVE_GPU
     bool separate = params().grid() <= kSeparateSnapshotGrid;
     if (!separate) { pending_ = FieldState(); snapshotValid_ = false; }
@@ -231,8 +231,7 @@ void App::simulate(double seconds) {
 
 double App::countMirror() {
   if (!mirror_) return 0.0;
-  double spent = mirror_->mirrorMs() - mirrorCounted_;
-  mirrorCounted_ = mirror_->mirrorMs();
+  double spent = mirror_->takeMirrorMs();
   snapshotMs_ += spent;
   return spent;
 }

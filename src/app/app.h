@@ -136,7 +136,6 @@ class App {
   std::unique_ptr<Scene> scene_;
   GpuWater* gpu_ = nullptr;  // the scene's water when it runs on the GPU
   MirroredWater* mirror_ = nullptr;  // the scene's water when a CPU copy follows the GPU's
-  double mirrorCounted_ = 0;         // mirror_->mirrorMs() already in snapshotMs_
   SceneRenderer renderer_;
   OrbitCamera camera_;
   DrawOptions draw_;

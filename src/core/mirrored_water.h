@@ -45,8 +45,12 @@ class MirroredWater final : public WaterBackend {
   // The copy's whole state into `into` (resized to fit): no GPU work, no wait.
   void copyMirror(FieldState& into) const;
   const CpuWater& mirror() const { return mirror_; }
-  // Wall time spent on the copy's passes since it was made, milliseconds: its whole cost.
-  double mirrorMs() const { return mirrorMs_; }
+  // Wall time spent on the copy's passes since the last call (or since it was made), ms.
+  double takeMirrorMs() {
+    double ms = mirrorMs_;
+    mirrorMs_ = 0.0;
+    return ms;
+  }
 
  private:
   template <class F> void onMirror(F&& pass);
