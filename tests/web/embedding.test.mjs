@@ -41,6 +41,7 @@ test('a host page: keys go to editors and to the focused playground only; destro
   // Space on the page scrolls it, as a page expects.
   // NOTE: the shadow-DOM input keeps its focus when only its host (document.activeElement) is blurred.
   await page.evaluate(() => { window.shadowInput.blur(); document.activeElement.blur(); window.scrollTo(0, 0); });
+  await page.click('p');  // plain text: the focus is the document's, nothing else takes the key
   await page.keyboard.press('Space');
   // NOTE: the scroll is animated: on a loaded machine it may take longer than a few frames.
   await page.waitForFunction(() => window.scrollY > 0, null, { timeout: 5000 }).catch(() => {});
