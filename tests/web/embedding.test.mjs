@@ -22,6 +22,11 @@ after(async () => { await browser.close(); await server.close(); await other.clo
 const steps = (page, name) => page.evaluate((n) => window[n].stats().steps, name);
 const bodies = (page, name) => page.evaluate((n) => window[n].stats().bodies, name);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+// NOTE: a state the page reaches in its own time (a context taken, a frame drawn) is waited
+// for, up to `ms`, rather than expected after a fixed sleep: CI's software rasteriser under
+// load may take 400 ms a frame. The assertion that follows says what was not reached.
+const until = (page, fn, arg, ms = 8000) =>
+  page.waitForFunction(fn, arg, { timeout: ms }).then(() => true, () => false);
 
 test('a host page: keys go to editors and to the focused playground only; destroy leaves the other running', async () => {
   const { page, console } = await openUrl(browser, server.url('/fixtures/host.html'));
@@ -41,15 +46,40 @@ test('a host page: keys go to editors and to the focused playground only; destro
   // Space on the page scrolls it, as a page expects.
   // NOTE: the shadow-DOM input keeps its focus when only its host (document.activeElement) is blurred.
   await page.evaluate(() => { window.shadowInput.blur(); document.activeElement.blur(); window.scrollTo(0, 0); });
+  await page.evaluate(() => {
+    window.spaceSeen = [];  // window's bubbling listener runs last: did anything take the key?
+    window.spaceListener = (e) => { if (e.code === 'Space') window.spaceSeen.push(e.defaultPrevented); };
+    window.addEventListener('keydown', window.spaceListener);
+  });
   await page.click('p');  // plain text: the focus is the document's, nothing else takes the key
-  await page.keyboard.press('Space');
-  // NOTE: the scroll is animated: on a loaded machine it may take longer than a few frames.
-  await page.waitForFunction(() => window.scrollY > 0, null, { timeout: 5000 }).catch(() => {});
-  assert.ok(await page.evaluate(() => window.scrollY) > 0, 'Space on the page scrolls it');
+  // NOTE: the scroll is Chromium's (animated, on the compositor); a CI run under load once saw
+  // no scroll within 5 s of one press. The page's part is to leave the key alone: checked on
+  // every press. Chromium's part gets up to three presses.
+  let scrolled = false;
+  for (let press = 0; press < 3 && !scrolled; press++) {
+    await page.keyboard.press('Space');
+    scrolled = await page.waitForFunction(() => window.scrollY > 0, null, { timeout: 4000 }).then(() => true, () => false);
+  }
+  const seen = await page.evaluate(() => { window.removeEventListener('keydown', window.spaceListener); return window.spaceSeen; });
+  assert.ok(seen.length >= 1, 'the Space key reached the page');
+  assert.deepEqual(seen, seen.map(() => false), 'nothing on the page prevents Space outside the playgrounds');
+  assert.ok(scrolled, 'Space on the page scrolls it');
   assert.equal(await bodies(page, 'A') + await bodies(page, 'B'), 0);
+  // NOTE: the key's scroll animation goes on after the first scrolled frame, and a scrollTo()
+  // during it may be overtaken (seen: the page at 325-417 px afterwards, the views paused).
+  // Wait until the page stands still, then go back to the top and see it stay there.
+  const settle = () => page.evaluate(async () => {
+    for (let i = 0, y = -1; i < 60 && y !== window.scrollY; i++) {
+      y = window.scrollY;
+      await new Promise((r) => setTimeout(r, 150));
+    }
+    return window.scrollY;
+  });
+  await settle();
   await page.evaluate(() => window.scrollTo(0, 0));
+  assert.equal(await settle(), 0, 'back at the top');
   // (scrolled away, the playgrounds paused; back in view they take their contexts again)
-  await page.waitForFunction(() => window.A.stats().context === 'running' && window.B.stats().context === 'running');
+  await page.waitForFunction(() => ['A', 'B', 'S'].every((n) => window[n].stats().context === 'running'));
   // The focused playground takes Space (and keeps the page from scrolling); the other does not.
   await page.focus('#a');
   const ring = await page.evaluate(() => getComputedStyle(document.getElementById('a')).outlineStyle);
@@ -191,7 +221,7 @@ test('two copies of the scripts on one page: each playground draws into its own 
   const { page, console } = await openUrl(browser, server.url('/fixtures/copies.html'));
   assert.equal(await page.evaluate(() => window.copiesReady), true, 'two distinct copies of the API');
   await page.evaluate(() => { window.P1.dent({ x: 0, z: 0, depth: 0.3, radius: 1.5 }); window.P2.fire(); });
-  await sleep(600);
+  await until(page, () => window.P1.stats().drawMs > 0 && window.P2.stats().drawMs > 0);
   const r = await page.evaluate(() => [window.P1.stats(), window.P2.stats()]);
   assert.deepEqual([r[0].grid, r[1].grid], [64, 48]);
   assert.ok(r[0].drawMs > 0 && r[1].drawMs > 0, 'both draw');
@@ -206,7 +236,8 @@ test('two copies of the scripts on one page: each playground draws into its own 
 test('twenty playgrounds: the visible ones draw, the others pause with a still, none frozen for good', async () => {
   const { page, console } = await openUrl(browser, server.url('/fixtures/many.html'), { viewport: { width: 800, height: 700 } });
   assert.equal(await page.evaluate(() => window.manyReady), 20);
-  await sleep(800);
+  await until(page, () => window.many.every((p, k) => p.stats().context === (k < 3 ? 'running' : k >= 6 ? 'suspended' : p.stats().context))
+    && document.querySelectorAll('canvas.sumyeon-still').length >= 14);
   const states = () => page.evaluate(() => window.many.map((p) => p.stats().context));
   const top = await states();
   assert.ok(top.slice(0, 3).every((s) => s === 'running'), `top: ${top.join(' ')}`);
@@ -223,7 +254,7 @@ test('twenty playgrounds: the visible ones draw, the others pause with a still, 
   assert.equal(s1[19], s0[19], 'a hidden one is paused');
   // Scrolled to the end: the last ones take a context and run; none stays lost.
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
-  await sleep(1200);
+  await until(page, () => window.many.slice(17).every((p) => p.stats().context === 'running'));
   const bottom = await states();
   assert.ok(bottom.slice(17).every((s) => s === 'running'), `bottom: ${bottom.join(' ')}`);
   assert.ok(!bottom.includes('lost'), bottom.join(' '));
@@ -231,7 +262,7 @@ test('twenty playgrounds: the visible ones draw, the others pause with a still, 
   assert.ok(await advances(19, b0), 'the last one runs now');
   // Back to the top: the first ones come back.
   await page.evaluate(() => window.scrollTo(0, 0));
-  await sleep(1200);
+  await until(page, () => window.many.slice(0, 3).every((p) => p.stats().context === 'running'));
   assert.ok((await states()).slice(0, 3).every((s) => s === 'running'));
   const held = await page.evaluate(() => window.many.filter((p) => p.stats().context === 'running').length);
   assert.ok(held <= 12, `${held} contexts held`);
@@ -386,7 +417,7 @@ test('lecture.html from file://: every figure runs and each live number meets it
         const p = window.lecture.figures.find((x) => x.id === id).playgrounds[i];
         (p.canvas.style.display === 'none' ? p.canvas.previousElementSibling : p.canvas).scrollIntoView({ block: 'center' });
       }, { id, i });
-      await sleep(700);
+      await until(page, ({ id, i }) => window.lecture.figures.find((x) => x.id === id).playgrounds[i].stats().context === 'running', { id, i });
       const r = await page.evaluate(({ id, i }) => {
         const s = window.lecture.figures.find((x) => x.id === id).playgrounds[i].stats();
         return { context: s.context, steps: s.steps };
