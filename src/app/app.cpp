@@ -202,15 +202,15 @@ void App::simulate(double seconds) {
   double interval = snapshotInterval();
   // Where a lost context must find a fresh state (see kSnapshotPatienceSeconds): a frame early.
   if (snapshotStaysFresh()) simSince += steps * params().dt();
-  double mirrorFrameMs = countMirror();
-  if (mirror_) snapshotWorstMs_ = std::max(snapshotWorstMs_, mirrorFrameMs);
   bool due = scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval);
   auto s0 = Clock::now();
   if (mirror_) {
+    double frameMs = countMirror();  // the copy's steps this frame
     if (due) {
       takeSnapshot();  // a copy of the CPU copy: no GPU work, no wait
-      snapshotWorstMs_ = std::max(snapshotWorstMs_, mirrorFrameMs + ms(s0, Clock::now()));
+      frameMs += ms(s0, Clock::now());
     }
+    snapshotWorstMs_ = std::max(snapshotWorstMs_, frameMs);
     return;
   }
   // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
@@ -361,10 +361,21 @@ void App::heights(std::vector<float>& out) {
 }
 
 std::vector<double> App::line(const LineSpec& spec) {
-  LinePlan plan = planLine(spec, params().grid(), params().size());
+  return lineNow(planLine(spec, params().grid(), params().size()), false);
+}
+
+std::vector<double> App::lineNow(const LinePlan& plan, bool fromCopy) {
   std::vector<float> corners;
-  if (lost_ && gpu_) cornersFromField(snapshot_.current.data(), snapshot_.n, plan.cells, corners);
-  else scene_->water().readCorners(plan.cells, corners);
+  if (lost_ && gpu_) {
+    cornersFromField(snapshot_.current.data(), snapshot_.n, plan.cells, corners);
+  } else if (fromCopy && mirror_) {
+    // NOTE: the snapshot's CPU copy answers in place, at once: on a software rasteriser (where
+    // the copy runs) every read-back waits for the frames in flight, and the copy holds the
+    // GPU's water to float32 rounding.
+    cornersFromField(mirror_->mirror().currentData(), params().grid(), plan.cells, corners);
+  } else {
+    scene_->water().readCorners(plan.cells, corners);
+  }
   return finishLine(plan, corners);
 }
 
@@ -378,16 +389,7 @@ bool App::requestLine(const LineSpec& spec) {
     return true;
   }
 #endif
-  if (mirror_ && !lost_) {
-    // NOTE: with the snapshot's CPU copy the async line is read from it, in place, at once:
-    // on a software rasteriser (where the copy runs) every read-back waits for the frames in
-    // flight, and the copy holds the GPU's water to float32 rounding. line() still reads the GPU.
-    std::vector<float> corners;
-    cornersFromField(mirror_->mirror().currentData(), params().grid(), linePlan_.cells, corners);
-    lineReady_ = finishLine(linePlan_, corners);
-  } else {
-    lineReady_ = line(spec);
-  }
+  lineReady_ = lineNow(linePlan_, true);  // the async line from the copy; line() reads the GPU
   lineState_ = 1;
   return true;
 }

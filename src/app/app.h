@@ -127,6 +127,9 @@ class App {
   double countMirror();     // the mirror's time since the last count, ms (into snapshotMs_)
   void noteLost();          // the context is gone: with a mirror, the snapshot is its state now
   void collectLine();       // a pending line read's texels, once the GPU has them
+  // The line from the snapshot while the context is lost, from the CPU copy where `fromCopy`
+  // and there is one, else from the water: no wait.
+  std::vector<double> lineNow(const LinePlan& plan, bool fromCopy);
   double snapshotInterval() const;
   bool snapshotStaysFresh() const;  // a lost context must find a state under a second old
   GLuint heightTexture();

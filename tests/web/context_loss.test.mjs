@@ -40,7 +40,7 @@ function maxDiff(a, b) {
 }
 
 // Both sources of the snapshot (issue 11): read back from the GPU, or the CPU copy that follows
-// every step (the default on a software rasteriser up to grid 512).
+// every step (the default on a software rasteriser up to grid 1024).
 for (const source of ['read', 'mirror']) {
 test(`snapshot=${source}: a shell in flight goes on after a context loss; the field matches the cpu run`, async () => {
   const { page, console } = await openPage(browser, `?backend=gpu&grid=64&sponge=8&snapshot=${source}`);
