@@ -7,7 +7,7 @@ import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { launch, openPage, openUrl, serve, problems, closeLeftovers, repo } from './page_helpers.mjs';
+import { launch, openPage, openUrl, serve, problems, closeLeftovers, webDir } from './page_helpers.mjs';
 
 let browser, server, other, strict;
 before(async () => {
@@ -398,7 +398,7 @@ test('auto-mount, the ES module entry, click-to-start, Korean and the projector 
 });
 
 test('lecture.html from file://: every figure runs and each live number meets its claim', async () => {
-  const url = pathToFileURL(path.join(repo, 'build/web/lecture.html')).href;
+  const url = pathToFileURL(path.join(webDir, 'lecture.html')).href;
   const { page, console } = await openUrl(browser, url, { viewport: { width: 420, height: 800 } });  // a phone
   await page.waitForFunction(() => window.lecture && window.lecture.readyMs !== undefined, null, { timeout: 120000 });
   const figs = await page.evaluate(() => window.lecture.figures.map((f) => ({ id: f.id, error: f.error, numbers: f.numbers.map((n) => [n.ok, n.text]) })));

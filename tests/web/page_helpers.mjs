@@ -8,7 +8,9 @@ import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 
 export const repo = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-export const pageUrl = pathToFileURL(path.join(repo, 'build/web/index.html')).href;
+// SUMYEON_WEB: another web build to test (default build/web).
+export const webDir = process.env.SUMYEON_WEB ? path.resolve(process.env.SUMYEON_WEB) : path.join(repo, 'build/web');
+export const pageUrl = pathToFileURL(path.join(webDir, 'index.html')).href;
 export const artifacts = path.join(repo, 'build/test-artifacts');
 mkdirSync(artifacts, { recursive: true });
 
@@ -64,7 +66,7 @@ const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/ja
 // A static server on 127.0.0.1 (a free port): / is build/web, /fixtures/ is tests/web/fixtures.
 // options.csp: send STRICT_CSP with every response. Resolves {url, origin, close()}.
 export function serve(options = {}) {
-  const roots = { '/fixtures/': path.join(repo, 'tests/web/fixtures'), '/': path.join(repo, 'build/web') };
+  const roots = { '/fixtures/': path.join(repo, 'tests/web/fixtures'), '/': webDir };
   const server = http.createServer((req, res) => {
     const url = decodeURIComponent(req.url.split('?')[0]);
     const prefix = url.startsWith('/fixtures/') ? '/fixtures/' : '/';

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { launch, openPage, problems, fieldStats, repo, pageUrl } from './page_helpers.mjs';
+import { launch, openPage, problems, fieldStats, pageUrl, webDir } from './page_helpers.mjs';
 
 test('page opens from file://, a click on the water disturbs the field, no console errors', async () => {
   const browser = await launch();
@@ -39,7 +39,7 @@ test('page opens from file://, a click on the water disturbs the field, no conso
 });
 
 test('the same page from a static HTTP server: no console errors; a drag turns, not drops', async () => {
-  const root = path.join(repo, 'build/web');
+  const root = webDir;
   const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
   const server = createServer(async (req, res) => {
     try {
