@@ -12,9 +12,10 @@ declare -A commands=([cmake]=cmake [ninja-build]=ninja [g++]=g++ [pkg-config]=pk
 packages=(cmake ninja-build g++ pkg-config libgtest-dev libglm-dev libglfw3-dev libgles-dev
   libegl-dev libgl1-mesa-dri emscripten nodejs npm chromium xvfb xauth python3
   clang-14 libclang-rt-14-dev libstb-dev libtinyobjloader-dev libtinygltf-dev
-  nlohmann-json3-dev)
+  nlohmann-json3-dev fonts-noto-cjk)
 # clang-14 and libclang-rt-14-dev: the libFuzzer targets (preset fuzz); gcc's own ASan and
-# UBSan runtimes come with g++ (preset asan). libstb-dev: stb_image_write for PNG output.
+# UBSan runtimes come with g++ (preset asan). fonts-noto-cjk: Hangul in the browser tests and
+# screenshots of the page in Korean (lang=ko). libstb-dev: stb_image_write for PNG output.
 # libtinyobjloader-dev, libtinygltf-dev (+ nlohmann-json3-dev, which tiny_gltf.h includes): the
 # OBJ and glTF importers of "your own object", natively and (header-only) in the WASM build.
 missing=()

@@ -15,6 +15,27 @@
 (function (global) {
   'use strict';
 
+  // The plots' words, English and Korean (opts.lang).
+  const PLOT_WORDS = {
+    en: { speedBy: 'speed (cells/step) by wavelength (cells), Dp ', axis: 'axis', diagonal: 'diagonal',
+      legend: 'solid: phase, dashed: group',
+      polar: (l, a, b) => 'phase speed by direction at wavelength ' + l + ' (rings ' + a + ', ' + b + ')',
+      kernel: (name, sum) => 'kernel ' + name + ', weights sum ' + sum, growth: 'growth/step ',
+      marginal: ' (marginal)', stable: ' (stable)', unstable: ' (UNSTABLE)',
+      longWaves: (a, d) => 'long waves: ' + a + ' axis, ' + d + ' diag', wavelength: 'wavelength ',
+      ring: (n) => 'ring, ' + n + ' steps after the drop:',
+      radius: (a, d) => '  radius axis ' + a + ', diag ' + d, ratio: (r) => ' (ratio ' + r + ')',
+      measured: (m, p) => '  speed measured ' + m + ', predicted ' + p },
+    ko: { speedBy: '파장(칸)별 속도(칸/스텝), Dp ', axis: '축 방향', diagonal: '대각선',
+      legend: '실선: 위상 속도, 점선: 군속도',
+      polar: (l, a, b) => '파장 ' + l + '에서 방향별 위상 속도 (원 ' + a + ', ' + b + ')',
+      kernel: (name, sum) => '필터 ' + name + ', 가중치 합 ' + sum, growth: '스텝당 증가율 ',
+      marginal: ' (경계 안정)', stable: ' (안정)', unstable: ' (불안정)',
+      longWaves: (a, d) => '긴 파동: 축 ' + a + ', 대각선 ' + d, wavelength: '파장 ',
+      ring: (n) => '고리, 떨어뜨린 뒤 ' + n + '스텝:',
+      radius: (a, d) => '  반지름 축 ' + a + ', 대각선 ' + d, ratio: (r) => ' (비율 ' + r + ')',
+      measured: (m, p) => '  속도 측정 ' + m + ', 예측 ' + p },
+  };
   const DIAGONAL = Math.PI / 4;
 
   // Re S(k) = sum C(i,j) cos(i kx + j ky), weights row-major: index (j + 1) * 3 + (i + 1).
@@ -100,6 +121,7 @@
     g.lineWidth = 1;
     // Text in the page's colour (the panel is dark, a lecture page may be light).
     const ink = (global.getComputedStyle && global.getComputedStyle(canvas).color) || '#333';
+    const k = PLOT_WORDS[opts.lang] || PLOT_WORDS.en;
 
     // Speed against wavelength (2 to 64 cells, log scale), axis and diagonal.
     const plot = { x: 30, y: 14, w: W - 40, h: H * 0.34 };
@@ -118,7 +140,7 @@
     for (const l of [2, 4, 8, 16, 32, 64]) g.fillText(String(l), px(l) - 4, plot.y + plot.h + 11);
     g.fillText(top.toFixed(1), 2, plot.y + 8);
     g.fillText('0', 18, plot.y + plot.h);
-    g.fillText('speed (cells/step) by wavelength (cells), Dp ' + fmt(dp, 3), plot.x + 2, plot.y - 4);
+    g.fillText(k.speedBy + fmt(dp, 3), plot.x + 2, plot.y - 4);
     const line = (pts, colour, dash) => {
       g.strokeStyle = colour; g.setLineDash(dash || []); g.beginPath();
       let pen = false;
@@ -131,9 +153,9 @@
     };
     line(curves.axis, '#4f8fef'); line(curves.diagonal, '#e2793e');
     line(curves.groupAxis, '#4f8fef', [3, 3]); line(curves.groupDiagonal, '#e2793e', [3, 3]);
-    g.fillStyle = '#4f8fef'; g.fillText('axis', plot.x + plot.w - 70, plot.y + plot.h - 16);
-    g.fillStyle = '#e2793e'; g.fillText('diagonal', plot.x + plot.w - 70, plot.y + plot.h - 5);
-    g.fillStyle = ink; g.fillText('solid: phase, dashed: group', plot.x + 4, plot.y + plot.h - 5);
+    g.fillStyle = '#4f8fef'; g.fillText(k.axis, plot.x + plot.w - 70, plot.y + plot.h - 16);
+    g.fillStyle = '#e2793e'; g.fillText(k.diagonal, plot.x + plot.w - 70, plot.y + plot.h - 5);
+    g.fillStyle = ink; g.fillText(k.legend, plot.x + 4, plot.y + plot.h - 5);
 
     // Polar plot of the phase speed by direction at the chosen wavelength.
     const R = Math.min(H * 0.16, W * 0.3), ox = 12 + R, oy = plot.y + plot.h + 34 + R;
@@ -149,20 +171,19 @@
     });
     g.stroke();
     g.fillStyle = ink;
-    g.fillText('phase speed by direction at wavelength ' + fmt(opts.wavelength, 1) + ' (rings ' +
-      fmt(pmax / 2, 1) + ', ' + fmt(pmax, 1) + ')', 4, oy - R - 6);
+    g.fillText(k.polar(fmt(opts.wavelength, 1), fmt(pmax / 2, 1), fmt(pmax, 1)), 4, oy - R - 6);
 
     // The numbers: stability, predicted and measured ring.
     const tx = 6;
     let ty = oy + R + 18;
     const text = (s, colour) => { g.fillStyle = colour || ink; g.fillText(s, tx, ty); ty += 13; };
-    text('kernel ' + f.kernel + ', weights sum ' + fmt(f.sum, 4));
+    text(k.kernel(f.kernel, fmt(f.sum, 4)));
     text('S(k) in [' + fmt(f.symbolMin) + ', ' + fmt(f.symbolMax) + ']');
-    text('growth/step ' + fmt(f.growth, 4) + (f.stable ? (f.marginal ? ' (marginal)' : ' (stable)') : ' (UNSTABLE)'),
+    text(k.growth + fmt(f.growth, 4) + (f.stable ? (f.marginal ? k.marginal : k.stable) : k.unstable),
       f.stable ? ink : '#f55');
-    text('long waves: ' + fmt(f.speedAxis) + ' axis, ' + fmt(f.speedDiagonal) + ' diag');
+    text(k.longWaves(fmt(f.speedAxis), fmt(f.speedDiagonal)));
     const at = speeds(w, dp, opts.wavelength, 0), atd = speeds(w, dp, opts.wavelength, DIAGONAL);
-    text('wavelength ' + fmt(opts.wavelength, 1) + ': ' + fmt(at.phase) + ' / ' + fmt(atd.phase));
+    text(k.wavelength + fmt(opts.wavelength, 1) + ': ' + fmt(at.phase) + ' / ' + fmt(atd.phase));
     let ring = null;
     if (opts.ring) {
       // The measured ring: its radii now, and its speed since the last reading (cells/step),
@@ -179,11 +200,10 @@
       else if (last && speed === null) speed = last.speed || null;
       if (opts.ring.last && speed) opts.ring.last.speed = speed;
       ring = { steps, measured, speed, predictedSpeed: { axis: f.speedAxis, diagonal: f.speedDiagonal } };
-      text('ring, ' + steps + ' steps after the drop:');
-      text('  radius axis ' + (measured ? fmt(measured.axis, 1) : '-') + ', diag ' + (measured ? fmt(measured.diagonal, 1) : '-') +
-        (measured ? ' (ratio ' + fmt(measured.diagonal / measured.axis, 3) + ')' : ''));
-      text('  speed measured ' + (speed ? fmt(speed.axis, 2) + ' / ' + fmt(speed.diagonal, 2) : '-') +
-        ', predicted ' + fmt(f.speedAxis, 2) + ' / ' + fmt(f.speedDiagonal, 2));
+      text(k.ring(steps));
+      text(k.radius(measured ? fmt(measured.axis, 1) : '-', measured ? fmt(measured.diagonal, 1) : '-') +
+        (measured ? k.ratio(fmt(measured.diagonal / measured.axis, 3)) : ''));
+      text(k.measured(speed ? fmt(speed.axis, 2) + ' / ' + fmt(speed.diagonal, 2) : '-', fmt(f.speedAxis, 2) + ' / ' + fmt(f.speedDiagonal, 2)));
     }
     return { filter: f, axis: curves.axis, diagonal: curves.diagonal, polar, ring };
   }
@@ -203,7 +223,7 @@
         if (stopped) return lab.last;
         try {
           if (!filter) filter = playground.filter();
-          lab.last = draw(canvas, playground, { wavelength: state.wavelength, ring, filter });
+          lab.last = draw(canvas, playground, { wavelength: state.wavelength, ring, filter, lang: state.lang });
         } catch (e) { stopped = true; }
         return lab.last;
       },
@@ -266,8 +286,22 @@
    * register(control) adds a control the panel refreshes with get()[control.dataset.param],
    * refreshAll() refreshes every control. Returns the group's element.
    */
-  function panelGroup(playground, make, register, refreshAll, idOf) {
+  const WORDS = {
+    en: { weight: (n, c) => 'weight ' + n + ': ' + c, use: 'Use these weights (filter custom)',
+      weights: 'Custom weights C(i,j): row z-1 on top, columns x-1, x, x+1',
+      plot: 'Wave speed of the current filter against wavelength, and by direction',
+      ring: 'Ring test (reset, drop at the centre)', lab: 'Filter lab', wavelength: 'Polar plot wavelength (cells, 2 to 64)',
+      badWavelength: 'The wavelength must be from 2 to 64 cells.' },
+    ko: { weight: (n, c) => '가중치 ' + n + ': ' + c, use: '이 가중치 쓰기 (사용자 지정 필터)',
+      weights: '사용자 지정 가중치 C(i,j): 위가 z-1 행, 열은 x-1, x, x+1',
+      plot: '지금 필터의 파장별, 방향별 파동 속도',
+      ring: '고리 시험 (초기화 후 가운데에 떨어뜨리기)', lab: '필터 실험실', wavelength: '극좌표 그림의 파장 (칸, 2에서 64까지)',
+      badWavelength: '파장은 2에서 64칸 사이여야 합니다.' },
+  };
+
+  function panelGroup(playground, make, register, refreshAll, idOf, lang) {
     const id = idOf || ((x) => x);  // the panel's id prefix: two panels on a page never clash
+    const words = WORDS[lang] || WORDS.en;
     const error = el('div', { class: 'error', role: 'alert', id: id('p-weights-error') });
     error.hidden = true;
     const show = (message, field) => {
@@ -278,7 +312,7 @@
     // One number field per weight, each a control of its parameter (w00 .. w22).
     const cells = NAMES.map((name, i) => {
       const field = el('input', { type: 'text', inputmode: 'decimal', class: 'number weight', id: id('p-' + name),
-        'aria-label': 'weight ' + name + ': C(' + ((i % 3) - 1) + ', ' + (Math.floor(i / 3) - 1) + ')',
+        'aria-label': words.weight(name, 'C(' + ((i % 3) - 1) + ', ' + (Math.floor(i / 3) - 1) + ')'),
         'aria-describedby': id('p-weights-error') });
       field.addEventListener('change', () => {
         const text = field.value.trim();
@@ -294,33 +328,40 @@
       };
       return register(cell);
     });
-    const use = el('button', { type: 'button', id: id('use-custom'), text: 'Use these weights (filter custom)',
+    const use = el('button', { type: 'button', id: id('use-custom'), text: words.use,
       onclick: () => {
         try { playground.set({ kernel: 'custom' }); show(''); refreshAll(); } catch (e) { show(e.message); }
       } });
     const weights = el('div', { class: 'weights' }, [
-      el('div', { class: 'label', text: 'Custom weights C(i,j): row z-1 on top, columns x-1, x, x+1' }),
+      el('div', { class: 'label', text: words.weights }),
       el('div', { class: 'weight-grid' }, cells),
       el('div', { class: 'buttons' }, [use]), error]);
     const canvas = el('canvas', { class: 'dispersion', id: id('dispersion'), width: 300, height: 470, role: 'img',
-      'aria-label': 'Wave speed of the current filter against wavelength, and by direction' });
+      'aria-label': words.plot });
     const wavelength = el('input', { type: 'text', inputmode: 'decimal', class: 'number', id: id('lab-wavelength'), value: '4' });
+    const wavelengthError = el('div', { class: 'error', role: 'alert', id: id('lab-wavelength-error'), text: words.badWavelength });
+    wavelengthError.hidden = true;
     const lab = { current: null };
     wavelength.addEventListener('change', () => {
       const v = Number(wavelength.value);
-      if (v >= 2 && v <= 64) { wavelength.removeAttribute('aria-invalid'); if (lab.current) lab.current.set({ wavelength: v }); }
-      else wavelength.setAttribute('aria-invalid', 'true');
+      if (v >= 2 && v <= 64) {
+        wavelength.removeAttribute('aria-invalid');
+        wavelengthError.hidden = true;
+        if (lab.current) lab.current.set({ wavelength: v });
+      } else {
+        wavelength.setAttribute('aria-invalid', 'true');
+        wavelengthError.hidden = false;
+      }
     });
-    const ringButton = el('button', { type: 'button', id: id('ring-test'), text: 'Ring test (reset, drop at the centre)',
+    const ringButton = el('button', { type: 'button', id: id('ring-test'), text: words.ring,
       onclick: () => { if (lab.current) lab.current.ringTest(); } });
-    const group = el('details', { class: 'group', id: id('filter-lab') }, [el('summary', { text: 'Filter lab' }),
+    const group = el('details', { class: 'group', id: id('filter-lab') }, [el('summary', { text: words.lab }),
       make('isoSpeed'), make('iwaveGain'), weights, make('allowUnstable'),
-      el('div', { class: 'control' }, [el('label', { for: 'lab-wavelength', text: 'Polar plot wavelength (cells, 2 to 64)' }), wavelength]),
+      el('div', { class: 'control' }, [el('label', { for: id('lab-wavelength'), text: words.wavelength }), wavelength, wavelengthError]),
       el('div', { class: 'buttons' }, [ringButton]), canvas]);
-    group.open = true;
     // Drawn only while the group is open.
     const sync = () => {
-      if (group.open && !lab.current) lab.current = global.SumyeonDispersion.attach(playground, canvas, { wavelength: Number(wavelength.value) || 4 });
+      if (group.open && !lab.current) lab.current = global.SumyeonDispersion.attach(playground, canvas, { wavelength: Number(wavelength.value) || 4, lang });
       else if (!group.open && lab.current) { lab.current.destroy(); lab.current = null; }
     };
     group.addEventListener('toggle', sync);

@@ -9,54 +9,6 @@
 (function (global) {
   'use strict';
 
-  const TEXT = {
-    en: {
-      elevation: 'Launch angle', azimuth: 'Steering angle', force: 'Force', radius: 'Shell size',
-      af: 'AF', dp: 'Dp', kernel: 'Filter', boundary: 'Border', grid: 'Grid size', backend: 'Backend',
-      size: 'Water size', dt: 'Time step', sponge: 'Sponge width', afMode: 'AF mode',
-      afCoeff: 'AF coefficient', density: 'Shell density', fishSpeed: 'Fish speed',
-      fishAngle: 'Fish angle', stepsPerFrame: 'Steps per frame', afForm: 'Equation (3) form',
-      afRef: 'AF zero momentum', softness: 'Imprint edge', volume: 'Water volume', material: 'Shell material',
-      isoSpeed: 'iso speed c', iwaveGain: 'iWave gain', allowUnstable: 'Allow unstable filter',
-      resolution: 'Resolution (0 = adaptive)', caustics: 'Caustics on the floor', underwater: 'Underwater view',
-      snapshot: 'Context-loss snapshot',
-      look: 'Light and view',
-      cannon: 'Cannon', water: 'Water', simulation: 'Simulation', section: 'Cross-section along the shot',
-      more: 'More parameters', share: 'Share', fire: 'Fire (Space)', fish: 'Fish jump', pause: 'Pause',
-      resume: 'Resume', step: 'Step', reset: 'Reset', spheres: 'Bounding spheres', trajectory: 'Predicted trajectory',
-      presetCannon: 'Paper: cannon (AF 0, Dp 0.95)', presetFish: 'Paper: fish (AF -0.3, Dp 0.90)',
-      copyLink: 'Copy link', copyEmbed: 'Copy embed code', savePng: 'Save PNG', record: 'Record clip',
-      stop: 'Stop', fullscreen: 'Fullscreen', copied: 'Copied', recording: 'Recording', title: 'Sumyeon',
-      lede: 'Water surface by height-field convolution and bounding spheres. Drag to turn, wheel or ' +
-        'pinch to zoom, click the water to drop a sphere; with the view focused, Space fires, F makes the fish jump.',
-      sectionLabel: 'Height of the water along the line of the shot', dismiss: 'Dismiss',
-      objects: 'Floating objects', kind: 'Kind', place: 'Place', loadMesh: 'Load a mesh (OBJ, STL, glTF)',
-      placed: 'Placed', meshLoaded: 'Loaded',
-    },
-    ko: {
-      elevation: '발사각', azimuth: '조준 방위각', force: '힘', radius: '포탄 크기',
-      af: 'AF', dp: 'Dp', kernel: '필터', boundary: '경계', grid: '격자 크기', backend: '백엔드',
-      size: '수면 크기', dt: '시간 간격', sponge: '흡수층 폭', afMode: 'AF 방식',
-      afCoeff: 'AF 계수', density: '포탄 밀도', fishSpeed: '물고기 속도',
-      fishAngle: '물고기 도약각', stepsPerFrame: '프레임당 스텝', afForm: '식 (3)의 형태',
-      afRef: 'AF 0 운동량', softness: '자국 가장자리', volume: '수량 보존', material: '포탄 재질',
-      isoSpeed: 'iso 속도 c', iwaveGain: 'iWave 이득', allowUnstable: '불안정한 필터 허용',
-      resolution: '해상도 (0 = 자동)', caustics: '바닥의 빛무늬 (커스틱)', underwater: '수중 시점',
-      snapshot: '컨텍스트 손실 대비 스냅샷',
-      look: '빛과 시점',
-      cannon: '대포', water: '수면', simulation: '시뮬레이션', section: '발사 방향 단면',
-      more: '추가 매개변수', share: '공유', fire: '발사 (Space)', fish: '물고기 점프', pause: '일시정지',
-      resume: '계속', step: '한 스텝', reset: '초기화', spheres: '경계 구', trajectory: '예상 궤적',
-      presetCannon: '논문: 대포 (AF 0, Dp 0.95)', presetFish: '논문: 물고기 (AF -0.3, Dp 0.90)',
-      copyLink: '링크 복사', copyEmbed: '임베드 코드 복사', savePng: 'PNG 저장', record: '영상 녹화',
-      stop: '정지', fullscreen: '전체 화면', copied: '복사됨', recording: '녹화 중', title: '수면 (Sumyeon)',
-      lede: '높이장 선형 합성곱과 경계 구로 그린 수면. 드래그로 회전, 휠이나 핀치로 확대, 물을 클릭하면 ' +
-        '구가 떨어집니다. 화면에 초점이 있을 때 Space는 발사, F는 물고기 점프.',
-      sectionLabel: '발사 방향을 따라 본 수면의 높이', dismiss: '닫기',
-      objects: '떠 있는 물체', kind: '종류', place: '놓기', loadMesh: '메시 불러오기 (OBJ, STL, glTF)',
-      placed: '놓음', meshLoaded: '불러옴',
-    },
-  };
   const STEPS = {
     elevation: 0.5, azimuth: 0.5, force: 5, radius: 0.01, af: 0.01, dp: 0.001, size: 1,
     dt: 0.0001, sponge: 1, afCoeff: 0.001, afRef: 10, softness: 0.1, density: 10, fishSpeed: 0.1,
@@ -65,8 +17,27 @@
   };
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
   const PRESET_LABELS = { cannon: 'presetCannon', fish: 'presetFish' };  // values: the core's
+  const EXAGGERATIONS = [1, 2, 3, 4, 5, 6, 8, 10];
+  const STRIP_SCALES = [0.1, 0.25, 0.5, 1];  // metres shown above and below rest
+  // The panel's groups beyond the first screen: which parameters each holds (the rest of the
+  // core's table goes to "More parameters").
+  const GROUPS = {
+    shellGroup: ['material', 'density', 'afMode', 'afCoeff', 'afRef', 'afForm', 'softness', 'volume'],
+    fishGroup: ['fishSpeed', 'fishAngle', 'fishSpheres'],
+    simulation: ['kernel', 'boundary', 'grid', 'size', 'dt', 'sponge', 'stepsPerFrame', 'backend'],
+    look: ['caustics', 'underwater', 'resolution'],
+  };
 
-  function textFor(lang) { return TEXT[lang] || TEXT.en; }
+  function textFor(lang) { return global.SumyeonPanelText.for(lang); }
+
+  // Dp's wave lifetime: a wave's height falls by sqrt(Dp) a step (the roots of equation (2),
+  // lambda^2 - Dp S lambda + Dp = 0, have |lambda|^2 = Dp), so to 1% in ln(0.01) / ln(sqrt Dp)
+  // steps of dt. null: never (Dp 1); 0: at once (Dp 0).
+  function lifetimeSeconds(dp, dt) {
+    if (!(dp < 1)) return null;
+    if (!(dp > 0)) return 0;
+    return dt * Math.log(0.01) / (0.5 * Math.log(dp));
+  }
 
   function el(doc, tag, attrs, children) {
     const node = doc.createElement(tag);
@@ -105,7 +76,7 @@
       this.panel = panel;
       this.doc = panel.ownerDocument;
       this.t = textFor(options.lang);
-      this.lang = options.lang === 'ko' ? 'ko' : 'en';
+      this.lang = this.t.lang;
       this.mode = options.mode === 'compact' ? 'compact' : 'full';
       this.embedUrl = options.embedUrl;
       global.__sumyeonPanels = (global.__sumyeonPanels || 0) + 1;
@@ -115,7 +86,10 @@
       this.controls = [];
       this.added = [];
       this.specs = new Map(playground.specs().map((s) => [s.name, s]));
+      this.stage = readouts ? readouts.parentElement : null;
+      this.strip = { on: this.mode === 'full' && options.strip !== false && !!this.stage, scale: 0.5 };
       this.build();
+      this.buildStage(readouts);
       this.offChange = playground.onChange(() => { this.refreshAll(); this.syncPause(); });
       this.refreshAll();
       this.startReadouts(readouts);
@@ -127,10 +101,30 @@
     refreshAll() {
       const values = this.playground.get();
       for (const c of this.controls) c.refresh(values[c.dataset.param]);
+      if (this.lifetimeLine) this.lifetimeLine.textContent = this.lifetimeText(values);
+    }
+
+    lifetimeText(values) {
+      const s = lifetimeSeconds(values.dp, values.dt);
+      if (s === null) return this.t.lifetimeNever;
+      if (s === 0) return this.t.lifetimeNow;
+      return this.t.lifetime(s < 10 ? s.toFixed(1) : s.toFixed(0));
+    }
+
+    // A refused value in the words of the panel: the control's label and its range.
+    errorText(spec, value, err) {
+      const t = this.t, label = t.label(spec);
+      if (spec.choices || spec.name === 'grid') return t.refused(label, String(err.message || err));
+      const n = typeof value === 'number' ? value : (String(value).trim() === '' ? NaN : Number(value));
+      if (!Number.isFinite(n)) return t.notNumber(label);
+      if (n < spec.min || n > spec.max) return t.range(label, format(spec.min), format(spec.max), t.unit(spec.unit));
+      // In range but refused with the other values (the sponge against the grid): the core says why.
+      return t.refused(label, String(err.message || err).replace(/^[^:]*: '[^']*' (is )?/, ''));
     }
 
     // One parameter: a slider, a number field and its unit, or a choice list; and its message.
-    control(name) {
+    // `lines`: text shown under it (what AF and Dp do).
+    control(name, lines) {
       const spec = this.specs.get(name), t = this.t, playground = this.playground;
       const id = this.id('p-' + spec.name);
       const error = this.e('div', { class: 'error', role: 'alert', id: id + '-error' });
@@ -142,17 +136,17 @@
           if (field) field.removeAttribute('aria-invalid');
           this.refreshAll();
         } catch (err) {
-          error.textContent = err.message;
+          error.textContent = this.errorText(spec, value, err);
           error.hidden = false;
           if (field) field.setAttribute('aria-invalid', 'true');
         }
       };
-      const labelText = t[spec.name] || spec.name;
-      const label = this.e('label', { for: id, text: labelText, title: spec.help });
+      const labelText = t.label(spec);
+      const label = this.e('label', { for: id, text: labelText, title: t.help(spec) });
       const wrap = this.e('div', { class: 'control', 'data-param': spec.name }, [label]);
       if (spec.choices || spec.name === 'grid') {
         const choices = spec.choices || GRID_CHOICES.map(String);
-        const text = (c) => (spec.name === 'grid' ? c + ' x ' + c : String(c));
+        const text = (c) => (spec.name === 'grid' ? c + ' x ' + c : t.choice(c));
         const select = this.e('select', { id, 'aria-describedby': id + '-error', onchange: () => apply(select.value, select) },
           choices.map((c) => this.e('option', { value: c, text: text(c) })));
         wrap.appendChild(select);
@@ -164,16 +158,17 @@
       } else {
         const step = STEPS[spec.name] || (spec.max - spec.min) / 200;
         const range = this.e('input', { type: 'range', min: spec.min, max: spec.max, step, id: id + '-range',
-          'aria-label': labelText + ' slider', oninput: () => apply(Number(range.value), field) });
+          'aria-label': labelText, oninput: () => apply(Number(range.value), field) });
         const field = this.e('input', { type: 'text', inputmode: 'decimal', id, class: 'number',
           'aria-describedby': id + '-error', onchange: () => apply(field.value.trim(), field) });
-        const unit = this.e('span', { class: 'unit', text: spec.unit || '' });
+        const unit = this.e('span', { class: 'unit', text: t.unit(spec.unit) });
         wrap.appendChild(this.e('div', { class: 'row' }, [range, field, unit]));
         wrap.refresh = (v) => {
           range.value = v;
           if (this.doc.activeElement !== field && field.getAttribute('aria-invalid') !== 'true') field.value = format(v);
         };
       }
+      for (const line of lines || []) wrap.appendChild(line);
       wrap.appendChild(error);
       this.controls.push(wrap);
       return wrap;
@@ -188,47 +183,105 @@
       input.addEventListener('change', () => onchange(input.checked));
       return this.e('div', { class: 'check' }, [input, this.e('label', { for: this.id(key), text: this.t[key] })]);
     }
+    // A small choice list that is not a parameter of the core (a view option).
+    choiceList(key, values, current, text, onchange) {
+      const id = this.id(key);
+      const select = this.e('select', { id, onchange: () => onchange(Number(select.value)) },
+        values.map((v) => this.e('option', { value: String(v), text: text(v) })));
+      select.value = String(current);
+      return this.e('div', { class: 'control' }, [this.e('label', { for: id, text: this.t[key] }), select]);
+    }
     group(key, children, collapsed) {
       const title = this.t[key];
-      if (collapsed) return this.e('details', { class: 'group' }, [this.e('summary', { text: title }), ...children]);
+      if (collapsed) return this.e('details', { class: 'group', id: this.id('group-' + key) }, [this.e('summary', { text: title }), ...children]);
       return this.e('fieldset', { class: 'group' }, [this.e('legend', { text: title }), ...children]);
     }
+    line(text, attrs) { return this.e('p', Object.assign({ class: 'explain', text }, attrs || {})); }
 
-    // The panel's groups, in the order a person works: aim and fire, the water, the simulation.
+    resetView() {
+      const p = this.playground;
+      if (typeof p.resetView === 'function') p.resetView();
+    }
+
+    // The first screen holds what a student needs: aim, fire, AF and Dp with what they do,
+    // the paper's presets, Reset. Everything else sits in closed groups.
     build() {
       const p = this.playground, t = this.t, make = (name) => this.control(name);
       const lab = global.SumyeonDispersion && global.SumyeonDispersion.panelGroup;  // web/dispersion.js
-      const shown = ['elevation', 'azimuth', 'force', 'radius', 'material', 'af', 'afMode', 'afForm', 'dp',
-        'kernel', 'boundary', 'grid', 'backend', 'caustics', 'underwater'].concat(lab ? global.SumyeonDispersion.labParams : []);
-      const register = (c) => { this.controls.push(c); return c; };
-      this.pauseButton = this.button('pause', () => { if (p.stats().paused) p.resume(); else p.pause(); },
-        { id: this.id('pause'), 'aria-pressed': 'false' });
-      this.section = this.e('canvas', { class: 'section', id: this.id('section'), width: 300, height: 120,
-        role: 'img', 'aria-label': t.sectionLabel });
-      const actions = this.e('div', { class: 'buttons' }, [
+      const fireFish = () => this.e('div', { class: 'buttons' }, [
         this.button('fire', () => p.fire(), { id: this.id('fire'), class: 'primary' }),
         this.button('fish', () => p.jumpFish(), { id: this.id('fish') })]);
-      const presets = this.e('div', { class: 'buttons' }, p.presets().map((preset, i) =>
-        this.button(PRESET_LABELS[preset.name] || preset.name, () => { p.set(preset.values); this.refreshAll(); },
-          { id: this.id('preset-' + i) })));
-      const groups = this.mode === 'compact'
-        ? [this.group('cannon', [make('elevation'), make('azimuth'), make('force'), actions]),
-          this.group('water', [make('af'), make('dp'), presets]), this.shareGroup()]
-        : [this.group('cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'), make('material'), actions]),
-          this.group('water', [make('af'), make('afMode'), make('afForm'), make('dp'), presets]),
-          this.group('simulation', [make('kernel'), make('boundary'), make('grid'), make('backend'),
-            this.e('div', { class: 'buttons' }, [this.pauseButton, this.button('step', () => p.step(1), { id: this.id('step') }),
-              this.button('reset', () => p.reset(), { id: this.id('reset') })]),
+      // The label's bracket goes to a second line: the two presets sit side by side.
+      const presets = this.e('div', { class: 'buttons presets', role: 'group', 'aria-label': t.presets }, p.presets().map((preset, i) =>
+        this.e('button', { type: 'button', id: this.id('preset-' + i), onclick: () => { p.set(preset.values); this.refreshAll(); },
+          text: (t[PRESET_LABELS[preset.name]] || preset.name).replace(' (', '\n(') })));
+      this.lifetimeLine = this.line('', { id: this.id('dp-lifetime'), 'aria-live': 'polite' });
+      const af = this.control('af', [this.line(t.afLine, { id: this.id('af-line') })]);
+      const dp = this.control('dp', [this.line(t.dpLine, { id: this.id('dp-line') }), this.lifetimeLine]);
+      const hint = this.line(coarsePointer() ? t.hintTouch : t.hintMouse, { class: 'lede hint' });
+      let groups;
+      if (this.mode === 'compact') {
+        groups = [this.group('cannon', [make('elevation'), make('azimuth'), make('force'), fireFish()]),
+          this.group('water', [af, dp, presets]), this.shareGroup()];
+      } else {
+        this.pauseButton = this.button('pause', () => { if (p.stats().paused) p.resume(); else p.pause(); },
+          { id: this.id('pause'), 'aria-pressed': 'false' });
+        const placed = new Set(['elevation', 'azimuth', 'force', 'radius', 'af', 'dp'].concat(...Object.values(GROUPS),
+          lab ? global.SumyeonDispersion.labParams : []));
+        const register = (c) => { this.controls.push(c); return c; };
+        groups = [
+          this.group('cannon', [make('elevation'), make('azimuth'), make('force'), make('radius'), fireFish()]),
+          this.group('water', [af, dp, presets]),
+          this.e('div', { class: 'buttons first-row' }, [this.button('reset', () => p.reset(), { id: this.id('reset') }),
+            this.button('resetView', () => this.resetView(), { id: this.id('reset-view') })]),
+          this.group('shellGroup', GROUPS.shellGroup.map(make), true),
+          this.group('fishGroup', GROUPS.fishGroup.map(make), true),
+          this.group('simulation', [...GROUPS.simulation.map(make),
+            this.e('div', { class: 'buttons' }, [this.pauseButton, this.button('step', () => p.step(1), { id: this.id('step') })]),
             this.checkbox('spheres', false, (on) => p.view({ spheres: on })),
-            this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))]),
+            this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))], true),
           this.objectsGroup(),
-          this.group('look', [make('caustics'), make('underwater')]),
-          this.group('section', [this.section]),
+          this.group('look', [...GROUPS.look.map(make), ...this.lookControls()], true),
           this.shareGroup(),
-          this.group('more', [...this.specs.keys()].filter((k) => !shown.includes(k)).map(make), true),
-          ...(lab ? [lab(p, make, register, () => this.refreshAll(), (x) => this.id(x))] : [])];
-      const nodes = [this.e('h1', { text: t.title }), this.e('p', { class: 'lede', text: t.lede }), ...groups];
+          ...(lab ? [lab(p, make, register, () => this.refreshAll(), (x) => this.id(x), this.lang)] : []),
+          this.group('more', [...this.specs.keys()].filter((k) => !placed.has(k)).map(make), true)];
+      }
+      const nodes = [this.e('h1', { text: t.title }), this.e('p', { class: 'lede', text: t.lede }), hint, ...groups];
       this.panel.append(...nodes);
+      this.added.push(...nodes);
+    }
+
+    // The view options of "Light and view": the height exaggeration and the cross-section strip.
+    lookControls() {
+      const p = this.playground, t = this.t, controls = [];
+      const view = p.view({});
+      if ('exaggeration' in view) {
+        controls.push(this.choiceList('exaggeration', EXAGGERATIONS, view.exaggeration, (v) => '×' + v,
+          (v) => p.view({ exaggeration: v })));
+      }
+      if (this.strip.on) {
+        controls.push(this.checkbox('strip', true, (on) => { this.strip.on = on; if (this.stripCanvas) this.stripCanvas.hidden = !on; }));
+        controls.push(this.choiceList('stripScale', STRIP_SCALES, this.strip.scale, (v) => '±' + v + ' m',
+          (v) => { this.strip.scale = v; }));
+      }
+      return controls;
+    }
+
+    // Over the view: the cross-section strip along the shot and, on phones and tablets, the
+    // action bar (Fire, Fish jump, Reset, Reset view) that stays in reach of a thumb.
+    buildStage() {
+      if (!this.stage || this.mode !== 'full') return;
+      const p = this.playground, t = this.t, nodes = [];
+      if (this.strip.on) {
+        this.stripCanvas = this.e('canvas', { class: 'strip', id: this.id('strip'), role: 'img', 'aria-label': t.stripLabel });
+        nodes.push(this.stripCanvas);
+      }
+      nodes.push(this.e('div', { class: 'actionbar', role: 'toolbar', 'aria-label': t.cannon }, [
+        this.button('fireShort', () => p.fire(), { id: this.id('bar-fire'), class: 'primary' }),
+        this.button('fishShort', () => p.jumpFish(), { id: this.id('bar-fish') }),
+        this.button('reset', () => p.reset(), { id: this.id('bar-reset') }),
+        this.button('resetView', () => this.resetView(), { id: this.id('bar-reset-view') })]));
+      this.stage.append(...nodes);
       this.added.push(...nodes);
     }
 
@@ -261,14 +314,14 @@
           const f = file.files && file.files[0];
           if (!f) return;
           p.loadMesh(f).then((info) => {
-            say(t.meshLoaded + ': ' + f.name + ' (' + info.spheres + ' spheres, coverage ' + info.coverage.toFixed(2) + ')');
+            say(t.meshLoaded + ': ' + f.name + ' (' + t.meshInfo(info.spheres, info.coverage.toFixed(2)) + ')');
             select.value = 'mesh';
           }, (err) => say(err.message));
         });
         children.push(this.e('label', { for: this.id('mesh-file'), text: t.loadMesh }), file);
       }
       children.push(status);
-      return this.group('objects', children);
+      return this.group('objects', children, true);
     }
 
     // Link, embed code, PNG, clip, fullscreen.
@@ -312,38 +365,81 @@
         buttons.push(this.button('fullscreen', () => target.requestFullscreen().catch((err) => say(err.message)),
           { id: this.id('fullscreen') }));
       }
-      return this.group('share', [this.e('div', { class: 'buttons' }, buttons), link, status]);
+      return this.group('share', [this.e('div', { class: 'buttons' }, buttons), link, status], true);
     }
 
     syncPause() {
+      if (!this.pauseButton) return;
       const paused = this.playground.stats().paused;
       this.pauseButton.textContent = paused ? this.t.resume : this.t.pause;
       this.pauseButton.setAttribute('aria-pressed', String(paused));
     }
 
+    // The readouts: one line (step, simulated time, fps; the height exaggeration when not x1);
+    // Details shows the timings, the backend and why, and the renderer.
     startReadouts(readouts) {
-      const p = this.playground;
+      const p = this.playground, t = this.t;
+      let line = null, more = null;
+      if (readouts) {
+        line = this.e('span', { class: 'readout-line' });
+        more = this.e('div', { class: 'readout-more', id: this.id('readout-more') });
+        more.hidden = true;
+        const toggle = this.e('button', { type: 'button', class: 'readout-toggle', id: this.id('readout-toggle'),
+          'aria-expanded': 'false', 'aria-controls': this.id('readout-more'), text: t.details });
+        toggle.addEventListener('click', () => {
+          more.hidden = !more.hidden;
+          toggle.textContent = more.hidden ? t.details : t.lessDetails;
+          toggle.setAttribute('aria-expanded', String(!more.hidden));
+          tick();
+        });
+        const nodes = [line, toggle, more];
+        readouts.append(...nodes);
+        this.added.push(...nodes);
+      }
       const tick = () => {
         if (this.stopped) return;
+        clearTimeout(this.timer);
         let s;
         try { s = p.stats(); } catch (err) { this.stopped = true; return; }
-        if (readouts) {
-          readouts.textContent = [
-            format(s.fps.toFixed(0)) + ' fps · frame ' + s.frameMs.toFixed(1) + ' ms',
-            'sim ' + s.simMs.toFixed(2) + ' ms (' + s.stepMs.toFixed(3) + ' ms/step) · draw ' + s.drawMs.toFixed(1) + ' ms' +
-              ' · resolution ' + Math.round(s.resolution * 100) + '%' + (s.meshCells ? ' · mesh ' + s.meshCells + '²' : ''),
-            s.backend + ' · ' + s.grid + '² · step ' + s.steps + (s.paused ? ' · paused' : ''),
-            s.contextNote || s.reason, s.renderer].concat(s.stopped ? [s.stopped] : []).join('\n');
+        if (line) {
+          const seconds = s.steps * p.get().dt;
+          const parts = [t.readStep + ' ' + s.steps, seconds.toFixed(1) + ' s', s.fps.toFixed(0) + ' ' + t.readFps];
+          if (s.exaggeration && s.exaggeration !== 1) parts.push(t.readHeight + ' ×' + format(s.exaggeration));
+          if (s.paused) parts.push(t.readPaused);
+          line.textContent = parts.join(' · ');
+          this.fillDetails(more, s);  // hidden or not: the page's text holds it (tests read it)
         }
-        if (global.SumyeonSection && this.mode === 'full' && s.context === 'running') global.SumyeonSection.draw(this.section, p);
         this.timer = setTimeout(tick, 200);
       };
       tick();
+      if (this.stripCanvas && global.SumyeonSection) {
+        let last = 0;
+        this.offFrame = p.onFrame(() => {
+          const now = global.performance.now();
+          if (!this.strip.on || now - last < 50 || p.stats().context !== 'running') return;
+          last = now;
+          global.SumyeonSection.draw(this.stripCanvas, p, { scale: this.strip.scale, axis: t.stripAxis, landing: t.stripLanding });
+        });
+      }
+    }
+
+    fillDetails(more, s) {
+      const t = this.t, ms = (v, d) => v.toFixed(d) + ' ms';
+      const rows = [
+        t.readFrame + ' ' + ms(s.frameMs, 1) + ' · ' + t.readSim + ' ' + ms(s.simMs, 2) + ' (' + t.readPerStep + ' ' + ms(s.stepMs, 3) + ') · ' +
+          t.readDraw + ' ' + ms(s.drawMs, 1),
+        s.backend + ' · ' + t.readGrid + ' ' + s.grid + '² · ' + t.readResolution + ' ' + Math.round(s.resolution * 100) + '%' +
+          (s.meshCells ? ' · ' + t.readMesh + ' ' + s.meshCells + '²' : ''),
+        t.reason(s.contextNote || s.reason)];
+      if (s.stopped) rows.push(s.stopped);
+      more.replaceChildren(this.doc.createTextNode(rows.filter(Boolean).join('\n') + '\n' + t.readRenderer + ': '),
+        this.e('span', { translate: 'no', text: s.renderer || '' }));
     }
 
     destroy() {
       this.stopped = true;
       clearTimeout(this.timer);
+      if (this.offFrame) this.offFrame();
       if (this.stopRecording) this.stopRecording();
       this.offChange();
       for (const node of this.added) node.remove();
@@ -366,5 +462,21 @@
     return note;
   }
 
-  global.SumyeonPanel = { attach, showMessage, text: TEXT };
+  // A touch screen without a mouse (phones, tablets): the hint speaks of drags and pinches.
+  function coarsePointer() {
+    const media = (q) => !!(global.matchMedia && global.matchMedia(q).matches);
+    return media('(pointer: coarse)') || ((global.navigator && navigator.maxTouchPoints > 0) && !media('(any-pointer: fine)'));
+  }
+
+  // The playground page's own words (index.html, embed.html): its title, the view's and the
+  // panel's labels.
+  function pageWords(doc, lang) {
+    const t = textFor(lang), set = (sel, attr, text) => { const e = doc.querySelector(sel); if (e) e.setAttribute(attr, text); };
+    doc.title = t.pageTitle;
+    set('.stage', 'aria-label', t.stage);
+    set('#panel', 'aria-label', t.controls);
+    set('#view', 'aria-label', coarsePointer() ? t.viewTouch : t.viewMouse);
+  }
+
+  global.SumyeonPanel = { attach, showMessage, lifetimeSeconds, pageWords };
 })(window);

@@ -1,14 +1,18 @@
 // The live cross-section: the height of the water along the shot's line, from the cannon
 // across the square, so the crater, the column and the outgoing wave read as a curve.
+// draw(canvas, playground, options): options.scale (metres above and below rest; fixed, so
+// one shot compares with the next; default: follows the field, never below 5 cm),
+// options.axis (the distance axis' words, e.g. 'distance from the cannon'), options.landing.
 (function (global) {
   'use strict';
 
-  let scale = 0.05;  // metres shown above and below rest; follows the field, never below 5 cm
+  const followed = new WeakMap();  // canvas -> the scale that follows the field (no options.scale)
 
   // NOTE: issue 11: the plot reads only its line (playground.lineAsync: a strided read on the
   // cpu backend, a 1 x N gather pass read back through a fence on the GPU), never the field.
   const pending = new WeakMap();  // canvas -> a read under way: one at a time
-  function draw(canvas, playground) {
+  function draw(canvas, playground, options) {
+    const o = options || {};
     if (pending.get(canvas)) return;
     const p = playground.get(), line = playground.shotLine();
     const size = p.size, az = p.azimuth * Math.PI / 180;
@@ -30,42 +34,80 @@
           points.push([(k / (samples - 1)) * reach, y]);
           peak = Math.max(peak, Math.abs(y));
         }
-        scale = Math.max(0.05, 0.8 * scale + 0.2 * peak * 1.2);
-        render(canvas, points, reach, landingT);
+        let scale = o.scale;
+        if (!(scale > 0)) {
+          scale = Math.max(0.05, 0.8 * (followed.get(canvas) || 0.05) + 0.2 * peak * 1.2);
+          followed.set(canvas, scale);
+        }
+        render(canvas, points, reach, landingT, scale, o);
       }, () => { pending.delete(canvas); });
   }
 
-  function render(canvas, points, reach, landingT) {
+  // A tick spacing of 1, 2 or 5 times a power of ten giving about `count` ticks over `span`.
+  function tickStep(span, count) {
+    const raw = span / Math.max(1, count), p = Math.pow(10, Math.floor(Math.log10(raw)));
+    return [1, 2, 5, 10].map((m) => m * p).find((m) => m >= raw) || 10 * p;
+  }
+
+  function render(canvas, points, reach, landingT, scale, o) {
     // The drawing buffer follows the element's size and devicePixelRatio, like the view.
     const dpr = window.devicePixelRatio || 1;
     const cw = Math.max(1, Math.round(canvas.clientWidth * dpr)), ch = Math.max(1, Math.round(canvas.clientHeight * dpr));
     if (canvas.width !== cw || canvas.height !== ch) { canvas.width = cw; canvas.height = ch; }
     const ctx = canvas.getContext('2d');
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const w = cw / dpr, hgt = ch / dpr, mid = hgt / 2;
+    const w = cw / dpr, hgt = ch / dpr, axisH = o.axis ? 14 : 0, plotH = hgt - axisH, mid = plotH / 2;
+    const ink = 'rgba(255,255,255,0.75)', faint = 'rgba(255,255,255,0.22)';
+    const x = (t) => t / reach * w, y = (h) => mid - (h / scale) * (plotH * 0.45);
     ctx.clearRect(0, 0, w, hgt);
-    ctx.strokeStyle = 'rgba(255,255,255,0.25)';
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.lineWidth = 1;
+    // Rest level and the scale's two bounds.
+    ctx.strokeStyle = faint;
     ctx.beginPath(); ctx.moveTo(0, mid); ctx.lineTo(w, mid); ctx.stroke();
+    ctx.setLineDash([2, 3]);
+    ctx.beginPath(); ctx.moveTo(0, y(scale)); ctx.lineTo(w, y(scale)); ctx.moveTo(0, y(-scale)); ctx.lineTo(w, y(-scale)); ctx.stroke();
+    ctx.setLineDash([]);
     if (landingT !== null) {
-      ctx.strokeStyle = 'rgba(255,160,60,0.8)';
+      ctx.strokeStyle = 'rgba(255,160,60,0.85)';
       ctx.setLineDash([4, 4]);
-      ctx.beginPath(); ctx.moveTo(landingT / reach * w, 0); ctx.lineTo(landingT / reach * w, hgt); ctx.stroke();
+      ctx.beginPath(); ctx.moveTo(x(landingT), 0); ctx.lineTo(x(landingT), plotH); ctx.stroke();
       ctx.setLineDash([]);
     }
-    ctx.strokeStyle = '#7fd3ff';
-    ctx.lineWidth = 2;
+    // The water: filled below the curve so a crater reads as a hollow, a column as a bump.
+    if (points.length > 1) {
+      ctx.beginPath();
+      points.forEach(([t, h], i) => { if (i) ctx.lineTo(x(t), y(h)); else ctx.moveTo(x(t), y(h)); });
+      ctx.strokeStyle = '#7fd3ff';
+      ctx.lineWidth = 2;
+      ctx.stroke();
+      ctx.lineTo(x(points[points.length - 1][0]), plotH);
+      ctx.lineTo(x(points[0][0]), plotH);
+      ctx.closePath();
+      ctx.fillStyle = 'rgba(60,150,210,0.28)';
+      ctx.fill();
+      ctx.lineWidth = 1;
+    }
+    ctx.fillStyle = ink;
+    ctx.fillText('±' + (Math.round(scale * 100) / 100) + ' m', 4, 12);
+    if (!o.axis) {
+      const label = reach.toFixed(0) + ' m →';
+      ctx.fillText(label, w - ctx.measureText(label).width - 4, hgt - 4);
+      return;
+    }
+    // The distance axis: ticks in metres from the cannon, and what it measures.
+    const step = tickStep(reach, Math.max(2, Math.floor(w / 70)));
+    ctx.strokeStyle = faint;
     ctx.beginPath();
-    points.forEach(([t, y], i) => {
-      const px = t / reach * w, py = mid - (y / scale) * (hgt * 0.45);
-      if (i) ctx.lineTo(px, py); else ctx.moveTo(px, py);
-    });
+    for (let t = 0; t <= reach + 1e-9; t += step) { ctx.moveTo(x(t), plotH); ctx.lineTo(x(t), plotH + 4); }
     ctx.stroke();
-    ctx.lineWidth = 1;
-    ctx.fillStyle = 'rgba(255,255,255,0.7)';
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.fillText('±' + scale.toFixed(2) + ' m', 4, 12);
-    const label = reach.toFixed(0) + ' m from the cannon →';
-    ctx.fillText(label, w - ctx.measureText(label).width - 4, hgt - 4);
+    const title = o.axis + ' (m)', titleX = w - ctx.measureText(title).width - 4;
+    ctx.fillText(title, titleX, hgt - 2);
+    for (let t = step; t < reach - step * 0.4; t += step) {
+      const label = String(Math.round(t * 100) / 100), lw = ctx.measureText(label).width;
+      if (x(t) + lw / 2 + 6 < titleX) ctx.fillText(label, x(t) - lw / 2, hgt - 2);
+    }
+    if (landingT !== null && o.landing) ctx.fillText(o.landing, Math.min(x(landingT) + 4, w - 60), 12);
   }
 
   global.SumyeonSection = { draw };

@@ -153,6 +153,8 @@ test('the dispersion module draws the core\'s speeds and measures the ring; the 
   // The panel: the grid of weights shows get().weights; a typed weight sets it; a bad one
   // shows a message naming the weight; "Use these weights" selects kernel custom.
   assert.ok(await page.locator('#filter-lab').isVisible());
+  assert.equal(await page.getAttribute('#filter-lab', 'open'), null, 'the lab waits closed');
+  await page.click('#filter-lab > summary');
   await page.evaluate(() => window.playground.set({ dp: 0.99 }));
   await page.fill('#p-w11', '0.5');
   await page.press('#p-w11', 'Enter');

@@ -97,6 +97,7 @@ for (const backend of ['cpu', 'gpu']) {
 
 test('the panel places the chosen kind and shows what it did', async () => {
   const { page, console } = await openPage(browser, '?backend=cpu&grid=64');
+  await page.click('#group-objects > summary');
   await page.selectOption('#kind', 'duck');
   await page.click('#place');
   await page.selectOption('#kind', 'boat');

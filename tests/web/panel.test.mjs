@@ -9,7 +9,8 @@ let browser, page, console;
 before(async () => {
   browser = await launch();
   ({ page, console } = await openPage(browser, '?backend=cpu&grid=64&sponge=8'));
-  await page.click('details.group summary');  // "More parameters" opens like a user opens it
+  // Every closed group opens like a user opens it: a click on its summary.
+  for (const summary of await page.$$('details.group > summary')) await summary.click();
 });
 after(async () => { await browser.close(); });
 
@@ -57,10 +58,10 @@ test('the sliders of the paper\'s parameters set their values', async () => {
   }
 });
 
-test('a bad typed value is refused with a visible message naming the parameter and range', async () => {
-  const cases = [['dp', 'abc', /dp.*\[0, 1\]/], ['dp', '1.5', /dp.*\[0, 1\]/],
-    ['elevation', '-5', /elevation.*\[0, 89\]/], ['force', '', /force.*\[10, 5000\]/],
-    ['sponge', '300', /sponge.*\[1, 256\]/], ['sponge', '40', /sponge.*grid\/4/]];
+test('a bad typed value is refused with a visible message naming the control and its range', async () => {
+  const cases = [['dp', 'abc', /^Dp \(damping\) needs a number\.$/], ['dp', '1.5', /^Dp \(damping\) must be from 0 to 1\.$/],
+    ['elevation', '-5', /^Launch angle must be from 0 to 89 °\.$/], ['force', '', /^Launch impulse needs a number\.$/],
+    ['sponge', '300', /^Sponge width must be from 1 to 256 cells\.$/], ['sponge', '40', /^Sponge width: .*grid\/4/]];
   await page.selectOption('#p-boundary', 'absorb');  // the sponge must fit the grid only here
   await page.selectOption('#p-grid', '64');
   for (const [name, text, pattern] of cases) {

@@ -5,6 +5,7 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launch, repo, artifacts } from '../page_helpers.mjs';
 import { largeGrid, formatLargeGrid } from './large_grid.mjs';
+import { peerFrames, formatPeers } from './peers.mjs';
 
 // The default page at 1024 x 768 with `query`, the default scene with a shell fired every
 // 2.5 s: after 4 s of frames (the adaptive controller's settling; the same for a fixed run),
@@ -55,6 +56,12 @@ const adaptiveText = (frames) => adaptiveRuns.map(([name]) => line(name, frames[
 // `npm run bench -- caustics`: only the caustics comparison (below); `npm run bench --
 // adaptive`: only the default page's adaptive resolution against a fixed one.
 const only = process.argv[2];
+if (only === 'peers') {
+  const peers = await peerFrames();
+  process.stdout.write('beside its peers at 1024 x 768 (tests/web/bench/peers.mjs)\n' + formatPeers(peers) + '\n');
+  writeFileSync(path.join(artifacts, 'bench-peers.json'), JSON.stringify(peers, null, 2) + '\n');
+  process.exit(0);
+}
 if (only === 'adaptive') {
   const browser = await launch();
   try {
@@ -123,6 +130,14 @@ try {
   writeFileSync(path.join(artifacts, only === 'caustics' ? 'bench-caustics.json' : 'bench.json'), JSON.stringify(result, null, 2) + '\n');
 } finally {
   await browser.close();
+}
+// Issue 20: the default page beside an empty WebGL2 page and webgl-water (SUMYEON_WEBGL_WATER).
+if (only !== 'caustics') {
+  const peers = await peerFrames();
+  process.stdout.write('\nbeside its peers at 1024 x 768 (tests/web/bench/peers.mjs)\n' + formatPeers(peers) + '\n');
+  const all = JSON.parse(readFileSync(path.join(artifacts, 'bench.json'), 'utf8'));
+  all.peers = peers;
+  writeFileSync(path.join(artifacts, 'bench.json'), JSON.stringify(all, null, 2) + '\n');
 }
 // Issue 11: large grids (SUMYEON_BENCH_GRID, default 4096; 0 skips): memory, worst frame,
 // the snapshot's cost per second, the cross-section's read (tests/web/bench/large_grid.mjs).
