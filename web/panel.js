@@ -428,7 +428,7 @@
       const rows = [
         t.readFrame + ' ' + ms(s.frameMs, 1) + ' · ' + t.readSim + ' ' + ms(s.simMs, 2) + ' (' + t.readPerStep + ' ' + ms(s.stepMs, 3) + ') · ' +
           t.readDraw + ' ' + ms(s.drawMs, 1),
-        s.backend + ' · ' + t.readGrid + ' ' + s.grid + '² · ' + t.readResolution + ' ' + Math.round(s.resolution * 100) + '%' +
+        t.choice(s.backend) + ' · ' + t.readGrid + ' ' + s.grid + '² · ' + t.readResolution + ' ' + Math.round(s.resolution * 100) + '%' +
           (s.meshCells ? ' · ' + t.readMesh + ' ' + s.meshCells + '²' : ''),
         t.reason(s.contextNote || s.reason)];
       if (s.stopped) rows.push(s.stopped);

@@ -107,7 +107,7 @@
     fishSpheres: ['Fish bounding spheres', '물고기 경계 구', '물고기의 경계 구: 논문의 세 개 (그림 9), 또는 메시에 맞춘 3, 8, 16개'],
     stepsPerFrame: ['Steps per frame (at most)', '프레임당 최대 스텝', '고정 스텝 시계: 화면 한 프레임에 하는 최대 스텝 수'],
     backend: ['Backend', '백엔드', '브라우저에서 합성곱을 계산하는 곳 (자동은 가능하면 GPU)'],
-    resolution: ['Resolution (0 = adaptive)', '해상도 (0 = 자동)', '그리기 버퍼의 devicePixelRatio 대비 비율: 0이면 프레임 속도에 맞춰 조절'],
+    resolution: ['Resolution (0 = adaptive)', '해상도 (0 = 자동)', '화면 픽셀 대비 그리기 버퍼의 비율: 0이면 프레임 속도에 맞춰 조절'],
     caustics: ['Caustics on the floor', '바닥의 빛무늬 (커스틱)', '파동이 굴절시킨 햇빛이 수영장 바닥에 모이는 무늬 (그리기만)'],
     underwater: ['Underwater view', '수중 시점', '켬: 카메라가 수면 아래로 내려가 수영장 안을 봄 (그리기만)'],
     snapshot: ['Context-loss snapshot', '컨텍스트 손실 대비 스냅샷', 'GPU 수면의 스냅샷: GPU에서 읽기, 또는 매 스텝 따라가는 CPU 복사본'],
@@ -145,7 +145,7 @@
   // The backend's reason (the core's words) in Korean, by what it says.
   const REASONS_KO = [
     [/software rasteriser/, 'CPU: 자동 — 소프트웨어 렌더러에서는 CPU가 물을 더 빨리 계산합니다'],
-    [/^cpu: asked for/, 'CPU: 직접 고름 (backend=cpu)'],
+    [/^cpu: asked for/, 'CPU: 직접 고름'],
     [/no WebGL2/, 'CPU: WebGL2 컨텍스트가 없습니다'],
     [/no GPU path/, 'CPU: 이 빌드에는 GPU 경로가 없습니다'],
     [/^cpu: .*no float render targets/, 'CPU: 실수 렌더 타깃이 없습니다'],

@@ -77,7 +77,7 @@ test('auto takes the cpu core on a software rasteriser, with the reason; backend
   assert.match(r.gpu.reason, /asked for/);
   assert.ok(r.peak > 1e-3, `the GPU water runs (peak ${r.peak} m)`);
   assert.equal(r.again.backend, r.auto.backend, 'auto again: the same choice');
-  await page.waitForFunction((b) => new RegExp('^' + b + ' ', 'm').test(document.getElementById('readouts').textContent), r.again.backend);
+  await page.waitForFunction((b) => new RegExp('^' + b + ' ', 'mi').test(document.getElementById('readouts').textContent), r.again.backend);
   assert.deepEqual(problems(console), []);
   await page.context().close();
 });
@@ -98,7 +98,7 @@ test('no 32-bit float targets: half float where it works, the reason shown', asy
   await page.evaluate(() => { window.playground.pause(); window.playground.drop({ x: 0, z: 0, radius: 0.4 }); window.playground.step(90); });
   const peak = await page.evaluate(() => Math.max(...window.playground.heights().map(Math.abs)));
   assert.ok(peak > 1e-3 && Number.isFinite(peak), `the water runs (peak ${peak} m)`);
-  assert.match(await page.textContent('#readouts'), new RegExp(r.s.backend));
+  assert.match(await page.textContent('#readouts'), new RegExp(r.s.backend, 'i'));
   assert.deepEqual(problems(console), []);
   await page.context().close();
 });

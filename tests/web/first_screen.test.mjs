@@ -91,24 +91,28 @@ test('AF and Dp say what they do; Dp gives the wave lifetime it sets now', async
   await page.fill('#p-dp', '1');
   await page.press('#p-dp', 'Enter');
   assert.match(await page.textContent('#dp-lifetime'), /never die/);
-  // The stated lifetime holds in the water: a drop in a reflecting pool at Dp 0.9 has 1% of
-  // its height left after 1.5 s (the field's largest height, over a few steps).
+  // The stated lifetime holds in the water: after a drop in a reflecting pool at Dp 0.9, the
+  // waves' root-mean-square height (averaged over 20 steps: no spreading loses it there) is
+  // down to 1% after 1.5 s.
   await page.evaluate(() => {
     const p = window.playground;
     p.pause(); p.set({ dp: 0.9, boundary: 'reflect' }); p.reset();
     p.drop({ x: 0, z: 0, radius: 0.5, height: 0 });
   });
-  const peak = () => page.evaluate(() => {
-    let m = 0;
-    for (let k = 0; k < 6; ++k) { window.playground.step(1); for (const v of window.playground.heights()) m = Math.max(m, Math.abs(v)); }
-    return m;
+  const rms = () => page.evaluate(() => {
+    let sum = 0, count = 0;
+    for (let k = 0; k < 20; ++k) {
+      window.playground.step(1);
+      for (const v of window.playground.heights()) { sum += v * v; count++; }
+    }
+    return Math.sqrt(sum / count);
   });
-  await page.evaluate(() => window.playground.step(30));  // the sphere has left the water
-  const start = await peak();
-  await page.evaluate(() => window.playground.step(90 - 6));  // 1.5 s later
-  const later = await peak();
+  await page.evaluate(() => window.playground.step(30));  // the sphere has gone under
+  const start = await rms();
+  await page.evaluate(() => window.playground.step(90 - 20));  // 1.5 s after the first window
+  const later = await rms();
   const ratio = later / start;
-  assert.ok(ratio > 0.004 && ratio < 0.025, `1% left after the stated lifetime (measured ${(ratio * 100).toFixed(2)}%)`);
+  assert.ok(ratio > 0.006 && ratio < 0.015, `1% left after the stated lifetime (measured ${(ratio * 100).toFixed(2)}%)`);
 });
 
 test('readouts: one line by default, the rest behind Details', async () => {
@@ -123,7 +127,7 @@ test('readouts: one line by default, the rest behind Details', async () => {
   assert.equal(lines, 1, 'one line');
   await page.click('#readout-toggle');
   assert.equal(await page.locator('#readout-more').isVisible(), true);
-  assert.match(await page.textContent('#readout-more'), /frame .* ms[\s\S]*cpu · grid 64²[\s\S]*renderer: /);
+  assert.match(await page.textContent('#readout-more'), /frame .* ms[\s\S]*CPU · grid 64²[\s\S]*renderer: /);
   assert.equal(await page.getAttribute('#readout-toggle', 'aria-expanded'), 'true');
   assert.deepEqual(await cutOff(page, '#readouts, #readouts *'), []);
   await page.click('#readout-toggle');

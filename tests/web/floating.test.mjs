@@ -151,6 +151,7 @@ test('your own object: loadMesh() from bytes, the panel and a drop on the view; 
   bodies = await page.evaluate(() => window.playground.bodies());
   assert.equal(bodies.length, 1);
   // The panel's file input, then Place: the object is dropped in.
+  await page.click('#group-objects > summary');
   await page.setInputFiles('#mesh-file', { name: 'crate.obj', mimeType: 'text/plain', buffer: Buffer.from(BOX_OBJ) });
   await page.waitForFunction(() => /Loaded: crate\.obj/.test(document.querySelector('#objects-status').textContent));
   assert.equal(await page.inputValue('#kind'), 'mesh');

@@ -83,21 +83,23 @@ test('the buttons, the toggles and the Space key act through the API', async () 
   const stats = () => page.evaluate(() => window.playground.stats());
   await page.click('#pause');
   assert.equal((await stats()).paused, true);
-  assert.equal(await page.textContent('#pause'), 'Resume');
+  assert.equal(await page.textContent('#pause'), 'Resume (P)');
   const s0 = (await stats()).steps;
   await page.click('#step');
   assert.equal((await stats()).steps, s0 + 1);
   await page.click('#fire');
   await page.click('#fish');
   assert.equal((await stats()).bodies, 2);
-  // Keys act only while the view has focus: Space on the page does nothing.
+  // On the playground's own page the keys act with the focus anywhere but in a text field
+  // (keys: 'page'; view_keys.test.mjs): Space on the page fires, and on the focused view.
   await page.locator('body').focus();
   await page.evaluate(() => document.activeElement.blur());
   await page.keyboard.press('Space');
-  assert.equal((await stats()).bodies, 2, 'Space with the page focused does not fire');
+  assert.equal((await stats()).bodies, 3, 'Space with the page focused fires');
+  await page.waitForTimeout(300);  // a held Space fires at most four a second
   await page.focus('#view');
   await page.keyboard.press('Space');
-  assert.equal((await stats()).bodies, 3, 'Space on the focused view fires');
+  assert.equal((await stats()).bodies, 4, 'Space on the focused view fires');
   await page.check('#spheres');
   assert.equal((await page.evaluate(() => window.playground.view({}))).spheres, true);
   await page.uncheck('#trajectory');
@@ -118,7 +120,7 @@ test('every control has a label and is reached with the Tab key', async () => {
   for (const c of controls) assert.ok(c.id && c.name && c.name.trim(), JSON.stringify(c));
   await page.evaluate(() => document.activeElement.blur());
   const reached = new Set();
-  for (let i = 0; i < controls.length + 10; ++i) {
+  for (let i = 0; i < controls.length + 20; ++i) {  // + the view, the readouts' toggle, the groups' summaries
     await page.keyboard.press('Tab');
     reached.add(await page.evaluate(() => document.activeElement.id));
   }
