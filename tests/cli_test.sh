@@ -55,7 +55,7 @@ check "allowed blow-up: exit 3" test $? -eq 3
 check "allowed blow-up: stopped, measured against predicted" grep -qE "stopped at step [0-9]+: the peak \|h\| reached .* \(predicted 3\.0000\)" "$tmp/blow.err"
 check "allowed blow-up: the hash is still printed (no NaN)" grep -qxE '[0-9a-f]{16}' "$tmp/blow"
 
-# Equation (3) through the CLI (PAPER.md section 3): a vertical drop at Dp 1 leaves more wave
+# Equation (3) through the CLI (the paper's sentences on AF): a vertical drop at Dp 1 leaves more wave
 # energy the larger AF (form body); the rejected form offset has its least at AF 0.
 energy() {  # energy <args...>: the CSV energy column's last value
   "${sim[@]}" --grid 64 --size 10 --dp 1 --drop-sphere 0,0,0.4,1.5 --steps 60 --csv "$tmp/e.csv" "$@" >/dev/null &&

@@ -1,4 +1,4 @@
-// Equation (3) and the imprint (issue 8): the conditions PAPER.md section 3 sets for any form
+// Equation (3) and the imprint (issue 8): the conditions the paper's sentences on AF set for any form
 // of equation (3), the volume the imprint keeps, the smooth rim, and physical AF. Expected
 // values come from the paper's sentences and from closed forms, never from the code itself.
 #include <gtest/gtest.h>
@@ -84,7 +84,7 @@ TEST(EquationThree, EnergyGrowsStrictlyWithAf) {
 }
 
 TEST(EquationThree, TheRejectedOffsetFormHasItsMinimumAtZero) {
-  // PAPER.md's first reconstruction, kept selectable as `offset`: AF = -0.3 makes more
+  // The first reconstruction, kept selectable as `offset`: AF = -0.3 makes more
   // waves than AF = 0 in every case, the opposite of the paper.
   for (const Case& c : kCases) {
     double neg = energyOnceGone(paramsFor(c, -0.3f, 1.0, "offset"), c);

@@ -1,5 +1,5 @@
 // Table 1 of the paper: bounding spheres reshape the field, AF, the cannon shot and the fish
-// (PAPER.md sections 3 and 4). Each test measures what the paper claims.
+// (the paper's sections IV.1 and IV.2). Each test measures what the paper claims.
 #include <gtest/gtest.h>
 
 #include "core/fnv_hash.h"
@@ -67,8 +67,8 @@ TEST(Cannon, ShellDigsACraterThatRisesIntoAColumn) {
   std::printf("cannon preset: crater depth %.3f m = %.2f r at step %d; column %.3f m = %.2f r "
               "at step %d\n", -lowest, -lowest / r, lowestStep, highest, highest / r, highestStep);
   // The lower hemisphere carved while the shell goes under, then the water moving on with
-  // the shell (equation (3), form body): 2.10 r measured for the default shot; PAPER.md
-  // section 3, condition 4: a few radii at most.
+  // the shell (equation (3), form body): 2.10 r measured for the default shot; the paper's
+  // magnitudes (README, equation (3)'s condition 4): a few radii at most.
   EXPECT_GT(-lowest, 1.3f * r);
   EXPECT_LT(-lowest, 3.0f * r);
   EXPECT_GT(highestStep, lowestStep);

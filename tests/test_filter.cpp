@@ -26,7 +26,7 @@ double closedGrowth(double s, double dp) {
 }
 
 TEST(FilterSymbol, PresetsAndIsoSpanTheirClosedFormRanges) {
-  // 4: cos kx + cos ky in [-2, 2]; 8: in [-1, 2] (PAPER.md section 2).
+  // 4: cos kx + cos ky in [-2, 2]; 8: in [-1, 2] (README: The method and its formulas).
   FilterReport four = analyzeFilter(presetWeights(Kernel::Four), 1.0);
   EXPECT_NEAR(four.symbolMin, -2.0, 1e-9);
   EXPECT_NEAR(four.symbolMax, 2.0, 1e-9);
@@ -155,8 +155,9 @@ TEST(FilterStability, RandomFiltersGrowAsPredictedOnTheGrid) {
       ++stable;
     } else if (!r.stable && r.growth > 1.02 && unstable < 8) {
       // Predicted unstable: the peak grows by the predicted factor per step (within 5%).
-      // From noise of 1e-20 up to 1e12 (float's range), so the growing mode dominates.
-      PeakRun run = runFilter(w, 1.0, 128, 3000, 1e12, 1e-20f);
+      // From noise of 1e-12 up to 1e20 (float's range), so the growing mode dominates.
+      // NOTE: not from below 2^-64, which equation (2)'s flush stores as 0 (height_field.h).
+      PeakRun run = runFilter(w, 1.0, 128, 3000, 1e20, 1e-12f);
       size_t m = run.peaks.size() - 1, window = std::min<size_t>(20, m / 2);
       double measured = std::pow(run.peaks[m] / run.peaks[m - window], 1.0 / static_cast<double>(window));
       double rateError = std::fabs(measured - r.growth) / r.growth;

@@ -159,7 +159,7 @@
     {
       id: 'fig3', title: 'Figure 3 — a ripple spreads (equations 1 and 2)',
       caption: 'A smooth dent released from rest spreads as a ring. The 3x3 filter C(i,j) sets its speed: ' +
-        '1/sqrt(2) = 0.707 cells a step for the 4-neighbour filter, sqrt(3)/2 = 0.866 for the 8-neighbour one (PAPER.md section 7). ' +
+        '1/sqrt(2) = 0.707 cells a step for the 4-neighbour filter, sqrt(3)/2 = 0.866 for the 8-neighbour one. ' +
         'The number is the ring’s crest radius after 60 steps divided by 60; under each view, the filter lab’s plot of the ' +
         'wave speed against wavelength (short waves are slower) and by direction (the ring is not quite round).',
       views: [{ label: 'kernel 4 (1/2 on the axes)', options: Object.assign({ kernel: 4 }, RING) },
@@ -321,7 +321,7 @@
     },
     {
       id: 'eq3', title: 'Equation (3) — the rejected form and the chosen one',
-      caption: 'The paper’s equation (3) was lost in extraction. PAPER.md’s first reconstruction (offset) makes AF = 0 the energy ' +
+      caption: 'The paper’s equation (3) does not survive in its text. A first reconstruction (offset) makes AF = 0 the energy ' +
         'minimum, so AF = -0.3 adds waves; the chosen form (body) starts from the water at rest and adds the body’s velocity times ' +
         '(1 + AF), so the energy grows with AF. Both views: AF -0.3. Numbers: energy once the sphere is under, AF -0.3 against AF 0.',
       views: ['offset', 'body'].map((afForm) => ({ label: 'afForm ' + afForm + ', AF -0.3', options: { grid: 96, size: 10, dp: 1, af: -0.3, afForm, camera: TOP } })),

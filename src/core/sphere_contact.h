@@ -32,7 +32,7 @@ constexpr int kMaxImprints = 64;
 // Equation (3): how h[t-1] is changed under a sphere (Table 1, step 6). The paper's formula
 // was lost in extraction; README "Equation (3)" measures each form against the paper's claims.
 // With y the new h[t] and v = h[t] - h[t-1] the velocity the step gives the water:
-//   offset: h[t-1] = y - AF (y - fixHeight)     PAPER.md's first reconstruction (rejected:
+//   offset: h[t-1] = y - AF (y - fixHeight)     the first reconstruction (rejected:
 //                                               AF = 0 is the energy minimum, so AF < 0 adds)
 // The other three start from the water at rest at time t, h[t-1] = (S y) / 2 (then
 // h[t+1] = h[t-1]: the discrete wave energy is least there for this h[t]), and add a push p
