@@ -4,29 +4,39 @@
 // the clock paused, the scene advanced by whole fixed steps, then one frame drawn, so a
 // screenshot depends only on the code (and the renderer), not on how fast the machine is.
 //
-// `npm run shots` writes them to build/shots/<name>.png; tests/web/shots.test.mjs compares
-// them with the references in tests/web/shots/ (tests/web/shots/README.md).
-import { mkdirSync } from 'node:fs';
+// `npm run shots` writes them to build/shots/<name>.png; `npm run shots -- --update` also
+// makes them the references in tests/web/shots/, which tests/web/shots.test.mjs compares with
+// (after a change that is meant to change a view: look at every picture before committing).
+import { copyFileSync, mkdirSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launch, openUrl, pageUrl, repo } from '../page_helpers.mjs';
 
-const DESKTOP = { width: 1024, height: 640 };
+const DESKTOP = { width: 960, height: 600 };
 const PHONE = { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true };
 const BASE = '?grid=128&resolution=1&backend=cpu';
 
-// Steps the paused scene until `done(state)` holds (at most `limit` steps); state is
-// {stats, fish} (fish: the fish body's centre height, or null).
-async function stepUntil(page, done, limit) {
-  for (let k = 0; k < limit; ++k) {
-    const state = await page.evaluate(() => {
-      const p = window.playground, fish = p.bodies().find((b) => b.kind === 'fish');
-      return { stats: p.stats(), fish: fish ? fish.y : null };
-    });
-    if (done(state)) return true;
-    await page.evaluate(() => window.playground.step(1));
-  }
-  throw new Error('shots: the scene never reached its moment in ' + limit + ' steps');
+// Steps the paused scene, in the page, until its moment: 'impact' (the first shell or body
+// meets the water) or 'apex' (the fish's centre stops rising); at most `limit` steps.
+export async function stepUntil(page, moment, limit) {
+  const ok = await page.evaluate(([when, most]) => {
+    const p = window.playground;
+    let top = -Infinity;
+    const reached = () => {
+      if (when === 'impact') return p.stats().impacts > 0;
+      const fish = p.bodies().find((b) => b.kind === 'fish');
+      if (!fish) return false;
+      const past = fish.y < top;
+      top = Math.max(top, fish.y);
+      return past;
+    };
+    for (let k = 0; k < most; ++k) {
+      if (reached()) return true;
+      p.step(1);
+    }
+    return false;
+  }, [moment, limit]);
+  if (!ok) throw new Error('shots: the scene never reached its ' + moment + ' in ' + limit + ' steps');
 }
 
 // The views: [name, viewport, query, prepare(page)]. prepare leaves the scene paused.
@@ -35,33 +45,27 @@ export const VIEWS = [
   ['column', DESKTOP, BASE, async (page) => {
     await page.evaluate(() => window.playground.fire());
     // The shell lands; 10 steps (0.17 s) later the column stands over the crater.
-    await stepUntil(page, ({ stats }) => stats.impacts > 0, 600);
+    await stepUntil(page, 'impact', 600);
     await page.evaluate(() => window.playground.step(10));
   }],
   ['fish', DESKTOP, BASE, async (page) => {
     await page.evaluate(() => window.playground.jumpFish());
     // The apex: the fish's height stops growing (the bodies' list gives its centre).
-    let top = -Infinity;
-    await stepUntil(page, ({ fish }) => {
-      if (fish === null) return false;
-      const past = fish < top;
-      top = Math.max(top, fish);
-      return past;
-    }, 600);
+    await stepUntil(page, 'apex', 600);
   }],
   ['underwater', DESKTOP, BASE + '&underwater=on', async (page) => {
     await page.evaluate(() => { window.playground.fire(); window.playground.setCamera({ pitch: -25, distance: 6 }); });
-    await stepUntil(page, ({ stats }) => stats.impacts > 0, 600);
+    await stepUntil(page, 'impact', 600);
     await page.evaluate(() => window.playground.step(30));
   }],
   ['phone', PHONE, BASE, async (page) => {
     await page.evaluate(() => window.playground.fire());
-    await stepUntil(page, ({ stats }) => stats.impacts > 0, 600);
+    await stepUntil(page, 'impact', 600);
     await page.evaluate(() => window.playground.step(10));
   }],
   ['korean', DESKTOP, BASE + '&lang=ko', async (page) => {
     await page.evaluate(() => window.playground.fire());
-    await stepUntil(page, ({ stats }) => stats.impacts > 0, 600);
+    await stepUntil(page, 'impact', 600);
     await page.evaluate(() => window.playground.step(10));
   }],
 ];
@@ -90,6 +94,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       const file = path.join(shotsDir, view[0] + '.png');
       await page.screenshot({ path: file });
       await context.close();
+      if (process.argv.includes('--update')) copyFileSync(file, path.join(repo, 'tests/web/shots', view[0] + '.png'));
       console.log(file);
     }
   } finally {
