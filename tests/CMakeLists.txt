@@ -48,3 +48,10 @@ add_test(NAME soak_short COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid
 # Closed water (Dp 1 with walls) too: there only finiteness is asked.
 add_test(NAME soak_short_closed COMMAND water-soak --steps ${SUMYEON_SOAK_STEPS} --grid 48 --seed 8
   --segment 5000 --bound 1e30 --params afForm=body)
+
+# The orbit camera (src/render/camera.h): plain geometry, no GL context.
+if(TARGET sumyeon_render)
+  add_executable(camera_tests test_camera.cpp)
+  target_link_libraries(camera_tests PRIVATE sumyeon_render GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(camera_tests DISCOVERY_TIMEOUT 60)
+endif()

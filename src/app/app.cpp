@@ -80,11 +80,13 @@ void smooth(double& average, double sample) {
 App::App(const Params& params, const GlCaps& caps) : caps_(caps) {
   makeScene(params);
   if (caps_.webgl2) error_ = renderer_.build();
-  camera_.frame(params.size());
+  resetView();
   camera_.allowUnderwater(params.value(ParamId::Underwater) == 1);
 }
 
 App::~App() = default;
+
+void App::resetView() { camera_.frame(params().size(), predictedShot().landing); }
 
 void App::makeScene(const Params& params) {
   choice_ = chooseBackend(params.backend(), caps_, kGpuBuilt);
@@ -161,7 +163,7 @@ void App::setParams(const Params& next) {
     scene_->setParams(next);
     fallBackIfGpuFailed("at grid " + std::to_string(next.grid()));
   }
-  if (newSize) camera_.frame(next.size());
+  if (newSize) resetView();
   camera_.allowUnderwater(next.value(ParamId::Underwater) == 1);
 }
 

@@ -90,6 +90,8 @@ class App {
   void setCamera(double yaw, double pitch, double distance) {
     camera_.place(static_cast<float>(yaw), static_cast<float>(pitch), static_cast<float>(distance));
   }
+  // The default view (OrbitCamera::frame): the current shot's landing area, the cannon in view.
+  void resetView();
   // Reads the GPU water's state now (a suspended playground gives its context back after).
   void snapshotNow() { takeSnapshot(); }
   // NOTE: for benchmarks: waits for the GPU (a one-pixel readback) after simulating and

@@ -10,7 +10,10 @@ constexpr float kClickSlop = 0.01f;  // viewport fractions a click may move
 }  // namespace
 
 void App::pointerDown(int id, float u, float v) {
-  if (pointers_.empty()) dragged_ = false;
+  if (pointers_.empty()) {
+    dragged_ = false;
+    camera_.beginDrag();
+  }
   pointers_[id] = {u, v, u, v};
   if (pointers_.size() > 1) dragged_ = true;  // a pinch is never a click
 }

@@ -2,7 +2,8 @@
 // and mouse fed to the App. Mirrors web_main.cpp: both only create a context and call
 // App::frame(). Usage: sumyeon-app [--name value ...] [--fire] [--fish] [--frames N]
 // [--float] [--mesh FILE] [--screenshot FILE.png], parameters by their API names. Keys: Space fires, F the
-// fish, O places a floater (the kinds in turn), B the bounding spheres, P pause, N step, R reset.
+// fish, O places a floater (the kinds in turn), B the bounding spheres, P pause, N step, R reset,
+// Home the default view.
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -85,6 +86,7 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
   if (key == GLFW_KEY_P) app.setPaused(state.paused = !state.paused);
   if (key == GLFW_KEY_N) app.step(1);
   if (key == GLFW_KEY_R) app.reset();
+  if (key == GLFW_KEY_HOME) app.resetView();
   if (key == GLFW_KEY_B) app.drawOptions().showSpheres = !app.drawOptions().showSpheres;
   if (key == GLFW_KEY_O) placeFloater(app);
 }

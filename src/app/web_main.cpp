@@ -223,8 +223,16 @@ class WebPlayground {
   }
   val stats() const { return statsOf(app_->stats()); }
   val shotLine() const { return shotLineOf(app_->predictedShot(), app_->params()); }
-  val camera() const { return cameraOf(app_->camera()); }
+  // {yaw, pitch, distance} (radians, metres) and where the eye and the target are ([x, y, z]).
+  val camera() const {
+    val out = cameraOf(app_->camera());
+    glm::vec3 e = app_->camera().eye(), t = app_->camera().target;
+    out.set("eye", val::array(std::vector<float>{e.x, e.y, e.z}));
+    out.set("target", val::array(std::vector<float>{t.x, t.y, t.z}));
+    return out;
+  }
   void setCamera(double yaw, double pitch, double distance) { app_->setCamera(yaw, pitch, distance); }
+  void resetView() { app_->resetView(); }
   void setDrawOption(std::string name, bool on) {
     if (name == "spheres") app_->drawOptions().showSpheres = on;
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
@@ -334,6 +342,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("bodies", &WebPlayground::bodies)
       .function("camera", &WebPlayground::camera)
       .function("setCamera", &WebPlayground::setCamera)
+      .function("resetView", &WebPlayground::resetView)
       .function("snapshotNow", &WebPlayground::snapshotNow)
       .function("contextLost", &WebPlayground::contextLost)
       .function("contextRestored", &WebPlayground::contextRestored)
