@@ -14,7 +14,7 @@
   'use strict';
   const PROTOCOL = 1;
   const CALLS = ['set', 'get', 'fire', 'jumpFish', 'drop', 'add', 'step', 'pause', 'resume', 'reset', 'stats',
-    'camera', 'setCamera', 'shareLink', 'energy'];
+    'camera', 'setCamera', 'resetView', 'shareLink', 'energy'];
   const query = new URLSearchParams(location.search);
   const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
   const panelMode = ['none', 'compact', 'full'].includes(query.get('panel')) ? query.get('panel') : 'none';

@@ -9,7 +9,8 @@
   if (query.get('theme') === 'projector') document.body.classList.add('theme-projector');
   const messages = document.getElementById('messages');
   try {
-    const playground = await Sumyeon.create(document.getElementById('view'), { query: location.search });
+    // keys: 'page': Space, F and P act from anywhere on this page but a text field.
+    const playground = await Sumyeon.create(document.getElementById('view'), { query: location.search, keys: 'page' });
     window.playground = playground;
     for (const text of playground.messages) SumyeonPanel.showMessage(messages, text, false, lang);
     window.panel = SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),

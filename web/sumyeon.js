@@ -286,6 +286,9 @@
     options = options === undefined ? {} : readObject(options, 'Sumyeon.create options');
     const view = plainView(options.view);  // checked before anything starts
     if (options.camera !== undefined) plainNumbers(options.camera, 'camera');
+    if (options.keys !== undefined && options.keys !== 'view' && options.keys !== 'page') {
+      throw new RangeError("keys: " + describe(options.keys) + " is not 'view' or 'page'");
+    }
     if (typeof global.SumyeonWasm !== 'function') {
       throw new Error('Sumyeon: sumyeon-wasm.js must be loaded before sumyeon.js');
     }
@@ -596,14 +599,25 @@
     }
     /** The predicted shot: {start: [x, y, z], landing: {x, z} or null}. */
     shotLine() { return this._live().shotLine(); }
-    /** The orbit camera: {yaw, pitch, distance} in degrees, degrees and metres. */
+    /**
+     * The orbit camera: {yaw, pitch, distance} in degrees, degrees and metres, and where the
+     * eye and the target it turns around are (eye, target: [x, y, z] in metres).
+     */
     camera() {
       const c = this._live().camera();
       const deg = 180 / Math.PI;
-      return { yaw: c.yaw * deg, pitch: c.pitch * deg, distance: c.distance };
+      return { yaw: c.yaw * deg, pitch: c.pitch * deg, distance: c.distance, eye: toArray(c.eye), target: toArray(c.target) };
     }
-    /** Places the camera ({yaw, pitch, distance}, any of them; clamped to their ranges). */
+    /**
+     * Places the camera ({yaw, pitch, distance}, any of them; clamped to their ranges). What
+     * camera() gives is taken as it is: its eye and target are left out.
+     */
     setCamera(c) {
+      if (c !== null && typeof c === 'object' && !Array.isArray(c)) {
+        c = readObject(c, 'setCamera');
+        delete c.eye;
+        delete c.target;
+      }
       const v = plainNumbers(c, 'setCamera') || {};
       for (const key of Object.keys(v)) {
         if (!['yaw', 'pitch', 'distance'].includes(key)) throw new RangeError("setCamera: '" + key + "' is not yaw, pitch or distance");
@@ -613,6 +627,8 @@
       this._live().setCamera((v.yaw ?? now.yaw) * rad, (v.pitch ?? now.pitch) * rad, v.distance ?? now.distance);
       this._changed();
     }
+    /** Back to the default view: the shot's landing area with the cannon in view, as at the start. */
+    resetView() { this._live().resetView(); this._changed(); }
     /** What is drawn besides the scene: {spheres: bool, trajectory: bool}. */
     view(options) {
       const values = plainView(options);
@@ -823,7 +839,8 @@
       return [w, h];
     }
 
-    // ---- input: pointer on the canvas; keys only while the canvas has focus ----
+    // ---- input: pointer on the canvas; keys while the canvas has focus (or, with the option
+    // keys: 'page', anywhere on the page but in a text field) ----
     _on(target, type, fn, opts) {
       target.addEventListener(type, fn, opts);
       this._domListeners.push([target, type, fn, opts]);
@@ -843,7 +860,14 @@
       // NOTE: the canvas takes keyboard focus (with a visible ring, style.css) so its keys act
       // only for it: Space in a page's editor, input or scrolling is never taken.
       if (!canvas.hasAttribute('tabindex')) canvas.setAttribute('tabindex', '0');
-      this._on(canvas, 'keydown', (e) => this._key(e));
+      if (this._parts.options.keys === 'page') this._on(canvas.ownerDocument, 'keydown', (e) => this._pageKey(e));
+      else this._on(canvas, 'keydown', (e) => this._key(e));
+      // On a touch screen the view's own hint ("Water surface; drag to turn, wheel ... to zoom,
+      // click ...") speaks of pinching and tapping instead.
+      const label = canvas.getAttribute('aria-label');
+      if (label && label.startsWith('Water surface; drag to turn') && global.matchMedia && global.matchMedia('(pointer: coarse)').matches) {
+        canvas.setAttribute('aria-label', label.replace(/wheel( or pinch)? to zoom/, 'pinch to zoom').replace(/\bclick\b/, 'tap'));
+      }
       this._on(canvas, 'webglcontextlost', (e) => {
         e.preventDefault();  // or the browser never restores it
         core().contextLost();
@@ -860,6 +884,19 @@
         this._contextNote = error ? 'the view could not be rebuilt: ' + error : '';
         if (this._state !== 'suspended') this._state = error ? 'lost' : 'running';
       });
+    }
+    // keys: 'page' (the playground's own page): a key from anywhere on it, except while a text
+    // field has the focus (the key types there) and, for Space, while a control that Space
+    // presses has it (a button: it is pressed, once, and nothing is fired besides).
+    _pageKey(e) {
+      if (e.defaultPrevented) return;
+      const t = e.composedPath ? e.composedPath()[0] : e.target;
+      if (t && t.nodeType === 1 && t !== this._canvas) {
+        if (t.isContentEditable || t.closest('input, textarea, select')) return;
+        if (e.code === 'Space' && t.closest('button, a[href], summary, [role="button"], [role="checkbox"], ' +
+          '[role="switch"], [role="radio"], [role="tab"], [role="menuitem"], [role="option"], [role="link"]')) return;
+      }
+      this._key(e);
     }
     /** Handles a key meant for this playground: Space fires, F makes the fish jump, P pauses. */
     _key(e) {

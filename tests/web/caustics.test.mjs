@@ -106,10 +106,7 @@ test('underwater: the camera dips below the surface only with the option on, and
   // mirrored pool beyond it), the walls and the floor, all through the water.
   const cam = await page.evaluate(() => { const p = window.playground; p.setCamera({ yaw: 180, pitch: -20, distance: 6 }); return p.camera(); });
   assert.ok(cam.pitch < -19, `the pitch goes below the horizon (${cam.pitch})`);
-  const eyeY = await page.evaluate(() => {
-    const c = window.playground.camera(), size = window.playground.get().size, rad = Math.PI / 180;
-    return -0.04 * size + c.distance * Math.sin(c.pitch * rad);  // the orbit's target is 0.04 size deep
-  });
+  const eyeY = await page.evaluate(() => window.playground.camera().eye[1]);
   assert.ok(eyeY < 0, `the eye is under the water (y ${eyeY.toFixed(2)} m)`);
   const under = await centrePixels(page);
   const tint = (p) => (mean(p.g) + mean(p.b)) / 2 - mean(p.r);
@@ -138,10 +135,7 @@ test('underwater: the eye stays inside the pool however far it zooms out', async
     const r = await page.evaluate(([pitch, yaw]) => {
       const p = window.playground;
       p.setCamera({ yaw, pitch, distance: 80 });
-      const c = p.camera(), size = p.get().size, rad = Math.PI / 180;
-      const o = [Math.cos(c.pitch * rad) * Math.sin(c.yaw * rad), Math.sin(c.pitch * rad), Math.cos(c.pitch * rad) * Math.cos(c.yaw * rad)];
-      const target = [0.04 * size, -0.04 * size, 0];
-      return { eye: o.map((v, i) => target[i] + c.distance * v), half: size / 2 };
+      return { eye: p.camera().eye, half: p.get().size / 2 };
     }, [pitch, yaw]);
     assert.ok(Math.abs(r.eye[0]) < r.half && Math.abs(r.eye[2]) < r.half, `pitch ${pitch}, yaw ${yaw}: inside the walls ${JSON.stringify(r.eye)}`);
     assert.ok(r.eye[1] > -3 && r.eye[1] < 0, `pitch ${pitch}: above the floor (3 m deep), below the surface (${r.eye[1]})`);
