@@ -29,5 +29,8 @@ void main() {
   float temp = equationOne(u_state, p, u_n, u_kernel, u_weights);
   float b = spongeAt(p.y) * spongeAt(p.x);
   float next = u_damping * (exact(b * temp) - exact((2.0 * b - 1.0) * here.g));  // equation (2)
+  // The flush (height_field.h kFlushHeight, 2^-64): |h[t+1]| below it is stored as exactly +0,
+  // as the CPU does, so no height is ever subnormal and both paths keep the same bits.
+  if (abs(next) < SUMYEON_FLUSH_HEIGHT) next = 0.0;
   o_state = vec4(next, here.r, 0.0, 0.0);
 }

@@ -33,9 +33,14 @@ done <<'CASES'
 --scenario fish --steps 150 --kernel iwave --iwave-gain 1.2 --boundary reflect
 --drop 1,-2,0.2,1 --steps 300 --weights 0.1,0.3,0.2,0.35,0.1,0.35,0.2,0.3,0.1 --dp 1 --grid 128
 --drop 0,0,0.2,1 --steps 200 --weights 0,0.5,0,0.5,0,0.5,0,0.5,0 --kernel custom --scenario drop
+--drop 1,-2,0.3,2 --steps 2500 --dp 0.95 --grid 64 --boundary reflect
+--drop 1,-2,0.3,2 --steps 2500 --dp 0.95 --grid 64 --kernel 4
 CASES
+# The last two: waves that have died out at Dp 0.95 (issue 20): equation (2)'s flush on both
+# builds (the WASM build's SIMD128 loop included), not subnormals on one and zeros on the other.
 # The recorded hashes (README, water-sim reference): a change of the core's numbers fails here
-# even when both builds change alike. Re-record them only for an intended change of numbers.
+# even when both builds change alike. Re-record them only for an intended change of numbers
+# (last: issue 20's flush of |h[t+1]| < 2^-64 to 0, which the wave fronts reach).
 while read -r want args; do
   [ -z "$want" ] && continue
   got=$("$native" $args --hash)
@@ -45,8 +50,8 @@ while read -r want args; do
     echo "FAIL   $args: hash $got, recorded $want"; fails=$((fails + 1))
   fi
 done <<'PINNED'
-73c781d18f2194b6 --scenario cannon --steps 300
-ca557f0ad7f89573 --scenario fish --steps 200
+0a1a8bce63049686 --scenario cannon --steps 300
+15a8cfa358bf073f --scenario fish --steps 200
 PINNED
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

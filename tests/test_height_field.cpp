@@ -1,5 +1,5 @@
 // Equations (1)-(2): damping, stability, symmetry, wave speed and the two borders
-// (PAPER.md sections 2 and 7).
+// (README: The method and its formulas).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -288,6 +288,128 @@ TEST(HeightField, EveryVectorWidthGivesTheSameBits) {
         ASSERT_GT(maxAbs(base.current()), 1e-3f);
       }
   setStepIsa(chosen);
+}
+
+// Issue 20: equation (2)'s output flush. Without it a dying wave decays into subnormal floats
+// that never reach 0 (59k of 65.5k cells near 1e-44 on a 256 grid at Dp 0.95), and the step
+// runs many times slower; with it every stored height is 0 or at least 2^-64 in magnitude.
+constexpr float kTwoToMinus64 = 5.42101086242752217e-20f;  // 2^-64, written out (not the core's)
+
+// Every value of both time levels is 0 or a normal float of magnitude >= 2^-64.
+int tinyCells(const HeightField& f) {
+  int bad = 0;
+  for (const std::vector<float>* level : {&f.current(), &f.previous()})
+    for (float v : *level)
+      bad += std::fpclassify(v) == FP_SUBNORMAL || (v != 0.0f && !(std::fabs(v) >= kTwoToMinus64));
+  return bad;
+}
+
+TEST(HeightField, DyingWavesEndInZerosNeverInSubnormals) {
+  static_assert(kTwoToMinus64 == 0x1p-64f, "the test's own 2^-64");
+  std::vector<StepIsa> widths = {StepIsa::Base};
+  for (StepIsa isa : {StepIsa::Avx2, StepIsa::Avx512})
+    if (stepIsaSupported(isa)) widths.push_back(isa);
+  const StepIsa chosen = stepIsa();
+  struct Filter {
+    Kernel kernel;
+    FilterWeights w;
+    const char* name;
+  };
+  const Filter filters[] = {{Kernel::Four, presetWeights(Kernel::Four), "4"},
+                            {Kernel::Eight, presetWeights(Kernel::Eight), "8"},
+                            {Kernel::Iso, isoWeights(0.7), "iso"},
+                            {Kernel::Custom, {0.1f, 0.3f, 0.2f, 0.35f, 0.1f, 0.35f, 0.2f, 0.3f, 0.1f}, "custom"}};
+  const int n = 128;
+  for (const Filter& filter : filters)
+    for (Boundary b : {Boundary::Reflect, Boundary::Absorb}) {
+      StepOptions o = options(filter.kernel, 0.95f, b);
+      o.weights = filter.w;
+      HeightField start(n, 10.0f);
+      cosineDent(start, 50, 70, 0.5f, 6.0f);
+      cosineDent(start, 2, n - 2, 0.3f, 4.0f);  // the border columns and rows too
+      std::vector<float> first;
+      for (StepIsa isa : widths) {
+        ASSERT_TRUE(setStepIsa(isa));
+        HeightField f = start;
+        int bad = 0, steps = 0;
+        // |lambda| = sqrt(0.95) a step for every mode: 0.5 m falls below 2^-64 within
+        // ln(0.5 / 2^-64) / ln(1 / sqrt(0.95)) = 1700 steps, spreading and the sponge help.
+        for (; steps < 2500; ++steps) {
+          f.step(o);
+          if (steps % 10 == 0) bad += tinyCells(f);
+        }
+        std::string where = std::string("kernel ") + filter.name + (b == Boundary::Absorb ? " absorb " : " reflect ") +
+                            stepIsaName(isa);
+        EXPECT_EQ(bad + tinyCells(f), 0) << where << ": cells below 2^-64 that are not 0";
+        // NOTE: kernel 4 keeps a dozen cells at about 2^-63 for ever (seen to 4000 steps): the
+        // flush is not linear, and there it gives back what Dp takes (iso at c 0.5 with the
+        // sponge too, test_gpu_convolve.cpp). 8, iso 0.7 and this custom filter end at exactly
+        // 0, in about 1750 steps.
+        float rest = std::max(maxAbs(f.current()), maxAbs(f.previous()));
+        if (filter.kernel == Kernel::Four) EXPECT_LT(rest, 4.0f * kTwoToMinus64) << where;
+        else EXPECT_EQ(rest, 0.0f) << where << ": the waves have died out to exactly 0";
+        // Every width the same bits on the way (the flush is one rule, not per width).
+        HeightField g = start;
+        for (int k = 0; k < 600; ++k) g.step(o);
+        if (first.empty()) first = g.current();
+        EXPECT_EQ(g.current(), first) << where;
+      }
+    }
+  setStepIsa(chosen);
+}
+
+// A height just below 2^-64 becomes 0 in one step, 2^-64 itself and just above stay. The
+// arithmetic of each case is exact, so h[t+1] before the flush is the value put in:
+//  - the centre-only filter (C(0,0) = 1, all else 0), h[t-1] = 0, Dp 1: h[t+1] = h[t];
+//  - 4 and 8 on a level field, h[t] = h[t-1] = v (reflecting border, so every neighbour is v):
+//    temp = 2v (sums of v with small integer multiples and a power-of-two weight, exact for v
+//    with few mantissa bits), h[t+1] = 2v - v = v.
+TEST(HeightField, TheFlushTakesWhatIsBelowTwoToTheMinus64AndKeepsTheRest) {
+  const float below = std::nextafter(kTwoToMinus64, 0.0f), above = std::nextafter(kTwoToMinus64, 1.0f);
+  // Every lane of a vector sees a mix: values below, at and above, of both signs, and 0.
+  const float mix[] = {below, kTwoToMinus64, above, -below, -kTwoToMinus64, -above, 0.0f, 1.0f};
+  for (int n : {8, 21, 64}) {
+    StepOptions o = options(Kernel::Custom, 1.0f, Boundary::Reflect);
+    o.weights = {0, 0, 0, 0, 1, 0, 0, 0, 0};
+    HeightField f(n, 10.0f);
+    for (size_t i = 0; i < f.current().size(); ++i) f.current()[i] = mix[(i * 5 + i / n) % 8];
+    std::vector<float> start = f.current();
+    f.step(o);
+    for (size_t i = 0; i < start.size(); ++i) {
+      float want = std::fabs(start[i]) < kTwoToMinus64 ? 0.0f : start[i];
+      EXPECT_EQ(f.current()[i], want) << "n " << n << " cell " << i << " from " << start[i];
+      EXPECT_FALSE(std::signbit(f.current()[i]) && f.current()[i] == 0.0f) << "a flushed -0 is +0";
+    }
+  }
+  // 4 and 8: v = 2^-64 (1 -+ 2^-10) has 11 significant bits, so 2v .. 8v and 2v - v are exact.
+  const float lo = kTwoToMinus64 * (1.0f - 1.0f / 1024.0f), hi = kTwoToMinus64 * (1.0f + 1.0f / 1024.0f);
+  for (Kernel k : {Kernel::Four, Kernel::Eight})
+    for (int n : {8, 21, 64})
+      for (float v : {lo, -lo, hi, -hi, kTwoToMinus64}) {
+        HeightField f(n, 10.0f);
+        std::fill(f.current().begin(), f.current().end(), v);
+        std::fill(f.previous().begin(), f.previous().end(), v);
+        f.step(options(k, 1.0f, Boundary::Reflect));
+        float want = std::fabs(v) < kTwoToMinus64 ? 0.0f : v;
+        for (size_t i = 0; i < f.current().size(); ++i)
+          ASSERT_EQ(f.current()[i], want) << "kernel " << (k == Kernel::Four ? 4 : 8) << " n " << n << " v " << v
+                                          << " cell " << i;
+      }
+  // The sponge's friction (b < 1 in the band) rounds: b * 2v - (2b - 1) v is v within a few
+  // parts in 2^24, far inside the 2^-10 margin, so lo still goes and hi still stays.
+  for (Kernel k : {Kernel::Four, Kernel::Eight})
+    for (float v : {lo, hi}) {
+      const int n = 48;
+      HeightField f(n, 10.0f);
+      std::fill(f.current().begin(), f.current().end(), v);
+      std::fill(f.previous().begin(), f.previous().end(), v);
+      f.step(options(k, 1.0f, Boundary::Absorb, 8));
+      for (size_t i = 0; i < f.current().size(); ++i) {
+        float h = f.current()[i];
+        if (v == lo) ASSERT_EQ(h, 0.0f) << "cell " << i;
+        else ASSERT_NEAR(h, v, 1e-5 * v) << "cell " << i;
+      }
+    }
 }
 
 TEST(HeightField, VectorWidthNamesAndTheMachinesChoice) {

@@ -7,6 +7,7 @@
 
 #include "core/params.h"
 #include "core/bodies.h"
+#include "core/scene.h"
 #include "tools/sim_cli.h"
 
 using namespace sumyeon;
@@ -265,6 +266,62 @@ TEST(SimCli, ScenarioPresetsYieldToExplicitFlags) {
   ASSERT_TRUE(parseSimArgs(5, fish.data(), f, e)) << e;
   EXPECT_FLOAT_EQ(f.params.damping(), 0.5f);
   EXPECT_FLOAT_EQ(f.params.accelFactor(), -0.3f);
+}
+
+// Issue 20 item 9: a preset sets every value the paper names for it, whatever was set before:
+// the cannon preset after the fish's left AF at -0.3 when presets listed only what differs
+// from the defaults. The paper (section V): cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90; AF a
+// given number (fixed mode) in both.
+TEST(ScenarioPresets, EachAfterAnyOtherOrAnyValuesGivesThePapersValues) {
+  struct Paper {
+    Scenario scenario;
+    double af, dp;
+  };
+  const Paper paper[] = {{Scenario::Cannon, 0.0, 0.95}, {Scenario::Fish, -0.3, 0.90}};
+  // Where a preset may be applied: the defaults, values unlike either preset's, and each
+  // preset applied on top of those two.
+  Params odd;
+  ASSERT_EQ(odd.set(ParamId::AccelFactor, 0.7), "");
+  ASSERT_EQ(odd.set(ParamId::Damping, 0.5), "");
+  ASSERT_EQ(odd.setText(ParamId::AfMode, "physical"), "");
+  ASSERT_EQ(odd.setText(ParamId::Kernel, "4"), "");
+  ASSERT_EQ(odd.set(ParamId::Force, 900), "");
+  std::vector<std::pair<std::string, Params>> starts = {{"defaults", Params()}, {"odd values", odd}};
+  for (const Paper& before : paper)
+    for (size_t k = 0, count = starts.size(); k < count; ++k) {
+      Params p = starts[k].second;
+      applyScenarioPreset(p, before.scenario);
+      starts.push_back({std::string(scenarioName(before.scenario)) + " after " + starts[k].first, p});
+    }
+  for (const auto& [name, start] : starts)
+    for (const Paper& want : paper) {
+      Params p = start;
+      applyScenarioPreset(p, want.scenario);
+      std::string where = std::string(scenarioName(want.scenario)) + " after " + name;
+      EXPECT_EQ(p.value(ParamId::AccelFactor), want.af) << where;
+      EXPECT_EQ(p.value(ParamId::Damping), want.dp) << where;
+      EXPECT_EQ(p.afMode(), AfMode::Fixed) << where;
+      // Nothing else changes: the kernel, the shot and the rest are the caller's.
+      for (const ParamSpec& s : allParamSpecs()) {
+        if (s.id != ParamId::AccelFactor && s.id != ParamId::Damping && s.id != ParamId::AfMode)
+          EXPECT_EQ(p.value(s.id), start.value(s.id)) << where << ": " << s.name;
+      }
+    }
+  // The list the web API's presets() hands out names exactly those three, for both presets.
+  for (const Paper& want : paper) {
+    std::vector<ParamId> ids;
+    for (const PresetValue& v : scenarioPreset(want.scenario)) ids.push_back(v.id);
+    std::sort(ids.begin(), ids.end());
+    EXPECT_EQ(ids, (std::vector<ParamId>{ParamId::Damping, ParamId::AccelFactor, ParamId::AfMode}))
+        << scenarioName(want.scenario);
+  }
+  // The scenarios without a preset set nothing.
+  for (Scenario s : {Scenario::None, Scenario::Drop, Scenario::Float}) {
+    Params p = odd;
+    applyScenarioPreset(p, s);
+    EXPECT_TRUE(scenarioPreset(s).empty()) << scenarioName(s);
+    for (const ParamSpec& spec : allParamSpecs()) EXPECT_EQ(p.value(spec.id), odd.value(spec.id)) << spec.name;
+  }
 }
 
 }  // namespace

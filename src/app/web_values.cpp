@@ -251,14 +251,15 @@ val kindsValue() {
 
 val presetsValue() {
   val list = val::array();
-  const Params defaults;
   for (Scenario sc : {Scenario::Cannon, Scenario::Fish}) {
     Params p;
     applyScenarioPreset(p, sc);
     val values = val::object();
-    for (const ParamSpec& s : allParamSpecs())
-      if (p.value(s.id) != defaults.value(s.id)) values.set(s.name, s.choices ? labelValue(p.text(s.id)) : val(p.value(s.id)));
-    values.set("afMode", val(std::string("fixed")));  // the paper's values are fixed AF
+    // Every value the preset names (scenario.h), set or not on the defaults.
+    for (const PresetValue& v : scenarioPreset(sc)) {
+      const ParamSpec& s = paramSpec(v.id);
+      values.set(s.name, s.choices ? labelValue(p.text(v.id)) : val(p.value(v.id)));
+    }
     val preset = val::object();
     preset.set("name", std::string(scenarioName(sc)));
     preset.set("values", values);

@@ -28,8 +28,8 @@ emscripten::val cameraOf(const OrbitCamera& camera);
 emscripten::val bodiesOf(const std::vector<Body>& bodies);
 // The body kinds' table (body_kinds.h) for menus and docs.
 emscripten::val kindsValue();
-// The paper's presets from the core (applyScenarioPreset): [{name, values}], the values
-// that differ from the defaults.
+// The paper's presets from the core (scenarioPreset): [{name, values}], every value each
+// preset names (af, dp, afMode), so applying one after the other leaves the paper's values.
 emscripten::val presetsValue();
 // The current filter: weights, sum, symbol range, growth, stability, wave speeds.
 emscripten::val filterOf(const Params& params);

@@ -5,6 +5,7 @@
 #include "core/step_isa.h"
 
 #include <algorithm>
+#include <cmath>
 
 #if defined(__wasm_simd128__)
 #include <wasm_simd128.h>  // clang's WebAssembly SIMD intrinsics
@@ -64,10 +65,14 @@ inline float temp(const float* up, const float* mid, const float* dn, int l, int
   return sumGeneral(up, mid, dn, l, x, r, w);
 }
 
+// Equation (2)'s output flush (height_field.h): |h[t+1]| < 2^-64 is stored as exactly +0 (a
+// -0 too), so heights never decay into subnormals. NaN stays NaN (the blow-up check sees it).
+inline float flush(float v) { return std::fabs(v) < kFlushHeight ? 0.0f : v; }
+
 // Equation (2) with the sponge's friction b (1 outside the band, so there it is exactly
-// (temp - h[t-1]) * Dp):  h[t+1] = Dp * (b * temp - (2b - 1) * h[t-1]).
+// (temp - h[t-1]) * Dp):  h[t+1] = Dp * (b * temp - (2b - 1) * h[t-1]), flushed.
 inline float update(float t, float p, float b, float damping) {
-  return damping * (b * t - (2.0f * b - 1.0f) * p);
+  return flush(damping * (b * t - (2.0f * b - 1.0f) * p));
 }
 
 // One output row; b = rowFriction * colFriction[x]. `band` columns at each side carry
@@ -92,6 +97,7 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
   // NOTE: under V8, clang's auto-vectorised form of this loop ran at 850 Mcells/s (grid 512)
   // against 1140 for this hand-written one; same operations, same order, same bits.
   const v128_t dp = wasm_f32x4_splat(damping);
+  const v128_t tiny = wasm_f32x4_splat(kFlushHeight);
   const v128_t c = wasm_f32x4_splat(K == Kernel::Eight ? 0.25f : 0.5f);
   auto at = [](const float* p) { return wasm_v128_load(p); };
   for (; x + 4 <= to; x += 4) {
@@ -106,11 +112,18 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
       v128_t h = wasm_f32x4_add(at(mid + x - 1), at(mid + x + 1));
       t = wasm_f32x4_mul(c, wasm_f32x4_add(v, h));
     }
-    wasm_v128_store(out + x, wasm_f32x4_mul(dp, wasm_f32x4_sub(t, at(prev + x))));
+    v128_t next = wasm_f32x4_mul(dp, wasm_f32x4_sub(t, at(prev + x)));
+    // flush(): the lanes with |h[t+1]| < 2^-64 cleared to +0.
+    v128_t tinyLanes = wasm_f32x4_lt(wasm_f32x4_abs(next), tiny);
+    // NOTE: the empty asm keeps clang from turning the and-not into a v128.bitselect, which
+    // V8 runs as three instructions for andnot's one: with it the flush cost 18% of the step
+    // (grid 512, Dp 1, node), with the and-not 7%.
+    __asm__("" : "+r"(tinyLanes));
+    wasm_v128_store(out + x, wasm_v128_andnot(next, tinyLanes));
   }
   }
 #endif
-  for (; x < to; ++x) out[x] = damping * (temp<K>(up, mid, dn, x - 1, x, x + 1, w) - prev[x]);
+  for (; x < to; ++x) out[x] = flush(damping * (temp<K>(up, mid, dn, x - 1, x, x + 1, w) - prev[x]));
 }
 
 template <Kernel K>

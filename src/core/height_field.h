@@ -21,6 +21,14 @@ struct StepOptions {
 
 StepOptions stepOptionsFrom(const Params& params);
 
+// Equation (2)'s output flush: a new height with |h[t+1]| < kFlushHeight is stored as exactly 0
+// (issue 20). 2^-64 m is far below any visible height; without it a dying wave decays into
+// subnormal floats, which never reach 0 and which x86 and WASM compute many times slower.
+// With every stored height 0 or >= 2^-64 in magnitude the step's sums and products stay
+// normal floats, so a GPU that flushes subnormals and a CPU that does not give the same bits.
+// The same constant goes to convolve.glsl as SUMYEON_FLUSH_HEIGHT (gl_program.cpp).
+constexpr float kFlushHeight = 0x1p-64f;
+
 // The absorbing band is a friction layer, u_tt + sigma u_t = c^2 lap u, discretised as
 //   h[t+1] = Dp * (b * temp - (2b - 1) * h[t-1]),   b = 1 / (1 + sigma / 2),
 // which is exactly equation (2) where b = 1. Along one axis, at distance d < w cells from the

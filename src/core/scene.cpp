@@ -19,20 +19,25 @@ ImprintOptions imprintOptionsFrom(const Params& p) {
   return o;
 }
 
-void applyScenarioPreset(Params& p, Scenario s) {
+const std::vector<PresetValue>& scenarioPreset(Scenario s) {
+  static const std::vector<PresetValue> kNone;
+  static const std::vector<PresetValue> kCannon = {
+      {ParamId::AccelFactor, "0"}, {ParamId::Damping, "0.95"}, {ParamId::AfMode, "fixed"}};
+  static const std::vector<PresetValue> kFish = {
+      {ParamId::AccelFactor, "-0.3"}, {ParamId::Damping, "0.90"}, {ParamId::AfMode, "fixed"}};
   switch (s) {
+    case Scenario::Cannon: return kCannon;
+    case Scenario::Fish: return kFish;
     case Scenario::None:
     case Scenario::Drop:
     case Scenario::Float: break;
-    case Scenario::Cannon:
-      p.set(ParamId::AccelFactor, 0.0);
-      p.set(ParamId::Damping, 0.95);
-      break;
-    case Scenario::Fish:
-      p.set(ParamId::AccelFactor, -0.3);
-      p.set(ParamId::Damping, 0.90);
-      break;
   }
+  return kNone;
+}
+
+void applyScenarioPreset(Params& p, Scenario s) {
+  // NOTE: every text is in its range (test ScenarioPresets.*), so no set can fail.
+  for (const PresetValue& v : scenarioPreset(s)) p.setText(v.id, v.text);
 }
 
 const char* scenarioName(Scenario s) {

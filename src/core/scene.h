@@ -20,7 +20,16 @@ enum class Scenario { None, Drop, Cannon, Fish, Float };
 // must not make one step take seconds); and at most this many capture discs act a step.
 constexpr int kMaxBodies = 48;
 constexpr int kMaxCaptures = 64;
-// The paper's presets (section V): cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90.
+// The paper's presets (section V): cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90; both with
+// AF fixed (the paper's AF is a given number). scenarioPreset() lists every value a preset
+// names (none for None, Drop and Float), whatever the defaults are, so a preset applied after
+// another (or after any values) leaves exactly the paper's values; applyScenarioPreset() sets
+// them, and the web API's presets() hands the same list out.
+struct PresetValue {
+  ParamId id;
+  const char* text;  // as Params::setText takes it: a decimal, or a choice's label
+};
+const std::vector<PresetValue>& scenarioPreset(Scenario scenario);
 void applyScenarioPreset(Params& params, Scenario scenario);
 const char* scenarioName(Scenario scenario);
 // The imprint's choices (equation (3)'s form, the soft edge, the rim) from the parameters.

@@ -1,6 +1,9 @@
 // GL program helper (see gl_program.h).
 #include "gpu/gl_program.h"
 
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "gpu/glsl_shared.h"
@@ -49,6 +52,12 @@ const std::string& glslPrelude() {
     s += "#define SUMYEON_DISKS " + std::to_string(kDisksPerPass) + "\n";
     s += "#define SUMYEON_IMPRINT_VEC4S " + std::to_string(kImprintVec4s * kMaxImprints) + "\n";
     s += "#define SUMYEON_SPONGE_VEC4S " + std::to_string(kSpongeSlots / 4) + "\n";
+    // NOTE: as its bits, so the shader has exactly the core's float (no decimal to parse).
+    uint32_t flushBits = 0;
+    std::memcpy(&flushBits, &kFlushHeight, sizeof flushBits);
+    char flush[64];
+    std::snprintf(flush, sizeof flush, "#define SUMYEON_FLUSH_HEIGHT uintBitsToFloat(0x%08xu)\n", flushBits);
+    s += flush;
     s += "#line 1\n";
     s += shaderSource("prelude");
     s += "#line 1\n";

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "core/height_field.h"
 #include "core/sphere_contact.h"
 
 namespace sumyeon {
@@ -14,6 +15,8 @@ constexpr int kDisksPerPass = 16;   // capture.glsl: u_disks[SUMYEON_DISKS], one
 constexpr int kImprintVec4s = 3;    // vec4s per imprint in u_imprints (imprint*.glsl)
 constexpr int kSpongeSlots = 256;   // friction values in u_sponge[SUMYEON_SPONGE_VEC4S] (vec4s)
 static_assert(kSpongeSlots % 4 == 0, "the sponge profile travels as vec4s");
+// convolve.glsl: SUMYEON_FLUSH_HEIGHT is the core's kFlushHeight (height_field.h, equation
+// (2)'s flush), written as uintBitsToFloat of its bits.
 
 // "#version 300 es", precisions, the #defines and shaders/prelude.glsl.
 const std::string& glslPrelude();

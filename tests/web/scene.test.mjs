@@ -1,6 +1,7 @@
 // Issue 5 item 5: the paper's experiments through the page. Fire digs a dent near the
-// predicted landing point, the fish jump disturbs the water, the presets set AF and Dp, and
-// a screenshot of the scene is saved and is not blank.
+// predicted landing point, the fish jump disturbs the water, the presets set AF and Dp (each
+// after any other: issue 20), a dying wave ends in exact zeros, and a screenshot of the scene
+// is saved and is not blank.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -90,6 +91,60 @@ test('the presets buttons set AF and Dp, and change the waves they make', async 
   assert.equal(await page.inputValue('#p-dp'), '0.9');
   // Dp 0.90 with AF -0.3 leaves less wave after 2 s than Dp 0.95 with AF 0.
   assert.ok(values[1].energy < 0.5 * values[0].energy, JSON.stringify(values));
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
+test('each preset after any other (or any values) gives the paper\'s AF, Dp and AF mode', async () => {
+  // Issue 20 item 9: the cannon preset after the fish's kept AF -0.3 (it listed only what
+  // differs from the defaults). The paper: cannon AF 0, Dp 0.95; fish AF -0.3, Dp 0.90; AF fixed.
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64');
+  const r = await page.evaluate(() => {
+    const p = window.playground, presets = p.presets(), got = [];
+    p.pause();
+    const starts = [null, { af: 0.7, dp: 0.5, afMode: 'physical' }, ...presets.map((q) => q.values)];
+    for (const start of starts)
+      for (const before of presets)
+        for (const preset of presets) {
+          if (start) p.set(start);
+          p.set(before.values);
+          p.set(preset.values);
+          const g = p.get();
+          got.push({ name: preset.name, after: before.name, start, af: g.af, dp: g.dp, afMode: g.afMode });
+        }
+    return { names: presets.map((q) => q.name), got };
+  });
+  assert.deepEqual(r.names, ['cannon', 'fish']);
+  const paper = { cannon: { af: 0, dp: 0.95, afMode: 'fixed' }, fish: { af: -0.3, dp: 0.9, afMode: 'fixed' } };
+  assert.equal(r.got.length, 4 * 2 * 2);
+  for (const g of r.got)
+    assert.deepEqual({ af: g.af, dp: g.dp, afMode: g.afMode }, paper[g.name], JSON.stringify(g));
+  assert.deepEqual(problems(console), []);
+  await page.context().close();
+});
+
+test('a dying wave ends in exact zeros: no height between 0 and 2^-64 (Dp 0.95, WASM step)', async () => {
+  // Issue 20: equation (2)'s flush, here through the WebAssembly step (its SIMD128 loop).
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64');
+  const r = await page.evaluate(() => {
+    const p = window.playground, tiny = 2 ** -64;
+    p.pause();
+    p.set({ dp: 0.95, boundary: 'reflect', kernel: 8 });
+    p.reset();
+    p.dent({ x: 0, z: 0, depth: 0.3, radius: 2 });
+    let bad = 0, peak = 0;
+    for (let k = 0; k < 30; ++k) {
+      p.step(100);
+      for (const v of p.heights()) if (v !== 0 && Math.abs(v) < tiny) ++bad;
+      if (k === 0) for (const v of p.heights()) peak = Math.max(peak, Math.abs(v));
+    }
+    let nonzero = 0;
+    for (const v of p.heights()) nonzero += v !== 0;
+    return { bad, peak, nonzero };
+  });
+  assert.ok(r.peak > 1e-3, `the dent made waves (peak ${r.peak} m after 100 steps)`);
+  assert.equal(r.bad, 0, 'no height below 2^-64 but 0');
+  assert.equal(r.nonzero, 0, 'after 3000 steps every height is exactly 0');
   assert.deepEqual(problems(console), []);
   await page.context().close();
 });
