@@ -1,6 +1,6 @@
 # The playground page: build/web/index.html with its scripts and styles beside
 # sumyeon-wasm.js (src/app), copied at build time so an edit needs no reconfigure.
-set(page_files index.html main.js favicon.svg sumyeon.js panel_text.js panel.js section_plot.js dispersion.js style.css bench.html bench.js
+set(page_files index.html main.js favicon.svg sumyeon.js section_plot.js dispersion.js style.css bench.html bench.js
   embed.html embed.js sumyeon-auto.js sumyeon.mjs lecture.html lecture.js lecture.css)
 set(copied "")
 foreach(file ${page_files})
@@ -10,6 +10,14 @@ foreach(file ${page_files})
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file} VERBATIM)
   list(APPEND copied ${out})
 endforeach()
+# build/web/panel.js: the panel's words (panel_text.js) then the panel, one script, so a page
+# loads the panel with one tag as it always has.
+set(panel_out ${CMAKE_BINARY_DIR}/panel.js)
+add_custom_command(OUTPUT ${panel_out}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
+list(APPEND copied ${panel_out})
 # build/web/sumyeon-offline.html: index.html with its scripts and styles inside, one file to
 # download that runs with the network off.
 set(offline ${CMAKE_BINARY_DIR}/sumyeon-offline.html)

@@ -6,6 +6,7 @@
   const query = new URLSearchParams(location.search);
   const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
   document.documentElement.lang = lang;
+  SumyeonPanel.pageWords(document, lang);  // the title and the page's own labels, in its language
   if (query.get('theme') === 'projector') document.body.classList.add('theme-projector');
   const messages = document.getElementById('messages');
   try {

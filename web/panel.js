@@ -1,3 +1,5 @@
+// NOTE: the build puts panel_text.js (the panel's words) in front of this file in
+// build/web/panel.js (web/CMakeLists.txt), so pages load one script.
 // The control panel and the readouts, generated from the core's parameter table and driven
 // only through the public API (web/sumyeon.js): sliders with number fields and units, the
 // actions, the paper's presets, the choices, a cross-section of the water, and sharing
@@ -273,7 +275,7 @@
       if (!this.stage || this.mode !== 'full') return;
       const p = this.playground, t = this.t, nodes = [];
       if (this.strip.on) {
-        this.stripCanvas = this.e('canvas', { class: 'strip', id: this.id('strip'), role: 'img', 'aria-label': t.stripLabel });
+        this.stripCanvas = this.e('canvas', { class: 'strip', id: this.id('section-strip'), role: 'img', 'aria-label': t.stripLabel });
         nodes.push(this.stripCanvas);
       }
       nodes.push(this.e('div', { class: 'actionbar', role: 'toolbar', 'aria-label': t.cannon }, [

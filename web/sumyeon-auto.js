@@ -10,7 +10,7 @@
   const script = document.currentScript;
   const base = new URL('.', script ? script.src : location.href);
   const NEEDED = [['SumyeonWasm', 'sumyeon-wasm.js'], ['Sumyeon', 'sumyeon.js'],
-    ['SumyeonSection', 'section_plot.js'], ['SumyeonPanelText', 'panel_text.js'], ['SumyeonPanel', 'panel.js']];
+    ['SumyeonSection', 'section_plot.js'], ['SumyeonPanel', 'panel.js']];
   let loading = null;
 
   function load(src) {

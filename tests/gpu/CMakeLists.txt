@@ -11,6 +11,7 @@ add_executable(gpu_tests
   test_gpu_floating.cpp
   test_gpu_scene.cpp
   test_gpu_state.cpp
+  test_mesh_budget.cpp
   gpu_equivalence.cpp)
 target_link_libraries(gpu_tests PRIVATE sumyeon_tools sumyeon_render sumyeon_gpu_headless GTest::gtest GTest::gtest_main)
 gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)

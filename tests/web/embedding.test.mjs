@@ -350,7 +350,7 @@ test('share: the link restores the setup and the camera; the embed snippet; PNG 
     p.set({ dp: 0.9, af: -0.3, kernel: 4, boundary: 'reflect', elevation: 40, afForm: 'offset' });
     p.setCamera({ yaw: 120, pitch: 50, distance: 14 });
     const png = await p.savePNG();
-    const rec = p.record({ seconds: 0.8 });
+    const rec = p.record({ seconds: 1.5 });
     const clip = await rec.done;
     return { link: p.shareLink(), snippet: p.embedSnippet(), values: p.get(), camera: p.camera(),
       png: { type: png.type, size: png.size }, clip: { type: clip.type, size: clip.size } };
@@ -375,7 +375,7 @@ test('auto-mount, the ES module entry, click-to-start, Korean and the projector 
   const a = await auto.page.evaluate(async () => {
     const w = await document.getElementById('w').sumyeon, k = await document.getElementById('k').sumyeon;
     return { w: { grid: w.get().grid, af: w.get().af, kinds: w.bodies().map((b) => b.kind) },
-      k: { kernel: k.get().kernel, fire: document.querySelector('#k button.primary').textContent },
+      k: { kernel: k.get().kernel, fire: document.querySelector('#k .panel button.primary').textContent },
       compact: document.querySelectorAll('#w .panel .group').length };
   });
   assert.deepEqual(a.w, { grid: 128, af: -0.3, kinds: ['fish'] });

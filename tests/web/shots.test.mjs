@@ -82,7 +82,7 @@ test('at every adaptive step the default shot visibly changes the water where it
   // Only the water and the bodies may change between the two pictures: no strip, readouts or
   // trajectory.
   await page.evaluate(() => {
-    for (const sel of ['#strip', '#readouts', '#messages']) document.querySelector(sel).style.visibility = 'hidden';
+    for (const sel of ['#section-strip', '#readouts', '#messages']) document.querySelector(sel).style.visibility = 'hidden';
     window.playground.view({ trajectory: false });
   });
   const steps = await page.evaluate(() => window.playground._adaptState.wait.length);

@@ -4,10 +4,16 @@
 // the clock paused, the scene advanced by whole fixed steps, then one frame drawn, so a
 // screenshot depends only on the code (and the renderer), not on how fast the machine is.
 //
+// `npm run shots -- --figure` also writes the README's first picture, web/figures/first-view.png:
+// the default view just after the default shot, beside webgl-water's first frame in the same
+// browser when SUMYEON_WEBGL_WATER names a folder that holds it (it is not part of this
+// repository; it is served over http, as it refuses its textures from file://).
 // `npm run shots` writes them to build/shots/<name>.png; `npm run shots -- --update` also
 // makes them the references in tests/web/shots/, which tests/web/shots.test.mjs compares with
 // (after a change that is meant to change a view: look at every picture before committing).
-import { copyFileSync, mkdirSync } from 'node:fs';
+import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { PNG } from 'pngjs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { launch, openUrl, pageUrl, repo } from '../page_helpers.mjs';
@@ -85,6 +91,64 @@ export async function openView(browser, [, viewport, query, prepare]) {
 
 export const shotsDir = path.join(repo, 'build/shots');
 
+// webgl-water's view at `viewport` after its first few frames, as a PNG buffer.
+async function peerShot(browser, folder, viewport) {
+  const types = { '.html': 'text/html', '.js': 'text/javascript', '.jpg': 'image/jpeg', '.png': 'image/png' };
+  const server = createServer((req, res) => {
+    try {
+      const file = path.join(folder, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
+      const body = readFileSync(file);
+      res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
+      res.end(body);
+    } catch {
+      res.writeHead(404);
+      res.end();
+    }
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  try {
+    const context = await browser.newContext({ viewport });
+    const page = await context.newPage();
+    await page.goto(`http://127.0.0.1:${server.address().port}/index.html`);
+    // Its first frames at under 1 fps on a software rasteriser: let it draw a few.
+    await page.evaluate(() => new Promise((resolve) => {
+      let n = 0;
+      const tick = () => (++n >= 4 ? resolve() : requestAnimationFrame(tick));
+      requestAnimationFrame(tick);
+    }));
+    const shot = await page.screenshot();
+    await context.close();
+    return shot;
+  } finally {
+    server.close();
+  }
+}
+
+// Two PNG buffers of one height side by side, with a gap.
+function besides(a, b) {
+  const x = PNG.sync.read(a), y = PNG.sync.read(b), gap = 8;
+  const out = new PNG({ width: x.width + gap + y.width, height: Math.max(x.height, y.height) });
+  out.data.fill(255);
+  PNG.bitblt(x, out, 0, 0, x.width, x.height, 0, 0);
+  PNG.bitblt(y, out, 0, 0, y.width, y.height, x.width + gap, 0);
+  return PNG.sync.write(out);
+}
+
+async function figure(browser) {
+  const viewport = { width: 640, height: 480 };
+  const { page, context } = await openView(browser, ['figure', viewport, '?resolution=1&backend=cpu', VIEWS[1][3]]);
+  await page.evaluate(() => {
+    for (const sel of ['#panel', '#readouts']) document.querySelector(sel).style.display = 'none';
+  });
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  const ours = await page.screenshot();
+  await context.close();
+  const peer = process.env.SUMYEON_WEBGL_WATER;
+  const out = path.join(repo, 'web/figures/first-view.png');
+  writeFileSync(out, peer ? besides(ours, await peerShot(browser, path.resolve(peer), viewport)) : ours);
+  console.log(out + (peer ? ' (beside webgl-water)' : ''));
+}
+
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   mkdirSync(shotsDir, { recursive: true });
   const browser = await launch();
@@ -97,6 +161,7 @@ if (process.argv[1] === fileURLToPath(import.meta.url)) {
       if (process.argv.includes('--update')) copyFileSync(file, path.join(repo, 'tests/web/shots', view[0] + '.png'));
       console.log(file);
     }
+    if (process.argv.includes('--figure')) await figure(browser);
   } finally {
     await browser.close();
   }
