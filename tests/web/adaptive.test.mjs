@@ -21,8 +21,11 @@ const state = (page) => page.evaluate(() => {
     changes: p._adaptState.changes, readouts: document.getElementById('readouts').textContent };
 });
 
-test('adaptive: slow frames take it to the floor (scale 0.4, coarsest mesh), fast ones back to the full view', async () => {
-  const { page, console } = await openPage(browser, '?backend=cpu&grid=128&sponge=8', VIEWPORT);
+// NOTE: a 1 m shell on 20 m at grid 128 lets the frame budget halve the water mesh (63 cells of
+// 0.32 m, no wider than half the shell's radius); the 0.25 m default shell keeps the full mesh
+// (tests/gpu/test_mesh_budget.cpp, shots.test.mjs).
+test('adaptive: slow frames take it to the floor (scale 0.4, the coarsest mesh the shell allows), fast ones back to the full view', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=128&sponge=8&radius=1', VIEWPORT);
   await page.waitForFunction(() => window.playground.stats().steps > 2);
   // NOTE: the real frames here are slow (SwiftShader): fast made-up ones from the full view.
   await page.evaluate(() => { window.playground._fakeFrameMs = 10; window.playground._adaptReset(); });
@@ -38,10 +41,10 @@ test('adaptive: slow frames take it to the floor (scale 0.4, coarsest mesh), fas
   await page.waitForFunction(() => window.playground.canvas.width < window.playground.canvas.clientWidth * 0.6);
   const floor = await state(page);
   assert.equal(floor.scale, 0.4, JSON.stringify(floor));
-  assert.equal(floor.meshLevel, 3);
-  assert.equal(floor.meshCells, 32);  // 127 -> 63 -> 32 (the smallest)
+  assert.equal(floor.meshLevel, 1);
+  assert.equal(floor.meshCells, 63);  // 127 -> 63: half the grid, never coarser
   assert.ok(Math.abs(floor.width - Math.round(floor.cssWidth * floor.dpr * 0.4)) <= 1, JSON.stringify(floor));
-  await page.waitForFunction(() => /resolution 40% · mesh 32²/.test(document.getElementById('readouts').textContent), null, { timeout: 10000 });
+  await page.waitForFunction(() => /resolution 40% · mesh 63²/.test(document.getElementById('readouts').textContent), null, { timeout: 10000 });
   // Still slow: it stays at the floor (never below 0.4).
   await page.waitForFunction((c) => window.playground._adaptState.clock > c + 3000, floor.clock, { timeout: 60000 });
   assert.equal((await state(page)).step, 8);
@@ -70,7 +73,7 @@ test('adaptive: slow frames take it to the floor (scale 0.4, coarsest mesh), fas
 });
 
 test('adaptive: where only a middle step is fast enough it settles there, trying the next step up less and less often', async () => {
-  const { page } = await openPage(browser, '?backend=cpu&grid=128&sponge=8', VIEWPORT);
+  const { page } = await openPage(browser, '?backend=cpu&grid=128&sponge=8&radius=1', VIEWPORT);
   await page.waitForFunction(() => window.playground.stats().steps > 2);
   // Steps 0-2 cost 30 ms a frame, step 3 and below 12 ms: 40 s of the controller's clock,
   // driven in one go (as the frame loop calls it).
