@@ -710,13 +710,25 @@
       if (o.seconds !== undefined && !(o.seconds > 0 && o.seconds <= 600)) throw new RangeError("record: seconds '" + o.seconds + "' is out of range (0, 600]");
       const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
       if (!type) throw new Error('record: this browser records no WebM');
-      const stream = this._canvas.captureStream(30);
+      // NOTE: the clip records a 2D copy of each drawn frame, made right after it is drawn:
+      // Chromium 156 records nothing from a WebGL canvas's own stream on SwiftShader (0 bytes),
+      // and a copy taken in the frame never depends on preserveDrawingBuffer.
+      const source = this._canvas, copy = source.ownerDocument.createElement('canvas');
+      copy.width = source.width;
+      copy.height = source.height;
+      const g = copy.getContext('2d');
+      g.drawImage(source, 0, 0);
+      const offFrame = this.onFrame(() => {
+        if (copy.width !== source.width || copy.height !== source.height) { copy.width = source.width; copy.height = source.height; }
+        g.drawImage(source, 0, 0);
+      });
+      const stream = copy.captureStream(30);
       const recorder = new MediaRecorder(stream, { mimeType: type });
       const chunks = [];
       const started = performance.now();
       recorder.ondataavailable = (e) => { if (e.data && e.data.size) chunks.push(e.data); };
       const done = new Promise((resolve) => {
-        recorder.onstop = () => { for (const t of stream.getTracks()) t.stop(); resolve(new Blob(chunks, { type: 'video/webm' })); };
+        recorder.onstop = () => { offFrame(); for (const t of stream.getTracks()) t.stop(); resolve(new Blob(chunks, { type: 'video/webm' })); };
       });
       recorder.start(250);
       let timer = null;

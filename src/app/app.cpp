@@ -491,8 +491,9 @@ AppStats App::stats() const {
   s.impactStep = scene_->lastImpact().step;
   s.paused = paused_;
   s.stopped = scene_->stopped();
-  s.meshLevel = draw_.meshLevel;
-  s.meshCells = WaterRenderer::meshCellsFor(params().grid(), draw_.meshLevel);
+  s.meshLevel = WaterRenderer::levelFor(params().grid(), params().size(),
+                                        static_cast<float>(params().value(ParamId::Radius)), draw_.meshLevel);
+  s.meshCells = WaterRenderer::meshCellsFor(params().grid(), s.meshLevel);
   return s;
 }
 

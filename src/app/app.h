@@ -27,8 +27,8 @@ struct AppStats {
   int impactStep = 0;
   double stepMs = 0, simMs = 0, drawMs = 0, frameMs = 0, fps = 0;  // moving averages
   bool paused = false;
-  // The water mesh drawn: the adaptive frame budget's level (DrawOptions::meshLevel) and the
-  // cells a side it gives at this grid.
+  // The water mesh drawn: the level the frame budget asked for (DrawOptions::meshLevel) as
+  // WaterRenderer::levelFor allows it, and the cells a side it gives at this grid.
   int meshLevel = 0, meshCells = 0;
   std::string stopped;  // Scene::stopped(): an allowed unstable filter's blow-up, "" if none
 };

@@ -191,7 +191,10 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
     poolInterior_.upload(makePoolInterior(params.size(), 0.002f));
     poolSize_ = params.size();
   }
-  water_.setField(params.grid(), params.size(), options.meshLevel);
+  // NOTE: the frame budget coarsens the caustics as asked, the water only down to what keeps
+  // the crater visible (WaterRenderer::levelFor).
+  water_.setField(params.grid(), params.size(),
+                  WaterRenderer::levelFor(params.grid(), params.size(), static_cast<float>(params.value(ParamId::Radius)), options.meshLevel));
   WaterLook look;
   look.underwater = options.underwater && eyeUnderwater(view.eye, params.size());
   if (options.caustics && heightTexture) {

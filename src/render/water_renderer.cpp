@@ -27,6 +27,18 @@ int WaterRenderer::meshCellsFor(int n, int level) {
   return cells;
 }
 
+int WaterRenderer::levelFor(int n, float size, float shellRadius, int wanted) {
+  int level = 0;
+  for (int next = 1; next <= std::min(wanted, kMaxMeshLevel); ++next) {
+    int cells = meshCellsFor(n, next);
+    bool halfGrid = 2 * (cells + 1) >= n;  // vertices a side: at least half the field's
+    bool finerThanShell = size / static_cast<float>(cells) <= 0.5f * shellRadius;
+    if (!halfGrid || !finerThanShell || cells == meshCellsFor(n, level)) break;
+    level = next;
+  }
+  return level;
+}
+
 void WaterRenderer::setField(int n, float size, int level) {
   size_ = size;
   int cells = meshCellsFor(n, level);

@@ -37,6 +37,10 @@ class WaterRenderer {
   // halves the cells a side, down to kMinMeshCells; level 0 is the full mesh.
   void setField(int n, float size, int level = 0);
   static int meshCellsFor(int n, int level);
+  // The level drawn when `wanted` is asked for: the frame budget may coarsen the mesh, but
+  // never to fewer than half the field's vertices a side, nor to cells wider than half the
+  // shell's radius (the crater it digs must stay visible); `size` the square's side (metres).
+  static int levelFor(int n, float size, float shellRadius, int wanted);
   int meshCells() const { return meshCells_; }
   static constexpr int kMaxMeshLevel = 3;
   // The CPU backend's h[t] (n * n, row-major) into this renderer's own R32F texture.
