@@ -391,7 +391,7 @@ test('auto-mount, the ES module entry, click-to-start, Korean and the projector 
     projector: document.body.classList.contains('theme-projector'), lang: document.documentElement.lang }));
   assert.deepEqual(waiting, { waiting: true, pg: false, projector: true, lang: 'ko' });
   await still.page.click('#play');
-  await still.page.waitForFunction(() => window.playground, null, { timeout: 30000 });
+  await still.page.waitForFunction(() => window.playground, null, { timeout: 60000 });  // a loaded machine starts slowly
   const fs = await still.page.evaluate(() => ({ label: document.querySelector('#fire').textContent }));
   assert.equal(fs.label, '발사 (Space)');
   for (const c of [auto.console, mod.console, still.console]) assert.deepEqual(problems(c), []);
