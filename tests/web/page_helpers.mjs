@@ -58,10 +58,25 @@ export async function fieldStats(page) {
   });
 }
 
+// A static server of `root` on 127.0.0.1 (a free port), for pages kept outside build/web
+// (the bench's peers). Resolves {url, close()}.
+export function serveFolder(root) {
+  const server = http.createServer((req, res) => {
+    const file = path.join(root, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
+    readFile(file.endsWith(path.sep) ? path.join(file, 'index.html') : file, (err, body) => {
+      if (err) { res.writeHead(404); res.end(); return; }
+      res.writeHead(200, { 'content-type': TYPES[path.extname(file)] || 'application/octet-stream' });
+      res.end(body);
+    });
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () =>
+    resolve({ url: `http://127.0.0.1:${server.address().port}/`, close: () => server.close() })));
+}
+
 // The strict Content-Security-Policy the pages are built to run under.
 export const STRICT_CSP = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
-  '.svg': 'image/svg+xml', '.png': 'image/png' };
+  '.svg': 'image/svg+xml', '.png': 'image/png', '.jpg': 'image/jpeg' };
 
 // A static server on 127.0.0.1 (a free port): / is build/web, /fixtures/ is tests/web/fixtures.
 // options.csp: send STRICT_CSP with every response. Resolves {url, origin, close()}.

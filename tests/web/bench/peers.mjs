@@ -5,32 +5,12 @@
 // repository), that page served over http (it refuses its textures from file://). Each: the
 // median interval between animation frames over the last two thirds of at least 10 s and 10
 // frames (at most 120 s). `npm run bench -- peers` runs only this.
-import { createServer } from 'node:http';
-import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { launch, repo } from '../page_helpers.mjs';
+import { launch, repo, serveFolder } from '../page_helpers.mjs';
 
 const VIEWPORT = { width: 1024, height: 768 };
 const webDir = process.env.SUMYEON_WEB || path.join(repo, 'build/web');
-
-// Serves `root` on 127.0.0.1 (a free port); resolves {url, close}.
-function serveFolder(root) {
-  const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.jpg': 'image/jpeg', '.png': 'image/png' };
-  const server = createServer(async (req, res) => {
-    const file = path.join(root, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
-    try {
-      const body = await readFile(file.endsWith(path.sep) ? path.join(file, 'index.html') : file);
-      res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
-      res.end(body);
-    } catch {
-      res.writeHead(404);
-      res.end();
-    }
-  });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () =>
-    resolve({ url: `http://127.0.0.1:${server.address().port}/`, close: () => server.close() })));
-}
 
 // The median frame interval of `url`; `fire`: the playground fires a shell every 2.5 s.
 async function frames(browser, url, ready, fire) {

@@ -11,12 +11,11 @@
 // `npm run shots` writes them to build/shots/<name>.png; `npm run shots -- --update` also
 // makes them the references in tests/web/shots/, which tests/web/shots.test.mjs compares with
 // (after a change that is meant to change a view: look at every picture before committing).
-import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:http';
+import { copyFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { PNG } from 'pngjs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launch, openUrl, pageUrl, repo } from '../page_helpers.mjs';
+import { launch, openUrl, pageUrl, repo, serveFolder } from '../page_helpers.mjs';
 
 const DESKTOP = { width: 960, height: 600 };
 const PHONE = { width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true };
@@ -93,23 +92,11 @@ export const shotsDir = path.join(repo, 'build/shots');
 
 // webgl-water's view at `viewport` after its first few frames, as a PNG buffer.
 async function peerShot(browser, folder, viewport) {
-  const types = { '.html': 'text/html', '.js': 'text/javascript', '.jpg': 'image/jpeg', '.png': 'image/png' };
-  const server = createServer((req, res) => {
-    try {
-      const file = path.join(folder, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
-      const body = readFileSync(file);
-      res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
-      res.end(body);
-    } catch {
-      res.writeHead(404);
-      res.end();
-    }
-  });
-  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const server = await serveFolder(folder);
   try {
     const context = await browser.newContext({ viewport });
     const page = await context.newPage();
-    await page.goto(`http://127.0.0.1:${server.address().port}/index.html`);
+    await page.goto(server.url + 'index.html');
     // Its first frames at under 1 fps on a software rasteriser: let it draw a few.
     await page.evaluate(() => new Promise((resolve) => {
       let n = 0;
