@@ -7,7 +7,7 @@ import { launch, openPage, repo } from '../tests/web/page_helpers.mjs';
 const browser = await launch();
 try {
   const { page } = await openPage(browser, '?backend=gpu&grid=256&resolution=1', { viewport: { width: 1100, height: 640 } });
-  await page.addStyleTag({ content: '#readouts { display: none !important; }' });
+  await page.addStyleTag({ content: '#readouts, #section-strip { display: none !important; }' });
   await page.evaluate(() => {
     const p = window.playground;
     p.pause();

@@ -67,13 +67,23 @@ float heightBilinear(sampler2D field, vec2 uv) {
   return mix(mix(a, b, f.x), mix(c, d, f.x), f.y);
 }
 
+// The pool's tiles: side TILE metres, small beside the 3 m depth so that the waves' bending
+// of the floor seen through them shows.
+const float TILE = 0.5;
+
 // Square tiles of side `scale` with darker grout between them (the pool's floor and walls).
-vec3 tiles(vec2 p, float scale) {
-  vec2 f = abs(fract(p / scale) - 0.5);
-  float grout = smoothstep(0.47, 0.49, max(f.x, f.y));
-  vec2 cell = floor(p / scale);
-  float shade = 0.94 + 0.06 * fract(sin(dot(cell, vec2(12.9898, 78.233))) * 43758.5453);
-  return mix(vec3(0.80, 0.86, 0.84) * shade, vec3(0.42, 0.48, 0.50), grout);
+// `blur`: the tile units one pixel spans (fwidth of p / scale, taken by the caller where the
+// control flow is uniform): the grout line is antialiased and fades to its share of the
+// colour where it would be thinner than a pixel, so distant tiles do not shimmer.
+vec3 tiles(vec2 p, float scale, float blur) {
+  vec2 q = p / scale;
+  vec2 f = abs(fract(q) - 0.5);
+  float w = clamp(blur, 0.002, 0.5);
+  float grout = smoothstep(0.475 - w, 0.475 + w, max(f.x, f.y));
+  grout = mix(grout, 0.1, smoothstep(0.04, 0.25, w));
+  vec2 cell = floor(q);
+  float shade = 0.93 + 0.07 * fract(sin(dot(cell, vec2(12.9898, 78.233))) * 43758.5453);
+  return mix(vec3(0.78, 0.88, 0.90) * shade, vec3(0.30, 0.40, 0.46), grout);
 }
 
 // The caustics' brightness (1 = flat water) at floor point xz of a pool of side `size`. The
@@ -81,10 +91,17 @@ vec3 tiles(vec2 p, float scale) {
 // relative to where it entered (Caustics::flatShift), so flat water maps the square onto
 // itself; `decode` undoes the texture's scale (1 for a float texture, 4 for RGBA8). Outside
 // the stored square the light comes through water the texture does not hold: 1.
+// NOTE: one bilinear tap at a coordinate eased within each texel (smoothstep on its fraction):
+// the brightness and its slope are continuous, so a magnified texel (the adaptive frame
+// budget's coarser textures) is a smooth bump, not a square or a diamond, for the price of one
+// fetch (a B-spline's four cost a software rasteriser 10% of a frame).
 float causticAt(sampler2D caustics, vec2 xz, float size, vec2 shift, float decode) {
   vec2 uv = (xz - shift) / size + 0.5;
   if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;
-  return decode * texture(caustics, uv).r;
+  vec2 side = vec2(textureSize(caustics, 0));
+  vec2 p = uv * side + 0.5, i = floor(p), f = p - i;
+  f = f * f * (3.0 - 2.0 * f);
+  return decode * texture(caustics, (i + f - 0.5) / side).r;
 }
 
 // The floor's light: the sky's and the sun's (0.55 + 0.45 sun.y, the look without caustics),
@@ -101,4 +118,35 @@ const vec3 WATER_DEEP = vec3(0.015, 0.12, 0.17);
 vec3 throughWater(vec3 color, float travel) {
   vec3 absorb = waterAbsorb(travel);
   return color * absorb + WATER_DEEP * (1.0 - absorb);
+}
+
+// --- The bodies' shadows on the floor (render/scene_renderer.cpp fills the discs each frame) ---
+
+// As render/water_renderer.h kShadowSpheres.
+const int SHADOW_MAX = 16;
+// Each body sphere's shadow on the floor, an ellipse: xy its centre (x, z metres: the
+// sphere's centre carried down the sunlight's path, refracted by flat water), z its radius
+// across the light, w the width of its soft edge (wider the farther the sphere is above the
+// floor); u_shadowLong[i] how much longer it is along u_shadowAxis, the light's way across
+// the floor (1 / the cosine of its slant there).
+uniform vec4 u_shadowDiscs[SHADOW_MAX];
+uniform float u_shadowLong[SHADOW_MAX];
+uniform vec2 u_shadowAxis;
+uniform int u_shadowCount;  // how many are in use (0: no bodies, no cost)
+
+// The share of the direct sunlight that reaches floor point xz past the bodies (1: unshaded),
+// darker by a smooth function of the distance to each shadow's centre. A body never takes all
+// of the light: the water scatters some in.
+// NOTE: the count is the loop's bound, not SHADOW_MAX with a break: a constant bound is
+// unrolled, and a software rasteriser runs every copy, masked, whatever the count.
+float floorShadow(vec2 xz) {
+  float light = 1.0;
+  for (int i = 0; i < u_shadowCount; ++i) {
+    vec4 s = u_shadowDiscs[i];
+    vec2 rel = xz - s.xy;
+    float along = dot(rel, u_shadowAxis);
+    float d = sqrt(max(dot(rel, rel) - along * along * (1.0 - 1.0 / (u_shadowLong[i] * u_shadowLong[i])), 0.0));
+    light *= 0.2 + 0.8 * smoothstep(s.z - s.w, s.z + s.w, d);
+  }
+  return light;
 }

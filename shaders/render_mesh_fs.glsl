@@ -42,8 +42,10 @@ void main() {
   if (u_underwater == 1) {
     color = throughWater(color, length(v_world - u_eye));
   } else {
-    float fog = 1.0 - exp(-length(v_world - u_eye) / (12.0 * u_halfSize));
-    color = mix(color, vec3(0.78, 0.86, 0.94), fog);  // the sky map's horizon
+    // NOTE: a clear day: the far deck and grass only begin to fade into the sky map's horizon
+    // (render_skymap_fs.glsl HORIZON, seen a little dimmer below it).
+    float fog = 1.0 - exp(-length(v_world - u_eye) / (40.0 * u_halfSize));
+    color = mix(color, vec3(0.55, 0.71, 0.92), fog);
   }
   color = toneMap(color);
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);

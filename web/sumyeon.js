@@ -121,15 +121,33 @@
     return [2, 0, spec.x0, spec.z0, spec.x1, spec.z1, spec.samples];
   }
 
-  const VIEW_KEYS = ['spheres', 'trajectory'];
+  const VIEW_KEYS = ['spheres', 'trajectory', 'exaggeration'];
+  // The drawn water's heights (and slopes) times this; the bodies and the caustics keep the
+  // true heights (README, The look).
+  const EXAGGERATION_MIN = 1, EXAGGERATION_MAX = 10;
+  function exaggerationOf(v) {
+    const x = typeof v === 'number' ? v : typeof v === 'string' && v.trim() !== '' ? Number(v) : NaN;
+    if (!(x >= EXAGGERATION_MIN && x <= EXAGGERATION_MAX)) {
+      const shown = typeof v === 'number' || typeof v === 'string' ? "'" + String(v) + "'" : describe(v);
+      throw new RangeError('exaggeration: ' + shown +
+        ' is out of range [' + EXAGGERATION_MIN + ', ' + EXAGGERATION_MAX + '] (1: the true heights)');
+    }
+    return x;
+  }
   function plainView(view) {
     if (view === undefined) return {};
     const values = readObject(view, 'view');
     for (const key of Object.keys(values)) {
-      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + key + "' is not spheres or trajectory");
-      values[key] = Boolean(values[key]);
+      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + key + "' is not spheres, trajectory or exaggeration");
+      values[key] = key === 'exaggeration' ? exaggerationOf(values[key]) : Boolean(values[key]);
     }
     return values;
+  }
+  // exaggeration=4 from a query (lenient, as the parameters: a bad value is reported and 1 used).
+  function exaggerationFromQuery(query, messages) {
+    const text = new URLSearchParams(query || '').get('exaggeration');
+    if (text === null) return undefined;
+    try { return exaggerationOf(text); } catch (e) { messages.push('URL: ' + e.message + '; the default is used'); return undefined; }
   }
 
   // A canvas to draw into: the one given, or a new one filling the element given.
@@ -399,7 +417,9 @@
       this._attachVisibility();
       registry.instances.add(this);
       this._syncResolution();
-      this.view(Object.assign({ spheres: false, trajectory: true }, parts.view));
+      const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
+      this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
+        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {}, parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
       if (parts.options.paused) this.pause();
@@ -582,7 +602,8 @@
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
      * paused, impacts, lastImpact, stopped, resolution, meshLevel, meshCells, adaptStep,
-     * context, contextNote}: resolution is the drawing buffer's share of devicePixelRatio now;
+     * exaggeration, context, contextNote}: resolution is the drawing buffer's share of
+     * devicePixelRatio now; exaggeration the drawn heights' scale (view({exaggeration}));
      * meshLevel the water mesh's coarsening (0 = full; each level halves its cells a side),
      * meshCells its cells a side, adaptStep the adaptive controller's step (0 = full quality;
      * 0 whenever `resolution` is fixed); stopped says why an allowed
@@ -592,6 +613,7 @@
     stats() {
       const s = this._live().stats();
       s.resolution = this._scale;
+      s.exaggeration = this._view.exaggeration;
       s.adaptStep = this._resolution > 0 ? 0 : this._adaptState.step;
       s.context = this._state;
       s.contextNote = this._contextNote;
@@ -629,11 +651,16 @@
     }
     /** Back to the default view: the shot's landing area with the cannon in view, as at the start. */
     resetView() { this._live().resetView(); this._changed(); }
-    /** What is drawn besides the scene: {spheres: bool, trajectory: bool}. */
+    /**
+     * What is drawn besides the scene and how: {spheres: bool, trajectory: bool, exaggeration:
+     * the drawn water heights and slopes times 1..10 (default 1; the bodies, the physics and
+     * the caustics keep the true heights)}. Returns all three.
+     */
     view(options) {
       const values = plainView(options);
       for (const key of Object.keys(values)) {
-        this._live().setDrawOption(key, values[key]);
+        if (key === 'exaggeration') this._live().setExaggeration(values[key]);
+        else this._live().setDrawOption(key, values[key]);
         this._view = Object.assign({}, this._view, { [key]: values[key] });
       }
       this._changed();
@@ -664,8 +691,8 @@
     }
     /**
      * A link that restores this setup: `base` (default: this page's address without its
-     * query) with every parameter that differs from its default and the camera (`cam=yaw,
-     * pitch,distance`) as query values.
+     * query) with every parameter that differs from its default, the camera (`cam=yaw,
+     * pitch,distance`) and an exaggeration other than 1 as query values.
      */
     shareLink(base) {
       const url = new URL(base || (typeof location !== 'undefined' ? location.href : 'embed.html'), typeof location !== 'undefined' ? location.href : undefined);
@@ -675,6 +702,8 @@
         query.delete(spec.name);
         if (String(values[spec.name]) !== String(spec.default)) query.set(spec.name, String(values[spec.name]));
       }
+      query.delete('exaggeration');
+      if (this._view.exaggeration !== 1) query.set('exaggeration', String(this._view.exaggeration));
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
       url.search = query.toString();

@@ -86,6 +86,8 @@ class App {
   const std::vector<Body>& bodies() const { return scene_->bodies(); }
   Trajectory predictedShot() const;
   DrawOptions& drawOptions() { return draw_; }
+  // The spray's droplets (a test places one: Splash::addDroplet).
+  Splash& splash() { return renderer_.splash(); }
   const OrbitCamera& camera() const { return camera_; }
   void setCamera(double yaw, double pitch, double distance) {
     camera_.place(static_cast<float>(yaw), static_cast<float>(pitch), static_cast<float>(distance));

@@ -237,7 +237,13 @@ class WebPlayground {
     if (name == "spheres") app_->drawOptions().showSpheres = on;
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
   }
+  // The drawn water's heights times x (sumyeon.js checks [1, 10]; render/scene_renderer.h).
+  void setExaggeration(double x) { app_->drawOptions().exaggeration = static_cast<float>(x); }
   void setSyncTiming(bool on) { app_->setSyncTiming(on); }
+  // NOTE: for tests (tests/web/look.test.mjs): one droplet of the spray, held while paused.
+  void addDroplet(double x, double y, double z, double radius) {
+    app_->splash().addDroplet(glm::vec3(x, y, z), static_cast<float>(radius), 60.0f);
+  }
   // The adaptive frame budget's water-mesh level (0 = full; README: Adaptive resolution).
   void setMeshLevel(int level) { app_->drawOptions().meshLevel = std::clamp(level, 0, sumyeon::WaterRenderer::kMaxMeshLevel); }
   void setSnapshotBand(int cells) { app_->setSnapshotBand(cells); }
@@ -328,7 +334,9 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("memory", &WebPlayground::memory)
       .function("shotLine", &WebPlayground::shotLine)
       .function("setDrawOption", &WebPlayground::setDrawOption)
+      .function("setExaggeration", &WebPlayground::setExaggeration)
       .function("setSyncTiming", &WebPlayground::setSyncTiming)
+      .function("addDroplet", &WebPlayground::addDroplet)
       .function("setMeshLevel", &WebPlayground::setMeshLevel)
       .function("setSnapshotBand", &WebPlayground::setSnapshotBand)
       .function("benchmarkPass", &WebPlayground::benchmarkPass)

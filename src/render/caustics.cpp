@@ -2,6 +2,7 @@
 #include "render/caustics.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -19,9 +20,10 @@ int Caustics::meshCellsFor(int n, int level) {
 }
 
 int Caustics::textureSideFor(int n, int width, int height, int level) {
-  int want = std::min(2 * meshCellsFor(n, level), std::max(width, height) / 2);
-  int side = 64;
-  while (side < want && side < 256) side *= 2;
+  int want = std::min(4 * meshCellsFor(n, level), std::max(width, height));
+  int most = std::max(kMinSide, kMaxSide >> std::clamp(level, 0, 4));
+  int side = kMinSide;
+  while (side < want && side < most) side *= 2;
   return side;
 }
 
@@ -55,8 +57,14 @@ void Caustics::update(const FrameView& view, GLuint heightTexture, int n, float 
   int side = textureSideFor(n, view.width, view.height, level);
   if (side != target_.width && !makeTarget(side).empty()) return;
   int cells = meshCellsFor(n, level);
+  // The grid: the water square (whose light through flat water makes the texture's square,
+  // the floor shifted by flatShift) and kSlack cells past each edge, whose light the waves
+  // may bend in. NOTE: whole cells, so a grid as fine as the field has its vertices on the
+  // texels.
+  glm::vec2 shift = flatShift(view.sun, depth);
+  glm::vec2 origin(static_cast<float>(-kSlack));
   if (cells != cells_ || grid_.empty()) {
-    grid_.upload(makeGrid(static_cast<int>(cells * (1.0f + 2.0f * kMargin))));
+    grid_.upload(makeGrid(cells + 2 * kSlack));
     cells_ = cells;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, target_.framebuffer);
@@ -72,9 +80,10 @@ void Caustics::update(const FrameView& view, GLuint heightTexture, int n, float 
   glUniform1i(program_.uniform("u_height"), 0);
   glUniform1f(program_.uniform("u_size"), size);
   glUniform1f(program_.uniform("u_depth"), depth);
-  glUniform1f(program_.uniform("u_margin"), kMargin);
+  glUniform2fv(program_.uniform("u_origin"), 1, glm::value_ptr(origin));
+  glUniform1i(program_.uniform("u_cells"), cells);
+  glUniform1i(program_.uniform("u_gridCells"), cells + 2 * kSlack);
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
-  glm::vec2 shift = flatShift(view.sun, depth);
   glUniform2fv(program_.uniform("u_shift"), 1, glm::value_ptr(shift));
   glUniform1f(program_.uniform("u_encode"), encode_);
   grid_.draw();

@@ -20,11 +20,14 @@ class Caustics {
 
   std::string build();
   // The pass's sizes for a field of n vertices a side seen in a viewport of w x h pixels:
-  // the grid follows the field up to kMaxCells cells (a finer field is sampled bilinearly);
-  // the texture has two texels per cell, a power of two in [64, 256], and at most half the
-  // viewport's larger side (a small view needs no finer floor).
-  // `level` (the water mesh's, WaterRenderer::setField) halves the cells a side per level,
-  // down to kMinCells.
+  // the grid follows the field up to kMaxCells cells (one vertex per texel; a finer field is
+  // sampled bilinearly); the texture has four texels per cell (the focused light's filaments
+  // are thinner than a cell), a power of two from 64 up to the viewport's larger side (a
+  // small view needs no finer floor), at most 1024.
+  // `level` (the water mesh's, WaterRenderer::setField, the adaptive frame budget) halves the
+  // cells a side per level, down to kMinCells (64: at 32 the rings a shell makes no longer
+  // focus), and halves the texture's largest side per level (1024, 512, 256, 128): on a
+  // software rasteriser the texels are the pass's cost.
   static int meshCellsFor(int n, int level = 0);
   static int textureSideFor(int n, int width, int height, int level = 0);
   // Where sunlight through flat water meets a floor `depth` below, relative to where it
@@ -49,9 +52,10 @@ class Caustics {
   void abandon();
 
  private:
-  static constexpr int kMaxCells = 128;
-  static constexpr int kMinCells = 32;
-  static constexpr float kMargin = 0.125f;  // the grid's overhang past each edge, of the side
+  static constexpr int kMaxCells = 256;
+  static constexpr int kMinCells = 64;
+  static constexpr int kMinSide = 64, kMaxSide = 1024;
+  static constexpr int kSlack = 2;  // the grid's cells past the square on each side
   std::string makeTarget(int side);
 
   GlProgram program_;

@@ -1,8 +1,10 @@
 // The frame's draw order (solids, water, sky, lines) and the solids (see scene_renderer.h).
 #include "render/scene_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -38,6 +40,44 @@ glm::mat4 alongDirection(const glm::vec3& at, const glm::vec3& forward) {
 }
 
 }  // namespace
+
+void shadowDiscs(const std::vector<Body>& bodies, const glm::vec3& sun, float depth, WaterLook& look) {
+  constexpr size_t kPerBody = 6;
+  look.shadows.clear();
+  look.shadowLong.clear();
+  // The sunlight's direction under flat water (down) and its way across the floor.
+  glm::vec3 below = glm::refract(-sun, glm::vec3(0.0f, 1.0f, 0.0f), 1.0f / Caustics::kWaterIor);
+  glm::vec2 way(below.x, below.z);
+  look.shadowAxis = glm::length(way) > 1e-6f ? glm::normalize(way) : glm::vec2(1.0f, 0.0f);
+  float cosWater = std::max(-below.y, 1e-3f), cosAir = std::max(sun.y, 1e-3f);
+  for (const Body& b : bodies) {
+    std::vector<size_t> order(b.spheres.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    if (order.size() > kPerBody) {
+      std::partial_sort(order.begin(), order.begin() + kPerBody, order.end(),
+                        [&](size_t x, size_t y) { return b.spheres[x].radius > b.spheres[y].radius; });
+      order.resize(kPerBody);
+    }
+    for (size_t i : order) {
+      if (look.shadows.size() == static_cast<size_t>(kShadowSpheres)) return;
+      glm::vec3 c = b.sphereCentre(i);
+      float r = b.spheres[i].radius;
+      // Down the sun's ray to the surface (a sphere in the air), then the refracted ray to the floor.
+      bool inAir = c.y > 0.0f;
+      float air = inAir ? c.y / cosAir : 0.0f;
+      glm::vec3 q = c - sun * air;
+      float water = (std::min(q.y, 0.0f) + depth) / cosWater;
+      if (water <= 0.0f) continue;  // under the floor
+      glm::vec3 f = q + below * water;
+      // NOTE: the soft edge: the sun's half a degree and the water's scattering blur it with
+      // the distance. Along the light's way the shadow is longer by 1 / cos of the slant where
+      // the light meets the floor; a bundle from the air was widened that way at the surface
+      // too (cos in water / cos in air), so: 1 / cos in air.
+      look.shadows.push_back(glm::vec4(f.x, f.z, r, 0.25f * r + 0.07f * (air + water)));
+      look.shadowLong.push_back(1.0f / (inAir ? cosAir : cosWater));
+    }
+  }
+}
 
 std::string SceneRenderer::build() {
   std::string error = sky_.build("render_sky_vs", "render_sky_fs");
@@ -178,6 +218,7 @@ void SceneRenderer::drawPoolInterior(const FrameView& view, float size, const Wa
   glUniform1f(poolInside_.uniform("u_size"), size);
   glUniform1f(poolInside_.uniform("u_depth"), kPoolDepth);
   bindCaustics(poolInside_, look, 0);
+  bindShadows(poolInside_, look);
   poolInterior_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);
 }
@@ -197,6 +238,8 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
                   WaterRenderer::levelFor(params.grid(), params.size(), static_cast<float>(params.value(ParamId::Radius)), options.meshLevel));
   WaterLook look;
   look.underwater = options.underwater && eyeUnderwater(view.eye, params.size());
+  look.exaggeration = options.exaggeration;
+  shadowDiscs(scene.bodies(), view.sun, kPoolDepth, look);
   if (options.caustics && heightTexture) {
     caustics_.update(view, heightTexture, params.grid(), params.size(), kPoolDepth, options.meshLevel);
     look.caustics = caustics_.texture();

@@ -23,7 +23,18 @@ struct DrawOptions {
   // The adaptive frame budget's mesh level (README: Adaptive resolution): 0 the full water
   // and caustics meshes, each level halves their cells a side (WaterRenderer::setField).
   int meshLevel = 0;
+  // The drawn water's heights and slopes times this, 1 to 10 (the view option `exaggeration`):
+  // the crater and the rings made visible. The bodies are drawn where they are, and the
+  // caustics keep the true heights: the light on the floor is the real water's.
+  float exaggeration = 1.0f;
 };
+
+// The bodies' shadows on the pool floor into `look` (WaterLook::shadows, floorShadow() in
+// shaders/prelude.glsl): one ellipse per sphere, every body's spheres (its six largest where
+// it has more, at most kShadowSpheres in all), each (x, z, radius, soft edge's width): its
+// centre carried down the sun's ray and refracted by flat water to the floor `depth` below,
+// longer along the light's way by the slant of the rays that meet the floor.
+void shadowDiscs(const std::vector<Body>& bodies, const glm::vec3& sun, float depth, WaterLook& look);
 
 class SceneRenderer {
  public:

@@ -69,6 +69,8 @@ void Splash::draw(const FrameView& view) const {
   program_.use();
   glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
   glUniform1f(program_.uniform("u_pixelsPerMetre"), static_cast<float>(view.height) * view.projection[1][1] * 0.5f);
+  glm::vec3 sunView = glm::normalize(glm::mat3(view.view) * view.sun);
+  glUniform3fv(program_.uniform("u_sunView"), 1, glm::value_ptr(sunView));
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STREAM_DRAW);
   glBindVertexArray(vao_);

@@ -24,6 +24,9 @@ class Splash {
   void update(const std::vector<Body>& bodies, float dt);
   void draw(const FrameView& view) const;
   void clear() { drops_.clear(); seen_.clear(); }
+  // One droplet of `radius` metres at rest at `at` for `life` seconds (for tests: the look of
+  // a single droplet; it falls like the others while the water runs).
+  void addDroplet(const glm::vec3& at, float radius, float life) { drops_.push_back({at, glm::vec3(0.0f), life, radius}); }
 
   void release();
   void abandon();

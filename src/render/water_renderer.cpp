@@ -18,6 +18,16 @@ void bindCaustics(const GlProgram& program, const WaterLook& look, int unit) {
   glUniform2fv(program.uniform("u_causticShift"), 1, glm::value_ptr(look.causticShift));
 }
 
+void bindShadows(const GlProgram& program, const WaterLook& look) {
+  int count = std::min({static_cast<int>(look.shadows.size()), static_cast<int>(look.shadowLong.size()), kShadowSpheres});
+  if (count > 0) {
+    glUniform4fv(program.uniform("u_shadowDiscs"), count, glm::value_ptr(look.shadows[0]));
+    glUniform1fv(program.uniform("u_shadowLong"), count, look.shadowLong.data());
+    glUniform2fv(program.uniform("u_shadowAxis"), 1, glm::value_ptr(look.shadowAxis));
+  }
+  glUniform1i(program.uniform("u_shadowCount"), count);
+}
+
 std::string WaterRenderer::build() { return program_.build("render_water_vs", "render_water_fs"); }
 
 int WaterRenderer::meshCellsFor(int n, int level) {
@@ -62,12 +72,14 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
   glUniform1i(program_.uniform("u_skyMap"), 1);
   glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
   glUniform1f(program_.uniform("u_size"), size_);
-  glUniform1i(program_.uniform("u_meshCells"), meshCells_);
   glUniform1f(program_.uniform("u_normalDu"), normalDu_);
   glUniform1f(program_.uniform("u_depth"), kPoolDepth);
+  glUniform1f(program_.uniform("u_deck"), kDeckHeight);
+  glUniform1f(program_.uniform("u_exaggeration"), look.exaggeration);
   glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
   glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
   bindCaustics(program_, look, 2);
+  bindShadows(program_, look);
   glUniform1i(program_.uniform("u_underwater"), look.underwater ? 1 : 0);
   grid_.draw();
   glBindTexture(GL_TEXTURE_2D, 0);

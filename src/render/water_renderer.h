@@ -19,12 +19,24 @@ struct WaterLook {
   float causticDecode = 1.0f; // 1 / Caustics::encode()
   glm::vec2 causticShift{0.0f};  // Caustics::flatShift
   bool underwater = false;    // the eye is below the surface
+  float exaggeration = 1.0f;  // the drawn heights and slopes times this (DrawOptions)
+  // The bodies' shadows on the floor, at most kShadowSpheres (shadowDiscs() in
+  // render/scene_renderer.h, floorShadow() in shaders/prelude.glsl): (x, z, radius, soft
+  // edge), each `shadowLong` times longer along `shadowAxis`.
+  std::vector<glm::vec4> shadows;
+  std::vector<float> shadowLong;
+  glm::vec2 shadowAxis{1.0f, 0.0f};
 };
+// As shaders/prelude.glsl SHADOW_MAX.
+constexpr int kShadowSpheres = 16;
 
 // Binds the caustics texture on texture unit `unit` and sets the caustic uniforms (u_caustics,
 // u_causticsOn, u_causticDecode, u_causticShift) of `program`, in use: the water and the
 // pool's inside read the floor's light alike.
 void bindCaustics(const GlProgram& program, const WaterLook& look, int unit);
+// Sets the shadow uniforms (u_shadowDiscs, u_shadowLong, u_shadowAxis, u_shadowCount) of
+// `program`, in use.
+void bindShadows(const GlProgram& program, const WaterLook& look);
 
 class WaterRenderer {
  public:

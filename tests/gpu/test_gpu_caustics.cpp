@@ -89,13 +89,22 @@ TEST(GpuCaustics, FlatWaterLightsTheFloorEvenly) {
 }
 
 TEST(GpuCaustics, TextureSideFollowsTheGridAndTheViewport) {
-  // Two texels per mesh cell, a power of two in [64, 256], at most half the larger side.
-  EXPECT_EQ(Caustics::textureSideFor(33, 1024, 768), 64);
-  EXPECT_EQ(Caustics::textureSideFor(64, 1024, 768), 128);
-  EXPECT_EQ(Caustics::textureSideFor(256, 1024, 768), 256);
-  EXPECT_EQ(Caustics::textureSideFor(4096, 1024, 768), 256);
-  EXPECT_EQ(Caustics::textureSideFor(256, 200, 150), 128);
+  // Four texels per mesh cell (the grid: the field's cells up to 256), a power of two from 64
+  // up to the larger side, at most 1024 halved per level of the frame budget.
+  EXPECT_EQ(Caustics::textureSideFor(33, 1024, 768), 128);
+  EXPECT_EQ(Caustics::textureSideFor(64, 1024, 768), 256);
+  EXPECT_EQ(Caustics::textureSideFor(256, 1024, 768), 1024);
+  EXPECT_EQ(Caustics::textureSideFor(4096, 1024, 768), 1024);
+  EXPECT_EQ(Caustics::textureSideFor(256, 1366, 768), 1024);
+  EXPECT_EQ(Caustics::textureSideFor(256, 200, 150), 256);
   EXPECT_EQ(Caustics::textureSideFor(256, 64, 48), 64);
+  // The frame budget's levels: 127, 64 and 64 cells (never fewer); 512, 256 and 128 texels.
+  EXPECT_EQ(Caustics::meshCellsFor(256, 1), 127);
+  EXPECT_EQ(Caustics::meshCellsFor(256, 2), 64);
+  EXPECT_EQ(Caustics::meshCellsFor(256, 3), 64);
+  EXPECT_EQ(Caustics::textureSideFor(256, 870, 653, 1), 512);
+  EXPECT_EQ(Caustics::textureSideFor(256, 717, 538, 2), 256);
+  EXPECT_EQ(Caustics::textureSideFor(256, 410, 307, 3), 128);
 }
 
 // Light is conserved: what the waves focus in one place they take from another.

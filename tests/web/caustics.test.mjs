@@ -63,7 +63,7 @@ async function floorUnderCamera(page) {
     p.pause();
     p.reset();
     p.view({ trajectory: false });
-    p.setCamera({ yaw: 180, pitch: 85, distance: 14 });  // straight down on the middle
+    p.setCamera({ yaw: 180, pitch: 85, distance: 14 });  // straight down on its target
   });
 }
 
@@ -79,7 +79,11 @@ for (const [name, query, init] of [
     assert.equal(await page.evaluate(() => window.playground.get().caustics), 'on', 'caustics are on by default');
     await floorUnderCamera(page);
     const flat = await causticContrast(page);
-    await page.evaluate(() => { const p = window.playground; p.dent({ x: 0, z: 0, depth: 0.3, radius: 1 }); p.step(15); });
+    // NOTE: under the camera's target (issue 20's default view frames the shot's landing
+    // point, not the middle of the pool), 0.8 m deep: since that view a dent of 0.3 m focuses
+    // too little here (on - off spread 3.1 with the sun of issue 11, 3.0 with issue 20's,
+    // against the 4 asked; 0.8 m: 6.6, bright spots on 4.4% of the pixels).
+    await page.evaluate(() => { const p = window.playground, t = p.camera().target; p.dent({ x: t[0], z: t[2], depth: 0.8, radius: 1 }); p.step(15); });
     const waves = await causticContrast(page);
     assert.ok(flat.meanAbs < 1.5 && flat.std < 1.5, `flat water: caustics on looks like off (${JSON.stringify(flat)})`);
     assert.ok(waves.std > 4 * Math.max(flat.std, 1), `after the dent the floor's brightness varies: std ${waves.std.toFixed(2)} against ${flat.std.toFixed(2)} flat`);
