@@ -601,12 +601,13 @@
     }
     /**
      * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
-     * paused, impacts, lastImpact, stopped, resolution, meshLevel, meshCells, adaptStep,
+     * paused, impacts, lastImpact, stopped, resolution, meshLevel, meshCells, adaptStep, floaterLag,
      * exaggeration, context, contextNote}: resolution is the drawing buffer's share of
      * devicePixelRatio now; exaggeration the drawn heights' scale (view({exaggeration}));
      * meshLevel the water mesh's coarsening (0 = full; each level halves its cells a side),
      * meshCells its cells a side, adaptStep the adaptive controller's step (0 = full quality;
-     * 0 whenever `resolution` is fixed); stopped says why an allowed
+     * 0 whenever `resolution` is fixed); floaterLag the age in steps of the oldest water
+     * samples a floater moves by (1 on the cpu backend: the last step's water); stopped says why an allowed
      * unstable filter was stopped ("" while it runs); context is running | suspended | waiting |
      * lost | no-webgl.
      */

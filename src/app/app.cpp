@@ -494,6 +494,8 @@ AppStats App::stats() const {
   s.meshLevel = WaterRenderer::levelFor(params().grid(), params().size(),
                                         static_cast<float>(params().value(ParamId::Radius)), draw_.meshLevel);
   s.meshCells = WaterRenderer::meshCellsFor(params().grid(), s.meshLevel);
+  for (const Body& b : scene_->bodies())
+    if (b.motion == Motion::Float) s.floaterLag = std::max(s.floaterLag, b.sampleAge);
   return s;
 }
 

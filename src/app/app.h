@@ -30,6 +30,10 @@ struct AppStats {
   // The water mesh drawn: the level the frame budget asked for (DrawOptions::meshLevel) as
   // WaterRenderer::levelFor allows it, and the cells a side it gives at this grid.
   int meshLevel = 0, meshCells = 0;
+  // The floaters' water: the age in steps of the oldest samples a floater moves by (1 on the
+  // CPU, the water the last step left; on the GPU they come back through a fence a frame or
+  // more late), 0 with no floater.
+  int floaterLag = 0;
   std::string stopped;  // Scene::stopped(): an allowed unstable filter's blow-up, "" if none
 };
 

@@ -141,6 +141,7 @@ val statsOf(const AppStats& s) {
   out.set("stopped", s.stopped);
   out.set("meshLevel", s.meshLevel);
   out.set("meshCells", s.meshCells);
+  out.set("floaterLag", s.floaterLag);
   return out;
 }
 

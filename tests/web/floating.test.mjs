@@ -63,7 +63,7 @@ test('p.add() places each floating kind at its draft; bad options name the key a
 
 for (const backend of ['cpu', 'gpu']) {
   test(`a shell's wave pushes a floater away on the ${backend} backend, and nothing stalls`, async () => {
-    const { page, console } = await openPage(browser, `?backend=${backend}&grid=160&size=12&stepsPerFrame=2`);
+    const { page, console } = await openPage(browser, `?backend=${backend}&grid=160&size=12&stepsPerFrame=1`);
     const result = await page.evaluate(async () => {
       const p = window.playground;
       p.pause();
@@ -72,24 +72,33 @@ for (const backend of ['cpu', 'gpu']) {
       const before = p.bodies().find((b) => b.id === id);
       p.drop({ x: 0, z: 0.5, radius: 0.4, height: 2 });
       p.resume();
-      // Frames of the page's own loop: on the GPU the samples come back through a fence.
-      const frames = [];
+      // Frames of the page's own loop, a step each (real time at 60 Hz): on the GPU the samples
+      // come back through a fence, on SwiftShader about 7 frames late. (At 2 steps a frame they
+      // were often older than the 8 steps that push with the full slope, and the push varied
+      // from 0.04 to 0.3 m between runs.)
+      const frames = [], lags = [];
       let last = performance.now();
       await new Promise((done) => {
         const tick = () => {
           const now = performance.now();
           frames.push(now - last);
+          lags.push(p.stats().floaterLag);
           last = now;
-          if (p.stats().steps >= 180 + 360) done(); else requestAnimationFrame(tick);
+          if (p.stats().steps >= 180 + 300) done(); else requestAnimationFrame(tick);
         };
         requestAnimationFrame(tick);
       });
       const after = p.bodies().find((b) => b.id === id);
       return { backend: p.stats().backend, dx: after.x - before.x, y: after.y, level: after.waterLevel,
-        frames: frames.length };
+        frames: frames.length, lagMax: Math.max(...lags.slice(10)),
+        lagMean: lags.slice(10).reduce((a, b) => a + b, 0) / (lags.length - 10) };
     });
     assert.equal(result.backend, backend);
     assert.ok(result.dx > 0.05, `pushed away: ${JSON.stringify(result)}`);
+    // The samples keep coming: 1 step old on the cpu (the water the last step left), a few
+    // frames on the gpu, never stuck (the lag counts up while the page is paused).
+    if (backend === 'cpu') assert.equal(result.lagMax, 1, JSON.stringify(result));
+    else assert.ok(result.lagMean > 1 && result.lagMax < 60, `samples come back: ${JSON.stringify(result)}`);
     assert.ok(Number.isFinite(result.y) && Math.abs(result.y) < 0.5);
     assert.deepEqual(errorsOf(console), []);
   });
