@@ -177,7 +177,12 @@
     }
 
     button(key, onclick, attrs) {
-      return this.e('button', Object.assign({ type: 'button', text: this.t[key] || key, onclick }, attrs || {}));
+      return this.e('button', Object.assign({ type: 'button', text: this.words(key), onclick }, attrs || {}));
+    }
+    // A button's words; a touch screen without keys gets them without the key's name.
+    words(key) {
+      const text = this.t[key] || key;
+      return coarsePointer() ? text.replace(/ \((Space|F|P)\)$/, '') : text;
     }
     checkbox(key, checked, onchange) {
       const input = this.e('input', { type: 'checkbox', id: this.id(key) });
@@ -373,7 +378,7 @@
     syncPause() {
       if (!this.pauseButton) return;
       const paused = this.playground.stats().paused;
-      this.pauseButton.textContent = paused ? this.t.resume : this.t.pause;
+      this.pauseButton.textContent = this.words(paused ? 'resume' : 'pause');
       this.pauseButton.setAttribute('aria-pressed', String(paused));
     }
 

@@ -152,6 +152,9 @@ test('a phone: the action bar stays on screen while the panel scrolls, the hint 
   const hint = await page.textContent('#panel .hint');
   assert.match(hint, /pinch/);
   assert.doesNotMatch(hint, /wheel|Space/);
+  // No key names on a screen without keys: the panel's buttons read "Fire", "Fish jump", "Pause".
+  const words = await page.evaluate(() => ['#fire', '#fish', '#pause'].map((s) => document.querySelector(s).textContent));
+  assert.deepEqual(words, ['Fire', 'Fish jump', 'Pause'], JSON.stringify(words));
   assert.deepEqual(await cutOff(page, '#panel *, #readouts, #readouts *, .actionbar *'), []);
 });
 

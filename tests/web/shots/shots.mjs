@@ -77,8 +77,10 @@ export const VIEWS = [
 
 // Opens one view, prepares it and draws it once; resolves the page (the caller screenshots
 // and closes it).
-export async function openView(browser, [, viewport, query, prepare]) {
-  const { page, context } = await openUrl(browser, pageUrl + query, { viewport });
+export async function openView(browser, [, screen, query, prepare]) {
+  // A phone's screen: its size as the viewport, and a touch screen at its pixel ratio.
+  const { width, height, ...device } = screen;
+  const { page, context } = await openUrl(browser, pageUrl + query, { viewport: { width, height }, ...device });
   await page.waitForFunction(() => window.playground && window.playground.stats().steps > 0 && window.panel, null, { timeout: 60000 });
   await page.evaluate(() => { window.playground.pause(); window.playground.reset(); });
   await prepare(page);
@@ -122,11 +124,12 @@ function besides(a, b) {
 }
 
 async function figure(browser) {
-  const viewport = { width: 640, height: 480 };
+  const viewport = { width: 800, height: 600 };
   const { page, context } = await openView(browser, ['figure', viewport, '?resolution=1&backend=cpu', VIEWS[1][3]]);
-  await page.evaluate(() => {
-    for (const sel of ['#panel', '#readouts']) document.querySelector(sel).style.display = 'none';
-  });
+  // The view alone, over the whole page, with the cross-section strip a student sees on it.
+  await page.addStyleTag({ content: '#panel, #readouts, .actionbar { display: none !important; } '
+    + '.layout { display: block !important; } .stage { position: fixed !important; inset: 0; width: 100vw; height: 100vh; }' });
+  await page.evaluate(() => window.dispatchEvent(new Event('resize')));
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
   const ours = await page.screenshot();
   await context.close();
