@@ -163,5 +163,15 @@ check "--mesh: a missing file" bad "--mesh: cannot read '$tmp/none.obj'" --mesh 
 check "--mesh-spheres range" bad "--mesh-spheres: '65' is out of range [1, 64]" --mesh "$tmp/box.obj" --mesh-spheres 65
 check "--mesh-density range" bad "--mesh-density: '5' is out of range [10, 20000] kg/m^3" --mesh "$tmp/box.obj" --mesh-density 5
 
+# One version (issue 21 item 3): --version prints CMake's project version; --help lists every
+# scenario the flag accepts, and each one listed runs.
+want=$(sed -n 's/^project(Sumyeon VERSION \([0-9.]*\).*/\1/p' "$(dirname "$0")/../CMakeLists.txt")
+check "--version: the CMake project version" test "$("${sim[@]}" --version)" = "water-sim $want"
+listed=$("${sim[@]}" --help | sed -n 's/^  --scenario S  *\([a-z|]*\)$/\1/p')
+check "--help lists the five scenarios" test "$listed" = "none|drop|cannon|fish|float"
+for s in ${listed//|/ }; do
+  check "--scenario $s (listed in --help) runs" bash -c '"$@" >/dev/null' _ "${sim[@]}" --grid 64 --scenario "$s" --steps 2 --hash
+done
+
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -1,6 +1,6 @@
 # The playground page: build/web/index.html with its scripts and styles beside
 # sumyeon-wasm.js (src/app), copied at build time so an edit needs no reconfigure.
-set(page_files index.html main.js favicon.svg sumyeon.js section_plot.js dispersion.js style.css bench.html bench.js
+set(page_files index.html main.js favicon.svg section_plot.js dispersion.js style.css bench.html bench.js
   embed.html embed.js sumyeon-auto.js sumyeon.mjs lecture.html lecture.js lecture.css)
 set(copied "")
 foreach(file ${page_files})
@@ -18,6 +18,13 @@ add_custom_command(OUTPUT ${panel_out}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${panel_out})
+# build/web/sumyeon.js with the project's version in place of @SUMYEON_VERSION@.
+set(api_out ${CMAKE_BINARY_DIR}/sumyeon.js)
+add_custom_command(OUTPUT ${api_out}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${api_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/sumyeon.js -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sumyeon.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
+list(APPEND copied ${api_out})
 # build/web/sumyeon-offline.html: index.html with its scripts and styles inside, one file to
 # download that runs with the network off.
 set(offline ${CMAKE_BINARY_DIR}/sumyeon-offline.html)

@@ -12,7 +12,7 @@
 (function (global) {
   'use strict';
 
-  const VERSION = '0.2.0';
+  const VERSION = '@SUMYEON_VERSION@';  // the CMake project's version, put in by the build
   // NOTE: Chromium keeps at most 16 WebGL contexts a page and silently drops the oldest
   // beyond; the registry keeps its playgrounds under this many, leaving the page some.
   const CONTEXT_BUDGET = 12;

@@ -15,6 +15,8 @@
 namespace sumyeon {
 
 enum class Scenario { None, Drop, Cannon, Fish, Float };
+// Every scenario, in the order the tools list them (scenarioName gives each one's name).
+constexpr Scenario kScenarios[] = {Scenario::None, Scenario::Drop, Scenario::Cannon, Scenario::Fish, Scenario::Float};
 
 // At most this many bodies live at once: a new one retires the oldest (200,000 fire() calls
 // must not make one step take seconds); and at most this many capture discs act a step.

@@ -9,6 +9,7 @@ endif()
 
 add_executable(water-sim water_sim.cpp)
 target_link_libraries(water-sim PRIVATE sumyeon_tools)
+target_compile_definitions(water-sim PRIVATE SUMYEON_VERSION="${PROJECT_VERSION}")
 
 add_executable(water-bench water_bench.cpp)
 target_link_libraries(water-bench PRIVATE sumyeon_core)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -15,6 +16,16 @@ namespace {
 constexpr int kMaxSteps = 10000000;
 
 bool parseNumber(const std::string& text, double& out) { return parseDecimal(text, out); }
+
+// "none|drop|...": the scenarios' names, for the flag's check and for --help.
+const std::string& scenarioChoices() {
+  static const std::string choices = [] {
+    std::string out;
+    for (Scenario s : kScenarios) out += (out.empty() ? "" : "|") + std::string(scenarioName(s));
+    return out;
+  }();
+  return choices;
+}
 
 // "a,b,c" into exactly `count` numbers.
 bool parseList(const std::string& text, size_t count, std::vector<double>& out) {
@@ -61,15 +72,14 @@ struct Parser {
     return true;
   }
   bool scenario(const std::string& v) {
-    static const std::map<std::string, Scenario> names = {
-        {"none", Scenario::None}, {"drop", Scenario::Drop}, {"cannon", Scenario::Cannon},
-        {"fish", Scenario::Fish}, {"float", Scenario::Float}};
-    auto it = names.find(v);
-    ParamSpec spec{ParamId::Count, "scenario", "scenario", "", 0, 0, 4, true,
-                   "none|drop|cannon|fish|float", ""};
-    if (it == names.end()) return fail(valueError("--scenario", v, spec));
-    o.scenario = it->second;
-    return true;
+    for (Scenario s : kScenarios)
+      if (v == scenarioName(s)) {
+        o.scenario = s;
+        return true;
+      }
+    ParamSpec spec{ParamId::Count, "scenario", "scenario", "", 0, 0, std::size(kScenarios) - 1.0, true,
+                   scenarioChoices().c_str(), ""};
+    return fail(valueError("--scenario", v, spec));
   }
   // Flags whose ranges depend on the final size are checked after the parameters.
   bool late(const std::string& flag, const std::string& v) {
@@ -158,6 +168,7 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + printable(arg) + "' (see --help)");
     std::string flag = arg.substr(2);
     if (flag == "help") { o.help = true; return true; }
+    if (flag == "version") { o.version = true; return true; }
     std::string given = i + 1 < argc && flag != "hash" && flag != "json" ? argv[i + 1] : "";
     if (!repeatable(flag) && seen.count(flag))
       return p.fail(printable(arg) + ": given twice ('" + printable(seen[flag]) + "', then '" +
@@ -262,7 +273,10 @@ std::string simUsage() {
   s << "water-sim: batch runs of the Sumyeon water (height-field convolution, Table 1 bodies)\n"
        "usage: water-sim [flags]\n"
        "  --steps K               fixed steps to run (default 0)\n"
-       "  --scenario S            none|drop|cannon|fish (presets set the paper's AF and Dp)\n"
+       "  --version               print the version and stop\n"
+       "  --scenario S            " << scenarioChoices() << "\n"
+       "                          (cannon and fish set the paper's AF and Dp; float: a buoy, a\n"
+       "                          boat and a duck around the landing, then the default shot)\n"
        "  --drop X,Z,A,R          start from rest with a cosine dent, depth A, radius R (m)\n"
        "  --drop-sphere X,Z,R,H   drop a sphere of radius R from height H above (x, z)\n"
        "  --fish X,Z              where the fish leaps (with --fish-heading DEG)\n"

@@ -33,7 +33,7 @@ struct SimOptions {
   float fishX = 0.0f, fishZ = 0.0f, fishHeading = 0.0f;
   std::string csv, out, png;
   std::vector<int> pngSteps;
-  bool hash = false, json = false, help = false;
+  bool hash = false, json = false, help = false, version = false;
   bool filterReport = false;  // --filter-report
 };
 

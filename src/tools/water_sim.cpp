@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (o.help) { std::cout << simUsage(); return 0; }
+  if (o.version) { std::cout << "water-sim " << SUMYEON_VERSION << "\n"; return 0; }
   if (o.filterReport) std::cout << filterJson(o.params) << "\n";
   auto backend = makeToolBackend(o.params.backend(), o.params, error);
   if (!backend) { std::fprintf(stderr, "water-sim: %s\n", error.c_str()); return 2; }
