@@ -62,6 +62,8 @@ std::string fishWith(const Params& params, const Overrides& overrides, FishSpec&
 std::string dentWith(const Params& params, const Overrides& overrides, DentSpec& out) {
   out = DentSpec{};
   double spacing = params.size() / (params.grid() - 1.0);
+  out.depth = static_cast<float>(actionSpec(ActionValue::DentDepth).def);
+  out.radius = static_cast<float>(dentRadiusSpec("radius", spacing, params.size()).def);
   for (const auto& [key, v] : overrides) {
     std::string e;
     if (key == "x" || key == "z") e = inRange(key, v, worldSpec(key.c_str(), params.size()));

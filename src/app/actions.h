@@ -27,8 +27,9 @@ std::string floatWith(const Params& params, const std::string& kind, const Overr
 
 // A smooth cosine dent started from rest (the CLI's --drop): keys x, z (m, on the water),
 // depth and radius (m; the ranges of water-sim's --drop, from the core's action table).
+// Unset keys take their spec's default (depth 0.2 m, radius 0.5 m).
 struct DentSpec {
-  float x = 0.0f, z = 0.0f, depth = 0.2f, radius = 0.5f;
+  float x = 0.0f, z = 0.0f, depth = 0.0f, radius = 0.0f;
 };
 std::string dentWith(const Params& params, const Overrides& overrides, DentSpec& out);
 

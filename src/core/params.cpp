@@ -2,6 +2,7 @@
 #include "core/params.h"
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -199,7 +200,8 @@ const ParamSpec& paramSpec(ParamId id) { return kSpecs[static_cast<int>(id)]; }
 const ParamSpec& actionSpec(ActionValue value) { return kActionSpecs[static_cast<int>(value)]; }
 
 ParamSpec dentRadiusSpec(const char* name, double spacing, double size) {
-  return ParamSpec{ParamId::Count, name, "drop", "m", 1, spacing, 0.5 * size, false, nullptr, ""};
+  // NOTE: the default, 0.5 m, is what dent() and --drop without a radius give (actions.cpp).
+  return ParamSpec{ParamId::Count, name, "drop", "m", std::clamp(0.5, spacing, 0.5 * size), spacing, 0.5 * size, false, nullptr, ""};
 }
 
 ParamSpec worldSpec(const char* name, double size) {

@@ -190,3 +190,29 @@ test('a screenshot of the scene is saved and is not blank', async () => {
   assert.deepEqual(problems(console), []);
   await page.context().close();
 });
+
+// dent() with no options is the documented one: depth 0.2 m, radius 0.5 m (the core's action
+// spec; the dent's struct once said 0.5 while the spec said 1). The closed form of the cosine
+// dent, h = -A (1 + cos(pi d / R)) / 2 inside d < R, at every vertex of a 64 grid on 8 m.
+test('dent() with no options: the cosine dent of depth 0.2 m and radius 0.5 m, at every vertex', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&grid=64&size=8');
+  await page.waitForFunction(() => window.playground);
+  const worst = await page.evaluate(() => {
+    const p = window.playground;
+    p.pause();
+    p.reset();
+    p.dent();
+    const h = p.heights(), n = 64, L = 8;
+    let err = 0, inside = 0;
+    for (let row = 0; row < n; ++row)
+      for (let col = 0; col < n; ++col) {
+        const x = -L / 2 + col * L / (n - 1), z = -L / 2 + row * L / (n - 1), d = Math.hypot(x, z);
+        const want = d < 0.5 ? -0.2 * 0.5 * (1 + Math.cos(Math.PI * d / 0.5)) : 0;
+        if (d < 0.5) ++inside;
+        err = Math.max(err, Math.abs(h[row * n + col] - want));
+      }
+    return { err, inside };
+  });
+  assert.ok(worst.inside >= 40 && worst.err < 1e-5, JSON.stringify(worst));
+  assert.deepEqual(problems(console), []);
+});
