@@ -42,6 +42,10 @@ check "--volume choice" bad "--volume: 'on' is not one of keep|free" --volume on
 
 # The filter lab (issue 13): --weights, --filter-report, refusal and the stopped blow-up.
 check "--weights count" bad "--weights: expected 9 numbers" --weights 0,0.5,0
+# One syntax for the weights (the URL's read the same way, filter_lab.test.mjs): no hex, no
+# empty entry.
+check "--weights: hex is no number" bad "--weights: weight 0 (w00) '0x10' is not a number" --weights 0x10,0,0,0,0,0,0,0,0
+check "--weights: an empty entry" bad "--weights: weight 1 (w01) '' is not a number" --weights 0,,0,0,0,0,0,0,0
 check "--weights NaN names the weight" bad "--weights: weight 4 (w11) 'nan' is not a number" --weights 0,0.5,0,0.5,nan,0.5,0,0.5,0
 check "--weights too large names the weight" bad "--weights: weight 8 (w22: '4.5' is out of range [-4, 4])" --weights 0,0.5,0,0.5,0,0.5,0,0.5,4.5
 check "unstable iso refused" bad "--kernel: the filter iso is unstable: the checkerboard mode" --kernel iso --iso-speed 0.9 --dp 1

@@ -317,7 +317,7 @@
       field.addEventListener('change', () => {
         const text = field.value.trim();
         try {
-          playground.set({ [name]: text === '' || !Number.isFinite(Number(text)) ? text : Number(text) });
+          playground.set({ [name]: text });  // the core reads the number (one syntax everywhere)
           show('', field);
           refreshAll();
         } catch (e) { show(e.message, field); }

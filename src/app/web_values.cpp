@@ -16,9 +16,8 @@ val keysOf(const val& object) { return val::global("Object").call<val>("keys", o
 // weights: [9 numbers], the custom filter's C(i,j) row-major (w00..w22).
 std::string applyWeights(Params& params, const val& given) {
   val value = given;
-  // From a URL: "c00,c01,...,c22".
-  if (value.typeOf().as<std::string>() == "string")
-    value = value.call<val>("split", std::string(",")).call<val>("map", val::global("Number"));
+  // From a URL: "c00,c01,...,c22", read as water-sim --weights reads it.
+  if (value.typeOf().as<std::string>() == "string") return params.setWeightsText(value.as<std::string>());
   if (!val::global("Array").call<bool>("isArray", value))
     return "weights: '" + printable(val::global("String")(value).as<std::string>()) +
            "' is not a list of 9 numbers (row-major C(-1,-1) .. C(1,1))";

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 namespace sumyeon {
 namespace {
@@ -331,6 +332,22 @@ std::string Params::setWeights(const double* values, size_t count) {
   }
   *this = next;
   return "";
+}
+
+std::string Params::setWeightsText(std::string_view text) {
+  std::vector<std::string> items(1);
+  for (char c : text) {
+    if (c == ',') items.emplace_back();
+    else items.back() += c;
+  }
+  if (items.size() != 9) return setWeights(nullptr, items.size());  // its message for a wrong count
+  double w[9];
+  for (int i = 0; i < 9; ++i)
+    if (!parseDecimal(items[static_cast<size_t>(i)], w[i]))
+      return "weights: weight " + std::to_string(i) + " (" +
+             paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + i)).name + ") '" +
+             printable(items[static_cast<size_t>(i)]) + "' is not a number in [-4, 4]";
+  return setWeights(w, 9);
 }
 
 std::string Params::checkConsistency() const {

@@ -129,6 +129,9 @@ class Params {
   FilterWeights customWeights() const;
   // Sets the nine custom weights, all or none; the message names the weight (w12, index 5).
   std::string setWeights(const double* values, size_t count);
+  // The same from text, "c00,c01,...,c22" (water-sim --weights, the URL's weights): nine
+  // numbers in the documented syntax (parseDecimal), no empty entry; "" or the message.
+  std::string setWeightsText(std::string_view text);
   bool allowUnstable() const { return choice(ParamId::AllowUnstable) == 1; }
   // The stability and speed of the current filter at the current Dp.
   FilterReport filterReport() const { return analyzeFilter(filterWeights(), damping()); }

@@ -231,20 +231,7 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
     // --kernel custom.
     if (kernelGiven && o.params.kernel() != Kernel::Custom)
       return p.fail("--weights: needs --kernel custom, got --kernel " + o.params.text(ParamId::Kernel));
-    std::vector<double> w;
-    std::stringstream ss(*weights);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      double d;
-      if (!parseNumber(item, d)) {
-        std::string name = paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + std::min<int>(static_cast<int>(w.size()), 8))).name;
-        return p.fail("--weights: weight " + std::to_string(w.size()) + " (" + name + ") '" + printable(item) +
-                      "' is not a number in [-4, 4]");
-      }
-      w.push_back(d);
-    }
-    if (weights->back() == ',') return p.fail("--weights: expected 9 comma-separated numbers, got '" + printable(*weights) + "'");
-    if (std::string e = o.params.setWeights(w.data(), w.size()); !e.empty()) return p.fail("--" + e);
+    if (std::string e = o.params.setWeightsText(*weights); !e.empty()) return p.fail("--" + e);
     o.params.setText(ParamId::Kernel, "custom");
   }
   std::string consistency = o.params.checkConsistency();

@@ -68,7 +68,7 @@ test('bad weights and unstable filters are refused by name; an allowed blow-up s
     ['p => p.set({ kernel: "custom", weights: [0, 0.5, 0, 0.5, NaN, 0.5, 0, 0.5, 0] })', /weights: weight 4 \(w11\)/],
     ['p => p.set({ kernel: "custom", weights: [0, 0.5, 0, 0.5, 0, 5, 0, 0.5, 0] })', /weights: weight 5 \(w12: '5' is out of range \[-4, 4\]/],
     ['p => p.set({ kernel: "custom", weights: [0, 0.5, 0, 0.5, 0, 0.5, 0, 0.5] })', /weights: expected 9 numbers.*got 8/],
-    ['p => p.set({ weights: "many" })', /weights: weight 0 \(w00\) 'NaN'/],
+    ['p => p.set({ weights: "many" })', /weights: expected 9 numbers .*got 1/],
     ['p => p.set({ w21: Infinity })', /w21: 'inf' is out of range \[-4, 4\]/],
     ['p => p.set({ kernel: "iso", isoSpeed: 1, dp: 1 })', /kernel: the filter iso is unstable: the checkerboard mode .* grows by a factor 3\.0000 per step at Dp 1/],
     ['p => p.set({ kernel: "custom", weights: [0.25, 0.25, 0.25, 0.25, 0.5, 0.25, 0.25, 0.25, 0.25], dp: 1 })', /the uniform mode .* S = 2\.5000/],
@@ -163,6 +163,11 @@ test('the dispersion module draws the core\'s speeds and measures the ring; the 
   await page.press('#p-w11', 'Enter');
   assert.match(await page.textContent('#p-weights-error'), /w11: '9' is out of range \[-4, 4\]/);
   assert.equal(await page.getAttribute('#p-w11', 'aria-invalid'), 'true');
+  // The field's text goes to the core as typed: '0x1' is no number there (JS's Number() read 1).
+  await page.fill('#p-w11', '0x1');
+  await page.press('#p-w11', 'Enter');
+  assert.match(await page.textContent('#p-weights-error'), /w11/);
+  assert.equal(await page.evaluate(() => window.playground.get().w11), 0.5, 'the refused text changed nothing');
   await page.fill('#p-w11', '-0.5');
   await page.press('#p-w11', 'Enter');
   await page.click('#use-custom');
@@ -172,4 +177,29 @@ test('the dispersion module draws the core\'s speeds and measures the ring; the 
   assert.equal(await page.inputValue('#p-w00'), '0.25');
   assert.ok(await page.locator('#dispersion').isVisible());
   assert.deepEqual(problems(console), []);
+});
+
+// The URL's weights read as water-sim --weights reads them (one syntax, one message): hex, an
+// empty entry and a wrong count are each refused naming the weight (an empty entry used to
+// become 0, '0x10' 16), and the default filter is kept; a good list is used.
+test('weights from the URL: the documented number syntax, nine entries, or a message and the default', async () => {
+  const good = '0.125,0.25,0.125,0.25,-0.5,0.25,0.125,0.25,0.125';
+  for (const [list, message] of [
+    ['0x10,0,0,0,0,0,0,0,0', /weights: weight 0 \(w00\) '0x10' is not a number/],
+    ['0,,0,0,0,0,0,0,0', /weights: weight 1 \(w01\) '' is not a number/],
+    ['0,0,0,0,0,0,0,0', /weights: expected 9 numbers .*got 8/],
+    [good, null]]) {
+    const { page, console } = await openPage(browser, '?backend=cpu&grid=64&kernel=custom&weights=' + encodeURIComponent(list));
+    await page.waitForFunction(() => window.playground);
+    const r = await page.evaluate(() => ({ messages: window.playground.messages.join('\n'), weights: window.playground.get().weights }));
+    if (message) {
+      assert.match(r.messages, message, list);
+      assert.notDeepEqual(r.weights, good.split(',').map(Number), list);
+    } else {
+      assert.equal(r.messages, '', list);
+      assert.deepEqual(r.weights, good.split(',').map(Number));
+    }
+    assert.deepEqual(problems(console).filter((m) => !/URL: /.test(m.text || m)), []);
+    await page.context().close();
+  }
 });
