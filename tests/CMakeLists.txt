@@ -13,6 +13,8 @@ add_executable(core_tests
   test_line_read.cpp
   test_backend_choice.cpp
   test_mirrored_water.cpp
+  test_rigid.cpp
+  test_contact_fit.cpp
   # NOTE: the backend decision alone: plain logic over core/params.h, no GL (src/app around it).
   ${PROJECT_SOURCE_DIR}/src/app/backend_choice.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
