@@ -425,8 +425,8 @@ TEST(SphereFitReference, InscribedOnAnLPrismTakesADeepestPointAndItsDistance) {
       EXPECT_LE(s.radius, lDistance(s.centre)) << "inside the mesh";
     }
     EXPECT_NEAR(f.spheres[0].radius, 0.484375, 1e-6) << "count " << count;
-    std::printf("L, %d inscribed: first at (%.4f, %.4f, %.4f) r %.6f\n", count, f.spheres[0].centre.x,
-                f.spheres[0].centre.y, f.spheres[0].centre.z, f.spheres[0].radius);
+    for (const FitSphere& s : f.spheres)
+      std::printf("L, %d inscribed: (%.4f, %.4f, %.4f) r %.6f\n", count, s.centre.x, s.centre.y, s.centre.z, s.radius);
   }
   // The three-sphere set has one sphere in each arm's end and the corner, or at least one on
   // each side of the notch: a sphere with x > 1 (the lower arm's end) and one with y > 1.

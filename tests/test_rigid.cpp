@@ -198,20 +198,23 @@ TEST(RigidBody, IntermediateAxisFlipsTheOthersDoNot) {
 
 // A floater thrown at each of the four walls (in the air, so nothing but the walls changes its
 // horizontal velocity): every step its horizontal reach stays within the pool, |x| or |z| <=
-// size/2 - reach, with the reach of the upright boat at heading 0 computed here: its corner
-// spheres at (+-0.6, +-0.18) in the body's (x, z) turned so body +x is world +z:
-// sqrt(0.6^2 + 0.18^2) + 0.25. At the wall it bounces (bodies.cpp: "a soft bounce"): the speed
-// along that axis becomes -0.3 of what it was, the other axis untouched, and it comes back.
+// size/2 - reach, with the reach of the upright body at heading 0 computed here (body +x is
+// world +z): the boat's corner spheres at (+-0.6, +-0.18) in the body's (x, z):
+// sqrt(0.6^2 + 0.18^2) + 0.25; the duck's head at body x 0.2, r 0.11: 0.31 (its reach in 3-D,
+// with the head 0.26 up, would be 0.438: the wall is horizontal). At the wall it bounces
+// (bodies.cpp: "a soft bounce"): the speed along that axis becomes -0.3 of what it was, the
+// other axis untouched, and it comes back.
 TEST(RigidBody, FloaterStaysInsideThePoolOnEveryWall) {
   Params p;
   float spacing = p.size() / static_cast<float>(p.grid() - 1);
-  const double reach = std::sqrt(0.6 * 0.6 + 0.18 * 0.18) + 0.25;
-  const double wall = 0.5 * p.size() - reach;
   const double dt = p.dt();
+  struct Case { BodyKind kind; double reach; };
+  for (Case c : {Case{BodyKind::Boat, std::sqrt(0.6 * 0.6 + 0.18 * 0.18) + 0.25}, Case{BodyKind::Duck, 0.31}})
   for (int axis : {0, 2})
     for (float sign : {1.0f, -1.0f}) {
+      const double wall = 0.5 * p.size() - c.reach;
       FloatSpec f;
-      f.kind = BodyKind::Boat;
+      f.kind = c.kind;
       f.height = 30.0f;
       (axis == 0 ? f.x : f.z) = sign * static_cast<float>(wall - 0.5);
       (axis == 0 ? f.z : f.x) = 0.3f;

@@ -64,9 +64,10 @@ void applyCaptures(const HeightField& field, std::vector<float>& fixHeight,
 //   footprint: vertices with rho < rIn = r + hw (rho: horizontal distance to the centre)
 //   coverage:  a = smoothstep(u), u = (rIn - rho) * invSoft, invSoft = 1 / (2 hw)
 //              (a = 1 for a hard edge, hw = 0)
-//   rim:       rIn <= rho < rOut = rIn + max(r, 2 spacing), weight
+//   rim:       rIn <= rho < rOut = rIn + max(2 r, 8 spacing), weight
 //              w = 16 (q (1 - q))^2, q = (rho^2 - rIn^2) * invBand, invBand = 1 / (rOut^2 - rIn^2)
-// A vertex inside any footprint has no rim weight; elsewhere it takes the largest.
+// A vertex inside any footprint has no rim weight; elsewhere it takes the largest, times
+// smoothstep(4 q) of each imprint whose band holds it (README: masked smoothly to 0 inside any footprint).
 struct ImprintGeometry {
   float rIn, rIn2, rOut2, invBand;
 };
