@@ -65,10 +65,34 @@ eneg=$(energy --af -0.3); ezero=$(energy --af 0); epos=$(energy --af 0.3)
 check "body: energy rises with AF ($eneg < $ezero < $epos)" awk -v a="$eneg" -v b="$ezero" -v c="$epos" 'BEGIN {exit !(a + 0 > 0 && a < b && b < c)}'
 oneg=$(energy --af -0.3 --af-form offset); ozero=$(energy --af 0 --af-form offset)
 check "offset: AF -0.3 makes more energy than AF 0 ($oneg > $ozero)" awk -v a="$oneg" -v b="$ozero" 'BEGIN {exit !(a > b)}'
-# A lead shell is heavier than a brick one of the same size: the same impulse gives it less speed.
-"${sim[@]}" --grid 64 --scenario cannon --material lead --force 2500 --steps 200 --json >"$tmp/lead.json"
-"${sim[@]}" --grid 64 --scenario cannon --material brick --force 2500 --steps 200 --json >"$tmp/brick.json"
-check "materials change where the shell lands" test "$(cat "$tmp/lead.json")" != "$(cat "$tmp/brick.json")"
+# A lead shell is heavier than a brick one of the same size: the same impulse gives it less speed,
+# so it lands nearer the cannon. Where, from the documented model (README "The experiments"):
+# pivot (0, 1.5, -L/2), barrel 1 m along the launch direction, v0 = J / m (at most 60 m/s),
+# m = density 4/3 pi r^3 (brick 1900, lead 11340 kg/m^3), gravity 9.81 and no drag in the air;
+# the first touch is when the centre is r above the rest level. The ballistic formula gives
+# t = (vy + sqrt(vy^2 + 2 g (y0 - r))) / g and z = z0 + vh t. The CLI reports the end of the
+# first step that touches, so z may be up to vh dt past it, plus 0.05 m for the sub-stepped
+# Euler flight (g h t / 2 with h <= dt / 3 is under 0.03 m here).
+landing() {  # landing <material>: "x z step" of the shell's first impact
+  "${sim[@]}" --grid 64 --scenario cannon --material "$1" --force 1000 --steps 200 --json |
+    sed -n 's/.*"impact":{"x":\([^,]*\),"z":\([^,]*\),"step":\([0-9]*\)}.*/\1 \2 \3/p'
+}
+ballistic() {  # ballistic <density> <x z step>: exit 0 when the impact is the formula's
+  awk -v d="$1" -v got="$2" 'BEGIN {
+    split(got, a, " "); if (a[3] == "") exit 1
+    pi = 3.14159265358979; g = 9.81; r = 0.25; L = 20; el = 30 * pi / 180; J = 1000; dt = 1 / 60
+    m = d * 4 / 3 * pi * r ^ 3; v = J / m; if (v > 60) v = 60
+    vy = v * sin(el); vh = v * cos(el); y0 = 1.5 + sin(el); z0 = -L / 2 + cos(el)
+    t = (vy + sqrt(vy * vy + 2 * g * (y0 - r))) / g; z = z0 + vh * t
+    dz = a[2] - z; dstep = a[3] * dt - t
+    printf "  density %s: impact z %s (formula %.3f, tolerance %.3f), step %s (formula t %.3f s)\n", d, a[2], z, vh * dt + 0.05, a[3], t
+    exit !(a[1] * a[1] < 1e-6 && dz * dz <= (vh * dt + 0.05) ^ 2 && dstep * dstep <= (dt + 0.01) ^ 2)
+  }'
+}
+lead=$(landing lead); brick=$(landing brick)
+check "lead lands where the ballistic formula puts it ($lead)" ballistic 11340 "$lead"
+check "brick lands where the ballistic formula puts it ($brick)" ballistic 1900 "$brick"
+check "the heavier lead shell lands nearer the cannon than brick" awk -v a="$lead" -v b="$brick" 'BEGIN {split(a, x, " "); split(b, y, " "); exit !(x[2] != "" && y[2] != "" && x[2] + 0 < y[2] - 5)}'
 
 n=48
 "${sim[@]}" --grid $n --size 10 --sponge 8 --steps 30 --drop 0,0,0.2,1 --probe 0,0 --probe 2,1 \

@@ -9,25 +9,33 @@
 #include "core/bodies.h"
 #include "core/scene.h"
 #include "tools/sim_cli.h"
+#include "param_fixture.h"
 
 using namespace sumyeon;
+using sumyeon::test::DocumentedRange;
+using sumyeon::test::documentedRanges;
 
 namespace {
 
-void expectRejected(Params& p, const ParamSpec& s, double v) {
+// `range`: the documented range as the message must print it ("[8, 4096]").
+void expectRejected(Params& p, const ParamSpec& s, double v, const std::string& range) {
   Params before = p;
   std::string e = p.set(s.id, v);
   EXPECT_FALSE(e.empty()) << s.name << " accepted " << v;
   EXPECT_NE(e.find(s.name), std::string::npos) << e;
-  EXPECT_NE(e.find(rangeText(s)), std::string::npos) << e;
+  EXPECT_NE(e.find(range), std::string::npos) << e;
   EXPECT_EQ(p.text(s.id), before.text(s.id)) << "rejected value changed " << s.name;
 }
 
 TEST(Params, DefaultsAreValidAndConsistent) {
+  // The bounds are the documented ones (tests/fixtures/param_ranges.txt), not the table's own.
   Params p;
-  for (const ParamSpec& s : allParamSpecs()) {
-    EXPECT_GE(s.def, s.min) << s.name;
-    EXPECT_LE(s.def, s.max) << s.name;
+  for (const DocumentedRange& r : documentedRanges()) {
+    const ParamSpec& s = paramSpec(*findParam(r.name));
+    if (!r.choice) {
+      EXPECT_GE(s.def, r.min) << s.name;
+      EXPECT_LE(s.def, r.max) << s.name;
+    }
     // Each default survives a round trip through its text form.
     EXPECT_EQ(p.setText(s.id, p.text(s.id)), "") << s.name;
   }
@@ -35,18 +43,21 @@ TEST(Params, DefaultsAreValidAndConsistent) {
 }
 
 TEST(Params, RejectsOutOfRangeNanAndInfinityForEveryNumber) {
+  // Expected bounds from the committed fixture of documented ranges (not from the table).
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  for (const ParamSpec& s : allParamSpecs()) {
-    if (s.choices) continue;
+  for (const DocumentedRange& r : documentedRanges()) {
+    if (r.choice) continue;
+    const ParamSpec& s = paramSpec(*findParam(r.name));
+    std::string range = "[" + r.minText + ", " + r.maxText + "]";
     Params p;
-    double span = s.max - s.min;
-    for (double bad : {s.min - 0.01 * span - 1e-9, s.max + 0.01 * span + 1e-9, nan, inf, -inf})
-      expectRejected(p, s, bad);
-    if (s.integer) expectRejected(p, s, s.min + 0.5);
-    EXPECT_EQ(p.set(s.id, s.min), "") << s.name;
-    EXPECT_EQ(p.set(s.id, s.max), "") << s.name;
-    EXPECT_EQ(p.value(s.id), s.max);
+    double span = r.max - r.min;
+    for (double bad : {r.min - 0.01 * span - 1e-9, r.max + 0.01 * span + 1e-9, nan, inf, -inf})
+      expectRejected(p, s, bad, range);
+    if (r.integer) expectRejected(p, s, r.min + 0.5, range);
+    EXPECT_EQ(p.set(s.id, r.min), "") << s.name;
+    EXPECT_EQ(p.set(s.id, r.max), "") << s.name;
+    EXPECT_EQ(p.value(s.id), r.max);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <unordered_map>
 
 #define TINYOBJLOADER_IMPLEMENTATION
@@ -134,7 +135,59 @@ std::string readAsciiStl(const uint8_t* d, size_t n, size_t maxTriangles, Soup& 
   return "";
 }
 
+// tinyobjloader reads a coordinate it cannot parse ("inf", "nan", "0x10", "1.0abc", a missing
+// one) as 0 or as its leading digits, silently: each vertex line's three coordinates are
+// checked here first, as decimal numbers (sign, digits, fraction, exponent) that are finite.
+std::string checkObjVertices(const char* d, size_t n) {
+  auto decimal = [](const std::string& w) {
+    size_t i = 0, digits = 0;
+    if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+    for (; i < w.size() && std::isdigit(static_cast<unsigned char>(w[i])); ++i) ++digits;
+    if (i < w.size() && w[i] == '.')
+      for (++i; i < w.size() && std::isdigit(static_cast<unsigned char>(w[i])); ++i) ++digits;
+    if (digits == 0) return false;
+    if (i < w.size() && (w[i] == 'e' || w[i] == 'E')) {
+      ++i;
+      if (i < w.size() && (w[i] == '+' || w[i] == '-')) ++i;
+      size_t e = 0;
+      for (; i < w.size() && std::isdigit(static_cast<unsigned char>(w[i])); ++i) ++e;
+      if (e == 0) return false;
+    }
+    return i == w.size();
+  };
+  size_t line = 0, vertex = 0;
+  for (size_t pos = 0; pos < n; ++line) {
+    size_t end = pos;
+    while (end < n && d[end] != '\n') ++end;
+    std::string text(d + pos, end - pos);
+    pos = end + 1;
+    size_t i = text.find_first_not_of(" \t");
+    if (i == std::string::npos || i + 1 >= text.size() || text[i] != 'v' || (text[i + 1] != ' ' && text[i + 1] != '\t'))
+      continue;
+    ++vertex;
+    std::istringstream words(text.substr(i + 2));
+    for (int k = 0; k < 3; ++k) {
+      std::string w;
+      words >> w;
+      if (!decimal(w)) {
+        char* stop = nullptr;
+        double v = w.empty() ? 0.0 : std::strtod(w.c_str(), &stop);
+        if (!w.empty() && *stop == '\0' && !std::isfinite(v))
+          return "vertex " + std::to_string(vertex) + " has a coordinate that is not a finite number ('" +
+                 printable(w.substr(0, 40)) + "', OBJ line " + std::to_string(line + 1) + ")";
+        return "OBJ line " + std::to_string(line + 1) + ": a vertex needs three numbers, got '" +
+               printable(w.substr(0, 40)) + "'";
+      }
+      if (!std::isfinite(std::strtod(w.c_str(), nullptr)))
+        return "vertex " + std::to_string(vertex) + " has a coordinate that is not a finite number ('" +
+               printable(w.substr(0, 40)) + "', OBJ line " + std::to_string(line + 1) + ")";
+    }
+  }
+  return "";
+}
+
 std::string readObj(const uint8_t* d, size_t n, size_t maxTriangles, Soup& out) {
+  if (std::string e = checkObjVertices(reinterpret_cast<const char*>(d), n); !e.empty()) return e;
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
@@ -153,7 +206,11 @@ std::string readObj(const uint8_t* d, size_t n, size_t maxTriangles, Soup& out) 
       if (fv == 3) {
         for (size_t k = 0; k < 3; ++k) {
           int vi = s.mesh.indices[offset + k].vertex_index;
-          if (vi < 0 || static_cast<size_t>(vi) >= nv)
+          // A negative (relative) index that reaches before the first vertex comes back < 0.
+          if (vi < 0)
+            return "OBJ: face " + std::to_string(f + 1) + " of '" + printable(s.name) +
+                   "' uses a relative index that reaches before the first vertex (of " + std::to_string(nv) + ")";
+          if (static_cast<size_t>(vi) >= nv)
             return "OBJ: face " + std::to_string(f + 1) + " of '" + printable(s.name) +
                    "' uses vertex " + std::to_string(vi + 1) + " of " + std::to_string(nv);
           out.indices.push_back(static_cast<uint32_t>(vi));
