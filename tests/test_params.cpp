@@ -314,8 +314,9 @@ TEST(ScenarioPresets, EachAfterAnyOtherOrAnyValuesGivesThePapersValues) {
       EXPECT_EQ(p.afMode(), AfMode::Fixed) << where;
       // Nothing else changes: the kernel, the shot and the rest are the caller's.
       for (const ParamSpec& s : allParamSpecs()) {
-        if (s.id != ParamId::AccelFactor && s.id != ParamId::Damping && s.id != ParamId::AfMode)
+        if (s.id != ParamId::AccelFactor && s.id != ParamId::Damping && s.id != ParamId::AfMode) {
           EXPECT_EQ(p.value(s.id), start.value(s.id)) << where << ": " << s.name;
+        }
       }
     }
   // The list the web API's presets() hands out names exactly those three, for both presets.

@@ -261,7 +261,6 @@ class WebPlayground {
     enableExtensions(ctx_);
     return app_->contextRestored();
   }
-  bool hasContext() const { return ctx_ > 0; }
 
   void destroy() {
     if (ctx_ > 0) {
@@ -354,6 +353,5 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("snapshotNow", &WebPlayground::snapshotNow)
       .function("contextLost", &WebPlayground::contextLost)
       .function("contextRestored", &WebPlayground::contextRestored)
-      .function("hasContext", &WebPlayground::hasContext)
       .function("destroy", &WebPlayground::destroy);
 }

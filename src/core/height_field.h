@@ -67,7 +67,7 @@ class HeightField {
 
   // The discretised wave energy that (1)-(2) conserves when Dp = 1 (for a symmetric S):
   //   E = sum h^2 + sum h'^2 - sum h * (S h'),  h = h[t], h' = h[t-1], S = the 3x3 filter.
-  // w: the weights, for a general kernel (isGeneral(kernel)); unused by 4 and 8.
+  // w: the weights, for a general kernel (not 4 or 8); unused by 4 and 8.
   double energy(Kernel kernel, const float* w = nullptr) const;
 
  private:

@@ -91,7 +91,6 @@ bool parseDecimal(std::string_view text, double& out);
 
 enum class Kernel { Four, Eight, Iso, Custom, Iwave };
 // The kernels without a fast path of their own: their weights go through the general sum.
-inline bool isGeneral(Kernel k) { return k != Kernel::Four && k != Kernel::Eight; }
 enum class Boundary { Reflect, Absorb };
 enum class AfMode { Fixed, Physical };
 enum class Backend { Auto, Gpu, Cpu };

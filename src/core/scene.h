@@ -62,8 +62,6 @@ class Scene {
   void setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass);
   bool hasCustomObject() const { return !customSpheres_.empty(); }
   const Mesh& customMesh() const { return customMesh_; }
-  const std::vector<BoundingSphere>& customSpheres() const { return customSpheres_; }
-  float customMass() const { return customMass_; }
   int customVersion() const { return customVersion_; }
   // Whether a step waits for the floaters' water samples (default) or, not ready, uses the
   // last ones (the page's frame loop on the GPU: never stall; see WaterBackend).

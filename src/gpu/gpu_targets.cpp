@@ -136,7 +136,6 @@ std::string glRendererString() {
 #endif
   return stringOf(GL_RENDERER);
 }
-std::string glVersionString() { return stringOf(GL_VERSION); }
 
 void enableFloatTargets() {
 #ifdef __EMSCRIPTEN__

@@ -51,8 +51,7 @@ GpuSupport detectGpuSupport();
 // webglcontextrestored (GpuWater::rebuild and detectGpuSupport do). Natively a no-op.
 void enableFloatTargets();
 
-// The GL_RENDERER and GL_VERSION strings of the current context ("" without one).
+// The GL_RENDERER string of the current context ("" without one).
 std::string glRendererString();
-std::string glVersionString();
 
 }  // namespace sumyeon

@@ -543,7 +543,6 @@ void GpuWater::startSnapshot(FieldState& into) {
   im.snapNext = 0;
 }
 
-bool GpuWater::snapshotting() const { return impl_->snapRow >= 0 || (impl_->snapNext > 0 && impl_->snapNext < n_); }
 
 int GpuWater::pumpSnapshot(FieldState& into, int rows, bool now) {
   Impl& im = *impl_;

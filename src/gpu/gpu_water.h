@@ -71,7 +71,6 @@ class GpuWater final : public WaterBackend {
   // packed copy before its last band was asked for (start again).
   void startSnapshot(FieldState& into);
   int pumpSnapshot(FieldState& into, int rows, bool now = false);
-  bool snapshotting() const;
   std::string writeState(const FieldState& state) override;
 
   // For the renderer: the current state texture (r = h[t]); the water shader takes its
