@@ -30,9 +30,9 @@ void main() {
   bool dent = false, bulge = false;
   vec3 dentW = vec3(0.0), bulgeW = vec3(0.0);  // value, AF, coverage * travel
   for (int k = 0; k < u_count; ++k) {
-    vec4 sphere = u_imprints[3 * k];
-    vec4 more = u_imprints[3 * k + 1];
-    vec4 band = u_imprints[3 * k + 2];
+    vec4 sphere = u_imprints[SUMYEON_IMPRINT_STRIDE * k];
+    vec4 more = u_imprints[SUMYEON_IMPRINT_STRIDE * k + 1];
+    vec4 band = u_imprints[SUMYEON_IMPRINT_STRIDE * k + 2];
     float dx = wx - sphere.x, dz = wz - sphere.z;
     float d2 = exact(dx * dx) + exact(dz * dz);
     if (!(d2 < band.x)) continue;

@@ -21,8 +21,8 @@ void main() {
   float wz = worldAt(p.y, u_size, u_spacing);
   float w = 0.0, mask = 1.0;
   for (int k = 0; k < u_count; ++k) {
-    vec4 sphere = u_imprints[3 * k];
-    vec4 band = u_imprints[3 * k + 2];
+    vec4 sphere = u_imprints[SUMYEON_IMPRINT_STRIDE * k];
+    vec4 band = u_imprints[SUMYEON_IMPRINT_STRIDE * k + 2];
     float dx = wx - sphere.x, dz = wz - sphere.z;
     float d2 = exact(dx * dx) + exact(dz * dz);
     if (!(d2 < band.y)) continue;

@@ -24,7 +24,7 @@ constexpr bool kGpuBuilt = false;
 // NOTE: issue 4 asks for a state at most one second old after a lost context: a snapshot
 // every half second of wall time or of simulated time, whichever passes first (a slow page's
 // clock catches up several steps a frame), so its cost stays a few readbacks a second.
-// Issue 11: at large grids the interval grows with the cells (0.5 s per 2^20 cells: 16 s at
+// Issue 11: at large grids the interval grows with the cells (0.5 s per 2^20 cells: 8 s at
 // grid 4096), and the state is read asynchronously a band of kSnapshotBandCells a frame, so the
 // snapshot costs a few ms a second at any grid; the price is a state up to that old after a loss.
 constexpr double kSnapshotSeconds = 0.5;

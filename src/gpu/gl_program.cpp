@@ -51,6 +51,7 @@ const std::string& glslPrelude() {
     std::string s = "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n";
     s += "#define SUMYEON_DISKS " + std::to_string(kDisksPerPass) + "\n";
     s += "#define SUMYEON_IMPRINT_VEC4S " + std::to_string(kImprintVec4s * kMaxImprints) + "\n";
+    s += "#define SUMYEON_IMPRINT_STRIDE " + std::to_string(kImprintVec4s) + "\n";
     s += "#define SUMYEON_SPONGE_VEC4S " + std::to_string(kSpongeSlots / 4) + "\n";
     // NOTE: as its bits, so the shader has exactly the core's float (no decimal to parse).
     uint32_t flushBits = 0;

@@ -1,4 +1,7 @@
-// The GPU water: one method per pass, each ending in its ping-pong swap (see gpu_water.h).
+// The GPU water (see gpu_water.h): the convolution, the capture and the imprint's passes
+// (imprint, imprint_prev, and for the volume-keeping rim imprint_rows, imprint_total and
+// imprint_rim, which draws back into the state the imprint started from instead of swapping),
+// the point gather, the line read and the chunked snapshot with their fenced read-backs.
 #include "gpu/gpu_water.h"
 
 #include <algorithm>
