@@ -1,24 +1,52 @@
 #!/usr/bin/env python3
-"""Mutation testing of src/core: applies each edit of tests/mutation/mutants.txt alone to the
-source, rebuilds the native core tests and tools in build/mutate (core, tools, no GL), runs
-core_tests, tests/cli_test.sh and a short soak, and restores the file. A mutant no test
-notices survives. Fails when more than 1 in 10 survive or any [audit] mutant survives.
+"""Mutation testing: applies each edit of a mutants file (default tests/mutation/mutants.txt)
+alone to the source, rebuilds, runs the tests that should notice, and restores the file. A
+mutant no test notices survives. Fails when more than 1 in 10 survive or any [audit] mutant
+survives.
 
-usage: scripts/mutate.py [--only REGEX] [--list] [--jobs N]
+A mutant of src/core (any file not of the web layer) rebuilds the native core tests and tools
+in build/mutate (core, tools, no GL) and runs core_tests, tests/cli_test.sh and a short soak.
+
+A mutant of the web layer (a file under web/, or src/app/web_*) names the browser test files
+that cover it: `@@ web/embed.js | description | tests: embedding.test.mjs api.test.mjs` (names
+in tests/web/). It rebuilds the web build's page (build/web, `cmake --build build/web --target
+web_page`: copies web/*.js into it and relinks sumyeon-wasm when src/app changed) and runs
+those files one at a time with `node --test` (SUMYEON_WEB=build/web); the first file that
+fails kills it. Before the mutants, every named file must pass unmutated; after them build/web
+is rebuilt from the restored sources.
+
+usage: scripts/mutate.py [--file PATH] [--only REGEX] [--list] [--jobs N]
 """
 import argparse, os, re, subprocess, sys, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.path.join(ROOT, "build", "mutate")
+WEB_BUILD = os.path.join(ROOT, "build", "web")
+WEB_TESTS = os.path.join(ROOT, "tests", "web")
 
 
-def load():
+def is_web(path):
+    return path.startswith("web/") or path.startswith("src/app/web_")
+
+
+def load(mutants_file):
     mutants, cur = [], None
-    for line in open(os.path.join(ROOT, "tests", "mutation", "mutants.txt")):
+    for line in open(mutants_file):
         line = line.rstrip("\n")
         if line.startswith("@@"):
             path, desc = line[3:].split(" | ", 1)
-            cur = {"file": path.strip(), "desc": desc.strip()}
+            cur = {"file": path.strip(), "desc": desc.strip(), "tests": []}
+            m = re.match(r"^(.*?) \| tests:(.*)$", cur["desc"])
+            if m:
+                cur["desc"], cur["tests"] = m.group(1).strip(), m.group(2).split()
+            if is_web(cur["file"]) and not cur["tests"]:
+                sys.exit("mutate: the web mutant '%s' (%s) names no test files ('| tests: a.test.mjs ...')"
+                         % (cur["desc"], cur["file"]))
+            if not is_web(cur["file"]) and cur["tests"]:
+                sys.exit("mutate: '%s' (%s) names test files, but only a web mutant does" % (cur["desc"], cur["file"]))
+            for t in cur["tests"]:
+                if not os.path.isfile(os.path.join(WEB_TESTS, t)):
+                    sys.exit("mutate: '%s' (%s): no test file tests/web/%s" % (cur["desc"], cur["file"], t))
         elif line.startswith("- ") and cur:
             cur["old"] = line[2:]
         elif line.startswith("+ ") and cur:
@@ -53,13 +81,34 @@ def suite():
     return None
 
 
+def web_build(jobs):
+    return run(["cmake", "--build", WEB_BUILD, "-j", str(jobs), "--target", "web_page"], 900)
+
+
+def web_suite(tests):
+    """The first failing test file's name, or None when every one passes."""
+    env = dict(os.environ, SUMYEON_WEB=WEB_BUILD)
+    for t in tests:
+        if not run(["node", "--test", os.path.join(WEB_TESTS, t)], 1200, env=env):
+            return t
+    return None
+
+
+def mutants_path(path):
+    if os.path.isabs(path) or os.path.exists(path):
+        return path
+    return os.path.join(ROOT, path)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--only", help="run the mutants whose description matches this regex")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--file", default="tests/mutation/mutants.txt",
+                    help="the mutants file (default tests/mutation/mutants.txt)")
     args = ap.parse_args()
-    mutants = load()
+    mutants = load(mutants_path(args.file))
     for m in mutants:
         text = open(os.path.join(ROOT, m["file"])).read()
         if text.count(m["old"]) != 1:
@@ -68,32 +117,50 @@ def main():
         mutants = [m for m in mutants if re.search(args.only, m["desc"])]
     if args.list:
         for i, m in enumerate(mutants):
-            print("%2d %s: %s" % (i + 1, m["file"], m["desc"]))
+            tests = " (tests: %s)" % " ".join(m["tests"]) if m["tests"] else ""
+            print("%2d %s: %s%s" % (i + 1, m["file"], m["desc"], tests))
         return 0
-    if not os.path.exists(os.path.join(BUILD, "build.ninja")):
-        subprocess.run(["cmake", "-S", ROOT, "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                        "-DSUMYEON_MODULES=", "-DSUMYEON_WEB_BUILD=" + os.path.join(ROOT, "build", "web")],
-                       check=True, stdout=subprocess.DEVNULL)
-    if not build(args.jobs) or suite() is not None:
-        sys.exit("mutate: the unmutated suite does not pass; fix that first")
+    native = [m for m in mutants if not is_web(m["file"])]
+    web = [m for m in mutants if is_web(m["file"])]
+    if native:
+        if not os.path.exists(os.path.join(BUILD, "build.ninja")):
+            subprocess.run(["cmake", "-S", ROOT, "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                            "-DSUMYEON_MODULES=", "-DSUMYEON_WEB_BUILD=" + WEB_BUILD],
+                           check=True, stdout=subprocess.DEVNULL)
+        if not build(args.jobs) or suite() is not None:
+            sys.exit("mutate: the unmutated suite does not pass; fix that first")
+    if web:
+        if not os.path.exists(os.path.join(WEB_BUILD, "build.ninja")):
+            subprocess.run(["bash", os.path.join(ROOT, "scripts", "build.sh"), "web"], cwd=ROOT, check=True,
+                           stdout=subprocess.DEVNULL)
+        if not web_build(args.jobs):
+            sys.exit("mutate: build/web does not build; fix that first")
+        files = sorted({t for m in web for t in m["tests"]})
+        failing = [t for t in files if web_suite([t]) is not None]
+        if failing:
+            sys.exit("mutate: unmutated, these browser tests fail: %s; fix that first" % " ".join(failing))
     killed, survived, unbuilt = [], [], []
     start = time.time()
     for i, m in enumerate(mutants):
         path = os.path.join(ROOT, m["file"])
         original = open(path).read()
+        web_mutant = is_web(m["file"])
         try:
             open(path, "w").write(original.replace(m["old"], m["new"], 1))
-            if not build(args.jobs):
+            if not (web_build(args.jobs) if web_mutant else build(args.jobs)):
                 unbuilt.append(m)
                 verdict = "does not build"
             else:
-                by = suite()
+                by = web_suite(m["tests"]) if web_mutant else suite()
                 (killed if by else survived).append(m)
                 verdict = "killed by " + by if by else "SURVIVED"
         finally:
             open(path, "w").write(original)
         print("%2d/%d %-55s %s" % (i + 1, len(mutants), m["desc"][:55], verdict), flush=True)
-    build(args.jobs)
+    if native:
+        build(args.jobs)
+    if web:
+        web_build(args.jobs)
     total = len(killed) + len(survived)
     print("mutation score: %d of %d killed (%d survived, %d did not build) in %.0f s"
           % (len(killed), total, len(survived), len(unbuilt), time.time() - start))

@@ -4,7 +4,10 @@
 //   preset=cannon|fish   the paper's values, then one shot or one leap
 //   panel=none|compact|full (default none)   autoplay=1|0 (0: a still with a play button)
 //   lang=en|ko   theme=projector   cam=yaw,pitch,distance
-//   allowOrigins=https://a.example,https://b.example   origins whose messages are obeyed
+//   allowOrigins=https://a.example,https://b.example   origins whose messages are obeyed: each
+//     entry an origin (http or https, host, port; no path, not even '/'; its case does not
+//     matter); an entry that is not one ('*', 'null', a path, a trailing slash) is refused
+//     with a message naming it (on the page, in the console and as an error event)
 // Protocol: a request {type: 'sumyeon:<call>', id, args: [...]} for call in CALLS gets the
 // reply {type: 'sumyeon:result', protocol: 1, id, ok, value | error}, sent to the requesting
 // window and origin only; events {type: 'sumyeon:event', protocol: 1, event, detail} (ready,
@@ -20,13 +23,32 @@
   const panelMode = ['none', 'compact', 'full'].includes(query.get('panel')) ? query.get('panel') : 'none';
   const autoplay = query.get('autoplay') !== '0';
   const preset = query.get('preset');
-  const allowed = (query.get('allowOrigins') || '').split(',').map((s) => s.trim()).filter(Boolean);
+  // allowOrigins: each entry parsed as an origin, lower-cased ('HTTPS://A.Example' is
+  // https://a.example; an explicit default port is dropped); the refused ones said below.
+  const refusedOrigins = [];
+  function originOf(entry) {
+    if (entry === '*') return { why: "'*' would let every page drive the player; list the origins" };
+    if (entry.toLowerCase() === 'null') return { why: "'null' is every sandboxed or file:// page, not one origin" };
+    const m = /^([a-z][a-z0-9+.-]*):\/\/([^/?#@]+)$/i.exec(entry);
+    let url = null;
+    try { url = new URL(entry); } catch (e) { /* below */ }
+    if (!url) return { why: 'not an origin (scheme://host[:port])' };
+    if (url.protocol !== 'http:' && url.protocol !== 'https:') return { why: 'not an http or https origin' };
+    if (!m) return { why: 'not an origin: give scheme://host[:port], with no path, query or trailing slash' };
+    return { origin: url.origin };
+  }
+  const allowed = [];
+  for (const entry of (query.get('allowOrigins') || '').split(',').map((s) => s.trim()).filter(Boolean)) {
+    const r = originOf(entry);
+    if (r.origin) { if (!allowed.includes(r.origin)) allowed.push(r.origin); } else refusedOrigins.push("allowOrigins: '" + entry + "' is refused: " + r.why);
+  }
   document.documentElement.lang = lang;
   if (query.get('theme') === 'projector') document.body.classList.add('theme-projector');
   const root = document.getElementById('embed');
   if (panelMode === 'none') root.classList.add('no-panel');
   const messages = document.getElementById('messages');
   const say = (text, error) => SumyeonPanel.showMessage(messages, text, error, lang);
+  window.playgroundRefusedOrigins = refusedOrigins;
 
   // The host page's origin, where the browser tells it (events go there only if allowed).
   function parentOrigin() {
@@ -89,6 +111,14 @@
     const text = String(error.message || error);
     say(text, true);
     window.playgroundError = text;
+    post({ type: 'sumyeon:event', event: 'error', detail: { message: text } });
+  }
+
+  // A refused allowOrigins entry: said on the page and in the console, and to the parent as an
+  // error event where its origin is one of the entries kept.
+  for (const text of refusedOrigins) {
+    say(text, true);
+    console.warn('Sumyeon embed: ' + text);
     post({ type: 'sumyeon:event', event: 'error', detail: { message: text } });
   }
 

@@ -336,6 +336,9 @@
       const playground = new Playground({ module, core, canvas, created: found.created, specs, messages, note,
         options, view, gl });
       registry.canvases.set(canvas, playground);
+      // No unseen playground could give its context back: this one waits (a still saying so)
+      // until one does, so the page never holds more than the budget.
+      if (gl && activeCount() > registry.budget) playground._doSuspend('no room', true);
       return playground;
     } catch (error) {
       // A failed start leaves the page as it was: no core, no canvas it made, no note.
@@ -988,7 +991,8 @@
       this._pendingSuspend = why;
       if (why === 'unseen') this._doSuspend(why);
     }
-    _doSuspend(why) {
+    // waiting: given back at once because the page has no room (create() over the budget).
+    _doSuspend(why, waiting) {
       this._pendingSuspend = null;
       if (!this._core || this._state !== 'running' || !this._loseExt) return;
       const c = this._canvas, doc = c.ownerDocument;
@@ -1008,6 +1012,12 @@
       this._state = 'suspended';
       this._contextNote = 'paused and its WebGL context given back (' + why + ')';
       this._loseExt.loseContext();
+      if (waiting) {
+        this._state = 'waiting';
+        this._contextNote = 'waiting for a WebGL context: ' + activeCount() + ' playgrounds on this page hold one';
+        this._noteOnStill('Waiting for a WebGL context: this page has many playgrounds');
+        return;
+      }
       offerRoom();
       setTimeout(reclaimLost, 300);
     }
