@@ -82,15 +82,25 @@ def suite():
 
 
 def web_build(jobs):
-    return run(["cmake", "--build", WEB_BUILD, "-j", str(jobs), "--target", "web_page"], 900)
+    # Debian's emscripten needs Debian's acorn (as scripts/build.sh says) to link sumyeon-wasm.
+    node_path = os.pathsep.join(p for p in ["/usr/share/nodejs", os.environ.get("NODE_PATH")] if p)
+    return run(["cmake", "--build", WEB_BUILD, "-j", str(jobs), "--target", "web_page"], 900,
+               env=dict(os.environ, NODE_PATH=node_path))
 
 
 def web_suite(tests):
-    """The first failing test file's name, or None when every one passes."""
+    """The first failing test file's name (with its first failing test's), or None when every
+    one passes."""
     env = dict(os.environ, SUMYEON_WEB=WEB_BUILD)
     for t in tests:
-        if not run(["node", "--test", os.path.join(WEB_TESTS, t)], 1200, env=env):
-            return t
+        try:
+            r = subprocess.run(["node", "--test", os.path.join(WEB_TESTS, t)], cwd=ROOT, timeout=1200, env=env,
+                               stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        except subprocess.TimeoutExpired:
+            return t + " (timed out)"
+        if r.returncode != 0:
+            failed = re.search(r"^not ok \d+ - (.*)$", r.stdout, re.M)
+            return t + (": '%s'" % failed.group(1)[:70] if failed else "")
     return None
 
 
@@ -136,7 +146,7 @@ def main():
         if not web_build(args.jobs):
             sys.exit("mutate: build/web does not build; fix that first")
         files = sorted({t for m in web for t in m["tests"]})
-        failing = [t for t in files if web_suite([t]) is not None]
+        failing = [f for f in (web_suite([t]) for t in files) if f is not None]
         if failing:
             sys.exit("mutate: unmutated, these browser tests fail: %s; fix that first" % " ".join(failing))
     killed, survived, unbuilt = [], [], []

@@ -105,8 +105,11 @@ async function openHost(playerQuery, senders = [], host = HOST) {
   return { page, context, console, closeLater, frameAt, player };
 }
 
-// Sends the calls from a frame (or the host page) and returns what came back within `ms`.
-async function ask(frame, calls, ms = 1500) {
+// Sends the calls from a frame (or the host page) and returns what came back within `ms`
+// (sooner once every call has its reply).
+// NOTE: a reply that should come is waited for up to 10 s (a loaded machine's player may be
+// slow); one that should not is given 800 ms, in which an obeyed call has long replied.
+async function ask(frame, calls, ms = 10000) {
   return frame.evaluate(async ({ calls, ms }) => {
     for (const [id, type, args] of calls) window.send({ type, id, args });
     const t = Date.now();
