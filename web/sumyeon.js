@@ -914,8 +914,16 @@
         canvas.setAttribute('aria-label', label.replace(/wheel( or pinch)? to zoom/, 'pinch to zoom').replace(/\bclick\b/, 'tap'));
       }
       this._on(canvas, 'webglcontextlost', (e) => {
+        const ours = this._losing;  // the loss our own loseContext() asked for
+        this._losing = false;
         e.preventDefault();  // or the browser never restores it
         core().contextLost();
+        if (ours) {
+          // Resumed between our loseContext() and this event: restore it now (before this
+          // event the browser refuses: "context restoration not allowed").
+          if (this._state === 'running') this._loseExt.restoreContext();
+          return;
+        }
         if (this._state === 'running') {
           this._state = 'lost';
           this._contextNote = 'the WebGL context was lost (the browser may hold too many); waiting for it';
@@ -1011,6 +1019,7 @@
       if (this._observer) this._observer.observe(still);
       this._state = 'suspended';
       this._contextNote = 'paused and its WebGL context given back (' + why + ')';
+      this._losing = true;
       this._loseExt.loseContext();
       if (waiting) {
         this._state = 'waiting';
@@ -1050,7 +1059,10 @@
         this._still = null;
       }
       this._canvas.style.display = '';
-      this._loseExt.restoreContext();  // webglcontextrestored rebuilds the view
+      // webglcontextrestored rebuilds the view. NOTE: a context given back a moment ago whose
+      // webglcontextlost has not come yet cannot be restored until it comes: that event
+      // restores it then.
+      if (!this._losing) this._loseExt.restoreContext();
     }
 
     _live() {

@@ -11,8 +11,15 @@ import path from 'node:path';
 import { launch, problems, closeLeftovers, webDir } from './page_helpers.mjs';
 
 let browser;
+// NOTE: the host contexts are made here (they route every request), so a failed assertion's
+// leftovers are closed here too, or a player left running slows the tests after it.
+const hostContexts = new Set();
 before(async () => { browser = await launch(); });
-afterEach(closeLeftovers);
+afterEach(async () => {
+  await closeLeftovers();
+  for (const c of [...hostContexts]) await c.close().catch(() => {});
+  hostContexts.clear();
+});
 after(async () => { await browser.close(); });
 
 const HOST = 'https://a.example';
@@ -65,7 +72,8 @@ function recordPosts() {
 // Opens the host page at `host` with the player at PLAYER (query: the player's).
 async function openHost(playerQuery, senders = [], host = HOST) {
   const context = await browser.newContext({ viewport: { width: 1000, height: 700 } });
-  const closeLater = () => context.close().catch(() => {});
+  hostContexts.add(context);
+  const closeLater = () => { hostContexts.delete(context); return context.close().catch(() => {}); };
   const embed = PLAYER + '/embed.html?grid=64&sponge=8&backend=cpu' + playerQuery;
   await context.route('**/*', async (route) => {
     const url = new URL(route.request().url());
