@@ -336,6 +336,9 @@
       const playground = new Playground({ module, core, canvas, created: found.created, specs, messages, note,
         options, view, gl });
       registry.canvases.set(canvas, playground);
+      // No unseen playground could give its context back: this one waits (a still saying so)
+      // until one does, so the page never holds more than the budget.
+      if (gl && activeCount() > registry.budget) playground._doSuspend('no room', true);
       return playground;
     } catch (error) {
       // A failed start leaves the page as it was: no core, no canvas it made, no note.
@@ -911,8 +914,16 @@
         canvas.setAttribute('aria-label', label.replace(/wheel( or pinch)? to zoom/, 'pinch to zoom').replace(/\bclick\b/, 'tap'));
       }
       this._on(canvas, 'webglcontextlost', (e) => {
+        const ours = this._losing;  // the loss our own loseContext() asked for
+        this._losing = false;
         e.preventDefault();  // or the browser never restores it
         core().contextLost();
+        if (ours) {
+          // Resumed between our loseContext() and this event: restore it now (before this
+          // event the browser refuses: "context restoration not allowed").
+          if (this._state === 'running') this._loseExt.restoreContext();
+          return;
+        }
         if (this._state === 'running') {
           this._state = 'lost';
           this._contextNote = 'the WebGL context was lost (the browser may hold too many); waiting for it';
@@ -988,7 +999,8 @@
       this._pendingSuspend = why;
       if (why === 'unseen') this._doSuspend(why);
     }
-    _doSuspend(why) {
+    // waiting: given back at once because the page has no room (create() over the budget).
+    _doSuspend(why, waiting) {
       this._pendingSuspend = null;
       if (!this._core || this._state !== 'running' || !this._loseExt) return;
       const c = this._canvas, doc = c.ownerDocument;
@@ -1007,7 +1019,14 @@
       if (this._observer) this._observer.observe(still);
       this._state = 'suspended';
       this._contextNote = 'paused and its WebGL context given back (' + why + ')';
+      this._losing = true;
       this._loseExt.loseContext();
+      if (waiting) {
+        this._state = 'waiting';
+        this._contextNote = 'waiting for a WebGL context: ' + activeCount() + ' playgrounds on this page hold one';
+        this._noteOnStill('Waiting for a WebGL context: this page has many playgrounds');
+        return;
+      }
       offerRoom();
       setTimeout(reclaimLost, 300);
     }
@@ -1040,7 +1059,10 @@
         this._still = null;
       }
       this._canvas.style.display = '';
-      this._loseExt.restoreContext();  // webglcontextrestored rebuilds the view
+      // webglcontextrestored rebuilds the view. NOTE: a context given back a moment ago whose
+      // webglcontextlost has not come yet cannot be restored until it comes: that event
+      // restores it then.
+      if (!this._losing) this._loseExt.restoreContext();
     }
 
     _live() {
