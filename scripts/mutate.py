@@ -4,7 +4,10 @@ source, rebuilds the native core tests and tools in build/mutate (core, tools, n
 core_tests, tests/cli_test.sh and a short soak, and restores the file. A mutant no test
 notices survives. Fails when more than 1 in 10 survive or any [audit] mutant survives.
 
-usage: scripts/mutate.py [--only REGEX] [--list] [--jobs N]
+usage: scripts/mutate.py [--file PATH] [--only REGEX] [--list] [--jobs N]
+
+--file reads another list of mutants (default tests/mutation/mutants.txt; a relative path is
+taken from the repository root).
 """
 import argparse, os, re, subprocess, sys, time
 
@@ -12,9 +15,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.path.join(ROOT, "build", "mutate")
 
 
-def load():
+def load(path):
     mutants, cur = [], None
-    for line in open(os.path.join(ROOT, "tests", "mutation", "mutants.txt")):
+    for line in open(os.path.join(ROOT, path)):
         line = line.rstrip("\n")
         if line.startswith("@@"):
             path, desc = line[3:].split(" | ", 1)
@@ -55,11 +58,13 @@ def suite():
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--file", default=os.path.join("tests", "mutation", "mutants.txt"),
+                    help="the list of mutants (default tests/mutation/mutants.txt)")
     ap.add_argument("--only", help="run the mutants whose description matches this regex")
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    mutants = load()
+    mutants = load(args.file)
     for m in mutants:
         text = open(os.path.join(ROOT, m["file"])).read()
         if text.count(m["old"]) != 1:
