@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "core/mesh_import.h"
+#include "core/sphere_fit.h"
 
 namespace sumyeon::test {
 
@@ -228,6 +231,17 @@ inline std::vector<uint8_t> glb(const TriMesh& m, const std::string& node = "") 
   put32(out, 0x004E4942);  // "BIN\0"
   out.insert(out.end(), bin.begin(), bin.end());
   return out;
+}
+
+// The spheres `method` fits to `m` (count, voxel resolution), expecting it to succeed.
+inline SphereFit fitWith(const TriMesh& m, int count, const char* method, int resolution = 64) {
+  SphereFitOptions o;
+  o.count = count;
+  o.method = method;
+  o.resolution = resolution;
+  SphereFit f = fitSpheres(m, o);
+  EXPECT_TRUE(f.ok()) << f.error;
+  return f;
 }
 
 }  // namespace sumyeon::test

@@ -193,13 +193,7 @@ bool insideL(const glm::vec3& p) {
 }
 
 SphereFit fit(const TriMesh& m, const char* method, int count, int resolution) {
-  SphereFitOptions o;
-  o.method = method;
-  o.count = count;
-  o.resolution = resolution;
-  SphereFit f = fitSpheres(m, o);
-  EXPECT_TRUE(f.ok()) << f.error;
-  return f;
+  return test::fitWith(m, count, method, resolution);
 }
 
 }  // namespace

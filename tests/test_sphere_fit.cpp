@@ -16,13 +16,7 @@ using namespace sumyeon::test;
 namespace {
 
 SphereFit fit(const TriMesh& m, int n, const char* method, int resolution = 64) {
-  SphereFitOptions o;
-  o.count = n;
-  o.method = method;
-  o.resolution = resolution;
-  SphereFit f = fitSpheres(m, o);
-  EXPECT_TRUE(f.ok()) << f.error;
-  return f;
+  return fitWith(m, n, method, resolution);
 }
 
 double ballVolume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
