@@ -12,12 +12,14 @@
 // directly, as Scene does for every body.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "core/bodies.h"
 #include "core/params.h"
+#include "test_util.h"
 
 using namespace sumyeon;
 
@@ -313,4 +315,32 @@ TEST(RigidBody, EachKindsDraftIsItsCapsClosedForm) {
   }
   float y = restHeight(kindDef(BodyKind::Boat).spheres, 60.0f);
   EXPECT_NEAR(-(y + 0.1 - 0.25), dd, 2e-4) << "boat at 60 kg: draft " << dd;
+}
+
+// The slope's push fades with the samples' age as bodies.h states: full up to kFreshSteps
+// (8) steps, linearly less, none at twice that. A buoy at rest on a tilted plane read from
+// its ring (heights c cos a: a plane rising along +x, slope c / R for the ring's radius R)
+// gains horizontal speed in one step in proportion to that factor, taken here from the
+// stated rule, not from bodies.cpp.
+TEST(RigidBody, SlopePushFadesWithTheSamplesAge) {
+  Params p = test::ParamsBuilder().set(ParamId::Grid, 128).set(ParamId::Size, 12.0).build();
+  float spacing = 12.0f / 127.0f;
+  auto pushAfter = [&](int age) {
+    FloatSpec f;
+    f.kind = BodyKind::Buoy;
+    Body b = makeFloater(f);
+    std::vector<float> h(kRingSamples);
+    for (int k = 0; k < kRingSamples; ++k) h[k] = 0.01f * static_cast<float>(std::cos(2.0 * 3.14159265358979 * k / kRingSamples));
+    setWaterSamples(b, h.data(), spacing, p.dt(), 0);
+    b.sampleAge = age;  // as if the samples had waited `age` steps (the GPU's fence)
+    StepPlan plan;
+    advanceBody(b, p.dt(), p, spacing, 1, plan);
+    return b.velocity.x;
+  };
+  float fresh = pushAfter(0);
+  EXPECT_LT(fresh, -1e-4f) << "the plane rises along +x: the push is toward -x";
+  for (int age : {4, 8, 10, 12, 14, 16, 20, 40}) {
+    double stated = std::clamp(1.0 - (age - 8) / 8.0, 0.0, 1.0);
+    EXPECT_NEAR(pushAfter(age) / fresh, stated, 0.02) << "age " << age;
+  }
 }
