@@ -243,3 +243,21 @@ TEST(TableOne, ABodyThatNeverReachesTheWaterChangesNothing) {
 }
 
 }  // namespace
+
+// The body cap (scene.h kMaxBodies, 48): a 49th body retires the oldest, which leaves
+// bodies() and is marked gone in history(), as it was; every newer one stays alive there.
+TEST(Scene, TheBodyCapRetiresTheOldestAndHistoryKnows) {
+  Scene s(test::ParamsBuilder().set(ParamId::Grid, 64).build());
+  std::vector<int> ids;
+  for (int k = 0; k < 50; ++k) ids.push_back(s.fire());
+  ASSERT_EQ(s.bodies().size(), 48u);
+  EXPECT_EQ(s.bodies().front().id, ids[2]) << "the two oldest retired";
+  ASSERT_EQ(s.history().size(), 50u);
+  for (int k = 0; k < 50; ++k) {
+    const Body& h = s.history()[static_cast<size_t>(ids[k])];
+    EXPECT_EQ(h.id, ids[k]);
+    EXPECT_EQ(h.alive, k >= 2) << "body " << k;
+  }
+  EXPECT_EQ(s.body(ids[0]), nullptr);
+  EXPECT_NE(s.body(ids[2]), nullptr);
+}

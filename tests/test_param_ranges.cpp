@@ -131,6 +131,7 @@ TEST(ParamRanges, NumberSyntaxEdges) {
       "", " ", "1 ", " 1", "1\t", "\n1", "1\n", "0x10", "0X1A", "0x", "0b1", ".", ".e1", "e1", "1e", "1e+", "1e-",
       "+", "-", "+-1", "-+1", "1.2.3", "1,5", "1e1.5", "5.abc", "1.0abc", "1d5", "1f", "inf", "infinity", "NaN",
       "1e-400", "-1e-400", "1e-308",  // 1e-308 is below the least normal: a subnormal
+      ".5e-400", "0.5e-400", "-.05e-400", "0.0005e-400",  // a nonzero fraction underflows too
       "4.9e-324", "1e309", "1.7976931348623159e308", "-1e999", "1_0", "\xd9\xa3", "1e5e5", "++1",
   };
   for (const char* b : bad) {
