@@ -344,3 +344,107 @@ TEST(RigidBody, SlopePushFadesWithTheSamplesAge) {
     EXPECT_NEAR(pushAfter(age) / fresh, stated, 0.02) << "age " << age;
   }
 }
+
+namespace {
+
+// A sphere's waterline circle under depth d, in double (closed form).
+double waterlineArea(double r, double d) {
+  d = std::clamp(d, 0.0, 2.0 * r);
+  return kPi * (r * r - (r - d) * (r - d));
+}
+// The rest height of the centre of mass on flat water (bisection on the caps, here).
+double restY(const std::vector<BoundingSphere>& spheres, double mass) {
+  double lo = -10.0, hi = 10.0;
+  for (int i = 0; i < 200; ++i) {
+    double y = 0.5 * (lo + hi), v = 0.0;
+    for (const BoundingSphere& s : spheres) v += capVolume(s.radius, -(y + s.offset.y - s.radius));
+    (1000.0 * v > mass ? lo : hi) = y;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+// The radiation damping (bodies.h): a share kFloatDamping (0.1) of critical for the upright
+// heave at rest, c = 2 zeta sqrt(k m) with k = rho g A, spread over the rest waterplane A:
+// heaveDamping = c / A. A comes from the closed form of the caps at the rest draft, for the
+// three kinds and for single balls floating shallow (A well under the cross-section) and
+// deeper than their middle (the waterline narrows again).
+TEST(RigidBody, RadiationDampingIsATenthOfCriticalOnTheRestWaterplane) {
+  struct Case { const char* name; std::vector<BoundingSphere> spheres; double mass; };
+  std::vector<Case> cases = {{"buoy", kindDef(BodyKind::Buoy).spheres, kindDef(BodyKind::Buoy).mass},
+                             {"boat", kindDef(BodyKind::Boat).spheres, kindDef(BodyKind::Boat).mass},
+                             {"duck", kindDef(BodyKind::Duck).spheres, kindDef(BodyKind::Duck).mass},
+                             {"ball 20 kg", {{{0.0f, 0.0f, 0.0f}, 0.3f}}, 20.0},
+                             {"ball 90 kg", {{{0.0f, 0.0f, 0.0f}, 0.3f}}, 90.0}};
+  for (const Case& c : cases) {
+    FloatSpec f;
+    Body b = makeFloater(f, c.spheres, static_cast<float>(c.mass));
+    double y = restY(c.spheres, c.mass), area = 0.0;
+    for (const BoundingSphere& s : c.spheres) area += waterlineArea(s.radius, -(y + s.offset.y - s.radius));
+    double expected = 2.0 * 0.1 * std::sqrt(1000.0 * 9.81 * area * c.mass) / area;
+    EXPECT_NEAR(b.heaveDamping, expected, 2e-3 * expected) << c.name << " (waterplane " << area << " m^2)";
+  }
+}
+
+// The damping force on a sphere is heaveDamping times its waterline circle now, which
+// narrows again once the sphere is deeper than its middle: a 0.3 m ball with its centre
+// 0.1 m under the water (depth 0.4 m) has pi (0.3^2 - 0.1^2), not pi 0.3^2. Measured from one
+// step of advanceBody: the part of the velocity change odd in v_y is -(h/m) (c v + q v|v|)
+// (linear damping c, quadratic drag q); with v and 2v, c = -m (4 O(v) - O(2v)) / (2 v h).
+TEST(RigidBody, HeaveDampingFollowsTheWaterlineCircleAtEachDepth) {
+  Params p = test::ParamsBuilder().set(ParamId::Grid, 128).set(ParamId::Size, 12.0).build();
+  float spacing = 12.0f / 127.0f;
+  const float r = 0.3f, mass = 60.0f;
+  for (double centre : {0.15, 0.0, -0.1, -0.2}) {
+    auto dv = [&](double v) {
+      FloatSpec f;
+      f.height = static_cast<float>(centre);
+      f.velocity = glm::vec3(0.0f, static_cast<float>(v), 0.0f);
+      Body b = makeFloater(f, {{{0.0f, 0.0f, 0.0f}, r}}, mass);
+      StepPlan plan;
+      advanceBody(b, p.dt(), p, spacing, 1, plan);
+      return static_cast<double>(b.velocity.y) - v;
+    };
+    const double v = 0.1, h = p.dt();
+    auto odd = [&](double s) { return 0.5 * (dv(s) - dv(-s)); };
+    double c = -mass * (4.0 * odd(v) - odd(2.0 * v)) / (2.0 * v * h);
+    FloatSpec f;
+    Body ref = makeFloater(f, {{{0.0f, 0.0f, 0.0f}, r}}, mass);
+    double depth = r - centre;  // below the rest level 0 (no samples yet: flat water)
+    double expected = ref.heaveDamping * waterlineArea(r, depth);
+    EXPECT_NEAR(c, expected, 0.02 * expected) << "centre " << centre << " m (depth " << depth << " m)";
+  }
+}
+
+// A floater's dent must meet a fixHeight saved this step everywhere it presses (bodies.cpp:
+// the surface it presses down moves with the waves): each imprint's footprint, rho < r + hw
+// with hw half the soft edge (sphere_contact.h, softness 3 cells), lies inside a capture disc
+// of the same step, for each kind at several headings and after the first contact (whose own
+// wider disc would hide a narrow one).
+TEST(RigidBody, EveryStepsCaptureCoversTheFloatersFootprint) {
+  for (int grid : {96, 192}) {
+    Params p = test::ParamsBuilder().set(ParamId::Grid, grid).set(ParamId::Size, 12.0).build();
+    float spacing = 12.0f / static_cast<float>(grid - 1);
+    double hw = 0.5 * p.softness() * spacing;
+    for (BodyKind kind : {BodyKind::Buoy, BodyKind::Boat, BodyKind::Duck})
+      for (float heading : {0.0f, 35.0f, 90.0f}) {
+        FloatSpec f;
+        f.kind = kind;
+        f.x = 1.0f;
+        f.headingDeg = heading;
+        Body b = makeFloater(f);
+        StepPlan first, second;
+        advanceBody(b, p.dt(), p, spacing, 1, first);
+        advanceBody(b, p.dt(), p, spacing, 2, second);
+        ASSERT_FALSE(second.imprints.empty()) << kindDef(kind).name;
+        for (const Imprint& m : second.imprints) {
+          bool covered = false;
+          for (const CaptureDisk& d : second.captures)
+            covered = covered || std::hypot(m.x - d.x, m.z - d.z) + m.radius + hw <= d.radius + 1e-5;
+          EXPECT_TRUE(covered) << kindDef(kind).name << " heading " << heading << " grid " << grid
+                               << ": footprint at (" << m.x << ", " << m.z << ") r " << m.radius;
+        }
+      }
+  }
+}
