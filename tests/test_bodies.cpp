@@ -44,6 +44,37 @@ TEST(Cannon, DefaultShotLandsWellInsideTheSquare) {
   EXPECT_NEAR(i.z, t.landing->z, 1e-4f);
 }
 
+// Where the shell lands, against the parabola in closed form: from the barrel's mouth (the
+// pivot (0, 1.5, -L/2) plus 1 m along the barrel) at v0 = J / m, the sphere's lowest point
+// reaches the rest level when y0 + v0y t - g t^2 / 2 = r. The recorded impact is a sub-step's
+// end (each at most r / 4 of travel) on the semi-implicit Euler path (height low by up to
+// g t dt / 2, so the contact comes earlier by that over |v_y|): within those two of the curve.
+TEST(Cannon, ShotsLandWhereTheParabolaMeetsTheWater) {
+  struct Case { double elevation, azimuth, force, radius; };
+  for (Case c : {Case{45, 0, 850, 0.25}, Case{30, 15, 600, 0.2}, Case{60, -20, 1500, 0.3}}) {
+    Params p = ParamsBuilder().set(ParamId::Elevation, c.elevation).set(ParamId::Azimuth, c.azimuth)
+                   .set(ParamId::Force, c.force).set(ParamId::Radius, c.radius).build();
+    const double pi = 3.14159265358979323846, g = 9.81, dt = 1.0 / 60.0, r = c.radius;
+    double mass = p.value(ParamId::Density) * 4.0 / 3.0 * pi * r * r * r;
+    double v0 = std::min(c.force / mass, 60.0);
+    double el = c.elevation * pi / 180.0, az = c.azimuth * pi / 180.0;
+    double dx = std::cos(el) * std::sin(az), dy = std::sin(el), dz = std::cos(el) * std::cos(az);
+    double x0 = dx, y0 = 1.5 + dy, z0 = -0.5 * p.size() + dz;
+    double vy = v0 * dy, t = (vy + std::sqrt(vy * vy + 2.0 * g * (y0 - r))) / g;
+    double lx = x0 + v0 * dx * t, lz = z0 + v0 * dz * t;
+    double vh = v0 * std::hypot(dx, dz), vyLand = std::fabs(vy - g * t);
+    double tolerance = 0.25 * r + vh * (g * t * dt / 2.0) / vyLand + 1e-3;
+    Scene s(p);
+    Impact i = runToImpact(s, s.fire());
+    EXPECT_LT(std::hypot(i.x - lx, i.z - lz), tolerance)
+        << "elevation " << c.elevation << " azimuth " << c.azimuth << ": landed (" << i.x << ", " << i.z
+        << "), the parabola (" << lx << ", " << lz << ")";
+    // and not trivially: the landing is metres out, on the side the azimuth turns to
+    EXPECT_GT(std::hypot(lx, lz + 0.5 * p.size()), 3.0);
+    if (c.azimuth != 0) EXPECT_GT(i.x * c.azimuth, 0.0);
+  }
+}
+
 TEST(Cannon, ShellDigsACraterThatRisesIntoAColumn) {
   Params p = cannonPreset();
   float r = static_cast<float>(p.value(ParamId::Radius));

@@ -260,8 +260,9 @@ TEST(HeightField, EveryVectorWidthGivesTheSameBits) {
     else EXPECT_FALSE(setStepIsa(isa)) << stepIsaName(isa) << ": a width this CPU lacks is refused";
   }
   EXPECT_EQ(stepIsa(), chosen);
-  // NOTE: on a CPU with the base width only, nothing below has a width to compare; the
-  // refusals above are what this test checks there (this machine and CI's have AVX-512).
+  // NOTE: on a CPU with the base width only, nothing below has a width to compare; there the
+  // refusals above hold, and Reference.SceneStepsMatchTheReference... meets every width,
+  // the base included, against an independent step.
   for (int n : {8, 23, 64, 100, 257, 1031})
     for (Kernel k : {Kernel::Four, Kernel::Eight, Kernel::Custom})
       for (Boundary b : {Boundary::Absorb, Boundary::Reflect}) {

@@ -13,6 +13,7 @@
 
 #include "core/bodies.h"
 #include "core/scene.h"
+#include "core/step_isa.h"
 #include "core/water_backend.h"
 
 using namespace sumyeon;
@@ -166,30 +167,41 @@ TEST(Reference, ConvolutionStepOfASpikeIsTheFilter) {
   }
 }
 
+// Every vector width the CPU has (the base SSE2 build always), so the reference is met on a
+// CPU without AVX2 too; grids 24 and 37 end their rows in a full lane group and in a remainder.
 TEST(Reference, SceneStepsMatchTheReferenceForEveryFilterBorderAndSponge) {
   std::mt19937 rng(5);
-  for (const char* kernel : {"4", "8"})
-    for (const char* boundary : {"reflect", "absorb"})
-      for (const char* sponge : {"2", "5"}) {
-        Params p = params({{ParamId::Grid, "24"}, {ParamId::Size, "6"}, {ParamId::Damping, "0.97"},
-                           {ParamId::Kernel, kernel}, {ParamId::Boundary, boundary}, {ParamId::Sponge, sponge}});
-        Scene s(p);
-        FieldState st = FieldState::atRest(24);
-        st.current = randomField(rng, 24, 0.1);
-        st.previous = randomField(rng, 24, 0.1);
-        s.water().writeState(st);
-        std::vector<float> cur = st.current, prev = st.previous;
-        for (int k = 0; k < 5; ++k) {
-          std::vector<float> next = refStep(cur, prev, 24, kernel[0] == '4', 0.97,
-                                            boundary[0] == 'a', std::atoi(sponge));
-          prev = cur;
-          cur = next;
-          s.step();
+  const StepIsa chosen = stepIsa();
+  for (StepIsa isa : {StepIsa::Base, StepIsa::Avx2, StepIsa::Avx512}) {
+    if (!stepIsaSupported(isa)) continue;
+    ASSERT_TRUE(setStepIsa(isa));
+    for (int n : {24, 37})
+    for (const char* kernel : {"4", "8"})
+      for (const char* boundary : {"reflect", "absorb"})
+        for (const char* sponge : {"2", "5"}) {
+          std::string grid = std::to_string(n);
+          Params p = params({{ParamId::Grid, grid.c_str()}, {ParamId::Size, "6"}, {ParamId::Damping, "0.97"},
+                             {ParamId::Kernel, kernel}, {ParamId::Boundary, boundary}, {ParamId::Sponge, sponge}});
+          Scene s(p);
+          FieldState st = FieldState::atRest(n);
+          st.current = randomField(rng, n, 0.1);
+          st.previous = randomField(rng, n, 0.1);
+          s.water().writeState(st);
+          std::vector<float> cur = st.current, prev = st.previous;
+          for (int k = 0; k < 5; ++k) {
+            std::vector<float> next = refStep(cur, prev, n, kernel[0] == '4', 0.97,
+                                              boundary[0] == 'a', std::atoi(sponge));
+            prev = cur;
+            cur = next;
+            s.step();
+          }
+          FieldState got = s.water().readState();
+          std::string at = std::string(stepIsaName(isa)) + " n " + grid + " " + kernel + " " + boundary + " " + sponge;
+          EXPECT_LT(maxDiff(got.current, cur), 1e-6) << at;
+          EXPECT_LT(maxDiff(got.previous, prev), 1e-6) << at;
         }
-        FieldState got = s.water().readState();
-        EXPECT_LT(maxDiff(got.current, cur), 1e-6) << kernel << " " << boundary << " " << sponge;
-        EXPECT_LT(maxDiff(got.previous, prev), 1e-6) << kernel << " " << boundary << " " << sponge;
-      }
+  }
+  setStepIsa(chosen);
 }
 
 // setParams takes effect on the next step: a new filter, Dp, border or sponge width.
