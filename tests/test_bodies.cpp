@@ -71,7 +71,7 @@ TEST(Cannon, ShotsLandWhereTheParabolaMeetsTheWater) {
         << "), the parabola (" << lx << ", " << lz << ")";
     // and not trivially: the landing is metres out, on the side the azimuth turns to
     EXPECT_GT(std::hypot(lx, lz + 0.5 * p.size()), 3.0);
-    if (c.azimuth != 0) EXPECT_GT(i.x * c.azimuth, 0.0);
+    if (c.azimuth != 0) { EXPECT_GT(i.x * c.azimuth, 0.0); }
   }
 }
 

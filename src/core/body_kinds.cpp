@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/bodies.h"
+
 namespace sumyeon {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-constexpr float kRho = 1000.0f;  // water, kg/m^3 (bodies.h: kWaterDensity)
+constexpr float kRho = kWaterDensity;
 
 // The mass that floats a kind upright on flat water with its body-frame plane y = level at
 // the waterline, by the model's own buoyancy (each sphere's cap, bodies.cpp). The tests

@@ -42,7 +42,7 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
      "yes: run a filter the stability check refuses (it is stopped, and reported, once it blows up)"},
     {P::Boundary, "boundary", "boundary", "", 1, 0, 1, true, "reflect|absorb",
      "border: reflect (pool walls) or absorb (open water, sponge band)"},
-    {P::Sponge, "sponge", "sponge", "cells", 16, 1, 256, true, nullptr,
+    {P::Sponge, "sponge", "sponge", "cells", 16, 1, kMaxSponge, true, nullptr,
      "width of the absorbing band"},
     {P::AccelFactor, "af", "af", "", 0, -1, 1, false, nullptr,
      "paper: AF, the acceleration factor of equation (3) in fixed mode"},

@@ -104,6 +104,10 @@ constexpr double kMaterialDensity[] = {0, 1900, 2600, 7200, 7850, 11340};
 
 // A complete, always valid set of values. set*() leave it unchanged on error and return a
 // message that names the parameter and its range; they return "" on success.
+// The widest absorbing band, cells: the `sponge` parameter's maximum and the GPU's sponge
+// uniform's size (glsl_shared.h kSpongeSlots), so the GPU never clamps a valid band.
+constexpr int kMaxSponge = 256;
+
 class Params {
  public:
   Params();
