@@ -39,6 +39,12 @@ add_test(NAME cli_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SU
   ${SUMYEON_WEB_BUILD}/water-sim.js)
 add_test(NAME hash_native_vs_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hash_parity.sh
   $<TARGET_FILE:water-sim> ${SUMYEON_WEB_BUILD}/water-sim.js)
+# The docs: every relative Markdown link and #anchor resolves (tests/doc_links.mjs), and the
+# generated references (the parameter table, water-sim's flags) are what water-reference
+# prints from the core's tables (scripts/reference.mjs; bash scripts/reference.sh rewrites them).
+add_test(NAME doc_links COMMAND ${SUMYEON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.mjs ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_reference COMMAND ${SUMYEON_NODE} ${PROJECT_SOURCE_DIR}/scripts/reference.mjs --check
+  $<TARGET_FILE:water-reference>)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()

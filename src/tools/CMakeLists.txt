@@ -28,8 +28,11 @@ if(EMSCRIPTEN)
   endforeach()
 endif()
 
-# water-study: the measurements behind the README's table of equation (3)'s forms.
+# water-study: the measurements behind src/core/README.md's table of equation (3)'s forms.
+# water-reference: the Markdown references the docs commit (scripts/reference.mjs).
 if(NOT EMSCRIPTEN)
   add_executable(water-study water_study.cpp)
   target_link_libraries(water-study PRIVATE sumyeon_core)
+  add_executable(water-reference reference.cpp)
+  target_link_libraries(water-reference PRIVATE sumyeon_tools)
 endif()
