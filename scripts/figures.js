@@ -1,4 +1,4 @@
-// Regenerates the README's figures (web/figures/*.png) from water-sim runs: each a strip of
+// Regenerates the docs' figures (web/figures/*.png) from water-sim runs: each a strip of
 // the field at several steps, cropped to the action and enlarged.
 // usage: node scripts/figures.js [path/to/water-sim]   (default build/native/water-sim)
 'use strict';

@@ -4,7 +4,7 @@
 # choice), on two grids and several seeds: every step finite, within 1000 m where energy can
 # leave (--open 1), resident memory flat. usage: scripts/soak.sh [steps] (default 1000000); builds build/native first.
 # SOAK_ALL_FORMS=1 also runs every form of equation (3), not only the default `body`
-# (they are known to diverge: see the README's Tests section).
+# (they are known to diverge: see tests/README.md, Soak).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 steps=${1:-1000000}

@@ -70,7 +70,7 @@ check "body: energy rises with AF ($eneg < $ezero < $epos)" awk -v a="$eneg" -v 
 oneg=$(energy --af -0.3 --af-form offset); ozero=$(energy --af 0 --af-form offset)
 check "offset: AF -0.3 makes more energy than AF 0 ($oneg > $ozero)" awk -v a="$oneg" -v b="$ozero" 'BEGIN {exit !(a > b)}'
 # A lead shell is heavier than a brick one of the same size: the same impulse gives it less speed,
-# so it lands nearer the cannon. Where, from the documented model (README "The experiments"):
+# so it lands nearer the cannon. Where, from the documented model (src/core/README.md, "The experiments"):
 # pivot (0, 1.5, -L/2), barrel 1 m along the launch direction, v0 = J / m (at most 60 m/s),
 # m = density 4/3 pi r^3 (brick 1900, lead 11340 kg/m^3), gravity 9.81 and no drag in the air;
 # the first touch is when the centre is r above the rest level. The ballistic formula gives
@@ -124,7 +124,7 @@ check "--csv body columns" grep -q ',b0_x,b0_y,b0_z,b0_touching$' <(head -1 "$tm
 check "--csv body gone: empty cells" grep -qE ',,,,$' <(tail -1 "$tmp/c.csv")
 
 # Simulated values after step 0, against expectations from outside the code:
-# (a) Dp 1 with walls conserves the discrete energy (README, Energy): the last row within 1e-3.
+# (a) Dp 1 with walls conserves the discrete energy (src/core/README.md, Energy): the last row within 1e-3.
 "${sim[@]}" --grid 48 --size 10 --dp 1 --boundary reflect --drop 0,0,0.2,1.5 --steps 300 \
   --csv "$tmp/e1.csv" >/dev/null
 check "Dp 1, reflect: energy at step 300 within 1e-3 of step 0" awk -F, \

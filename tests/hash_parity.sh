@@ -38,7 +38,7 @@ done <<'CASES'
 CASES
 # The last two: waves that have died out at Dp 0.95 (issue 20): equation (2)'s flush on both
 # builds (the WASM build's SIMD128 loop included), not subnormals on one and zeros on the other.
-# The recorded hashes (README, water-sim reference): a change of the core's numbers fails here
+# The recorded hashes (src/tools/README.md, water-sim reference): a change of the core's numbers fails here
 # even when both builds change alike. Re-record them only for an intended change of numbers
 # (last: issue 20's flush of |h[t+1]| < 2^-64 to 0, which the wave fronts reach).
 while read -r want args; do

@@ -68,7 +68,7 @@ TEST(Cannon, ShellDigsACraterThatRisesIntoAColumn) {
               "at step %d\n", -lowest, -lowest / r, lowestStep, highest, highest / r, highestStep);
   // The lower hemisphere carved while the shell goes under, then the water moving on with
   // the shell (equation (3), form body): 2.10 r measured for the default shot; the paper's
-  // magnitudes (README, equation (3)'s condition 4): a few radii at most.
+  // magnitudes (src/core/README.md, equation (3)'s condition 4): a few radii at most.
   EXPECT_GT(-lowest, 1.3f * r);
   EXPECT_LT(-lowest, 3.0f * r);
   EXPECT_GT(highestStep, lowestStep);

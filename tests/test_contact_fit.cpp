@@ -1,6 +1,6 @@
 // The imprint's soft edge and its rim, and the sphere fitters' choices, against answers from
 // outside the code under test.
-//  - Imprint: a separate implementation of one contact (README "Table 1", "Equation (3)",
+//  - Imprint: a separate implementation of one contact (src/core/README.md, "Table 1", "Equation (3)",
 //    "Volume and a smooth rim"; sphere_contact.h), in double, sharing no code with
 //    src/core/sphere_contact.cpp: the footprint rho < rIn = r + hw, its coverage
 //    a = smoothstep((rIn - rho) / (2 hw)), h <- h + a (y - h), and form `body`'s push
@@ -8,7 +8,7 @@
 //  - Rim: the weights w = 16 (q (1 - q))^2 on a small case worked by hand (the numbers in the
 //    comments), which cells get rim weight (none inside any footprint; elsewhere the largest,
 //    masked by smoothstep(4 q) of each imprint whose band holds the cell: sphere_contact.cpp,
-//    README "masked smoothly to 0 inside any footprint"), for two overlapping imprints.
+//    src/core/README.md, "masked smoothly to 0 inside any footprint"), for two overlapping imprints.
 //  - Fitters: bisect's split and its choice of cell, the inscribed set's centres and radii, on
 //    shapes whose best answer is worked out by hand: two joined spheres, two separate boxes,
 //    an L-shaped prism.

@@ -26,7 +26,7 @@ double closedGrowth(double s, double dp) {
 }
 
 TEST(FilterSymbol, PresetsAndIsoSpanTheirClosedFormRanges) {
-  // 4: cos kx + cos ky in [-2, 2]; 8: in [-1, 2] (README: The method and its formulas).
+  // 4: cos kx + cos ky in [-2, 2]; 8: in [-1, 2] (src/core/README.md, The method and its formulas).
   FilterReport four = analyzeFilter(presetWeights(Kernel::Four), 1.0);
   EXPECT_NEAR(four.symbolMin, -2.0, 1e-9);
   EXPECT_NEAR(four.symbolMax, 2.0, 1e-9);
@@ -404,7 +404,7 @@ TEST(FilterIwave, RadiusOneVerticalDerivativeFitsAbsK) {
   EXPECT_NEAR(4.0 / gMax, 1.244, 1e-3);
   // G = (2 - S) / beta is zero at k = 0 and within 8% of |k| for 2 <= |k| <= 3, along
   // the axis and the diagonal. (At radius 1 G's symbol is analytic: long waves see
-  // 0.735 k^2, a plain wave equation; README "iWave, radius 1".)
+  // 0.735 k^2, a plain wave equation; src/core/README.md, "iWave, radius 1".)
   for (double k : {2.0, 2.5, 3.0})
     for (double angle : {0.0, kPi / 4}) {
       double g = 2.0 - filterSymbol(w, k * std::cos(angle), k * std::sin(angle));

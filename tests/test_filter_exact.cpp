@@ -22,7 +22,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// S(k) = sum C(i,j) e^{-i (i kx + j ky)}, C(i,j) = w[(j + 1) * 3 + (i + 1)] (README "The
+// S(k) = sum C(i,j) e^{-i (i kx + j ky)}, C(i,j) = w[(j + 1) * 3 + (i + 1)] (src/core/README.md, "The
 // symbol and the stability rule"), summed here.
 std::complex<double> symbol(const FilterWeights& w, double kx, double ky) {
   std::complex<double> s = 0;
@@ -54,7 +54,7 @@ double omegaOf(const FilterWeights& w, double dp, double k, double dir) {
   std::complex<double> a, b;
   roots({s, 0.0}, dp, a, b);
   std::complex<double> up = a.imag() > 0 ? a : b;
-  // The roots' product is Dp: a complex pair has |lambda| = sqrt(Dp) (README).
+  // The roots' product is Dp: a complex pair has |lambda| = sqrt(Dp) (src/core/README.md).
   EXPECT_NEAR(std::abs(up), std::sqrt(dp), 1e-12);
   return std::arg(up);
 }
@@ -125,11 +125,11 @@ TEST(FilterExact, PhaseAndGroupSpeedAreTheExactRootsArgument) {
 
 // Closed forms at points, worked by hand from cos omega = sqrt(Dp) S / 2:
 //  kernel 4 along the axis at wavelength 2 (k = pi): S = cos pi + cos 0 = 0, omega = pi / 2,
-//  phase = (pi / 2) / pi = 0.5 at any Dp (README's table: 0.500); along the diagonal at
+//  phase = (pi / 2) / pi = 0.5 at any Dp (src/core/README.md's table: 0.500); along the diagonal at
 //  wavelength 4 / sqrt(2)... kernel 4 at the diagonal, wavelength 2 sqrt(2) (kx = ky = pi/2):
 //  S = 0 as well, phase (pi / 2) / (pi / sqrt(2)) = 1 / sqrt(2).
 //  Dp 0.95, the uniform limit: cos omega(0) = sqrt(0.95), so a long wave's phase speed grows
-//  as 1 / k (README: the frequency floor); at wavelength 1000 omega = acos(sqrt(0.95)) to
+//  as 1 / k (src/core/README.md: the frequency floor); at wavelength 1000 omega = acos(sqrt(0.95)) to
 //  1e-5.
 TEST(FilterExact, SpeedsAtHandWorkedPoints) {
   FilterWeights four = presetWeights(Kernel::Four);
@@ -144,7 +144,7 @@ TEST(FilterExact, SpeedsAtHandWorkedPoints) {
   // omega' = (sin k / 2) / sin omega = (1/2) / (sqrt(3)/2) = 1/sqrt(3).
   EXPECT_NEAR(waveSpeed(four, 1.0, 4.0, 0.0).phase, (kPi / 3) / (kPi / 2), 1e-12);
   EXPECT_NEAR(waveSpeed(four, 1.0, 4.0, 0.0).group, 1.0 / std::sqrt(3.0), 1e-6);
-  // Dp 0.95, kernel 8 along the axis: S = (3 cos k + 1) / 2 (README's symbol at ky = 0), so
+  // Dp 0.95, kernel 8 along the axis: S = (3 cos k + 1) / 2 (src/core/README.md's symbol at ky = 0), so
   // omega = acos(sqrt(0.95) (3 cos k + 1) / 4); as k -> 0 it tends to acos(sqrt(0.95)).
   for (double len : {1000.0, 32.0, 5.0}) {
     double k = 2 * kPi / len;
@@ -214,7 +214,7 @@ double numberAfter(const std::string& text, const std::string& key) {
   return std::strtod(text.c_str() + at + key.size(), nullptr);
 }
 
-// Filters built to grow in a named mode (README "An unstable filter is refused": the
+// Filters built to grow in a named mode (src/core/README.md, "An unstable filter is refused": the
 // checkerboard, the uniform mode, a stripe, or a mode by its wave numbers and wavelength).
 // Each expected mode and growth is worked out here: for a mirror filter S = c + 2 ax cos kx
 // + 2 az cos ky + 4 d cos kx cos ky, so S at the four corners (0|pi, 0|pi) is c +- 2 ax +-
@@ -252,7 +252,7 @@ TEST(FilterExact, GrowingModeIsNamedAndItsGrowthIsTheLargestRoot) {
   }
 }
 
-// A filter that is not half-turn symmetric (README's example, sum 2) grows at Dp 0.9 in a
+// A filter that is not half-turn symmetric (src/core/README.md's example, sum 2) grows at Dp 0.9 in a
 // general mode: the message names its wave numbers and its wavelength 2 pi / |k|, and the
 // growth there is the worst over a brute k grid done here (within the grid's resolution).
 TEST(FilterExact, GeneralGrowingModeIsNamedByItsWaveNumbers) {
@@ -269,7 +269,7 @@ TEST(FilterExact, GeneralGrowingModeIsNamedByItsWaveNumbers) {
     }
   EXPECT_GE(r.growth, worst - 1e-12);
   EXPECT_LE(r.growth, worst + 1e-3);
-  EXPECT_NEAR(r.growth, 1.089, 5e-4);  // README: "grows by 1.089 a step even at Dp 0.9"
+  EXPECT_NEAR(r.growth, 1.089, 5e-4);  // src/core/README.md: "grows by 1.089 a step even at Dp 0.9"
   const std::string& p = r.problem;
   ASSERT_EQ(p.rfind("the mode (kx, ky) = (", 0), 0u) << p;
   double kx = 99, ky = 99;
@@ -285,7 +285,7 @@ TEST(FilterExact, GeneralGrowingModeIsNamedByItsWaveNumbers) {
   EXPECT_NEAR(numberAfter(p, s.imag() < 0 ? " - " : " + "), std::fabs(s.imag()), 6e-5) << p;
 }
 
-// Stability at Dp below 1 follows Dp |S| <= 1 + Dp (README): iso c = 0.9 has S_min = 2 -
+// Stability at Dp below 1 follows Dp |S| <= 1 + Dp (src/core/README.md): iso c = 0.9 has S_min = 2 -
 // 16 * 0.81 / 3 = -2.32, so it is unstable at Dp 1 (2.32 > 2) and stable at Dp 0.75
 // (0.75 * 2.32 = 1.74 <= 1.75) but not at Dp 0.8 (1.856 > 1.8).
 TEST(FilterExact, StabilityBoundAtDpBelowOne) {

@@ -186,7 +186,7 @@ TEST(Floating, BobsWithThePeriodItsWaterplaneGives) {
     double period = 0.5 * ((peaks[1] - peaks[0]) + (troughs[1] - troughs[0]));
     if (kind == BodyKind::Boat) {
       // Known: the boat's own rings reach its sample ring within a period and stiffen it
-      // (README "Floating bodies"): shorter than the waterplane's, not by half.
+      // (src/core/README.md, "Floating bodies"): shorter than the waterplane's, not by half.
       EXPECT_LT(period, expected) << d.name;
       EXPECT_GT(period, 0.6 * expected) << d.name;
     } else {
@@ -197,7 +197,7 @@ TEST(Floating, BobsWithThePeriodItsWaterplaneGives) {
 }
 
 // A sphere dropped near a floater sends a wave that pushes it away, on either side, on grids
-// that resolve the wave (spacing 7.5 cm or less; README "Floating bodies": on a coarse grid
+// that resolve the wave (spacing 7.5 cm or less; src/core/README.md, "Floating bodies": on a coarse grid
 // the passing trough can win and pull it in).
 TEST(Floating, IsPushedAwayFromAnImpact) {
   struct Case { BodyKind kind; float x, z; };  // the drop is at (0, 0.5)

@@ -1,5 +1,5 @@
 // Equations (1)-(2): damping, stability, symmetry, wave speed and the two borders
-// (README: The method and its formulas).
+// (src/core/README.md, The method and its formulas).
 #include <gtest/gtest.h>
 
 #include <atomic>

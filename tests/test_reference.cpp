@@ -2,7 +2,7 @@
 // exist (a ballistic flight, the terminal speed under drag, the buoyant start, the sphere
 // cap's shape, one convolution step of a spike), and a small separate implementation of
 // capture, imprint (hard edge, no rim) and the convolution step with its sponge, written
-// from the README's formulas and sharing no code with src/core. Each test asserts values at
+// from the formulas of src/core/README.md and sharing no code with src/core. Each test asserts values at
 // the points that matter.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ namespace {
 constexpr double kG = 9.81, kRhoW = 1000.0, kCd = 0.47, kPi = 3.14159265358979323846;
 
 // ---- The reference ------------------------------------------------------------------------
-// Vertex (col, row) at x = -L/2 + col * L/(N-1) (README, Units and coordinates).
+// Vertex (col, row) at x = -L/2 + col * L/(N-1) (src/core/README.md, Units and coordinates).
 struct Grid {
   int n;
   double size;
@@ -51,7 +51,7 @@ double refB(int i, int n, int w) {
   return 1.0 / (1.0 + 0.25 * u * u);
 }
 
-// Equations (1)-(2) with the sponge (README, Borders): returns h[t+1].
+// Equations (1)-(2) with the sponge (src/core/README.md, Borders): returns h[t+1].
 std::vector<float> refStep(const std::vector<float>& cur, const std::vector<float>& prev, int n,
                            bool four, double dp, bool absorb, int sponge) {
   std::vector<float> next(cur.size());
@@ -78,7 +78,7 @@ void refCapture(const Grid& g, const std::vector<float>& h, std::vector<float>& 
     }
 }
 
-// Steps 3-6 with the hard edge and no rim (README, Table 1 and Equation (3)): for rho < r,
+// Steps 3-6 with the hard edge and no rim (src/core/README.md, Table 1 and Equation (3)): for rho < r,
 // s = sqrt(r^2 - rho^2); a dent y = cy - s applies where y < fixHeight, a bulge y = cy + s
 // where y > fixHeight; the deepest dent wins, else the highest bulge. Then h[t-1]:
 //   offset: y - AF (y - fix);  else (S y)/2 - (1 + AF) p with p by the form.
@@ -399,7 +399,7 @@ TEST(Reference, SubmergedSphereKeepsItsTerminalSpeed) {
   EXPECT_NEAR(d.velocity.y, -vt, 0.02 * vt);
 }
 
-// First contact: the capture disc, AF and the imprint of each sub-step, from the README's
+// First contact: the capture disc, AF and the imprint of each sub-step, from src/core/README.md's
 // Table 1: disc radius min(e + v_h 2e / max(|v_y|, 0.5), 12e) + 2 cells; the imprint's mode
 // by the sign of v_y and its travel v_y dt.
 TEST(Reference, FirstContactCapturesTheDiscAndImprintsTheSweep) {
@@ -539,7 +539,7 @@ TEST(Reference, LaunchSpeedIsTheImpulseOverTheMassCappedAtSixty) {
 }
 
 // A fast shell's sweep: within a step the imprinted positions are at most a quarter of the
-// radius apart, so the swept spheres overlap (README, Table 1 step 7).
+// radius apart, so the swept spheres overlap (src/core/README.md, Table 1 step 7).
 TEST(Reference, SweptImprintsAreAtMostAQuarterRadiusApart) {
   for (float speed : {10.0f, 35.0f, 60.0f}) {
     Body b = makeSphereDrop({0.0f, 0.0f, 0.25f, 0.1f, 1500.0f});

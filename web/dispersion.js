@@ -1,4 +1,4 @@
-// The filter lab's plots (README "The filter lab"): for the playground's current 3x3 filter
+// The filter lab's plots (src/core/README.md, "The filter lab"): for the playground's current 3x3 filter
 // and Dp, the wave speed against wavelength along the axis and the diagonal, a polar plot of
 // the speed by direction at one wavelength, the stability numbers, and the ring's radius
 // measured from the running field beside the predicted one. A classic script; it uses only

@@ -195,7 +195,7 @@
     {
       id: 'fig5', title: 'Figure 5 — the acceleration factor AF (equation 3)',
       caption: 'One vertical drop, three AF values. AF > 0: the wave change grows; AF < 0: it dies down sooner ' +
-        '(README, "Equation (3): four forms measured"). Dp = 1 here, so the wave energy is conserved once the sphere is under; ' +
+        '(the last figure, Equation (3), shows why this form was chosen). Dp = 1 here, so the wave energy is conserved once the sphere is under; ' +
         'the chart shows it over 120 steps (blue AF -0.3, white 0, red +0.3).',
       chart: 'wave energy over 120 steps for AF -0.3, 0 and +0.3',
       views: [-0.3, 0, 0.3].map((af) => ({ label: 'AF ' + af, options: { grid: 96, size: 10, dp: 1, af, camera: TOP } })),

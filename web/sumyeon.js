@@ -17,7 +17,7 @@
   // beyond; the registry keeps its playgrounds under this many, leaving the page some.
   const CONTEXT_BUDGET = 12;
   const FIRE_INTERVAL_MS = 250;  // a held Space fires at most four shells a second
-  // Adaptive resolution (README, Benchmarks: Adaptive resolution): the frame's cost is cut in
+  // Adaptive resolution (web/README.md, Adaptive resolution): the frame's cost is cut in
   // steps, each [drawing-buffer scale, water-mesh level] (a level halves the water's and the
   // caustics' mesh cells a side); the floor is ADAPT_FLOOR x devicePixelRatio, below which the
   // view blurs. A frame slower than ADAPT_SLOW_MS (under 40 fps) takes a step down; frames
@@ -26,7 +26,7 @@
   // controller settles instead of swinging between two steps.
   // NOTE: the last step, 0.4 with the coarsest mesh, only a software rasteriser reaches: there
   // the pixels' shading is most of a frame, and 0.4 against 0.5 took the default page's frame
-  // from 32-36 to 25-27 ms on SwiftShader (README, Benchmarks: Adaptive resolution).
+  // from 32-36 to 25-27 ms on SwiftShader (tests/web/bench/README.md, Fourth round).
   const ADAPT_FLOOR = 0.4, ADAPT_SLOW_MS = 25, ADAPT_FAST_MS = 18;
   const ADAPT_STEPS = [[1, 0], [0.85, 0], [0.85, 1], [0.7, 1], [0.7, 2], [0.6, 2], [0.5, 2], [0.5, 3], [ADAPT_FLOOR, 3]];
   const ADAPT_WINDOW_MS = 400;     // frame time averaged over this much of it (and 3 frames) per decision
@@ -123,7 +123,7 @@
 
   const VIEW_KEYS = ['spheres', 'trajectory', 'exaggeration'];
   // The drawn water's heights (and slopes) times this; the bodies and the caustics keep the
-  // true heights (README, The look).
+  // true heights (web/README.md, The look).
   const EXAGGERATION_MIN = 1, EXAGGERATION_MAX = 10;
   function exaggerationOf(v) {
     const x = typeof v === 'number' ? v : typeof v === 'string' && v.trim() !== '' ? Number(v) : NaN;
@@ -522,7 +522,7 @@
      * waterLevel}.
      */
     bodies() { return toArray(this._live().bodies()).map((b) => Object.assign({}, b)); }
-    /** The wave energy that equations (1)-(2) conserve at Dp = 1 (README, Energy), now. */
+    /** The wave energy that equations (1)-(2) conserve at Dp = 1 (src/core/README.md, Energy), now. */
     energy() { return this._live().energy(); }
     /** The paper's presets from the core: [{name: 'cannon' | 'fish', values: {af, dp, afMode}}]. */
     presets() { return toArray(this._parts.module.presets()).map((p) => ({ name: p.name, values: Object.assign({}, p.values) })); }
@@ -809,7 +809,7 @@
     }
     // The drawing buffer follows the canvas's CSS size times devicePixelRatio times the
     // resolution scale: fixed (the `resolution` parameter, with the full water mesh), or with
-    // resolution 0 adapted to the measured frame time in ADAPT_STEPS (README, Benchmarks:
+    // resolution 0 adapted to the measured frame time in ADAPT_STEPS (web/README.md,
     // Adaptive resolution). The controller runs on its own clock, the sum of the frame
     // intervals it was given, so a test can give it made-up ones (_fakeFrameMs).
     _adapt(seconds) {

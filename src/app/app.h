@@ -60,7 +60,7 @@ class App {
   // "Your own object" (Scene::setCustomObject), kept across the scenes a new backend makes.
   void setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass);
   void dent(float x, float z, float depth, float radius);
-  // The wave energy that (1)-(2) conserve at Dp = 1 (README, Energy), of the current state.
+  // The wave energy that (1)-(2) conserve at Dp = 1 (src/core/README.md, Energy), of the current state.
   double energy();
   void step(int n);
   void setPaused(bool paused) { paused_ = paused; }

@@ -244,7 +244,7 @@ class WebPlayground {
   void addDroplet(double x, double y, double z, double radius) {
     app_->splash().addDroplet(glm::vec3(x, y, z), static_cast<float>(radius), 60.0f);
   }
-  // The adaptive frame budget's water-mesh level (0 = full; README: Adaptive resolution).
+  // The adaptive frame budget's water-mesh level (0 = full; web/README.md, Adaptive resolution).
   void setMeshLevel(int level) { app_->drawOptions().meshLevel = std::clamp(level, 0, sumyeon::WaterRenderer::kMaxMeshLevel); }
   void setSnapshotBand(int cells) { app_->setSnapshotBand(cells); }
   double benchmarkPass(bool copy, int iterations) { current(); return app_->benchmarkPass(copy, iterations); }

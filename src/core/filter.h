@@ -1,7 +1,7 @@
 // The filter lab: the 3x3 filter C(i,j) of equation (1) as nine weights, the named filters
 // (4, 8, iso, iwave, custom), and what the filter does to equation (2): the range of its
 // symbol, the largest growth per step, the weights' sum, and the wave speed by wavelength
-// and direction (README "The filter lab").
+// and direction (src/core/README.md, "The filter lab").
 #pragma once
 
 #include <array>
@@ -20,7 +20,7 @@ FilterWeights presetWeights(Kernel kernel);
 // iso: C = 2 delta + c^2 L9, L9 = 1/6 (1 4 1; 4 -20 4; 1 4 1), c the long-wave speed in
 // cells per step.
 FilterWeights isoWeights(double speed);
-// iwave: C = 2 delta - beta G, G the radius-1 vertical derivative (README "iWave, radius 1"):
+// iwave: C = 2 delta - beta G, G the radius-1 vertical derivative (src/core/README.md, "iWave, radius 1"):
 // the 3x3 zero-sum stencil whose symbol fits |k| best over the disc |k| <= pi.
 FilterWeights iwaveWeights(double gain);
 // The radius-1 vertical derivative's weights: centre, axis, diagonal.

@@ -190,7 +190,7 @@ constexpr int kThreadedGrid = 256;
 template <Kernel K>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
              const float* profile, const float* w, int threads) {
-  // NOTE: measured on 2 vCPUs (README, Benchmarks): below 256 x 256 a step (tens of
+  // NOTE: measured on 2 vCPUs (src/tools/README.md, Benchmarks): below 256 x 256 a step (tens of
   // microseconds) is too short for sharing it to pay.
   StepIsa isa = stepIsa();
   if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K>(isa, cur, prev, next, n, damping, profile, w, 0, n); return; }

@@ -30,7 +30,7 @@ struct Imprint {
 constexpr int kMaxImprints = 64;
 
 // Equation (3): how h[t-1] is changed under a sphere (Table 1, step 6). The paper's formula
-// was lost in extraction; README "Equation (3)" measures each form against the paper's claims.
+// was lost in extraction; src/core/README.md, "Equation (3)", measures each form against the paper's claims.
 // With y the new h[t] and v = h[t] - h[t-1] the velocity the step gives the water:
 //   offset: h[t-1] = y - AF (y - fixHeight)     the first reconstruction (rejected:
 //                                               AF = 0 is the energy minimum, so AF < 0 adds)
@@ -67,7 +67,7 @@ void applyCaptures(const HeightField& field, std::vector<float>& fixHeight,
 //   rim:       rIn <= rho < rOut = rIn + max(2 r, 8 spacing), weight
 //              w = 16 (q (1 - q))^2, q = (rho^2 - rIn^2) * invBand, invBand = 1 / (rOut^2 - rIn^2)
 // A vertex inside any footprint has no rim weight; elsewhere it takes the largest, times
-// smoothstep(4 q) of each imprint whose band holds it (README: masked smoothly to 0 inside any footprint).
+// smoothstep(4 q) of each imprint whose band holds it (src/core/README.md, Volume and a smooth rim).
 struct ImprintGeometry {
   float rIn, rIn2, rOut2, invBand;
 };

@@ -9,7 +9,7 @@
 // closed mesh gives exact parity. An open mesh takes the majority of six votes (rays along
 // +x, -x, +y, -y, +z, -z), after Nooruddin and Turk's volumetric repair.
 //
-// Methods (fitSpheres, by name; README "Sphere sets from meshes" has the measurements behind
+// Methods (fitSpheres, by name; src/core/README.md, "Sphere sets from meshes", has the measurements behind
 // the default: on the fish at 8 and 16 spheres the inscribed sets misplace far less volume,
 // (1 - coverage) + excess x union / mesh, and make a wave nearer the hand-placed set's):
 //   "inscribed" (default)  a greedy medial-axis set: spheres inside the mesh, centred on its

@@ -2,7 +2,7 @@
 // passes over float render targets, ping-ponged each fixed step (OpenGL ES 3.0 / WebGL2).
 // Implements the core's WaterBackend, so the Scene drives it exactly like CpuWater.
 //
-// Texture layout (see README "GPU path"):
+// Texture layout (see src/gpu/README.md):
 //   state  RG32F (RG16F fallback): r = h[t], g = h[t-1]; two of them, ping-ponged
 //   fix    R32F  (R16F fallback):  fixHeight; two of them, ping-ponged by the capture pass
 // Why RG: the convolution reads h[t] at nine texels and h[t-1] at one, and writes (h[t+1],

@@ -87,8 +87,8 @@ MeshData makeCylinder(float r0, float r1, float length, int segments) {
 }
 
 MeshData makeGrid(int cells) {
-  // NOTE: the order is for a software rasteriser's vertex cache (README, Benchmarks: Adaptive
-  // resolution): SwiftShader keeps a vertex's result in a 64-entry direct-mapped cache
+  // NOTE: the order is for a software rasteriser's vertex cache (tests/web/bench/README.md,
+  // Where a frame's time goes): SwiftShader keeps a vertex's result in a 64-entry direct-mapped cache
   // (slot = index mod 64) within a batch of 128 triangles. Row-major 256-vertex rows put a
   // vertex and the one below it in the same slot, so nearly every index was shaded again.
   // Here rows are kPitch apart (32 mod 64: two neighbouring rows never share a slot; the

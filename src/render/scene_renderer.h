@@ -20,7 +20,7 @@ struct DrawOptions {
   bool showTrajectory = true;   // the predicted shot and its landing ring
   bool caustics = true;         // the sun's caustics on the pool floor (render/caustics.h)
   bool underwater = true;       // an eye below the surface sees the pool from inside
-  // The adaptive frame budget's mesh level (README: Adaptive resolution): 0 the full water
+  // The adaptive frame budget's mesh level (web/README.md, Adaptive resolution): 0 the full water
   // and caustics meshes, each level halves their cells a side (WaterRenderer::setField).
   int meshLevel = 0;
   // The drawn water's heights and slopes times this, 1 to 10 (the view option `exaggeration`):

@@ -45,7 +45,7 @@ class WaterRenderer {
 
   std::string build();
   // The mesh follows the field up to kMaxMeshCells; a finer field is sampled bilinearly.
-  // `level` coarsens it (the adaptive frame budget, README: Adaptive resolution): each level
+  // `level` coarsens it (the adaptive frame budget, web/README.md, Adaptive resolution): each level
   // halves the cells a side, down to kMinMeshCells; level 0 is the full mesh.
   void setField(int n, float size, int level = 0);
   static int meshCellsFor(int n, int level);

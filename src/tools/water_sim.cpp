@@ -1,5 +1,5 @@
 // water-sim: batch runs of the Sumyeon water for figures, tests and hashes.
-// Flags and outputs are a public interface: see simUsage() and the README.
+// Flags and outputs are a public interface: see simUsage() and src/tools/README.md.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,8 +1,8 @@
-// water-study: measures each form of equation (3) against the paper's claims (README,
-// "Equation (3): four forms measured", conditions 1-4) and prints the README's table. Every number comes from runs of
+// water-study: measures each form of equation (3) against the paper's claims (src/core/README.md,
+// "Equation (3): four forms measured", conditions 1-4) and prints that table. Every number comes from runs of
 // the core's Scene: energy once the body stops touching, the Figure 5 t+1 departure, the
 // time the impact point takes to come back near rest, the crater depth, the speckle ratio.
-// --spheres: the fish's sphere sets fitted to its mesh against the hand-placed one (README,
+// --spheres: the fish's sphere sets fitted to its mesh against the hand-placed one (src/core/README.md,
 // "Sphere sets from meshes").
 #include <cmath>
 #include <cstdio>

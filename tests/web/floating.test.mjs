@@ -14,7 +14,7 @@ afterEach(closeLeftovers);
 
 // NOTE: Chromium prints a "performance warning: READ-usage buffer was written, then fenced, but
 // written again before being read back" for each reuse of the gather's pack buffers, although
-// each is read (getBufferSubData) after its fence is seen signalled, a frame later (README,
+// each is read (getBufferSubData) after its fence is seen signalled, a frame later (src/core/README.md,
 // "Floating bodies"); it is advice, not an error, and is the only message let through.
 const PACK_ADVICE = 'READ-usage buffer was written, then fenced';
 function errorsOf(console) { return problems(console).filter((m) => !m.text.includes(PACK_ADVICE)); }
