@@ -80,7 +80,7 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
     {P::Backend, "backend", "backend", "", 0, 0, 2, true, "auto|gpu|cpu",
      "where the convolution runs in the browser (auto picks gpu when it can)"},
     {P::Resolution, "resolution", "resolution", "", 0, 0, 1, false, nullptr,
-     "drawing buffer as a share of devicePixelRatio: 0 adapts it (0.5 to 1), and the water mesh, to hold the frame rate"},
+     "drawing buffer as a share of devicePixelRatio: 0 adapts it (0.4 to 1), and the water mesh, to hold the frame rate"},
     {P::Caustics, "caustics", "caustics", "", 1, 0, 1, true, "off|on",
      "the sun's light refracted by the waves onto the pool floor, bright where they focus it (drawing only)"},
     {P::Underwater, "underwater", "underwater", "", 1, 0, 1, true, "off|on",
