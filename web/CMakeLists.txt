@@ -1,7 +1,7 @@
 # The playground page: build/web/index.html with its scripts and styles beside
 # sumyeon-wasm.js (src/app), copied at build time so an edit needs no reconfigure.
 set(page_files index.html main.js favicon.svg section_plot.js dispersion.js style.css bench.html bench.js
-  embed.html embed.js sumyeon-auto.js sumyeon.mjs lecture.html lecture.js lecture.css)
+  embed.html embed.js page_options.js lecture.html lecture.js lecture.css)
 set(copied "")
 foreach(file ${page_files})
   set(out ${CMAKE_BINARY_DIR}/${file})
@@ -18,6 +18,16 @@ add_custom_command(OUTPUT ${panel_out}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${panel_out})
+# build/web/sumyeon-auto.js and sumyeon.mjs: the entry pages' options (page_options.js, which
+# index.html and embed.html load with their own tag) then the script, so each stays one file.
+foreach(entry sumyeon-auto.js sumyeon.mjs)
+  set(entry_out ${CMAKE_BINARY_DIR}/${entry})
+  add_custom_command(OUTPUT ${entry_out}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${entry_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/page_options.js|${CMAKE_CURRENT_SOURCE_DIR}/${entry}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/page_options.js ${CMAKE_CURRENT_SOURCE_DIR}/${entry} ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
+  list(APPEND copied ${entry_out})
+endforeach()
 # build/web/sumyeon.js with the project's version in place of @SUMYEON_VERSION@.
 set(api_out ${CMAKE_BINARY_DIR}/sumyeon.js)
 add_custom_command(OUTPUT ${api_out}

@@ -19,10 +19,10 @@
   const CALLS = ['set', 'get', 'fire', 'jumpFish', 'drop', 'add', 'step', 'pause', 'resume', 'reset', 'stats',
     'camera', 'setCamera', 'resetView', 'shareLink', 'energy'];
   const query = new URLSearchParams(location.search);
-  const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
-  const panelMode = ['none', 'compact', 'full'].includes(query.get('panel')) ? query.get('panel') : 'none';
-  const autoplay = query.get('autoplay') !== '0';
-  const preset = query.get('preset');
+  // lang, theme, panel, autoplay and preset: read as every entry page reads them (page_options.js).
+  const page = SumyeonPageOptions.fromQuery(location.search, { panel: 'none' });
+  const lang = page.lang;
+  const panelMode = page.panel;
   // allowOrigins: each entry parsed as an origin, lower-cased ('HTTPS://A.Example' is
   // https://a.example; an explicit default port is dropped); the refused ones said below.
   const refusedOrigins = [];
@@ -43,7 +43,7 @@
     if (r.origin) { if (!allowed.includes(r.origin)) allowed.push(r.origin); } else refusedOrigins.push("allowOrigins: '" + entry + "' is refused: " + r.why);
   }
   document.documentElement.lang = lang;
-  if (query.get('theme') === 'projector') document.body.classList.add('theme-projector');
+  if (page.theme === 'projector') document.body.classList.add('theme-projector');
   const root = document.getElementById('embed');
   if (panelMode === 'none') root.classList.add('no-panel');
   const messages = document.getElementById('messages');
@@ -67,17 +67,8 @@
     const playground = await Sumyeon.create(document.getElementById('view'), options);
     window.playground = playground;
     for (const text of playground.messages) say(text, false);
-    if (preset) {
-      const found = playground.presets().find((p) => p.name === preset);
-      if (!found) say("preset: '" + preset + "' is not one of " + playground.presets().map((p) => p.name).join('|'), false);
-      else {
-        // The query's own values win over the preset's.
-        const values = Object.assign({}, found.values);
-        for (const key of Object.keys(values)) if (query.has(key)) delete values[key];
-        playground.set(values);
-        if (preset === 'fish') playground.jumpFish(); else playground.fire();
-      }
-    }
+    const presetError = SumyeonPageOptions.applyPreset(playground, page);
+    if (presetError) say(presetError, false);
     if (panelMode !== 'none') {
       SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
         { lang, mode: panelMode, embedUrl: location.href.split('?')[0] });
@@ -122,16 +113,10 @@
     post({ type: 'sumyeon:event', event: 'error', detail: { message: text } });
   }
 
-  if (autoplay) { start().catch(fail); return; }
+  for (const text of page.messages) say(text, false);
+  if (page.autoplay) { start().catch(fail); return; }
   // Click to start: nothing runs (no core, no WebGL context) until the button is pressed.
-  const stage = document.querySelector('.stage');
-  const play = document.createElement('button');
-  play.type = 'button';
-  play.className = 'play-button';
-  play.id = 'play';
-  play.textContent = lang === 'ko' ? '▶ 시작' : '▶ Play';
-  play.setAttribute('aria-label', lang === 'ko' ? '물 시뮬레이션 시작' : 'Start the water simulation');
-  stage.appendChild(play);
   window.playgroundWaiting = true;
-  play.addEventListener('click', () => { play.remove(); window.playgroundWaiting = false; start().catch(fail); }, { once: true });
+  SumyeonPageOptions.playButton(document.querySelector('.stage'), lang, { id: 'play' })
+    .then(() => { window.playgroundWaiting = false; return start(); }).catch(fail);
 })();

@@ -5,26 +5,20 @@
 // parameter of the table as data-<name> (data-grid="128", data-af-mode="physical"). The
 // scripts it needs are loaded from beside it. window.SumyeonAuto.mount(element) mounts one
 // added later; element.sumyeon is its playground (a Promise while it starts).
+// NOTE: the build puts web/page_options.js (SumyeonPageOptions: the options read as every
+// entry page reads them, the play button, the loader) in front of this file.
 (function (global) {
   'use strict';
   const script = document.currentScript;
   const base = new URL('.', script ? script.src : location.href);
   const NEEDED = [['SumyeonWasm', 'sumyeon-wasm.js'], ['Sumyeon', 'sumyeon.js'],
     ['SumyeonSection', 'section_plot.js'], ['SumyeonPanel', 'panel.js']];
+  const PageOptions = global.SumyeonPageOptions;
   let loading = null;
 
-  function load(src) {
-    return new Promise((resolve, reject) => {
-      const s = document.createElement('script');
-      s.src = new URL(src, base).href;
-      s.onload = resolve;
-      s.onerror = () => reject(new Error('Sumyeon: could not load ' + s.src));
-      document.head.appendChild(s);
-    });
-  }
   function ready() {
     if (!loading) {
-      loading = NEEDED.reduce((chain, [name, file]) => chain.then(() => (global[name] ? null : load(file))), Promise.resolve());
+      loading = PageOptions.loadScripts(base, NEEDED);
       if (!document.querySelector('link[data-sumyeon-style]') && !global.__sumyeonNoStyle) {
         const link = document.createElement('link');
         link.rel = 'stylesheet';
@@ -43,10 +37,11 @@
     const started = (async () => {
       await ready();
       const d = element.dataset;
-      const lang = d.lang === 'ko' ? 'ko' : 'en';
-      const panelMode = ['compact', 'full'].includes(d.panel) ? d.panel : 'none';
+      const page = PageOptions.fromDataset(d, { panel: 'none' });
+      const lang = page.lang;
+      const panelMode = page.panel;
       element.classList.add('sumyeon-auto', 'panel-' + panelMode);
-      if (d.theme === 'projector') element.classList.add('theme-projector');
+      if (page.theme === 'projector') element.classList.add('theme-projector');
       const stage = document.createElement('div');
       stage.className = 'stage';
       const canvas = document.createElement('canvas');
@@ -60,6 +55,7 @@
       const panel = document.createElement('aside');
       panel.className = 'panel';
       element.append(stage, panel);
+      for (const text of page.messages) SumyeonPanel.showMessage(messages, text, false, lang);
       const options = {};
       for (const [key, value] of Object.entries(d)) if (!PAGE_KEYS.includes(key)) options[key] = value;
       if (d.camera) {
@@ -74,30 +70,15 @@
           SumyeonPanel.showMessage(messages, String(error.message || error), true, lang);
           throw error;
         }
-        if (d.preset) {
-          const found = playground.presets().find((p) => p.name === d.preset);
-          if (found) {
-            const values = Object.assign({}, found.values);
-            for (const key of Object.keys(values)) if (key in options) delete values[key];
-            playground.set(values);
-            if (d.preset === 'fish') playground.jumpFish(); else playground.fire();
-          } else {
-            SumyeonPanel.showMessage(messages, "data-preset: '" + d.preset + "' is not one of cannon|fish", false, lang);
-          }
-        }
+        // The preset's names and values are the core's (playground.presets()).
+        const presetError = PageOptions.applyPreset(playground, page);
+        if (presetError) SumyeonPanel.showMessage(messages, presetError, false, lang);
         if (panelMode !== 'none') SumyeonPanel.attach(playground, panel, readouts, { lang, mode: panelMode });
         element.sumyeon = playground;
         return playground;
       };
-      if (d.autoplay !== '0') return begin();
-      const play = document.createElement('button');
-      play.type = 'button';
-      play.className = 'play-button';
-      play.textContent = lang === 'ko' ? '▶ 시작' : '▶ Play';
-      stage.appendChild(play);
-      return new Promise((resolve, reject) => {
-        play.addEventListener('click', () => { play.remove(); begin().then(resolve, reject); }, { once: true });
-      });
+      if (page.autoplay) return begin();
+      return PageOptions.playButton(stage, lang).then(begin);
     })();
     element.sumyeon = started;
     return started;

@@ -4,30 +4,16 @@
 // It loads the classic scripts (the WASM core and the API) from beside itself once, then
 // hands over to window.Sumyeon. NOTE: browsers refuse module scripts from file://; there,
 // use the classic scripts (web/README.md).
+// NOTE: the build puts web/page_options.js (window.SumyeonPageOptions, whose loader this
+// uses, as sumyeon-auto.js does) in front of this file.
 const base = new URL('.', import.meta.url);
+const NEEDED = [['SumyeonWasm', 'sumyeon-wasm.js'], ['Sumyeon', 'sumyeon.js'],
+  ['SumyeonSection', 'section_plot.js'], ['SumyeonPanel', 'panel.js']];
 let loading = null;
-
-function load(file) {
-  return new Promise((resolve, reject) => {
-    const s = document.createElement('script');
-    s.src = new URL(file, base).href;
-    s.onload = resolve;
-    s.onerror = () => reject(new Error('Sumyeon: could not load ' + s.src));
-    document.head.appendChild(s);
-  });
-}
 
 /** Resolves once window.Sumyeon (and window.SumyeonPanel) are loaded. */
 export function ready() {
-  if (!loading) {
-    loading = (async () => {
-      if (typeof window.SumyeonWasm !== 'function') await load('sumyeon-wasm.js');
-      if (!window.Sumyeon) await load('sumyeon.js');
-      if (!window.SumyeonSection) await load('section_plot.js');
-      if (!window.SumyeonPanel) await load('panel.js');
-      return window.Sumyeon;
-    })();
-  }
+  if (!loading) loading = window.SumyeonPageOptions.loadScripts(base, NEEDED).then(() => window.Sumyeon);
   return loading;
 }
 
