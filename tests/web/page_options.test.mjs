@@ -165,7 +165,7 @@ test('the panel\'s preset buttons set exactly the core\'s preset values, whateve
     await page.click('#preset-' + i);
     const after = await page.evaluate(() => window.playground.get());
     const changed = {};
-    for (const key of Object.keys(after)) if (after[key] !== before[key]) changed[key] = after[key];
+    for (const key of Object.keys(after)) if (JSON.stringify(after[key]) !== JSON.stringify(before[key])) changed[key] = after[key];
     const expected = {};
     for (const [key, value] of Object.entries(preset.values)) if (before[key] !== value) expected[key] = value;
     assert.deepEqual(changed, expected, preset.name + ': the button changes the preset\'s values and nothing else');
