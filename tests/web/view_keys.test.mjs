@@ -29,6 +29,12 @@ test('index.html: Space, F and P act with the focus anywhere on the page but a t
   await page.keyboard.press('KeyF');
   now = await bodies(page);
   assert.equal(count(now, 'fish'), count(before, 'fish') + 1, 'F with the focus on the page makes the fish jump');
+  // A held F: the key's repeats (keydown with repeat set) make no more fish; a new press does.
+  await page.keyboard.down('KeyF');
+  for (let i = 0; i < 3; i++) await page.keyboard.down('KeyF');  // repeat: true, as a held key sends
+  await page.keyboard.up('KeyF');
+  now = await bodies(page);
+  assert.equal(count(now, 'fish'), count(before, 'fish') + 2, 'a held F makes one fish jump, its repeats none');
   await page.keyboard.press('KeyP');
   assert.equal(await page.evaluate(() => window.playground.stats().paused), false, 'P resumes');
   await page.keyboard.press('KeyP');
