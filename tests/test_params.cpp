@@ -223,7 +223,7 @@ TEST(SimCli, BadArgumentsNameTheFlagAndRange) {
       {{"--grid", "32", "--sponge", "16"}, "--sponge: '16' is out of range: at most grid/4 = 8"},
       {{"--frobnicate"}, "unknown flag '--frobnicate'"},
       {{"--csv", ""}, "--csv: needs a value, got ''"},
-      {{"--drop", "0,0,0.1,0.01"}, "--drop radius R: '0.01' is out of range [0.0784313753247261, 10] m"},
+      {{"--drop", "0,0,0.1,0.01"}, "--drop radius R: '0.01' is out of range [0.0784313725490196, 10] m"},
       {{"--drop-sphere", "0,0,0.001,1"}, "--drop-sphere radius: '0.001' is out of range [0.05, 1] m"},
       {{"--drop-sphere", "0,0,1.5,1"}, "--drop-sphere radius: '1.5' is out of range [0.05, 1] m"},
       {{"--drop-sphere", "0,0,0.3,60"}, "--drop-sphere height: '60' is out of range [0, 50] m"},

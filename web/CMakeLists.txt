@@ -18,12 +18,20 @@ add_custom_command(OUTPUT ${panel_out}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${panel_out})
-# build/web/sumyeon.js with the project's version in place of @SUMYEON_VERSION@.
+# build/web/sumyeon.js, the JS API as one classic script (file:// loads no modules), from its
+# parts in order (web/sumyeon_values.js opens the one function scope, sumyeon_playground.js
+# closes it), with the project's version in place of @SUMYEON_VERSION@.
+set(api_parts values registry adaptive input playground)
+set(api_files "")
+foreach(part ${api_parts})
+  list(APPEND api_files ${CMAKE_CURRENT_SOURCE_DIR}/sumyeon_${part}.js)
+endforeach()
+string(REPLACE ";" "|" api_list "${api_files}")
 set(api_out ${CMAKE_BINARY_DIR}/sumyeon.js)
 add_custom_command(OUTPUT ${api_out}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${api_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/sumyeon.js -DVERSION=${PROJECT_VERSION}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${api_out} "-DPARTS=${api_list}" -DVERSION=${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sumyeon.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
+  DEPENDS ${api_files} ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${api_out})
 # build/web/sumyeon-offline.html: index.html with its scripts and styles inside, one file to
 # download that runs with the network off.

@@ -8,7 +8,8 @@
 //     entry an origin (http or https, host, port; no path, not even '/'; its case does not
 //     matter); an entry that is not one ('*', 'null', a path, a trailing slash) is refused
 //     with a message naming it (on the page, in the console and as an error event)
-// Protocol: a request {type: 'sumyeon:<call>', id, args: [...]} for call in CALLS gets the
+// Protocol: a request {type: 'sumyeon:<call>', id, args: [...]} for call in CALLS (the
+// playground's own calls and the core's actions) gets the
 // reply {type: 'sumyeon:result', protocol: 1, id, ok, value | error}, sent to the requesting
 // window and origin only; events {type: 'sumyeon:event', protocol: 1, event, detail} (ready,
 // impact, error) go to the parent, to each allowed origin. Messages from other origins, and
@@ -16,8 +17,11 @@
 (function () {
   'use strict';
   const PROTOCOL = 1;
-  const CALLS = ['set', 'get', 'fire', 'jumpFish', 'drop', 'add', 'step', 'pause', 'resume', 'reset', 'stats',
+  // The playground's own calls; every action of the core's table (fire, jumpFish, drop, dent,
+  // add, loadMesh, step, line: playground.actions(), core/action_table.h) is a call too.
+  const OWN_CALLS = ['set', 'get', 'filter', 'pause', 'resume', 'reset', 'stats',
     'camera', 'setCamera', 'resetView', 'shareLink', 'energy'];
+  let CALLS = OWN_CALLS;
   const query = new URLSearchParams(location.search);
   const lang = query.get('lang') === 'ko' ? 'ko' : 'en';
   const panelMode = ['none', 'compact', 'full'].includes(query.get('panel')) ? query.get('panel') : 'none';
@@ -66,6 +70,7 @@
     const options = { query: location.search };
     const playground = await Sumyeon.create(document.getElementById('view'), options);
     window.playground = playground;
+    CALLS = OWN_CALLS.concat(playground.actions().map((a) => a.name));
     for (const text of playground.messages) say(text, false);
     if (preset) {
       const found = playground.presets().find((p) => p.name === preset);
@@ -94,14 +99,16 @@
       const call = m.type.slice('sumyeon:'.length);
       if (!CALLS.includes(call)) return;
       const args = Array.isArray(m.args) ? m.args : [];
-      let reply;
-      try {
-        const value = playground[call](...args);
-        reply = { type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: true, value: value === undefined ? null : value };
-      } catch (error) {
-        reply = { type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: false, error: String(error.message || error) };
-      }
-      try { event.source.postMessage(JSON.parse(JSON.stringify(reply)), event.origin); } catch (e) { /* the host is gone */ }
+      const answer = (reply) => {
+        try { event.source.postMessage(JSON.parse(JSON.stringify(reply)), event.origin); } catch (e) { /* the host is gone */ }
+      };
+      const fail = (error) => answer({ type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: false, error: String(error.message || error) });
+      // A value as JSON carries it: a typed array (line) as a list; a promise (loadMesh) once it settles.
+      const done = (value) => answer({ type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: true,
+        value: value === undefined ? null : ArrayBuffer.isView(value) ? Array.from(value) : value });
+      let value;
+      try { value = playground[call](...args); } catch (error) { fail(error); return; }
+      if (value && typeof value.then === 'function') value.then(done, fail); else done(value);
     });
     post({ type: 'sumyeon:event', event: 'ready', detail: { version: Sumyeon.version, grid: playground.stats().grid } });
     return playground;

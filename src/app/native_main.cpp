@@ -17,7 +17,7 @@
 #include <set>
 #include <string>
 
-#include "app/actions.h"
+#include "app/app_actions.h"
 #include "app/app.h"
 #include "core/custom_object.h"
 #include "core/png_image.h"
@@ -52,9 +52,9 @@ void cursor(double& u, double& v) {
   v = y / std::max(h, 1);
 }
 
-// O: the next placeable kind of the core's table (mesh only once one is loaded), around
-// where the shot lands.
-void placeFloater(App& app) {
+// O (add): the next placeable kind of the core's table (mesh only once one is loaded),
+// around where the shot lands.
+ActionInput nextFloater(App& app) {
   static int count = 0;
   std::vector<const BodyKindDef*> kinds;
   for (const BodyKindDef& d : bodyKinds())
@@ -64,31 +64,30 @@ void placeFloater(App& app) {
   glm::vec3 at = shot.landing.value_or(glm::vec3(0.0f));
   float size = static_cast<float>(app.params().size()), edge = 0.5f * size - 1.5f, angle = 2.4f * static_cast<float>(count++);
   float reach = std::min(2.5f, 0.2f * size);
-  Overrides where = {{"x", std::clamp(at.x + reach * std::cos(angle), -edge, edge)},
-                     {"z", std::clamp(at.z + reach * std::sin(angle), -edge, edge)}};
-  FloatSpec spec;
-  if (std::string e = floatWith(app.params(), kind.name, where, spec); !e.empty()) {
-    std::fprintf(stderr, "sumyeon-app: %s\n", e.c_str());
-    return;
-  }
-  app.addFloater(spec);
+  ActionInput input;
+  input.text = kind.name;
+  input.values = {{"x", std::clamp(at.x + reach * std::cos(angle), -edge, edge)},
+                  {"z", std::clamp(at.z + reach * std::sin(angle), -edge, edge)}};
+  return input;
 }
 
+// The action table's keys (Space fires, F the fish, O a floater, N a step: core/action_table.h;
+// GLFW's codes for Space and the letters are their ASCII codes), then the window's own.
 void onKey(GLFWwindow* window, int key, int, int action, int) {
   if (action != GLFW_PRESS) return;
   App& app = *state.app;
-  if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
-  if (key == GLFW_KEY_SPACE) app.fire(shotFrom(app.params()));
-  if (key == GLFW_KEY_F) {
-    FishSpec fish;
-    if (fishWith(app.params(), {}, fish).empty()) app.jumpFish(fish);
+  for (const ActionDef& def : allActions()) {
+    if (def.key == 0 || def.key != key) continue;
+    AppActionHost host(app);
+    ActionInput input = std::string(def.name) == "add" ? nextFloater(app) : ActionInput{};
+    ActionResult r = runAction(def.name, host, app.params(), input);
+    if (!r.error.empty()) std::fprintf(stderr, "sumyeon-app: %s\n", r.error.c_str());
   }
+  if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, GLFW_TRUE);
   if (key == GLFW_KEY_P) app.setPaused(state.paused = !state.paused);
-  if (key == GLFW_KEY_N) app.step(1);
   if (key == GLFW_KEY_R) app.reset();
   if (key == GLFW_KEY_HOME) app.resetView();
   if (key == GLFW_KEY_B) app.drawOptions().showSpheres = !app.drawOptions().showSpheres;
-  if (key == GLFW_KEY_O) placeFloater(app);
 }
 
 void onButton(GLFWwindow*, int button, int action, int) {
@@ -193,10 +192,10 @@ int main(int argc, char** argv) {
     glfwSetCursorPosCallback(state.window, onMove);
     glfwSetScrollCallback(state.window, onScroll);
     std::printf("sumyeon-app: %s on %s\n", app.stats().reason.c_str(), caps.renderer.c_str());
-    if (script.fire) app.fire(shotFrom(app.params()));
+    if (script.fire) onKey(state.window, GLFW_KEY_SPACE, 0, GLFW_PRESS, 0);
     if (script.fish) onKey(state.window, GLFW_KEY_F, 0, GLFW_PRESS, 0);
     if (script.floaters)
-      for (int i = 0; i < 3; ++i) placeFloater(app);  // a buoy, a boat and a duck
+      for (int i = 0; i < 3; ++i) onKey(state.window, GLFW_KEY_O, 0, GLFW_PRESS, 0);  // a buoy, a boat and a duck
     auto last = std::chrono::steady_clock::now();
     int width = 1, height = 1;
     for (int frame = 0; !glfwWindowShouldClose(state.window) && frame != script.frames; ++frame) {

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <memory>
 
-#include "app/actions.h"
+#include "app/app_actions.h"
 #include "app/backend_choice.h"
 #include "core/custom_object.h"
 #include "app/app.h"
@@ -70,6 +70,7 @@ class WebPlayground {
       caps.renderer = renderer.empty() ? support.renderer : renderer;
     }
     app_ = std::make_unique<App>(params, caps);
+    host_ = std::make_unique<AppActionHost>(*app_);
     if (!app_->error().empty()) {
       std::string e = app_->error();
       destroy();
@@ -94,83 +95,28 @@ class WebPlayground {
     app_->setParams(next);
     return "";
   }
-  std::string fire(val shot) {
-    ShotSpec spec;
-    Overrides given;
-    std::string e = overridesOf(shot, given);
-    if (e.empty()) e = shotWith(app_->params(), given, spec);
-    if (e.empty()) app_->fire(spec);
-    return e;
-  }
-  std::string jumpFish(val opts) {
-    FishSpec spec;
-    Overrides given;
-    std::string e = overridesOf(opts, given);
-    if (e.empty()) e = fishWith(app_->params(), given, spec);
-    if (e.empty()) app_->jumpFish(spec);
-    return e;
-  }
-  std::string drop(val opts) {
-    SphereDropSpec spec;
-    Overrides given;
-    std::string e = overridesOf(opts, given);
-    if (e.empty()) e = dropWith(app_->params(), given, spec);
-    if (e.empty()) app_->drop(spec);
-    return e;
-  }
-  // p.add({kind, x, z, heading, height, vx, vy, vz}): "" (the id in lastId()) or the message.
-  std::string add(std::string kind, val opts) {
-    FloatSpec spec;
-    Overrides given;
-    std::string e = overridesOf(opts, given);
-    if (e.empty()) e = floatWith(app_->params(), kind, given, spec);
-    if (!e.empty()) return e;
-    lastId_ = app_->addFloater(spec);
-    if (lastId_ < 0) return "kind: 'mesh' needs an object: load a mesh file first (loadMesh)";
-    return "";
-  }
-  int lastId() const { return lastId_; }
-  // Your own object from a file's bytes (embind takes an ArrayBuffer or a Uint8Array for the
-  // string): "" (what was made in lastMesh()) or the message; a bad file changes nothing.
-  std::string loadMesh(std::string bytes, std::string name, double size, double density, int spheres) {
-    CustomObjectOptions o;
-    o.size = size;
-    o.density = density;
-    o.spheres = spheres;
-    CustomObject obj = makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o);
-    if (!obj.error.empty()) return obj.error;
-    val info = val::object();
-    info.set("format", obj.format);
-    info.set("triangles", static_cast<double>(obj.triangles));
-    info.set("closed", obj.closed);
-    info.set("volume", obj.volume);
-    info.set("mass", obj.mass);
-    info.set("spheres", static_cast<int>(obj.spheres.size()));
-    info.set("coverage", obj.quality.coverage);
-    info.set("excess", obj.quality.excess);
-    val warnings = val::array();
-    for (const std::string& w : obj.warnings) warnings.call<void>("push", w);
-    info.set("warnings", warnings);
-    lastMesh_ = info;
-    app_->setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
-    return "";
+  // The one entry for every action of the core's table (core/action_table.h): act(name,
+  // values, bytes) -> {error: "" or the message, id (add), samples (line: a Float64Array)};
+  // `values` as the JS method got them (web_values.h: actionInputOf), `bytes` loadMesh's file.
+  val act(std::string name, val values, std::string bytes) {
+    val out = val::object();
+    const ActionDef* def = findAction(name);
+    ActionInput input;
+    std::string e = def ? actionInputOf(*def, values, input) : "";
+    input.bytes = std::move(bytes);
+    current();
+    ActionResult r = e.empty() ? runAction(name, *host_, app_->params(), input) : ActionResult{e};
+    out.set("error", r.error);
+    out.set("id", r.id);
+    if (r.error.empty() && name == "line") out.set("samples", samplesOf(r.samples));
+    if (r.error.empty() && name == "loadMesh") lastMesh_ = meshReport(host_->lastMesh());
+    return out;
   }
   val lastMesh() const { return lastMesh_; }
   // The kinds, for menus: [{name, label, labelKo, motion, placeable, spheres, mass, help}].
   val kinds() const { return kindsValue(); }
-  std::string dent(val opts) {
-    Overrides given;
-    std::string e = overridesOf(opts, given);
-    DentSpec spec;
-    if (e.empty()) e = dentWith(app_->params(), given, spec);
-    if (!e.empty()) return e;
-    current();
-    app_->dent(spec.x, spec.z, spec.depth, spec.radius);
-    return "";
-  }
   double energy() { current(); return app_->energy(); }
   val bodies() const { return bodiesOf(app_->bodies()); }
-  void step(int n) { current(); app_->step(n); }
   void pause(bool paused) { app_->setPaused(paused); }
   void reset() { current(); app_->reset(); }
   val heights() {
@@ -181,19 +127,12 @@ class WebPlayground {
   // NOTE: issue 11: heights() hands JS a view; JS copies it and this frees the copy's source
   // (4 B a cell that would otherwise stay allocated until the next call).
   void releaseHeights() { std::vector<float>().swap(heights_); }
-  // The line read (core/line_read.h): kind 0 row, 1 column, 2 segment. A Float64Array of the
-  // samples, or the error string naming the parameter.
-  val line(int kind, int index, double x0, double z0, double x1, double z1, int samples) {
+  // act('line', spec) asynchronously: "" once asked, "busy" while one is pending, or the error.
+  std::string requestLine(val values) {
+    ActionInput input;
     LineSpec spec;
-    std::string e = lineSpec(kind, index, x0, z0, x1, z1, samples, spec);
-    if (!e.empty()) return val(e);
-    current();
-    return samplesOf(app_->line(spec));
-  }
-  // The same asynchronously: "" once asked, "busy" while one is pending, or the error.
-  std::string requestLine(int kind, int index, double x0, double z0, double x1, double z1, int samples) {
-    LineSpec spec;
-    std::string e = lineSpec(kind, index, x0, z0, x1, z1, samples, spec);
+    std::string e = actionInputOf(*findAction("line"), values, input);
+    if (e.empty()) e = lineWith(app_->params(), input.values, spec);
     if (!e.empty()) return e;
     current();
     return app_->requestLine(spec) ? "" : "busy";
@@ -265,24 +204,18 @@ class WebPlayground {
   void destroy() {
     if (ctx_ > 0) {
       emscripten_webgl_make_context_current(ctx_);
+      host_.reset();
       app_.reset();  // frees the GL objects while their context is current
       emscripten_webgl_destroy_context(ctx_);
       ctx_ = 0;
     }
+    host_.reset();
     app_.reset();
     std::vector<float>().swap(heights_);
   }
 
  private:
   static constexpr const char* kCanvas = "!canvas";
-  std::string lineSpec(int kind, int index, double x0, double z0, double x1, double z1, int samples, LineSpec& spec) const {
-    if (kind < 0 || kind > 2) return "line: give {row}, {column} or {x0, z0, x1, z1, samples}";
-    spec.kind = kind == 0 ? LineSpec::Kind::Row : kind == 1 ? LineSpec::Kind::Column : LineSpec::Kind::Segment;
-    spec.index = index;
-    spec.x0 = x0; spec.z0 = z0; spec.x1 = x1; spec.z1 = z1;
-    spec.samples = samples;
-    return checkLine(spec, app_->params().grid(), "line");
-  }
   static val samplesOf(const std::vector<double>& v) {
     // NOTE: a copy into a JS-owned array: the view into WASM memory would not outlive the call.
     val view(emscripten::typed_memory_view(v.size(), v.data()));
@@ -292,7 +225,7 @@ class WebPlayground {
 
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx_ = 0;
   std::unique_ptr<App> app_;
-  int lastId_ = -1;
+  std::unique_ptr<AppActionHost> host_;  // the action table's scene functions on app_
   val lastMesh_ = val::null();
   std::vector<float> heights_;
 };
@@ -306,6 +239,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
   function("checkValues", &sumyeon::checkValues);
   function("checkValue", &sumyeon::checkValue);
   function("presets", &sumyeon::presetsValue);
+  function("actionSpecs", &sumyeon::actionSpecsValue);
   function("isSoftwareRenderer", &sumyeon::isSoftwareRenderer);
   class_<WebPlayground>("WebPlayground")
       .constructor<>()
@@ -313,21 +247,14 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("get", &WebPlayground::get)
       .function("set", &WebPlayground::set)
       .function("filter", &WebPlayground::filter)
-      .function("fire", &WebPlayground::fire)
-      .function("jumpFish", &WebPlayground::jumpFish)
-      .function("drop", &WebPlayground::drop)
-      .function("add", &WebPlayground::add)
-      .function("lastId", &WebPlayground::lastId)
-      .function("loadMesh", &WebPlayground::loadMesh)
+      .function("act", &WebPlayground::act)
       .function("lastMesh", &WebPlayground::lastMesh)
       .function("kinds", &WebPlayground::kinds)
-      .function("step", &WebPlayground::step)
       .function("pause", &WebPlayground::pause)
       .function("reset", &WebPlayground::reset)
       .function("heights", &WebPlayground::heights)
       .function("stats", &WebPlayground::stats)
       .function("releaseHeights", &WebPlayground::releaseHeights)
-      .function("line", &WebPlayground::line)
       .function("requestLine", &WebPlayground::requestLine)
       .function("pollLine", &WebPlayground::pollLine)
       .function("memory", &WebPlayground::memory)
@@ -344,7 +271,6 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("pointerUp", &WebPlayground::pointerUp)
       .function("wheel", &WebPlayground::wheel)
       .function("frame", &WebPlayground::frame)
-      .function("dent", &WebPlayground::dent)
       .function("energy", &WebPlayground::energy)
       .function("bodies", &WebPlayground::bodies)
       .function("camera", &WebPlayground::camera)

@@ -12,6 +12,8 @@ namespace sumyeon {
 namespace {
 
 val keysOf(const val& object) { return val::global("Object").call<val>("keys", object); }
+// The value as text, through web_post.js's sumyeonText (which never throws).
+std::string textOf(const val& v) { return val::module_property("sumyeonText")(v).as<std::string>(); }
 
 // weights: [9 numbers], the custom filter's C(i,j) row-major (w00..w22).
 std::string applyWeights(Params& params, const val& given) {
@@ -19,7 +21,7 @@ std::string applyWeights(Params& params, const val& given) {
   // From a URL: "c00,c01,...,c22", read as water-sim --weights reads it.
   if (value.typeOf().as<std::string>() == "string") return params.setWeightsText(value.as<std::string>());
   if (!val::global("Array").call<bool>("isArray", value))
-    return "weights: '" + printable(val::global("String")(value).as<std::string>()) +
+    return "weights: '" + printable(textOf(value)) +
            "' is not a list of 9 numbers (row-major C(-1,-1) .. C(1,1))";
   int count = value["length"].as<int>();
   std::vector<double> w;
@@ -28,7 +30,7 @@ std::string applyWeights(Params& params, const val& given) {
     if (v.typeOf().as<std::string>() != "number" || std::isnan(v.as<double>()))
       return "weights: weight " + std::to_string(i) + " (" +
              paramSpec(static_cast<ParamId>(static_cast<int>(ParamId::W00) + std::min(i, 8))).name + ") '" +
-             printable(val::global("String")(v).as<std::string>()) + "' is not a number in [-4, 4]";
+             printable(textOf(v)) + "' is not a number in [-4, 4]";
     w.push_back(v.as<double>());
   }
   return params.setWeights(w.data(), w.size());
@@ -44,7 +46,7 @@ std::string applyOne(Params& params, const std::string& key, const val& value) {
   ApiValue v;
   v.type = type;
   if (v.type == "number") v.number = value.as<double>();
-  else v.text = val::global("String")(value).as<std::string>();
+  else v.text = textOf(value);
   if (v.type == "object" && val::global("Array").call<bool>("isArray", value)) v.type = "array";
   return setFromApi(params, key, v);
 }
@@ -105,12 +107,84 @@ std::string overridesOf(const val& values, Overrides& out) {
     std::string type = v.typeOf().as<std::string>();
     if (type != "number") {
       if (type == "object" && val::global("Array").call<bool>("isArray", v)) type = "array";
-      ApiValue given{type, 0.0, val::global("String")(v).as<std::string>()};
+      ApiValue given{type, 0.0, textOf(v)};
       return printable(key) + ": " + printable(describeApiValue(given)) + " is not a number";
     }
     out.emplace_back(key, v.as<double>());
   }
   return "";
+}
+
+std::string actionInputOf(const ActionDef& def, const val& values, ActionInput& out) {
+  out = ActionInput{};
+  if (values.isUndefined() || values.isNull()) return "";
+  if (def.textArg && values.typeOf().as<std::string>() == "object" && !values[def.textArg].isUndefined()) {
+    val text = values[def.textArg];
+    if (text.typeOf().as<std::string>() != "string") {
+      ApiValue given{text.typeOf().as<std::string>(), 0.0, textOf(text)};
+      return std::string(def.textArg) + ": " + printable(describeApiValue(given)) + " is not a string";
+    }
+    out.text = text.as<std::string>();
+    val rest = val::global("Object").call<val>("assign", val::object(), values);
+    rest.delete_(def.textArg);
+    return overridesOf(rest, out.values);
+  }
+  return overridesOf(values, out.values);
+}
+
+val meshReport(const CustomObject& obj) {
+  val info = val::object();
+  info.set("format", obj.format);
+  info.set("triangles", static_cast<double>(obj.triangles));
+  info.set("closed", obj.closed);
+  info.set("volume", obj.volume);
+  info.set("mass", obj.mass);
+  info.set("spheres", static_cast<int>(obj.spheres.size()));
+  info.set("coverage", obj.quality.coverage);
+  info.set("excess", obj.quality.excess);
+  val warnings = val::array();
+  for (const std::string& w : obj.warnings) warnings.call<void>("push", w);
+  info.set("warnings", warnings);
+  return info;
+}
+
+val specValue(const ParamSpec& s) {
+  val spec = val::object();
+  spec.set("name", s.name);
+  spec.set("unit", s.unit);
+  spec.set("min", s.min);
+  spec.set("max", s.max);
+  spec.set("integer", s.integer);
+  spec.set("default", s.def);
+  spec.set("range", rangeText(s));
+  return spec;
+}
+
+val actionSpecsValue(const val& current) {
+  Params params;
+  if (!current.isUndefined() && !current.isNull()) applyValues(params, current);
+  val list = val::array();
+  for (const ActionDef& d : allActions()) {
+    val row = val::object();
+    row.set("name", d.name);
+    row.set("help", d.help);
+    row.set("helpKo", d.helpKo);
+    row.set("text", d.textArg ? val(std::string(d.textArg)) : val::null());
+    row.set("flag", d.flag ? val(std::string("--") + d.flag) : val::null());
+    row.set("key", d.key ? val(d.key == ' ' ? std::string("Space") : std::string("Key") + char(d.key)) : val::null());
+    row.set("button", d.button ? val(std::string(d.button)) : val::null());
+    val args = val::array();
+    for (const ActionArg& a : d.args) {
+      val arg = specValue(a.spec(params));
+      arg.set("key", a.name);
+      arg.set("help", a.help);
+      arg.set("helpKo", a.helpKo);
+      args.call<void>("push", arg);
+    }
+    row.set("args", args);
+    list.call<void>("push", row);
+  }
+  return list;
 }
 
 val statsOf(const AppStats& s) {

@@ -1,6 +1,7 @@
 # The headless core: C++17, GLM, stb_image_write (PNG output), tinyobjloader and tinygltf
 # (mesh import). No GL, GLFW or emscripten header may appear here.
 add_library(sumyeon_core STATIC
+  action_table.cpp
   bodies.cpp
   body_kinds.cpp
   custom_object.cpp

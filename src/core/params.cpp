@@ -201,7 +201,7 @@ const ParamSpec& paramSpec(ParamId id) { return kSpecs[static_cast<int>(id)]; }
 const ParamSpec& actionSpec(ActionValue value) { return kActionSpecs[static_cast<int>(value)]; }
 
 ParamSpec dentRadiusSpec(const char* name, double spacing, double size) {
-  // NOTE: the default, 0.5 m, is what dent() and --drop without a radius give (actions.cpp).
+  // NOTE: the default, 0.5 m, is what dent() and --drop without a radius give (core/action_table.cpp).
   return ParamSpec{ParamId::Count, name, "drop", "m", std::clamp(0.5, spacing, 0.5 * size), spacing, 0.5 * size, false, nullptr, ""};
 }
 

@@ -1,6 +1,7 @@
 // water-sim argument parsing (see sim_cli.h).
 #include "tools/sim_cli.h"
 
+#include "core/action_table.h"
 #include "core/custom_object.h"
 
 #include <algorithm>
@@ -40,17 +41,53 @@ bool parseList(const std::string& text, size_t count, std::vector<double>& out) 
   return out.size() == count && text.back() != ',';
 }
 
+// Splits "a,b,c" (no empty entry).
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out(1);
+  for (char c : text) {
+    if (c == ',') out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+// Where each action flag's checked values go (water_sim.cpp runs them in its own order, which
+// the hashes depend on): one line an action that has a flag.
+bool storeAction(const ActionDef& def, const std::string& kind, const ActionValues& values, SimOptions& o,
+                 std::string& error) {
+  std::string name = def.name, e;
+  if (name == "dent") {
+    DentSpec d;
+    if ((e = dentWith(o.params, values, d)).empty()) o.dents.push_back({d.x, d.z, d.depth, d.radius});
+  } else if (name == "drop") {
+    SphereDropSpec d;
+    if ((e = dropWith(o.params, values, d)).empty()) o.sphereDrop = d;
+  } else if (name == "add") {
+    FloatSpec f;
+    if ((e = floatWith(o.params, kind, values, f)).empty()) o.floats.push_back(f);
+  } else if (name == "jumpFish") {
+    o.fishX = static_cast<float>(values[0].second);
+    o.fishZ = static_cast<float>(values[1].second);
+  }
+  if (!e.empty()) error = "--" + std::string(def.flag) + " " + e;
+  return e.empty();
+}
+
 struct Parser {
+  Parser(SimOptions& options, std::string& message) : o(options), error(message) {}
   SimOptions& o;
   std::string& error;
+  std::optional<std::string> weights;
+  std::vector<std::pair<ParamId, std::string>> params;  // applied after the scenario's preset
+  std::vector<std::pair<const ActionDef*, std::string>> actions;  // checked once the size is final
+  std::vector<std::string> probes;                                 // --probe X,Z: the same
   double size = 0.0;     // L, known once the params are final
-  float spacing = 0.0f;  // L/(N-1)
 
   bool fail(const std::string& message) {
     error = message;
     return false;
   }
-  // Each value of a list flag through the one range check: "--drop radius R: '3' is out of ...".
+  // Each value of a list flag through the one range check: "--probe x: '11' is out of ...".
   bool check(const std::string& flag, const char* what, double v, const ParamSpec& spec) {
     std::string e = checkRange("--" + flag + " " + what, v, spec);
     return e.empty() || fail(e);
@@ -81,165 +118,174 @@ struct Parser {
                    scenarioChoices().c_str(), ""};
     return fail(valueError("--scenario", v, spec));
   }
-  // Flags whose ranges depend on the final size are checked after the parameters.
-  bool late(const std::string& flag, const std::string& v) {
-    std::vector<double> d;
-    if (flag == "drop") {
-      if (!point(flag, v, "X,Z,A,R (metres)", 4, d)) return false;
-      std::vector<float> f(d.begin(), d.end());
-      ParamSpec radius = dentRadiusSpec("radius R", spacing, size);
-      if (!check(flag, "depth A", d[2], actionSpec(ActionValue::DentDepth)) ||
-          !check(flag, "radius R", d[3], radius))
-        return false;
-      o.dents.push_back({f[0], f[1], f[2], f[3]});
-    } else if (flag == "probe") {
-      if (!point(flag, v, "X,Z (metres)", 2, d)) return false;
-      std::vector<float> f(d.begin(), d.end());
-      o.probes.push_back({f[0], f[1]});
-    } else if (flag == "drop-sphere") {
-      if (!point(flag, v, "X,Z,R,H (metres)", 4, d)) return false;
-      if (!check(flag, "radius", d[2], *sphereDropSpec("radius", o.params)) ||
-          !check(flag, "height", d[3], *sphereDropSpec("height", o.params)))
-        return false;
-      std::vector<float> f(d.begin(), d.end());
-      SphereDropSpec drop{f[0], f[1], f[2], f[3], static_cast<float>(o.params.shellDensity())};
-      std::string e = checkSphereDrop(drop, o.params);
-      if (!e.empty()) return fail("--drop-sphere " + e);
-      o.sphereDrop = drop;
-    } else if (flag == "float") {
-      // KIND,X,Z[,HEADING]: the kind by name, then numbers.
-      size_t comma = v.find(',');
-      std::string kind = v.substr(0, comma);
-      std::string rest = comma == std::string::npos ? "" : v.substr(comma + 1);
-      const BodyKindDef* def = kindByName(kind);
-      if (!def || !def->placeable)
-        return fail("--float: kind '" + printable(kind) + "' is not a kind that floats; valid kinds: " + placeableKindNames());
-      if (def->kind == BodyKind::Mesh && o.mesh.empty()) return fail("--float mesh: needs --mesh FILE");
-      size_t parts = rest.empty() ? 0 : 1 + static_cast<size_t>(std::count(rest.begin(), rest.end(), ','));
-      if (!point(flag, rest, parts == 3 ? "KIND,X,Z,HEADING (metres, degrees)" : "KIND,X,Z (metres)", parts == 3 ? 3 : 2, d))
-        return false;
-      FloatSpec f;
-      f.kind = def->kind;
-      f.x = static_cast<float>(d[0]);
-      f.z = static_cast<float>(d[1]);
-      if (d.size() > 2) f.headingDeg = static_cast<float>(d[2]);
-      if (std::string e = checkFloat(f, o.params); !e.empty()) return fail("--float " + e);
-      o.floats.push_back(f);
-    } else if (flag == "fish") {
-      if (!point(flag, v, "X,Z (metres)", 2, d)) return false;
-      std::vector<float> f(d.begin(), d.end());
-      o.fishX = f[0];
-      o.fishZ = f[1];
-    }
+  // --<flag>-<arg> (--fish-heading, --mesh-size): one argument of an action, in its range.
+  bool option(const ActionDef& def, const std::string& arg, const std::string& flag, const std::string& v) {
+    ParamSpec spec = findArg(def, arg)->spec(o.params);
+    double d;
+    if (!parseNumber(v, d)) return fail(valueError("--" + flag, v, spec, Problem::NotNumber));
+    if (std::string e = checkActionValue(def, o.params, arg, d, "--" + flag); !e.empty()) return fail(e);
+    if (flag == "fish-heading") o.fishHeading = static_cast<float>(d);
+    else if (flag == "mesh-size") o.meshSize = static_cast<float>(d);
+    else if (flag == "mesh-density") o.meshDensity = static_cast<float>(d);
+    else if (flag == "mesh-spheres") o.meshSpheres = static_cast<int>(d);
     return true;
   }
+  bool action(const ActionDef& def, const std::string& v);
 };
 
-// Flags that may be given more than once; any other flag given twice is an error.
-bool repeatable(const std::string& flag) {
-  return flag == "drop" || flag == "probe" || flag == "png-step" || flag == "float";
+// An action flag's value (--drop X,Z,A,R): its values by the table's flagArgs, each in its
+// argument's range (the message names the flag and the value's label), then the action's own
+// check (core/action_table.h), stored for water_sim.cpp to run.
+bool Parser::action(const ActionDef& def, const std::string& v) {
+  std::string flag = def.flag, rest = v, kind;
+  if (def.textArg) {  // KIND,X,Z[,HEADING]: the kind by name, then numbers
+    size_t comma = v.find(',');
+    kind = v.substr(0, comma);
+    rest = comma == std::string::npos ? "" : v.substr(comma + 1);
+    const BodyKindDef* k = kindByName(kind);
+    if (!k || !k->placeable)
+      return fail("--" + flag + ": kind '" + printable(kind) + "' is not a kind that floats; valid kinds: " + placeableKindNames());
+    if (k->kind == BodyKind::Mesh && o.mesh.empty()) return fail("--" + flag + " mesh: needs --mesh FILE");
+  }
+  std::vector<std::string> keys = split(def.flagArgs), labels = split(def.flagLabels);
+  size_t count = rest.empty() ? 0 : split(rest).size();
+  if (def.textArg && count >= 2 && count < keys.size()) keys.resize(count);  // trailing values optional
+  std::vector<double> d;
+  if (!point(flag, rest, def.flagForm, keys.size(), d)) return false;
+  ActionValues values;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (std::string e = checkActionValue(def, o.params, keys[i], d[i], "--" + flag + " " + labels[i]); !e.empty())
+      return fail(e);
+    values.emplace_back(keys[i], d[i]);
+  }
+  return storeAction(def, kind, values, o, error);
 }
 
-const char* kLateFlags[] = {"drop", "probe", "drop-sphere", "fish", "float"};
+// The flags that are neither parameters nor actions (those come from the core's two tables):
+// name, whether it takes a value, whether it may be given more than once, what it does.
+struct FlagDef {
+  const char* flag;
+  bool value;
+  bool repeatable;
+  bool (*apply)(Parser& p, const std::string& v);
+};
+const FlagDef kFlags[] = {
+    {"hash", false, false, [](Parser& p, const std::string&) { return p.o.hash = true; }},
+    {"json", false, false, [](Parser& p, const std::string&) { return p.o.json = true; }},
+    {"filter-report", false, false, [](Parser& p, const std::string&) { return p.o.filterReport = true; }},
+    {"steps", true, false, [](Parser& p, const std::string& v) { return p.integer("steps", v, 0, kMaxSteps, p.o.steps); }},
+    {"png-step", true, true, [](Parser& p, const std::string& v) {
+       int k;
+       if (!p.integer("png-step", v, 0, kMaxSteps, k)) return false;
+       p.o.pngSteps.push_back(k);
+       return true;
+     }},
+    {"scenario", true, false, [](Parser& p, const std::string& v) { return p.scenario(v); }},
+    {"weights", true, false, [](Parser& p, const std::string& v) { p.weights = v; return true; }},
+    {"csv", true, false, [](Parser& p, const std::string& v) { p.o.csv = v; return true; }},
+    {"out", true, false, [](Parser& p, const std::string& v) { p.o.out = v; return true; }},
+    {"png", true, false, [](Parser& p, const std::string& v) { p.o.png = v; return true; }},
+    {"probe", true, true, [](Parser& p, const std::string& v) { p.probes.push_back(v); return true; }},
+};
+// Action flags that may be given more than once (each a dent, each a floater).
+bool repeatableAction(const ActionDef& def) { return std::string(def.name) == "dent" || std::string(def.name) == "add"; }
 
-// The options of --mesh, with the core's ranges (custom_object.h, mesh_import.h, sphere_fit.h).
-ParamSpec meshOptionSpec(const std::string& flag) {
-  if (flag == "mesh-size") return meshSizeSpec();
-  if (flag == "mesh-density") return meshDensitySpec();
-  return sphereCountSpec();
+// What a flag is: one of kFlags, a parameter, an action (or one of its --<flag>-<arg>).
+struct FlagRef {
+  const FlagDef* fixed = nullptr;
+  std::optional<ParamId> param;
+  const ActionDef* action = nullptr;
+  std::string actionArg;  // --<flag>-<arg>
+};
+FlagRef lookUp(const std::string& flag) {
+  FlagRef r;
+  for (const FlagDef& f : kFlags)
+    if (flag == f.flag) r.fixed = &f;
+  if (auto id = findParam(flag); id && flag == paramSpec(*id).flag) r.param = id;
+  for (const ActionDef& d : allActions()) {
+    if (!d.flag) continue;
+    if (flag == d.flag) r.action = &d;
+    if (!d.optionFlags) continue;
+    for (const std::string& arg : split(d.optionFlags))
+      if (flag == std::string(d.flag) + "-" + arg) { r.action = &d; r.actionArg = arg; }
+  }
+  return r;
 }
 
-bool isLate(const std::string& flag) {
-  for (const char* f : kLateFlags)
-    if (flag == f) return true;
-  return false;
-}
-
-}  // namespace
-
-bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string& error) {
-  Parser p{o, error};
-  std::vector<std::pair<ParamId, std::string>> paramFlags;
-  std::vector<std::pair<std::string, std::string>> late;
-  std::optional<std::string> weights;
+// The flags as given, in order: each checked for its value (types and ranges that do not
+// depend on the final parameters now, the rest later).
+bool readFlags(Parser& p, int argc, const char* const* argv) {
   std::map<std::string, std::string> seen;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if (arg.rfind("--", 0) != 0) return p.fail("unexpected argument '" + printable(arg) + "' (see --help)");
     std::string flag = arg.substr(2);
-    if (flag == "help") { o.help = true; return true; }
-    if (flag == "version") { o.version = true; return true; }
-    std::string given = i + 1 < argc && flag != "hash" && flag != "json" ? argv[i + 1] : "";
-    if (!repeatable(flag) && seen.count(flag))
+    if (flag == "help") { p.o.help = true; return true; }
+    if (flag == "version") { p.o.version = true; return true; }
+    FlagRef ref = lookUp(flag);
+    bool takesValue = !ref.fixed || ref.fixed->value;
+    std::string given = i + 1 < argc && takesValue ? argv[i + 1] : "";
+    bool repeatable = (ref.fixed && ref.fixed->repeatable) ||
+                      (ref.action && ref.actionArg.empty() && repeatableAction(*ref.action));
+    if (!repeatable && seen.count(flag))
       return p.fail(printable(arg) + ": given twice ('" + printable(seen[flag]) + "', then '" +
                     printable(given) + "'); give it once");
     seen[flag] = given;
-    if (flag == "hash") { o.hash = true; continue; }
-    if (flag == "json") { o.json = true; continue; }
-    if (flag == "filter-report") { o.filterReport = true; continue; }
-    auto param = findParam(flag);
-    bool known = param || isLate(flag) || flag == "steps" || flag == "csv" || flag == "out" ||
-                 flag == "png" || flag == "png-step" || flag == "scenario" || flag == "fish-heading" ||
-                 flag == "weights" || flag == "mesh" || flag == "mesh-size" || flag == "mesh-density" ||
-                 flag == "mesh-spheres";
-    if (!known || (param && flag != paramSpec(*param).flag))
-      return p.fail("unknown flag '" + printable(arg) + "' (see --help)");
+    if (!ref.fixed && !ref.param && !ref.action) return p.fail("unknown flag '" + printable(arg) + "' (see --help)");
+    if (!takesValue) { ref.fixed->apply(p, ""); continue; }
     if (i + 1 >= argc) return p.fail(arg + ": missing value");
     std::string v = argv[++i];
     if (v.empty()) return p.fail(arg + ": needs a value, got ''");
-    if (param) paramFlags.emplace_back(*param, v);
-    else if (isLate(flag)) late.emplace_back(flag, v);
-    else if (flag == "steps") { if (!p.integer(flag, v, 0, kMaxSteps, o.steps)) return false; }
-    else if (flag == "png-step") {
-      int k;
-      if (!p.integer(flag, v, 0, kMaxSteps, k)) return false;
-      o.pngSteps.push_back(k);
-    } else if (flag == "scenario") { if (!p.scenario(v)) return false; }
-    else if (flag == "fish-heading") {
-      const ParamSpec& spec = actionSpec(ActionValue::FishHeading);
-      double d;
-      if (!parseNumber(v, d)) return p.fail(valueError(arg, v, spec, Problem::NotNumber));
-      if (std::string e = checkRange(arg, d, spec); !e.empty()) return p.fail(e);
-      o.fishHeading = static_cast<float>(d);
-    } else if (flag == "mesh-size" || flag == "mesh-density" || flag == "mesh-spheres") {
-      const ParamSpec spec = meshOptionSpec(flag);
-      double d;
-      if (!parseNumber(v, d)) return p.fail(valueError(arg, v, spec, Problem::NotNumber));
-      if (std::string e = checkRange(arg, d, spec); !e.empty()) return p.fail(e);
-      if (flag == "mesh-size") o.meshSize = static_cast<float>(d);
-      else if (flag == "mesh-density") o.meshDensity = static_cast<float>(d);
-      else o.meshSpheres = static_cast<int>(d);
-    } else if (flag == "mesh") o.mesh = v;
-    else if (flag == "weights") weights = v;
-    else if (flag == "csv") o.csv = v;
-    else if (flag == "out") o.out = v;
-    else if (flag == "png") o.png = v;
+    if (ref.param) p.params.emplace_back(*ref.param, v);
+    else if (ref.fixed) { if (!ref.fixed->apply(p, v)) return false; }
+    else if (!ref.actionArg.empty()) { if (!p.option(*ref.action, ref.actionArg, flag, v)) return false; }
+    else if (!ref.action->flagArgs) p.o.mesh = v;  // --mesh FILE: the file, read by water_sim.cpp
+    else p.actions.emplace_back(ref.action, v);
   }
-  // --fish without --scenario means the fish scenario (its preset included).
-  for (auto& [flag, v] : late)
-    if (flag == "fish" && o.scenario == Scenario::None) o.scenario = Scenario::Fish;
-  // Scenario presets first, so that flags given explicitly win over them.
+  return true;
+}
+
+// Scenario presets first, so that flags given explicitly win over them; then --weights.
+bool applyParams(Parser& p) {
+  SimOptions& o = p.o;
   applyScenarioPreset(o.params, o.scenario);
   bool kernelGiven = false;
-  for (auto& [id, v] : paramFlags) {
+  for (auto& [id, v] : p.params) {
     std::string e = o.params.setText(id, v);
     if (!e.empty()) return p.fail(withFlagNames(e));
     kernelGiven = kernelGiven || id == ParamId::Kernel;
   }
-  if (weights) {
+  if (p.weights) {
     // --weights c00,c01,...,c22: the custom filter's nine weights, row-major; it implies
     // --kernel custom.
     if (kernelGiven && o.params.kernel() != Kernel::Custom)
       return p.fail("--weights: needs --kernel custom, got --kernel " + o.params.text(ParamId::Kernel));
-    if (std::string e = o.params.setWeightsText(*weights); !e.empty()) return p.fail("--" + e);
+    if (std::string e = o.params.setWeightsText(*p.weights); !e.empty()) return p.fail("--" + e);
     o.params.setText(ParamId::Kernel, "custom");
   }
   std::string consistency = o.params.checkConsistency();
-  if (!consistency.empty()) return p.fail(withFlagNames(consistency));
+  return consistency.empty() || p.fail(withFlagNames(consistency));
+}
+
+}  // namespace
+
+bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string& error) {
+  Parser p(o, error);
+  if (!readFlags(p, argc, argv)) return false;
+  if (o.help || o.version) return true;
+  // --fish without --scenario means the fish scenario (its preset included).
+  for (auto& [def, v] : p.actions)
+    if (std::string(def->name) == "jumpFish" && o.scenario == Scenario::None) o.scenario = Scenario::Fish;
+  if (!applyParams(p)) return false;
   p.size = o.params.size();
-  p.spacing = o.params.size() / static_cast<float>(o.params.grid() - 1);
-  for (auto& [flag, v] : late)
-    if (!p.late(flag, v)) return false;
+  // The flags whose ranges depend on the final size, in the order given.
+  for (const std::string& v : p.probes) {
+    std::vector<double> d;
+    if (!p.point("probe", v, "X,Z (metres)", 2, d)) return false;
+    o.probes.push_back({static_cast<float>(d[0]), static_cast<float>(d[1])});
+  }
+  for (auto& [def, v] : p.actions)
+    if (!p.action(*def, v)) return false;
   ParamSpec pngStep{ParamId::Count, "png-step", "png-step", "", 0, 0, double(o.steps), true,
                      nullptr, ""};
   for (int k : o.pngSteps)

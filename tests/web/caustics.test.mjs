@@ -165,7 +165,7 @@ test('caustics and underwater: bad values name the parameter and its labels', as
   });
   assert.match(r.errors[0], /^caustics: 'yes' is not one of off\|on$/);
   assert.match(r.errors[1], /^caustics: '1\.5' is not one of off\|on$/);
-  assert.match(r.errors[2], /^underwater: true \(a boolean\) is not a number or a string; valid: off\|on$/);
+  assert.equal(r.errors[2], "underwater: a boolean ('true') is not one of the labels off|on");
   assert.match(r.errors[3], /^underwater: '-1' is not one of off\|on$/);
   assert.match(r.errors[4], /^caustics: '0' is not one of off\|on$/, 'a number is not a label');
   assert.equal(r.kept.caustics, 'on', 'a refused value leaves the default');

@@ -163,9 +163,10 @@ test('create(): a second playground on a canvas is refused; a failed create leav
   assert.deepEqual(r.left, { canvases: 0, instances: 0 });
   assert.equal(r.thrown, 12000);
   assert.equal(r.after, 0.5, 'the core still answers after 12,000 refused conversions');
-  assert.match(r.bigint.message, /grid: 64n \(a bigint\)/);
-  assert.match(r.array.message, /grid: \[64\] \(an array\)/);
-  assert.match(r.bool.message, /grid: true \(a boolean\).*\[8, 4096\]/);
+  // The core's one format (issue 21: checked once, in the core): what was given, the range.
+  assert.equal(r.bigint.message, 'grid: a bigint (64n) is not a number; range [8, 4096] vertices (an integer)');
+  assert.equal(r.array.message, "grid: an array ('[64]') is not a number; range [8, 4096] vertices (an integer)");
+  assert.equal(r.bool.message, "grid: a boolean ('true') is not a number; range [8, 4096] vertices (an integer)");
   assert.deepEqual(problems(console), []);
 });
 

@@ -45,7 +45,7 @@ test('p.add() places each floating kind at its draft; bad options name the key a
   const cases = [
     ['p => p.add({ kind: "submarine" })', "kind: 'submarine' is not a kind that floats; valid kinds: buoy|boat|duck|mesh"],
     ['p => p.add({ kind: "fish" })', "kind: 'fish' is not a kind that floats"],
-    ['p => p.add({ kind: 3 })', 'kind: 3 (a number) is not a string'],
+    ['p => p.add({ kind: 3 })', "kind: a number ('3') is not a string"],
     ['p => p.add({ x: 100 })', 'x:'],
     ['p => p.add({ vy: 1e9 })', 'vy:'],
     ['p => p.add({ heading: "north" })', 'heading:'],

@@ -1,0 +1,36 @@
+// The action table's scene functions on a Scene (core/action_table.h): what water-sim and
+// the native tests run actions on. The page and the window run them on App instead
+// (app/app_actions.h), which adds the GPU's snapshot and context to each.
+#pragma once
+
+#include "core/action_table.h"
+#include "core/custom_object.h"
+#include "core/scene.h"
+
+namespace sumyeon {
+
+class SceneActionHost : public ActionHost {
+ public:
+  explicit SceneActionHost(Scene& scene) : scene_(scene) {}
+  int fire(const ShotSpec& shot) override { return scene_.fire(shot); }
+  int jumpFish(const FishSpec& fish) override { return scene_.jumpFish(fish); }
+  int dropSphere(const SphereDropSpec& drop) override { return scene_.dropSphere(drop); }
+  int addFloater(const FloatSpec& spec) override { return scene_.addFloater(spec); }
+  void addDent(const DentSpec& d) override { scene_.addDent(d.x, d.z, d.depth, d.radius); }
+  void step(int n) override {
+    for (int i = 0; i < n; ++i) scene_.step();
+  }
+  std::vector<double> line(const LineSpec& spec) override {
+    return readLine(scene_.water(), spec, scene_.params().grid(), scene_.params().size());
+  }
+  std::string loadMesh(const std::string& bytes, const std::string& name, const CustomObjectOptions& o) override {
+    CustomObject obj = makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o);
+    if (obj.error.empty()) scene_.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
+    return obj.error;
+  }
+
+ private:
+  Scene& scene_;
+};
+
+}  // namespace sumyeon

@@ -1,0 +1,413 @@
+  // ---- part 5 of 5: the playground, the API's one class ----
+  class Playground {
+    constructor(parts) {
+      this._core = parts.core;
+      this._parts = parts;
+      this._canvas = parts.canvas;
+      this._listeners = new Set();
+      this._domListeners = [];
+      this._visible = onScreen(parts.canvas);
+      this._seenAt = performance.now();
+      this._state = parts.gl ? 'running' : 'no-webgl';  // running | suspended | waiting | lost | no-webgl
+      this._contextNote = '';
+      this._still = null;
+      this._lastFire = -Infinity;
+      this._lastTime = 0;
+      this._frameHooks = new Set();
+      this._scale = 1;
+      this._resolution = 0;
+      this._adaptReset();
+      /** Messages about options that were left out (bad URL values), for the page to show. */
+      this.messages = parts.messages;
+      this.canvas = parts.canvas;
+      this._loseExt = parts.gl ? parts.gl.getExtension('WEBGL_lose_context') : null;
+      this._attachInput();
+      this._attachVisibility();
+      registry.instances.add(this);
+      this._syncResolution();
+      const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
+      this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
+        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {}, parts.view));
+      const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
+      if (cam) this.setCamera(cam);
+      if (parts.options.paused) this.pause();
+      // Out of view from the start: the first frame is drawn (for the still), then it pauses.
+      if (!this._visible && this._loseExt) this._pendingSuspend = 'out of view';
+      this._loop = this._loop.bind(this);
+      this._raf = requestAnimationFrame(this._loop);
+    }
+
+    /** The parameter table: [{name, unit, min, max, default, integer, choices, help, range}]. */
+    specs() { return this._parts.specs.map((s) => Object.assign({}, s)); }
+    /** Every parameter's current value, by its name. */
+    get() { return this._live().get(); }
+    /**
+     * The current filter at the current Dp (the filter lab): {kernel, dp, weights (the nine
+     * C(i,j) in use, row-major), sum, symbolMin, symbolMax, growth, growthMode: [kx, ky],
+     * stable, marginal, problem, speedAxis, speedDiagonal, speeds: [{wavelength, axis,
+     * diagonal, groupAxis, groupDiagonal}]}; speeds in cells per step.
+     */
+    filter() { return this._live().filter(); }
+    /** Sets some parameters, all or none: a bad one throws a RangeError naming it and its range. */
+    set(params) {
+      if (params === null || typeof params !== 'object') throw new TypeError('set: expected an object of parameters');
+      const values = plainParams(params, 'set');
+      this._check(this._live().set(values));
+      this._syncResolution();
+      this._changed();
+    }
+    _syncResolution() {
+      const before = this._resolution;
+      this._resolution = this._live().get().resolution || 0;
+      if (this._resolution > 0) this._scale = this._resolution;
+      else if (before > 0) this._adaptReset();  // adaptive again: from the full view
+    }
+    // ---- the actions: rows of the core's action table (core/action_table.h), one call,
+    // act(name, values); the core checks the keys, types and ranges and words the message ----
+    _act(name, values, bytes) {
+      const r = this._live().act(name, values, bytes || '');
+      if (r.error) throw new RangeError(r.error);
+      return r;
+    }
+    /**
+     * The action table: [{name, help, helpKo, text, flag, key, button, args: [{key, name,
+     * unit, min, max, integer, default, range, help, helpKo}]}] at the current parameters
+     * (x and z span the square; an argument a parameter gives defaults to its value).
+     */
+    actions() { return toArray(this._parts.module.actionSpecs(this.get())).map((a) => Object.assign({}, a, { args: toArray(a.args) })); }
+    /** Fires a shell with the current launch parameters, or with those given ({elevation, ...}). */
+    fire(shot) { this._act('fire', actionValues(shot, 'fire')); }
+    /** The fish leaps ({x, z, heading, speed, angle}, all optional). */
+    jumpFish(opts) { this._act('jumpFish', actionValues(opts, 'jumpFish')); }
+    /** Drops a sphere at ({x, z, radius, height, density}; x and z in metres on the water). */
+    drop(opts) { this._act('drop', actionValues(opts, 'drop')); }
+    /**
+     * Places a body of a kind that floats ({kind: 'buoy' | 'boat' | 'duck' | 'mesh', x, z,
+     * heading, height, vx, vy, vz}; all but kind optional; x, z in metres on the water,
+     * height of the centre of mass above the rest level (default: at its draft), v a throw).
+     * Returns its id; a bad value throws a RangeError naming it.
+     */
+    add(opts) { return this._act('add', actionValues(opts === undefined ? {} : opts, 'add')).id; }
+    /**
+     * Your own object: a mesh file (a File or Blob, an ArrayBuffer or a Uint8Array; OBJ, STL,
+     * glTF with embedded buffers or GLB) and {name, size (m, largest extent; default 1),
+     * density (kg/m^3; default 500, below 1000 it floats), spheres (1..64; default 8)}.
+     * Resolves to {format, triangles, closed, volume, mass, spheres, coverage, excess,
+     * warnings}; then p.add({kind: 'mesh', ...}) places it. A bad or huge file rejects with a
+     * RangeError naming the problem and changes nothing.
+     */
+    async loadMesh(file, opts) {
+      const o = opts === undefined ? {} : readObject(opts, 'loadMesh');
+      o.name = typeof o.name === 'string' ? o.name : (file && typeof file.name === 'string' ? file.name : 'mesh');
+      let bytes;
+      if (file instanceof ArrayBuffer) bytes = new Uint8Array(file);
+      else if (ArrayBuffer.isView(file)) bytes = new Uint8Array(file.buffer, file.byteOffset, file.byteLength);
+      else if (file && typeof file.arrayBuffer === 'function') {
+        if (file.size > 32 * 1024 * 1024) throw new RangeError('mesh: ' + o.name + ' is ' + file.size + ' bytes; the limit is 33554432 (32 MiB)');
+        bytes = new Uint8Array(await file.arrayBuffer());
+      } else throw new TypeError('loadMesh: expected a File, a Blob, an ArrayBuffer or a Uint8Array, got ' + describe(file));
+      this._act('loadMesh', o, bytes);
+      const info = this._live().lastMesh();
+      return Object.assign({}, info, { warnings: toArray(info.warnings) });
+    }
+    /** The body kinds: [{name, label, labelKo, motion, placeable, spheres, mass, help}]. */
+    kinds() { return toArray(this._live().kinds()).map((k) => Object.assign({}, k)); }
+    /** A smooth cosine dent started from rest ({x, z, depth, radius} in metres; all optional). */
+    dent(opts) { this._act('dent', actionValues(opts, 'dent')); }
+    /**
+     * The live bodies: [{id, kind, motion, mass, x, y, z, vx, vy, vz, touching, contacts,
+     * spheres, accelFactor}], floaters also {tilt, heading (degrees), attitude: [x, y, z, w],
+     * waterLevel}.
+     */
+    bodies() { return toArray(this._live().bodies()).map((b) => Object.assign({}, b)); }
+    /** The wave energy that equations (1)-(2) conserve at Dp = 1 (README, Energy), now. */
+    energy() { return this._live().energy(); }
+    /** The paper's presets from the core: [{name: 'cannon' | 'fish', values: {af, dp, afMode}}]. */
+    presets() { return toArray(this._parts.module.presets()).map((p) => ({ name: p.name, values: Object.assign({}, p.values) })); }
+    /** Runs n fixed steps now, paused or not (default 1; an integer in [0, 100000]). */
+    step(n) { this._act('step', { n: n === undefined ? 1 : n }); }
+    pause() { this._live().pause(true); this._changed(); }
+    resume() { this._live().pause(false); this._changed(); }
+    reset() { this._live().reset(); this._changed(); }
+    /** A copy of h[t]: grid x grid floats, row-major (row = z, column = x), metres from rest. */
+    heights() {
+      const core = this._live(), copy = new Float32Array(core.heights());
+      core.releaseHeights();
+      return copy;
+    }
+    /**
+     * One line of h[t], reading only its vertices (a strided read on the cpu backend, a small
+     * gather pass on the GPU): {row: r} or {column: c} gives the grid's own floats of that row
+     * (z index) or column (x index) as a Float32Array of grid values; {x0, z0, x1, z1, samples}
+     * gives `samples` points from (x0, z0) to (x1, z1) in metres, both ends included, each the
+     * bilinear mix of the four vertices around it, as a Float64Array (NaN off the square).
+     */
+    line(spec) {
+      const values = lineValues(spec, 'line');
+      return lineResult(values, this._act('line', values).samples);
+    }
+    /**
+     * line(spec) without waiting for the GPU: the gather pass's texels come back through a
+     * pixel-pack buffer behind a fence, checked after each frame (a frame or a few late).
+     * Resolves with what line(spec) returns at the time of the request.
+     */
+    lineAsync(spec) {
+      const values = lineValues(spec, 'lineAsync');
+      if (this._state !== 'running' || this._lineWait) {
+        // Nothing polls a suspended loop; a request already pending answers first.
+        if (this._state !== 'running') return Promise.resolve(this.line(values));
+        return this._lineWait.promise.then(() => this.lineAsync(values));
+      }
+      const e = this._live().requestLine(values);
+      if (e === 'busy') return Promise.resolve(this.line(values));
+      if (e) return Promise.reject(new RangeError(e));
+      let resolve;
+      const promise = new Promise((r) => { resolve = r; });
+      this._lineWait = { promise, resolve: (r) => resolve(lineResult(values, r)), values, frames: 0 };
+      this._pollLine();
+      return promise;
+    }
+    _pollLine() {
+      const w = this._lineWait;
+      if (!w || !this._core) return;
+      const r = this._core.pollLine();
+      if (typeof r === 'number' && r === 0) { w.frames++; return; }
+      this._lineWait = null;
+      this.lineFrames = w.frames;  // frames the last async line read took (benchmarks, tests)
+      w.resolve(typeof r === 'number' ? this._core.act('line', w.values, '').samples : r);
+    }
+    /**
+     * Memory the playground holds: {wasmBytes, snapshotBytes, gpuBytes, snapshotSeconds,
+     * snapshots, snapshotMsPerSecond, snapshotSource}: the WebAssembly heap, the context-loss
+     * snapshot in it, the GPU water's targets (from their sizes), the interval between snapshots
+     * at this grid (seconds), how many were taken and the time they cost per second of the
+     * water's life; snapshotSource 'read' (read back from the GPU), 'mirror' (a CPU copy of the
+     * water that follows every step: its fields and steps are counted above) or '' (cpu water).
+     */
+    memory() {
+      const m = this._live().memory();
+      return { wasmBytes: m.wasmBytes, snapshotBytes: m.snapshotBytes,
+        gpuBytes: m.gpuBytes, snapshotSeconds: m.snapshotSeconds,
+        snapshots: m.snapshots, snapshotStep: m.snapshotStep, snapshotWorstMs: m.snapshotWorstMs, snapshotMsPerSecond: m.seconds > 0 ? m.snapshotMs / m.seconds : 0,
+        snapshotSource: m.snapshotSource };
+    }
+    /**
+     * {backend, reason, renderer, grid, steps, bodies, stepMs, simMs, drawMs, frameMs, fps,
+     * paused, impacts, lastImpact, stopped, resolution, meshLevel, meshCells, adaptStep, floaterLag,
+     * exaggeration, context, contextNote}: resolution is the drawing buffer's share of
+     * devicePixelRatio now; exaggeration the drawn heights' scale (view({exaggeration}));
+     * meshLevel the water mesh's coarsening (0 = full; each level halves its cells a side),
+     * meshCells its cells a side, adaptStep the adaptive controller's step (0 = full quality;
+     * 0 whenever `resolution` is fixed); floaterLag the age in steps of the oldest water
+     * samples a floater moves by (1 on the cpu backend: the last step's water); stopped says why an allowed
+     * unstable filter was stopped ("" while it runs); context is running | suspended | waiting |
+     * lost | no-webgl.
+     */
+    stats() {
+      const s = this._live().stats();
+      s.resolution = this._scale;
+      s.exaggeration = this._view.exaggeration;
+      s.adaptStep = this._resolution > 0 ? 0 : this._adaptState.step;
+      s.context = this._state;
+      s.contextNote = this._contextNote;
+      return s;
+    }
+    /** The predicted shot: {start: [x, y, z], landing: {x, z} or null}. */
+    shotLine() { return this._live().shotLine(); }
+    /**
+     * The orbit camera: {yaw, pitch, distance} in degrees, degrees and metres, and where the
+     * eye and the target it turns around are (eye, target: [x, y, z] in metres).
+     */
+    camera() {
+      const c = this._live().camera();
+      const deg = 180 / Math.PI;
+      return { yaw: c.yaw * deg, pitch: c.pitch * deg, distance: c.distance, eye: toArray(c.eye), target: toArray(c.target) };
+    }
+    /**
+     * Places the camera ({yaw, pitch, distance}, any of them; clamped to their ranges). What
+     * camera() gives is taken as it is: its eye and target are left out.
+     */
+    setCamera(c) {
+      if (c !== null && typeof c === 'object' && !Array.isArray(c)) {
+        c = readObject(c, 'setCamera');
+        delete c.eye;
+        delete c.target;
+      }
+      const v = plainNumbers(c, 'setCamera') || {};
+      for (const key of Object.keys(v)) {
+        if (!['yaw', 'pitch', 'distance'].includes(key)) throw new RangeError("setCamera: '" + key + "' is not yaw, pitch or distance");
+        if (!Number.isFinite(v[key])) throw new RangeError('setCamera: ' + key + " '" + v[key] + "' is not a finite number");
+      }
+      const now = this.camera(), rad = Math.PI / 180;
+      this._live().setCamera((v.yaw ?? now.yaw) * rad, (v.pitch ?? now.pitch) * rad, v.distance ?? now.distance);
+      this._changed();
+    }
+    /** Back to the default view: the shot's landing area with the cannon in view, as at the start. */
+    resetView() { this._live().resetView(); this._changed(); }
+    /**
+     * What is drawn besides the scene and how: {spheres: bool, trajectory: bool, exaggeration:
+     * the drawn water heights and slopes times 1..10 (default 1; the bodies, the physics and
+     * the caustics keep the true heights)}. Returns all three.
+     */
+    view(options) {
+      const values = plainView(options);
+      for (const key of Object.keys(values)) {
+        if (key === 'exaggeration') this._live().setExaggeration(values[key]);
+        else this._live().setDrawOption(key, values[key]);
+        this._view = Object.assign({}, this._view, { [key]: values[key] });
+      }
+      this._changed();
+      return Object.assign({}, this._view);
+    }
+    /** Calls fn() after every change made through this API (the panel refreshes with it). */
+    onChange(fn) { this._listeners.add(fn); return () => this._listeners.delete(fn); }
+    /** Calls fn(playground) after every drawn frame (recorders and plots); returns an off(). */
+    onFrame(fn) { this._frameHooks.add(fn); return () => this._frameHooks.delete(fn); }
+    /** Waits for the GPU after simulating and after drawing, so stats() splits time truly. */
+    syncTiming(on) { this._live().setSyncTiming(Boolean(on)); }
+    /**
+     * Times the GPU backend's convolution pass against a pass-through copy over the same
+     * targets at the current grid: {convolveMs, copyMs, ratio} per pass. Changes the water
+     * (it is reset after); throws on the cpu backend.
+     */
+    benchmark(iterations) {
+      if (iterations === undefined) iterations = 50;
+      if (!Number.isInteger(iterations) || iterations < 1 || iterations > 10000) {
+        throw new RangeError("benchmark: '" + String(iterations) + "' is out of range: an integer in [1, 10000]");
+      }
+      const core = this._live();
+      const copyMs = core.benchmarkPass(true, iterations);
+      const convolveMs = core.benchmarkPass(false, iterations);
+      core.reset();
+      if (copyMs < 0 || convolveMs < 0) throw new Error('benchmark: the GPU backend is not in use (' + this.stats().reason + ')');
+      return { convolveMs, copyMs, ratio: convolveMs / copyMs };
+    }
+    /**
+     * A link that restores this setup: `base` (default: this page's address without its
+     * query) with every parameter that differs from its default, the camera (`cam=yaw,
+     * pitch,distance`) and an exaggeration other than 1 as query values.
+     */
+    shareLink(base) {
+      const url = new URL(base || (typeof location !== 'undefined' ? location.href : 'embed.html'), typeof location !== 'undefined' ? location.href : undefined);
+      const query = new URLSearchParams(url.search);
+      const values = this.get();
+      for (const spec of this._parts.specs) {
+        query.delete(spec.name);
+        if (String(values[spec.name]) !== String(spec.default)) query.set(spec.name, String(values[spec.name]));
+      }
+      query.delete('exaggeration');
+      if (this._view.exaggeration !== 1) query.set('exaggeration', String(this._view.exaggeration));
+      const c = this.camera();
+      query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
+      url.search = query.toString();
+      return url.href;
+    }
+    /** An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup. */
+    embedSnippet(embedUrl, title) {
+      const base = embedUrl || new URL('embed.html', typeof location !== 'undefined' ? location.href : 'file:///').href;
+      const src = this.shareLink(base);
+      const esc = (t) => String(t).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+      return '<iframe src="' + esc(src) + '" title="' + esc(title || 'Sumyeon water surface playground') +
+        '" width="800" height="500" loading="lazy" allow="fullscreen" style="border:0"></iframe>';
+    }
+    /** The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. */
+    savePNG() {
+      this._live();
+      return new Promise((resolve, reject) => {
+        const off = this.onFrame(() => {
+          off();
+          this._canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
+        });
+        if (this._state !== 'running') { off(); reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); }
+      });
+    }
+    /**
+     * Records the view as WebM through MediaRecorder: returns {stop(), elapsed(), done} where
+     * done is a Promise of the Blob; `seconds` (optional) stops it by itself.
+     */
+    record(options) {
+      this._live();
+      const o = plainNumbers(options, 'record') || {};
+      if (typeof MediaRecorder !== 'function' || !this._canvas.captureStream) throw new Error('record: this browser cannot record a canvas');
+      if (o.seconds !== undefined && !(o.seconds > 0 && o.seconds <= 600)) throw new RangeError("record: seconds '" + o.seconds + "' is out of range (0, 600]");
+      const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
+      if (!type) throw new Error('record: this browser records no WebM');
+      // NOTE: the clip records a 2D copy of each drawn frame, made right after it is drawn:
+      // Chromium 156 records nothing from a WebGL canvas's own stream on SwiftShader (0 bytes),
+      // and a copy taken in the frame never depends on preserveDrawingBuffer.
+      const source = this._canvas, copy = source.ownerDocument.createElement('canvas');
+      copy.width = source.width;
+      copy.height = source.height;
+      const g = copy.getContext('2d');
+      g.drawImage(source, 0, 0);
+      const offFrame = this.onFrame(() => {
+        if (copy.width !== source.width || copy.height !== source.height) { copy.width = source.width; copy.height = source.height; }
+        g.drawImage(source, 0, 0);
+      });
+      const stream = copy.captureStream(30);
+      const recorder = new MediaRecorder(stream, { mimeType: type });
+      const chunks = [];
+      const started = performance.now();
+      recorder.ondataavailable = (e) => { if (e.data && e.data.size) chunks.push(e.data); };
+      const done = new Promise((resolve) => {
+        recorder.onstop = () => { offFrame(); for (const t of stream.getTracks()) t.stop(); resolve(new Blob(chunks, { type: 'video/webm' })); };
+      });
+      recorder.start(250);
+      let timer = null;
+      const stop = () => { if (timer) clearTimeout(timer); if (recorder.state !== 'inactive') recorder.stop(); return done; };
+      if (o.seconds) timer = setTimeout(stop, o.seconds * 1000);
+      this._recorders = (this._recorders || new Set()).add(stop);
+      return { stop, done, elapsed: () => (performance.now() - started) / 1000, get recording() { return recorder.state === 'recording'; } };
+    }
+    /** Stops the loop, removes every listener, frees the core, its GL objects and its canvas. */
+    destroy() {
+      if (!this._core) return;
+      cancelAnimationFrame(this._raf);
+      for (const [target, type, fn, opts] of this._domListeners) target.removeEventListener(type, fn, opts);
+      this._domListeners = [];
+      if (this._observer) this._observer.disconnect();
+      for (const stop of this._recorders || []) stop();
+      const core = this._core;
+      this._core = null;
+      core.destroy();
+      core.delete();
+      if (this._still) this._still.remove();
+      if (this._parts.note) this._parts.note.remove();
+      if (this._parts.created) this._canvas.remove();
+      else this._canvas.style.display = '';
+      this._listeners.clear();
+      this._frameHooks.clear();
+      registry.instances.delete(this);
+      registry.canvases.delete(this._canvas);
+      offerRoom();
+    }
+
+    // ---- the frame loop, owned here and cancelled by destroy() ----
+    _loop(timeMs) {
+      if (!this._core) return;
+      this._raf = requestAnimationFrame(this._loop);
+      const seconds = this._lastTime > 0 ? (timeMs - this._lastTime) / 1000 : 0;
+      this._lastTime = timeMs;
+      if (this._state === 'suspended' || this._state === 'waiting') return;
+      this._adapt(seconds);
+      const [w, h] = this._fitCanvas();
+      this._core.frame(Math.min(seconds, 0.25), w, h);
+      if (this._lineWait) this._pollLine();
+      if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
+      for (const fn of this._frameHooks) { try { fn(this); } catch (e) { this._frameHooks.delete(fn); } }
+    }
+
+    _live() {
+      if (!this._core) throw new Error('Sumyeon: this playground was destroyed');
+      return this._core;
+    }
+    _check(error) { if (error) throw new RangeError(error); }
+    _changed() { for (const fn of this._listeners) fn(this); }
+  }
+  mixIn(Playground, AdaptiveMethods);
+  mixIn(Playground, InputMethods);
+  mixIn(Playground, ContextMethods);
+
+
+  global.Sumyeon = { create, version: VERSION, registry };
+})(typeof window !== 'undefined' ? window : globalThis);
