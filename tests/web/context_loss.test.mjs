@@ -162,7 +162,7 @@ test('snapshot: auto mirrors on a software rasteriser up to grid 1024, reads abo
   assert.match(r.errors[0], /^snapshot: 'copy' is not one of auto\|read\|mirror$/);
   assert.match(r.errors[1], /^snapshot: '3' is not one of auto\|read\|mirror$/);
   assert.match(r.errors[2], /^snapshot: '-1' is not one of auto\|read\|mirror$/);
-  assert.match(r.errors[3], /^snapshot: true \(a boolean\)/);
+  assert.equal(r.errors[3], "snapshot: a boolean ('true') is not one of the labels auto|read|mirror");
   assert.equal(r.kept, 'mirror', 'a refused value changes nothing');
   assert.deepEqual(problems(console), []);
   await page.context().close();
