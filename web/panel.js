@@ -88,6 +88,8 @@
       this.controls = [];
       this.added = [];
       this.specs = new Map(playground.specs().map((s) => [s.name, s]));
+      // The action buttons' words and calls: the core's action table (core/action_table.h).
+      this.actions = new Map(playground.actions().map((a) => [a.name, a]));
       this.stage = readouts ? readouts.parentElement : null;
       this.strip = { on: this.mode === 'full' && options.strip !== false && !!this.stage, scale: 0.5 };
       this.build();
@@ -179,6 +181,12 @@
     button(key, onclick, attrs) {
       return this.e('button', Object.assign({ type: 'button', text: this.words(key), onclick }, attrs || {}));
     }
+    // An action's button: its words the table row's `button` (+ `suffix`: 'Short' on the
+    // bar), a click the action with its defaults (or `run`).
+    actionButton(name, attrs, run, suffix) {
+      const row = this.actions.get(name);
+      return this.button(row.button + (suffix || ''), run || (() => this.playground[name]()), attrs);
+    }
     // A button's words; a touch screen without keys gets them without the key's name.
     words(key) {
       const text = this.t[key] || key;
@@ -216,8 +224,8 @@
       const p = this.playground, t = this.t, make = (name) => this.control(name);
       const lab = global.SumyeonDispersion && global.SumyeonDispersion.panelGroup;  // web/dispersion.js
       const fireFish = () => this.e('div', { class: 'buttons' }, [
-        this.button('fire', () => p.fire(), { id: this.id('fire'), class: 'primary' }),
-        this.button('fish', () => p.jumpFish(), { id: this.id('fish') })]);
+        this.actionButton('fire', { id: this.id('fire'), class: 'primary' }),
+        this.actionButton('jumpFish', { id: this.id('fish') })]);
       // The label's bracket goes to a second line: the two presets sit side by side.
       const presets = this.e('div', { class: 'buttons presets', role: 'group', 'aria-label': t.presets }, p.presets().map((preset, i) =>
         this.e('button', { type: 'button', id: this.id('preset-' + i), onclick: () => { p.set(preset.values); this.refreshAll(); },
@@ -244,7 +252,7 @@
           this.group('shellGroup', GROUPS.shellGroup.map(make), true),
           this.group('fishGroup', GROUPS.fishGroup.map(make), true),
           this.group('simulation', [...GROUPS.simulation.map(make),
-            this.e('div', { class: 'buttons' }, [this.pauseButton, this.button('step', () => p.step(1), { id: this.id('step') })]),
+            this.e('div', { class: 'buttons' }, [this.pauseButton, this.actionButton('step', { id: this.id('step') })]),
             this.checkbox('spheres', false, (on) => p.view({ spheres: on })),
             this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))], true),
           this.objectsGroup(),
@@ -284,8 +292,8 @@
         nodes.push(this.stripCanvas);
       }
       nodes.push(this.e('div', { class: 'actionbar', role: 'toolbar', 'aria-label': t.cannon }, [
-        this.button('fireShort', () => p.fire(), { id: this.id('bar-fire'), class: 'primary' }),
-        this.button('fishShort', () => p.jumpFish(), { id: this.id('bar-fish') }),
+        this.actionButton('fire', { id: this.id('bar-fire'), class: 'primary' }, null, 'Short'),
+        this.actionButton('jumpFish', { id: this.id('bar-fish') }, null, 'Short'),
         this.button('reset', () => p.reset(), { id: this.id('bar-reset') }),
         this.button('resetView', () => this.resetView(), { id: this.id('bar-reset-view') })]));
       this.stage.append(...nodes);
@@ -314,7 +322,7 @@
         } catch (err) { say(err.message); }
       };
       const children = [this.e('label', { for: this.id('kind'), text: t.kind }), select,
-        this.e('div', { class: 'buttons' }, [this.button('place', place, { id: this.id('place') })])];
+        this.e('div', { class: 'buttons' }, [this.actionButton('add', { id: this.id('place') }, place)])];
       if (typeof p.loadMesh === 'function') {
         const file = this.e('input', { type: 'file', id: this.id('mesh-file'), accept: '.obj,.stl,.gltf,.glb' });
         file.addEventListener('change', () => {
