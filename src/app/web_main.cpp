@@ -1,4 +1,5 @@
-// The web glue: the canvas's WebGL2 context and the embind class that web/sumyeon.js wraps
+// The web glue: the canvas's WebGL2 context and the embind class that the JS API
+// (web/sumyeon_*.js, built into build/web/sumyeon.js) wraps
 // as the public JavaScript API. Mirrors native_main.cpp: both create a context and call
 // App::frame(). Built with -sDYNAMIC_EXECUTION=0: embind makes no code with new Function,
 // so the page runs under a strict Content-Security-Policy.
@@ -32,7 +33,7 @@ void enableExtensions(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx) {
 
 }  // namespace
 
-// One playground's core. It owns no DOM listener and no frame loop: web/sumyeon.js owns
+// One playground's core. It owns no DOM listener and no frame loop: the JS API owns
 // those (and removes them on destroy), calls frame() from its own requestAnimationFrame, and
 // forwards the canvas's webglcontextlost / restored events. The canvas is this module
 // instance's Module.canvas, reached through the selector "!canvas" (post_js.js), never
@@ -43,9 +44,9 @@ class WebPlayground {
   WebPlayground() = default;
   ~WebPlayground() { destroy(); }
 
-  // Creates the context and the App from `options` (plain numbers and strings: sumyeon.js
-  // converts and checks them first). Returns "" or why it could not start; no WebGL2 is not
-  // an error (the water runs on the CPU, unseen).
+  // Creates the context and the App from `options` (the parameters as the JS API read them;
+  // applyValues checks them). Returns "" or why it could not start; no WebGL2 is not an
+  // error (the water runs on the CPU, unseen).
   std::string start(val options, std::string renderer) {
     Params params;
     if (std::string e = applyValues(params, options); !e.empty()) return e;
@@ -176,7 +177,7 @@ class WebPlayground {
     if (name == "spheres") app_->drawOptions().showSpheres = on;
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
   }
-  // The drawn water's heights times x (sumyeon.js checks [1, 10]; render/scene_renderer.h).
+  // The drawn water's heights times x (the JS API checks [1, 10]; render/scene_renderer.h).
   void setExaggeration(double x) { app_->drawOptions().exaggeration = static_cast<float>(x); }
   void setSyncTiming(bool on) { app_->setSyncTiming(on); }
   // NOTE: for tests (tests/web/look.test.mjs): one droplet of the spray, held while paused.
