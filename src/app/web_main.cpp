@@ -103,7 +103,7 @@ class WebPlayground {
     val out = val::object();
     const ActionDef* def = findAction(name);
     ActionInput input;
-    std::string e = def ? actionInputOf(*def, values, input) : "";
+    std::string e = def ? actionInputOf(*def, app_->params(), values, input) : "";
     input.bytes = std::move(bytes);
     current();
     ActionResult r = e.empty() ? runAction(name, *host_, app_->params(), input) : ActionResult{e};
@@ -132,7 +132,7 @@ class WebPlayground {
   std::string requestLine(val values) {
     ActionInput input;
     LineSpec spec;
-    std::string e = actionInputOf(*findAction("line"), values, input);
+    std::string e = actionInputOf(*findAction("line"), app_->params(), values, input);
     if (e.empty()) e = lineWith(app_->params(), input.values, spec);
     if (!e.empty()) return e;
     current();

@@ -95,8 +95,8 @@ val valuesOf(const Params& params) {
   return out;
 }
 
-std::string overridesOf(const val& values, Overrides& out) {
-  out.clear();
+std::string actionInputOf(const ActionDef& def, const Params& params, const val& values, ActionInput& out) {
+  out = ActionInput{};
   if (values.isUndefined() || values.isNull()) return "";
   if (values.typeOf().as<std::string>() != "object") return "options must be an object";
   val keys = keysOf(values);
@@ -105,31 +105,20 @@ std::string overridesOf(const val& values, Overrides& out) {
     std::string key = keys[i].as<std::string>();
     val v = values[key];
     std::string type = v.typeOf().as<std::string>();
-    if (type != "number") {
-      if (type == "object" && val::global("Array").call<bool>("isArray", v)) type = "array";
-      ApiValue given{type, 0.0, textOf(v)};
-      return printable(key) + ": " + printable(describeApiValue(given)) + " is not a number";
+    if (type == "object" && val::global("Array").call<bool>("isArray", v)) type = "array";
+    ApiValue given{type, 0.0, textOf(v)};
+    if (def.textArg && key == def.textArg) {
+      if (type != "string") return key + ": " + printable(describeApiValue(given)) + " is not a string";
+      out.text = v.as<std::string>();
+      continue;
     }
-    out.emplace_back(key, v.as<double>());
+    const ActionArg* arg = findArg(def, key);
+    if (!arg) return unknownKey(def, key);
+    // Not a number: the one formatter's message, with the argument's range.
+    if (type != "number") return valueError(arg->spec(params).name, describeApiValue(given), arg->spec(params), Problem::Type);
+    out.values.emplace_back(key, v.as<double>());
   }
   return "";
-}
-
-std::string actionInputOf(const ActionDef& def, const val& values, ActionInput& out) {
-  out = ActionInput{};
-  if (values.isUndefined() || values.isNull()) return "";
-  if (def.textArg && values.typeOf().as<std::string>() == "object" && !values[def.textArg].isUndefined()) {
-    val text = values[def.textArg];
-    if (text.typeOf().as<std::string>() != "string") {
-      ApiValue given{text.typeOf().as<std::string>(), 0.0, textOf(text)};
-      return std::string(def.textArg) + ": " + printable(describeApiValue(given)) + " is not a string";
-    }
-    out.text = text.as<std::string>();
-    val rest = val::global("Object").call<val>("assign", val::object(), values);
-    rest.delete_(def.textArg);
-    return overridesOf(rest, out.values);
-  }
-  return overridesOf(values, out.values);
 }
 
 val meshReport(const CustomObject& obj) {

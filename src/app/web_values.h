@@ -22,11 +22,10 @@ std::string checkValue(std::string key, emscripten::val value);
 // Every parameter by its name (a choice as its label; "4" and "8" as numbers) and weights:
 // the nine custom weights as a list.
 emscripten::val valuesOf(const Params& params);
-// Numbers only; undefined or null gives no overrides.
-std::string overridesOf(const emscripten::val& values, Overrides& out);
 // An action's values as act() gets them: numbers, and its text argument (def.textArg:
-// add's kind, loadMesh's name) a string; "" or the message naming the key.
-std::string actionInputOf(const ActionDef& def, const emscripten::val& values, ActionInput& out);
+// add's kind, loadMesh's name) a string; "" or the message naming the key (and, for a value
+// of another type, the argument's range at `params`).
+std::string actionInputOf(const ActionDef& def, const Params& params, const emscripten::val& values, ActionInput& out);
 // What loadMesh made: {format, triangles, closed, volume, mass, spheres, coverage, excess,
 // warnings: [text]}.
 emscripten::val meshReport(const CustomObject& object);

@@ -46,6 +46,7 @@ test('the JS API offers every action of the table, each argument refused past it
     try { p.fire({ colour: 1 }); } catch (e) { out.unknown = e.message; }
     try { p.dent({ depth: 5n }); } catch (e) { out.bigint = e.message; }
     try { p.drop({ radius: [0.3] }); } catch (e) { out.array = e.message; }
+    try { p.step('5'); } catch (e) { out.stepText = e.message; }
     return out;
   });
   const byName = Object.fromEntries(r.table.map((a) => [a.name, a]));
@@ -65,8 +66,9 @@ test('the JS API offers every action of the table, each argument refused past it
   assert.equal(r.steps, r.steps0, 'a refused step runs nothing');
   assert.match(r.line, /^line: row '64' is out of range: an integer in \[0, 63\]/);
   assert.equal(r.unknown, "'colour' is not a known key; known: elevation, azimuth, force, radius, density");
-  assert.equal(r.bigint, 'depth: a bigint (5n) is not a number');
-  assert.equal(r.array, "radius: an array ('[0.3]') is not a number");
+  assert.equal(r.bigint, 'depth: a bigint (5n) is not a number; range [0, 10] m');
+  assert.equal(r.array, "radius: an array ('[0.3]') is not a number; range [0.05, 1] m");
+  assert.equal(r.stepText, "step: a string ('5') is not a number; range [0, 100000] (an integer)");
   assert.deepEqual(problems(console), []);
 });
 
