@@ -20,9 +20,13 @@ std::string applyWeights(Params& params, const val& given) {
   val value = given;
   // From a URL: "c00,c01,...,c22", read as water-sim --weights reads it.
   if (value.typeOf().as<std::string>() == "string") return params.setWeightsText(value.as<std::string>());
-  if (!val::global("Array").call<bool>("isArray", value))
-    return "weights: '" + printable(textOf(value)) +
-           "' is not a list of 9 numbers (row-major C(-1,-1) .. C(1,1))";
+  if (!val::global("Array").call<bool>("isArray", value)) {
+    std::string type = value.isNull() ? "null" : value.typeOf().as<std::string>();
+    std::string what = type == "null" || type == "undefined" ? type
+                       : type == "object"                    ? "an object ('" + printable(textOf(value)) + "')"
+                                                             : "a " + type + " ('" + printable(textOf(value)) + "')";
+    return "weights: " + what + " is not a list of 9 numbers (row-major C(-1,-1) .. C(1,1))";
+  }
   int count = value["length"].as<int>();
   std::vector<double> w;
   for (int i = 0; i < count; ++i) {

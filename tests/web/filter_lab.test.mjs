@@ -70,11 +70,11 @@ test('bad weights and unstable filters are refused by name; an allowed blow-up s
     ['p => p.set({ kernel: "custom", weights: [0, 0.5, 0, 0.5, 0, 0.5, 0, 0.5] })', /weights: expected 9 numbers.*got 8/],
     ['p => p.set({ weights: "many" })', /weights: expected 9 numbers .*got 1/],
     // Only an array is a list of weights: an array-like object, and a string among numbers, are refused.
-    ['p => p.set({ kernel: "custom", weights: { length: 9, 0: 0, 1: 0.5, 2: 0, 3: 0.5, 4: 0, 5: 0.5, 6: 0, 7: 0.5, 8: 0 } })', /^weights: an object is not a number/],
-    ['p => p.set({ kernel: "custom", weights: [0, "0.5", 0, 0.5, 0, 0.5, 0, 0.5, 0] })', /^weights: weight 1 is '0\.5' \(a string\), not a number/],
+    ['p => p.set({ kernel: "custom", weights: { length: 9, 0: 0, 1: 0.5, 2: 0, 3: 0.5, 4: 0, 5: 0.5, 6: 0, 7: 0.5, 8: 0 } })', /^weights: an object \('\[object Object\]'\) is not a list of 9 numbers/],
+    ['p => p.set({ kernel: "custom", weights: [0, "0.5", 0, 0.5, 0, 0.5, 0, 0.5, 0] })', /^weights: weight 1 \(w01\) '0\.5' is not a number in \[-4, 4\]/],
     // A boolean stands for a yes/no choice only; for any other choice it is refused naming the choices.
-    ['p => p.set({ boundary: true })', /^boundary: true \(a boolean\) is not .*valid: reflect\|absorb/],
-    ['p => p.set({ volume: false })', /^volume: false \(a boolean\) is not .*valid: keep\|free/],
+    ['p => p.set({ boundary: true })', /^boundary: a boolean \('true'\) is not one of the labels reflect\|absorb/],
+    ['p => p.set({ volume: false })', /^volume: a boolean \('false'\) is not one of the labels keep\|free/],
     ['p => p.set({ w21: Infinity })', /w21: 'inf' is out of range \[-4, 4\]/],
     ['p => p.set({ kernel: "iso", isoSpeed: 1, dp: 1 })', /kernel: the filter iso is unstable: the checkerboard mode .* grows by a factor 3\.0000 per step at Dp 1/],
     ['p => p.set({ kernel: "custom", weights: [0.25, 0.25, 0.25, 0.25, 0.5, 0.25, 0.25, 0.25, 0.25], dp: 1 })', /the uniform mode .* S = 2\.5000/],
