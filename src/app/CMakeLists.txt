@@ -1,6 +1,7 @@
 # The playground around the renderer: App (scene, backend choice, camera, input, context-loss
 # snapshot), and one of two glues: the GLFW window natively, the canvas and embind on the web.
-add_library(sumyeon_app STATIC actions.cpp app.cpp app_input.cpp backend_choice.cpp)
+add_library(sumyeon_app STATIC actions.cpp app.cpp app_input.cpp backend_choice.cpp
+  snapshot_policy.cpp)
 target_link_libraries(sumyeon_app PUBLIC sumyeon_render)
 if(TARGET sumyeon_gpu)
   target_compile_definitions(sumyeon_app PRIVATE SUMYEON_HAVE_GPU=1)

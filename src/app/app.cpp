@@ -1,4 +1,5 @@
-// The playground's frame, parameters, input and context-loss recovery (see app.h).
+// The playground's frame, parameters, backend fall-back, line reads and context-loss recovery
+// (see app.h); the snapshot a lost context restores from is snapshot_policy.cpp's.
 #include "app/app.h"
 
 #include <chrono>
@@ -21,29 +22,6 @@ constexpr bool kGpuBuilt = true;
 #else
 constexpr bool kGpuBuilt = false;
 #endif
-// NOTE: issue 4 asks for a state at most one second old after a lost context: a snapshot
-// every half second of wall time or of simulated time, whichever passes first (a slow page's
-// clock catches up several steps a frame), so its cost stays a few readbacks a second.
-// Issue 11: at large grids the interval grows with the cells (0.5 s per 2^20 cells: 8 s at
-// grid 4096), and the state is read asynchronously a band of kSnapshotBandCells a frame, so the
-// snapshot costs a few ms a second at any grid; the price is a state up to that old after a loss.
-constexpr double kSnapshotSeconds = 0.5;
-constexpr double kSnapshotCells = 1 << 20;
-constexpr int kSnapshotBandCells = 1 << 20;
-// Grids up to this keep the chunked snapshot's rows apart from the last complete one; above,
-// the rows go into it in place (24 B a cell would not fit the 400 MiB budget at 4096) and a
-// loss during those frames restarts the water at rest.
-constexpr int kSeparateSnapshotGrid = 2048;
-// NOTE: every periodic snapshot is read behind fences at a frame's start, never at once in
-// the middle of a frame: a read waits for all the GPU work queued before it, which on a
-// software rasteriser is a whole frame (30-60 ms on SwiftShader at grid 256, read twice a
-// second: a frame in six lost). Where the interval is kSnapshotSeconds (grids up to 1024) a
-// band waits for an idle GPU at most this long, of wall or simulated time (whichever passes
-// first), and the next one is asked for a frame early (the last frame's steps ahead), so a
-// lost context still finds a state at most 0.5 s and about two frames' steps old (0.77 s at
-// 8 steps a frame, a slow machine's catch-up): issue 4's one second.
-constexpr double kSnapshotPatienceSeconds = 0.1;
-
 // Waits until the GPU has done everything asked so far. NOTE: not glFinish(), which WebGL
 // implementations may return from at once; a one-pixel readback cannot.
 void waitForGpu() {
@@ -113,27 +91,14 @@ void App::makeScene(const Params& params) {
   }
 #endif
   newScene(params, std::move(water));
-  restSnapshot();
-}
-
-void App::restSnapshot() {
-  // A water just made or reset is at rest: its snapshot needs no readback.
-  snapshotting_ = false;
-  if (!gpu_) return;
-  size_t cells = static_cast<size_t>(params().grid()) * params().grid();
-  snapshot_.n = params().grid();
-  snapshot_.current.assign(cells, 0.0f);
-  snapshot_.previous.assign(cells, 0.0f);
-  snapshot_.fixHeight.assign(cells, 0.0f);
-  snapshotValid_ = true;
-  snapshotStep_ = scene_->steps();
-  snapshotTime_ = Clock::now();
+  snap_.rest();
 }
 
 void App::newScene(const Params& params, std::unique_ptr<WaterBackend> water) {
   scene_ = std::make_unique<Scene>(params, std::move(water));
   // NOTE: a frame loop never stalls on the floaters' samples: on the GPU they come a frame late.
   scene_->setSampleWait(false);
+  snap_.bind(*scene_, gpu_, mirror_);
   if (!customSpheres_.empty()) scene_->setCustomObject(customMesh_, customSpheres_, customMass_);
 }
 
@@ -156,7 +121,7 @@ void App::setParams(const Params& next) {
     // on what it has, at the new grid, and the backend is chosen again once it is back.
     scene_->setParams(next);
     if (newBackend || newSnapshot || (gpu_ && newGrid)) rechoose_ = true;
-    if (gpu_ && newGrid) snapshot_ = FieldState::atRest(next.grid());
+    if (gpu_ && newGrid) snap_.state() = FieldState::atRest(next.grid());
   } else if (newBackend || newSnapshot || (fellBack_ && newGrid)) {
     makeScene(next);  // a new backend, or the GPU tried again after it failed at another grid
   } else {
@@ -174,15 +139,15 @@ void App::fallBackIfGpuFailed(const std::string& when) {
   // the GPU is tried again at the next change of grid or backend.
   std::string why = gpu_->error();
   Params p = params();
-  if (mirror_) mirror_->copyMirror(snapshot_);  // the CPU copy is the freshest state there is
+  if (mirror_) mirror_->copyMirror(snap_.state());  // the CPU copy is the freshest state there is
   gpu_ = nullptr;
   mirror_ = nullptr;
   newScene(p, nullptr);
   choice_ = {Backend::Cpu, false, "cpu: the GPU water failed " + when + " (" + why + "); it is tried again at the next grid"};
   fellBack_ = true;
-  snapshotStep_ = -1;
+  snap_.forgetStep();
   // NOTE: the CPU water starts from the last snapshot the GPU gave, when it fits.
-  if (snapshot_.n == p.grid()) scene_->water().writeState(snapshot_);
+  if (snap_.state().n == p.grid()) scene_->water().writeState(snap_.state());
 #else
   (void)when;
 #endif
@@ -197,103 +162,14 @@ void App::simulate(double seconds) {
   smooth(stats_.simMs, elapsed);
   if (steps > 0) smooth(stats_.stepMs, elapsed / steps);
   if (steps > 0) fallBackIfGpuFailed("during a step");
-  double sinceSnapshot = std::chrono::duration<double>(Clock::now() - snapshotTime_).count();
-  // NOTE: wall time or simulated time, whichever passes half a second first: a slow page's
-  // fixed-step clock catches up several steps a frame, so simulated time can run ahead.
-  double simSince = (scene_->steps() - snapshotStep_) * params().dt();
-  double interval = snapshotInterval();
-  // Where a lost context must find a fresh state (see kSnapshotPatienceSeconds): a frame early.
-  if (snapshotStaysFresh()) simSince += steps * params().dt();
-  bool due = scene_->steps() != snapshotStep_ && (sinceSnapshot >= interval || simSince >= interval);
-  auto s0 = Clock::now();
-  if (mirror_) {
-    double frameMs = countMirror();  // the copy's steps this frame
-    if (due) {
-      takeSnapshot();  // a copy of the CPU copy: no GPU work, no wait
-      frameMs += ms(s0, Clock::now());
-    }
-    snapshotWorstMs_ = std::max(snapshotWorstMs_, frameMs);
-    return;
-  }
-  // A snapshot in progress reads its next band at the start of the frame (readSnapshotBand).
-  if (!snapshotting_ && gpu_ && due) {
-#ifdef SUMYEON_HAVE_GPU
-    bool separate = params().grid() <= kSeparateSnapshotGrid;
-    if (!separate) { pending_ = FieldState(); snapshotValid_ = false; }
-    gpu_->startSnapshot(separate ? pending_ : snapshot_);
-    snapshotting_ = true;
-    pendingStep_ = scene_->steps();
-    pendingTime_ = Clock::now();
-    pumpSnapshot();
-    snapshotMs_ += ms(s0, Clock::now());
-    snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
-#endif
-  }
-}
-
-double App::countMirror() {
-  if (!mirror_) return 0.0;
-  double spent = mirror_->takeMirrorMs();
-  snapshotMs_ += spent;
-  return spent;
+  snap_.afterFrame(steps);
 }
 
 void App::noteLost() {
   if (lost_) return;
   lost_ = true;
   // NOTE: the copy never saw the context go: it holds the water as of the last step.
-  if (mirror_) takeSnapshot();
-}
-
-void App::readSnapshotBand() {
-  if (!snapshotting_) return;
-  auto s0 = Clock::now();
-  pumpSnapshot();
-  snapshotMs_ += ms(s0, Clock::now());
-  snapshotWorstMs_ = std::max(snapshotWorstMs_, ms(s0, Clock::now()));
-}
-
-bool App::snapshotStaysFresh() const {
-  // Issue 4's bound holds where the interval is not stretched for a large grid.
-  return snapshotInterval() <= kSnapshotSeconds;
-}
-
-double App::snapshotInterval() const {
-  double cells = static_cast<double>(params().grid()) * params().grid();
-  return kSnapshotSeconds * std::max(1.0, cells / kSnapshotCells);
-}
-
-void App::pumpSnapshot() {
-#ifdef SUMYEON_HAVE_GPU
-  if (!gpu_ || !snapshotting_) return;
-  bool separate = params().grid() <= kSeparateSnapshotGrid;
-  FieldState& into = separate ? pending_ : snapshot_;
-  int band = snapshotBand_ > 0 ? snapshotBand_ : kSnapshotBandCells;
-  int rows = std::max(1, band / std::max(params().grid(), 1));
-  bool now = false;
-  if (snapshotStaysFresh()) {
-    double wall = std::chrono::duration<double>(Clock::now() - pendingTime_).count();
-    double simulated = (scene_->steps() - pendingStep_) * params().dt();
-    now = std::max(wall, simulated) >= kSnapshotPatienceSeconds;
-  }
-  int r = gpu_->pumpSnapshot(into, rows, now);
-  if (r == 0) return;
-  snapshotting_ = false;
-  if (r < 0) {
-    // An imprint wrote over the packed copy: again next frame. NOTE: a body that stays in
-    // contact would keep it from ever finishing: the third failure in a row reads it now.
-    if (++snapshotAborts_ >= 3) { snapshotAborts_ = 0; takeSnapshot(); return; }
-    snapshotTime_ = Clock::time_point{};
-    return;
-  }
-  snapshotAborts_ = 0;
-  if (separate) std::swap(snapshot_, pending_);
-  snapshotValid_ = true;
-  scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
-  snapshotStep_ = pendingStep_;
-  snapshotTime_ = pendingTime_;
-  ++snapshots_;
-#endif
+  if (mirror_) snap_.take();
 }
 
 void App::frame(double seconds, int width, int height) {
@@ -305,7 +181,7 @@ void App::frame(double seconds, int width, int height) {
   if (gpu_) gpu_->newFrame();
 #endif
   // First, before this frame's passes, the reads that wait for an idle GPU.
-  readSnapshotBand();
+  snap_.readBand();
   collectLine();
   simulate(seconds);
   if (!caps_.webgl2 || lost_) return;  // nothing to draw with: the water runs, unseen
@@ -353,12 +229,12 @@ void App::step(int n) {
   if (!lost_ && gpu_ && contextGone()) noteLost();
   if (lost_ && gpu_) return;  // the GPU water waits for its context to come back
   for (int i = 0; i < n; ++i) scene_->step();
-  countMirror();
-  if (gpu_ && n > 0) takeSnapshot();
+  snap_.countMirror();
+  if (gpu_ && n > 0) snap_.take();
 }
 
 void App::heights(std::vector<float>& out) {
-  if (lost_ && gpu_) out = snapshot_.current;
+  if (lost_ && gpu_) out = snap_.state().current;
   else scene_->heights(out);
 }
 
@@ -369,7 +245,7 @@ std::vector<double> App::line(const LineSpec& spec) {
 std::vector<double> App::lineNow(const LinePlan& plan, bool fromCopy) {
   std::vector<float> corners;
   if (lost_ && gpu_) {
-    cornersFromField(snapshot_.current.data(), snapshot_.n, plan.cells, corners);
+    cornersFromField(snap_.state().current.data(), snap_.state().n, plan.cells, corners);
   } else if (fromCopy && mirror_) {
     // NOTE: the snapshot's CPU copy answers in place, at once: on a software rasteriser (where
     // the copy runs) every read-back waits for the frames in flight, and the copy holds the
@@ -423,21 +299,18 @@ int App::pollLine(std::vector<double>& out) {
 
 App::Memory App::memory() const {
   Memory m;
-  auto bytes = [](const FieldState& s) {
-    return 4.0 * static_cast<double>(s.current.capacity() + s.previous.capacity() + s.fixHeight.capacity());
-  };
-  m.snapshotBytes = bytes(snapshot_) + bytes(pending_);
+  m.snapshotBytes = snap_.bytes();
   if (mirror_) m.snapshotBytes += static_cast<double>(mirror_->mirror().heapBytes());
   m.snapshotSource = !gpu_ ? "" : mirror_ ? "mirror" : "read";
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) m.gpuBytes = static_cast<double>(gpu_->targetBytes());
 #endif
-  m.snapshotSeconds = snapshotInterval();
-  m.snapshotMs = snapshotMs_;
-  m.snapshots = snapshots_;
-  m.snapshotStep = snapshotStep_;
-  m.snapshotWorstMs = snapshotWorstMs_;
-  m.seconds = std::chrono::duration<double>(Clock::now() - madeAt_).count();
+  m.snapshotSeconds = snap_.interval();
+  m.snapshotMs = snap_.spentMs();
+  m.snapshots = snap_.count();
+  m.snapshotStep = snap_.step();
+  m.snapshotWorstMs = snap_.worstMs();
+  m.seconds = snap_.seconds();
   return m;
 }
 
@@ -445,11 +318,11 @@ void App::dent(float x, float z, float depth, float radius) {
   if (!lost_ && gpu_ && contextGone()) noteLost();
   if (lost_ && gpu_) return;
   scene_->addDent(x, z, depth, radius);
-  if (gpu_) takeSnapshot();
+  if (gpu_) snap_.take();
 }
 
 double App::energy() {
-  FieldState s = (lost_ && gpu_) ? snapshot_ : scene_->water().readState();
+  FieldState s = (lost_ && gpu_) ? snap_.state() : scene_->water().readState();
   if (s.n < 2) return 0.0;
   return waveEnergy(s.current, s.previous, s.n, params().kernel());
 }
@@ -457,24 +330,7 @@ double App::energy() {
 void App::reset() {
   scene_->reset();
   renderer_.splash().clear();
-  restSnapshot();
-}
-
-void App::takeSnapshot() {
-  // The CPU backend's field lives in memory a lost context cannot take.
-  if (!gpu_) return;
-#ifdef SUMYEON_HAVE_GPU
-  auto t0 = Clock::now();
-  snapshotting_ = false;  // a band read under way is dropped: this one is complete and newer
-  if (mirror_) mirror_->copyMirror(snapshot_);
-  else gpu_->readStateInto(snapshot_);
-  snapshotValid_ = true;
-  snapshotMs_ += ms(t0, Clock::now());
-  ++snapshots_;
-#endif
-  scene_->checkRunaway(snapshot_.current);  // the GPU water's guard, from the snapshot it reads anyway
-  snapshotStep_ = scene_->steps();
-  snapshotTime_ = Clock::now();
+  snap_.rest();
 }
 
 AppStats App::stats() const {
@@ -521,10 +377,10 @@ std::string App::contextRestored() {
     gpu_->abandonGlObjects();
     // The water goes on from the last snapshot; the bodies never left the core. A rebuild
     // that fails leaves gpu_ not ok(): the fall-back below takes the water to the CPU.
-    // NOTE: a chunked snapshot cut short by the loss (grids above kSeparateSnapshotGrid)
-    // holds rows of two times: the water restarts at rest instead.
-    snapshotting_ = false;
-    if (gpu_->rebuild() && snapshotValid_ && snapshot_.n == params().grid()) gpu_->writeState(snapshot_);
+    // NOTE: a chunked snapshot cut short by the loss (grids above kSeparateSnapshotGrid in
+    // snapshot_policy.cpp) holds rows of two times: the water restarts at rest instead.
+    snap_.cancel();
+    if (gpu_->rebuild() && snap_.restorable(params().grid())) gpu_->writeState(snap_.state());
   }
 #endif
   lost_ = false;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/backend_choice.h"
+#include "app/snapshot_policy.h"
 #include "core/line_read.h"
 #include "core/mirrored_water.h"
 #include "core/scene.h"
@@ -77,8 +78,8 @@ class App {
   bool requestLine(const LineSpec& spec);
   int pollLine(std::vector<double>& out);
   // Memory the water holds, bytes: the snapshot and its band copy (CPU), the GPU targets.
-  // snapshotMs: the time spent taking snapshots (passes, reads, copies) since the water was
-  // made, over `seconds` of it; snapshots: how many completed.
+  // snapshotMs: the time spent taking snapshots (passes, reads, copies) since the playground
+  // was made, over `seconds` of it; snapshots: how many completed.
   // snapshotStep: the step the last complete snapshot holds.
   // snapshotSource: "read" (read-backs), "mirror" (a CPU copy that follows every step: its
   // fields count in snapshotBytes, its steps in snapshotMs) or "" (the CPU water needs none).
@@ -99,12 +100,12 @@ class App {
   // The default view (OrbitCamera::frame): the current shot's landing area, the cannon in view.
   void resetView();
   // Reads the GPU water's state now (a suspended playground gives its context back after).
-  void snapshotNow() { takeSnapshot(); }
+  void snapshotNow() { snap_.take(); }
   // NOTE: for benchmarks: waits for the GPU (a one-pixel readback) after simulating and
   // after drawing, so the timings split the frame truthfully; it stalls the pipeline.
   void setSyncTiming(bool on) { syncTiming_ = on; }
   // NOTE: for tests: the chunked snapshot's band, in cells (rounded to whole rows; 0: the default).
-  void setSnapshotBand(int cells) { snapshotBand_ = cells; }
+  void setSnapshotBand(int cells) { snap_.setBand(cells); }
   // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
   // -1 on the CPU backend. Leaves the field changed: reset() after.
   double benchmarkPass(bool copy, int iterations);
@@ -128,18 +129,11 @@ class App {
   void makeScene(const Params& params);
   void fallBackIfGpuFailed(const std::string& when);
   void simulate(double seconds);
-  void takeSnapshot();
-  void restSnapshot();
-  void pumpSnapshot();
-  void readSnapshotBand();  // a snapshot in progress: its next band, at the frame's start
-  double countMirror();     // the mirror's time since the last count, ms (into snapshotMs_)
   void noteLost();          // the context is gone: with a mirror, the snapshot is its state now
   void collectLine();       // a pending line read's texels, once the GPU has them
   // The line from the snapshot while the context is lost, from the CPU copy where `fromCopy`
   // and there is one, else from the water: no wait.
   std::vector<double> lineNow(const LinePlan& plan, bool fromCopy);
-  double snapshotInterval() const;
-  bool snapshotStaysFresh() const;  // a lost context must find a state under a second old
   GLuint heightTexture();
 
   GlCaps caps_;
@@ -151,20 +145,10 @@ class App {
   OrbitCamera camera_;
   DrawOptions draw_;
   std::string error_;
-  FieldState snapshot_;
-  FieldState pending_;      // the chunked snapshot's rows, while it goes on (grids up to 2048)
-  bool snapshotValid_ = true, snapshotting_ = false;
-  int pendingStep_ = -1;
-  double snapshotMs_ = 0, snapshotWorstMs_ = 0;
-  int snapshotBand_ = 0, snapshotAborts_ = 0;
-  int snapshots_ = 0;
-  std::chrono::steady_clock::time_point madeAt_ = std::chrono::steady_clock::now();
-  std::chrono::steady_clock::time_point pendingTime_;
+  SnapshotPolicy snap_;      // the snapshot a lost context restores from (snapshot_policy.h)
   LinePlan linePlan_;
   std::vector<double> lineReady_;
   int lineState_ = -1;      // -1 nothing asked, 0 pending on the GPU, 1 ready in lineReady_
-  int snapshotStep_ = -1;
-  std::chrono::steady_clock::time_point snapshotTime_;
   std::vector<float> upload_;
   struct Pointer { float u, v, startU, startV; };
   std::map<int, Pointer> pointers_;
