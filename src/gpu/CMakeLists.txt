@@ -19,6 +19,7 @@ add_library(sumyeon_gpu STATIC
   gl_program.cpp
   gpu_pass.cpp
   gpu_targets.cpp
+  gpu_readback.cpp
   gpu_water.cpp
   ${SUMYEON_SHADER_CPP})
 target_link_libraries(sumyeon_gpu PUBLIC sumyeon_core)

@@ -92,7 +92,7 @@ class GpuWater final : public WaterBackend {
   int n() const { return n_; }
   float size() const { return size_; }
 
-  struct Impl;  // the GL objects (gpu_water.cpp)
+  struct Impl;  // the GL objects (gpu_water_impl.h)
 
  private:
   std::unique_ptr<Impl> impl_;
