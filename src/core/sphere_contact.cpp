@@ -107,42 +107,61 @@ ImprintPlan planImprints(const std::vector<Imprint>& imprints, int n, float size
   return plan;
 }
 
-void applyImprints(HeightField& field, const std::vector<float>& fix,
-                   const std::vector<Imprint>& imprints, std::vector<float>& scratch,
-                   const ImprintOptions& o) {
-  if (imprints.empty()) return;
-  const int n = field.n();
-  const float size = field.size();
-  ImprintPlan plan = planImprints(imprints, n, size, o);
-  const CellBox& box = plan.footprints;
-  if (box.empty()) return;
-  const int bw = box.c1 - box.c0 + 1;
-  const size_t boxCells = static_cast<size_t>(box.cells());
-  // scratch: per box vertex a dent Winner then a bulge Winner (8 floats).
+namespace {
+
+// The imprint's working values, the CPU's copy of the GPU's working texels (imprint.glsl's
+// target): per vertex of the footprint box a dent winner then a bulge winner, 4 floats each
+// (height, AF, push; then after step 4 the height it replaced and a changed-vertex mark).
+struct ImprintWork {
+  HeightField& field;
+  const std::vector<float>& fix;
+  const std::vector<Imprint>& imprints;
+  const ImprintPlan& plan;
+  std::vector<float>& scratch;
+  int bw;  // the footprint box's width
+
+  float* at(int col, int row) const {
+    const CellBox& box = plan.footprints;
+    return &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
+  }
+  float worldX(int col) const { return worldAt(col, field.size(), plan.spacing); }
+  float worldZ(int row) const { return worldAt(row, field.size(), plan.spacing); }
+};
+
+// What the imprint changed in the footprint box, summed row by row (imprint_rows.glsl, then
+// the rows by imprint_total.glsl): dC in h[t], dP in h[t-1].
+struct ImprintSums {
+  float dC = 0.0f, dP = 0.0f;
+};
+
+// imprint.glsl, first half: Table 1, step 3. Each vertex under a sphere keeps its deepest dent
+// and its highest bulge, with their AF and push.
+void imprintWinners(const ImprintWork& work) {
+  const int n = work.field.n();
   const float inf = std::numeric_limits<float>::infinity();
-  scratch.resize(boxCells * 8);
+  const size_t boxCells = static_cast<size_t>(work.plan.footprints.cells());
+  work.scratch.resize(boxCells * 8);
   for (size_t i = 0; i < boxCells; ++i) {
-    float* w = &scratch[i * 8];
+    float* w = &work.scratch[i * 8];
     w[0] = inf; w[1] = w[2] = w[3] = 0.0f;
     w[4] = -inf; w[5] = w[6] = w[7] = 0.0f;
   }
-  // NOTE: with a bulge and a dent at one vertex the dent wins, as in the paper's union.
-  std::vector<float>& cur = field.current();
-  std::vector<float>& prev = field.previous();
-  const bool soft = plan.halfSoft > 0.0f;
-  for (size_t k = 0; k < imprints.size(); ++k) {
-    const Imprint& im = imprints[k];
-    const ImprintGeometry& g = plan.geometry[k];
-    CellBox cb = boxNear(n, size, im.x, im.z, g.rIn);
+  const std::vector<float>& cur = work.field.current();
+  const std::vector<float>& fix = work.fix;
+  const bool soft = work.plan.halfSoft > 0.0f;
+  for (size_t k = 0; k < work.imprints.size(); ++k) {
+    const Imprint& im = work.imprints[k];
+    const ImprintGeometry& g = work.plan.geometry[k];
+    CellBox cb = boxNear(n, work.field.size(), im.x, im.z, g.rIn);
     float r2 = im.radius * im.radius;
     for (int row = cb.r0; row <= cb.r1; ++row)
       for (int col = cb.c0; col <= cb.c1; ++col) {
-        float d2 = dist2(worldAt(col, size, plan.spacing), worldAt(row, size, plan.spacing), im.x, im.z);
+        float d2 = dist2(work.worldX(col), work.worldZ(row), im.x, im.z);
         if (!(d2 < g.rIn2)) continue;
         size_t i = static_cast<size_t>(row) * n + col;
         float s = std::sqrt(std::max(r2 - d2, 0.0f));
-        float a = soft ? smoothCoverage((g.rIn - std::sqrt(d2)) * plan.invSoft) : 1.0f;
-        float* w = &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
+        float a = soft ? smoothCoverage((g.rIn - std::sqrt(d2)) * work.plan.invSoft) : 1.0f;
+        float* w = work.at(col, row);
         // Table 1, step 3: the sphere's surface meets fixHeight at this vertex.
         if (im.mode < 0.0f) {
           float y = im.y - s;
@@ -155,10 +174,19 @@ void applyImprints(HeightField& field, const std::vector<float>& fix,
         }
       }
   }
-  // Step 4: h[t] takes the sphere's shape; the winner's slot keeps the height it replaced.
+}
+
+// imprint.glsl, second half: Table 1, step 4. h[t] takes the sphere's shape; the winner's
+// slot keeps the height it replaced. NOTE: with a bulge and a dent at one vertex the dent
+// wins, as in the paper's union.
+void imprintShape(const ImprintWork& work) {
+  const int n = work.field.n();
+  const float inf = std::numeric_limits<float>::infinity();
+  std::vector<float>& cur = work.field.current();
+  const CellBox& box = work.plan.footprints;
   for (int row = box.r0; row <= box.r1; ++row)
     for (int col = box.c0; col <= box.c1; ++col) {
-      float* w = &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
+      float* w = work.at(col, row);
       bool dent = w[0] != inf;
       if (!dent && w[4] == -inf) continue;
       if (!dent) std::copy(w + 4, w + 8, w);  // the bulge wins: its slot moves to the front
@@ -167,61 +195,106 @@ void applyImprints(HeightField& field, const std::vector<float>& fix,
       w[5] = 1.0f;  // marks a changed vertex
       cur[i] = w[0];
     }
-  // Step 6, equation (3), and the sums of the changes for the rim: every box vertex, each row
-  // left to right, then the rows bottom to top (imprint_rows.glsl, imprint_total.glsl).
-  float dC = 0.0f, dP = 0.0f;
+}
+
+// Equation (3)'s h[t-1] at a changed vertex (imprint_prev.glsl), from its slot `w`: the new
+// h[t], its AF and push, and the h[t] it replaced.
+float imprintPrevAt(const ImprintWork& work, const ImprintOptions& o, int col, int row, size_t i,
+                    const float* w) {
+  const int n = work.field.n();
+  const std::vector<float>& cur = work.field.current();
+  const std::vector<float>& fix = work.fix;
+  float y = w[0], af = w[1], before = w[4];
+  float p = 0.0f;
+  if (o.form == AfForm::Offset) {
+    p = y - af * (y - fix[i]);
+  } else {
+    // h[t-1] = (S h[t]) / 2 is the water at rest at time t (h[t+1] = h[t-1]): the wave
+    // energy is least there for this h[t]. The form's push is added, scaled by (1 + AF).
+    float push = 0.0f;
+    switch (o.form) {
+      case AfForm::Offset: break;
+      case AfForm::Push: push = y - before; break;
+      case AfForm::Body: {
+        // Never more than the dent's own depth a step (a 60 m/s shell moves 1 m a step).
+        float depth = std::fabs(y - fix[i]);
+        push = std::clamp(w[2], -depth, depth);
+        break;
+      }
+      case AfForm::Share: push = 0.5f * (y - fix[i]); break;
+    }
+    p = 0.5f * convolveAt(cur.data(), n, col, row, o.kernel, o.weights.data()) - (1.0f + af) * push;
+  }
+  return p;
+}
+
+// imprint_prev.glsl: Table 1, step 6, equation (3) at every changed vertex; in the same walk
+// the sums of the changes for the rim, in the order imprint_rows.glsl and imprint_total.glsl
+// add them: every box vertex, each row left to right, then the rows bottom to top.
+ImprintSums imprintPrevPass(const ImprintWork& work, const ImprintOptions& o) {
+  const int n = work.field.n();
+  const std::vector<float>& cur = work.field.current();
+  std::vector<float>& prev = work.field.previous();
+  const CellBox& box = work.plan.footprints;
+  ImprintSums sums;
   for (int row = box.r0; row <= box.r1; ++row) {
     float rowC = 0.0f, rowP = 0.0f;
     for (int col = box.c0; col <= box.c1; ++col) {
-      const float* w = &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
+      const float* w = work.at(col, row);
       size_t i = static_cast<size_t>(row) * n + col;
       if (w[5] != 1.0f) {
         rowC += cur[i] - cur[i];  // +0, as the shader adds for an unchanged vertex
         rowP += prev[i] - prev[i];
         continue;
       }
-      float y = w[0], af = w[1], before = w[4];
-      float p = 0.0f;
-      if (o.form == AfForm::Offset) {
-        p = y - af * (y - fix[i]);
-      } else {
-        // h[t-1] = (S h[t]) / 2 is the water at rest at time t (h[t+1] = h[t-1]): the wave
-        // energy is least there for this h[t]. The form's push is added, scaled by (1 + AF).
-        float push = 0.0f;
-        switch (o.form) {
-          case AfForm::Offset: break;
-          case AfForm::Push: push = y - before; break;
-          case AfForm::Body: {
-            // Never more than the dent's own depth a step (a 60 m/s shell moves 1 m a step).
-            float depth = std::fabs(y - fix[i]);
-            push = std::clamp(w[2], -depth, depth);
-            break;
-          }
-          case AfForm::Share: push = 0.5f * (y - fix[i]); break;
-        }
-        p = 0.5f * convolveAt(cur.data(), n, col, row, o.kernel, o.weights.data()) - (1.0f + af) * push;
-      }
-      rowC += y - before;
+      float p = imprintPrevAt(work, o, col, row, i, w);
+      rowC += w[0] - w[4];
       rowP += p - prev[i];
       prev[i] = p;
     }
-    dC += rowC;
-    dP += rowP;
+    sums.dC += rowC;
+    sums.dP += rowP;
   }
-  if (!o.keepVolume || !(plan.rimWeight > 0.0)) return;
-  // What the sphere pushed aside (and the vertical momentum it gave) goes to the rim.
-  float invWeight = static_cast<float>(1.0 / plan.rimWeight);
+  return sums;
+}
+
+// imprint_rim.glsl: what the spheres pushed aside (and the vertical momentum they gave) goes
+// to the rim, in h[t] and h[t-1], by each vertex's rim weight over the plan's total.
+void imprintRimPass(const ImprintWork& work, const ImprintSums& sums) {
+  const int n = work.field.n();
+  std::vector<float>& cur = work.field.current();
+  std::vector<float>& prev = work.field.previous();
+  const float dC = sums.dC, dP = sums.dP;
+  float invWeight = static_cast<float>(1.0 / work.plan.rimWeight);
   float kC = -(dC * invWeight), kP = -(dP * invWeight);
-  const CellBox& rb = plan.rims;
+  const CellBox& rb = work.plan.rims;
   for (int row = rb.r0; row <= rb.r1; ++row)
     for (int col = rb.c0; col <= rb.c1; ++col) {
-      float w = rimWeightAt(worldAt(col, size, plan.spacing), worldAt(row, size, plan.spacing),
-                            imprints, plan.geometry);
+      float w = rimWeightAt(work.worldX(col), work.worldZ(row), work.imprints, work.plan.geometry);
       if (!(w > 0.0f)) continue;
       size_t i = static_cast<size_t>(row) * n + col;
       cur[i] += kC * w;
       prev[i] += kP * w;
     }
+}
+
+}  // namespace
+
+// The GPU's passes in the same order (GpuWater::imprint): imprint (steps 3, 4), imprint_prev
+// (step 6), then for the rim imprint_rows and imprint_total (the sums) and imprint_rim.
+void applyImprints(HeightField& field, const std::vector<float>& fix,
+                   const std::vector<Imprint>& imprints, std::vector<float>& scratch,
+                   const ImprintOptions& o) {
+  if (imprints.empty()) return;
+  ImprintPlan plan = planImprints(imprints, field.n(), field.size(), o);
+  const CellBox& box = plan.footprints;
+  if (box.empty()) return;
+  ImprintWork work{field, fix, imprints, plan, scratch, box.c1 - box.c0 + 1};
+  imprintWinners(work);
+  imprintShape(work);
+  ImprintSums sums = imprintPrevPass(work, o);
+  if (!o.keepVolume || !(plan.rimWeight > 0.0)) return;
+  imprintRimPass(work, sums);
 }
 
 }  // namespace sumyeon
