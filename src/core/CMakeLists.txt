@@ -8,7 +8,9 @@ add_library(sumyeon_core STATIC
   fish_mesh.cpp
   height_field.cpp
   line_read.cpp
+  mesh_formats.cpp
   mesh_import.cpp
+  mesh_sampling.cpp
   mirrored_water.cpp
   params.cpp
   png_image.cpp
@@ -21,8 +23,8 @@ add_library(sumyeon_core STATIC
 target_include_directories(sumyeon_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(sumyeon_core SYSTEM PUBLIC ${SUMYEON_GLM_INCLUDE})
 target_include_directories(sumyeon_core SYSTEM PRIVATE ${SUMYEON_STB_INCLUDE})
-# mesh_import.cpp alone includes the parsers.
-set_source_files_properties(mesh_import.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${SUMYEON_MESH_INCLUDE}")
+# mesh_formats.cpp alone includes the parsers.
+set_source_files_properties(mesh_formats.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${SUMYEON_MESH_INCLUDE}")
 target_compile_options(sumyeon_core PUBLIC -O3)
 if(EMSCRIPTEN)
   target_compile_options(sumyeon_core PUBLIC -msimd128)
