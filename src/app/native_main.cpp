@@ -150,6 +150,52 @@ bool saveScreenshot(const std::string& path, int width, int height) {
   return writePng(path, width, height, rgb);
 }
 
+// The window with a GL ES 3.0 context over EGL, current, or null (the reason printed).
+GLFWwindow* openWindow() {
+  if (!glfwInit()) { std::fprintf(stderr, "sumyeon-app: no display (glfwInit failed)\n"); return nullptr; }
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
+  glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  GLFWwindow* window = glfwCreateWindow(1280, 720, "Sumyeon", nullptr, nullptr);
+  if (!window) { std::fprintf(stderr, "sumyeon-app: no GL ES 3.0 context\n"); glfwTerminate(); return nullptr; }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  return window;
+}
+
+// --mesh FILE: the app's own object; false (the reason printed) if it cannot be read.
+bool loadMesh(App& app, const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  CustomObject obj = makeCustomObject(bytes.data(), bytes.size(), path, CustomObjectOptions{});
+  if (!file || !obj.error.empty()) {
+    std::fprintf(stderr, "sumyeon-app: --mesh: %s\n", file ? obj.error.c_str() : ("cannot read '" + printable(path) + "'").c_str());
+    return false;
+  }
+  app.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
+  return true;
+}
+
+// The frame loop, until the window closes or the script's frames are done.
+void runFrames(App& app, const Script& script) {
+  auto last = std::chrono::steady_clock::now();
+  int width = 1, height = 1;
+  for (int frame = 0; !glfwWindowShouldClose(state.window) && frame != script.frames; ++frame) {
+    glfwPollEvents();
+    auto now = std::chrono::steady_clock::now();
+    double seconds = std::chrono::duration<double>(now - last).count();
+    last = now;
+    glfwGetFramebufferSize(state.window, &width, &height);
+    app.frame(seconds, width, height);
+    bool last = frame + 1 == script.frames;
+    if (last && !script.screenshot.empty() && !saveScreenshot(script.screenshot, width, height))
+      std::fprintf(stderr, "sumyeon-app: could not write %s\n", script.screenshot.c_str());
+    glfwSwapBuffers(state.window);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -159,16 +205,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sumyeon-app: %s\n", e.c_str());
     return 2;
   }
-  if (!glfwInit()) { std::fprintf(stderr, "sumyeon-app: no display (glfwInit failed)\n"); return 1; }
-  glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API);
-  glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
-  glfwWindowHint(GLFW_SAMPLES, 4);
-  state.window = glfwCreateWindow(1280, 720, "Sumyeon", nullptr, nullptr);
-  if (!state.window) { std::fprintf(stderr, "sumyeon-app: no GL ES 3.0 context\n"); glfwTerminate(); return 1; }
-  glfwMakeContextCurrent(state.window);
-  glfwSwapInterval(1);
+  state.window = openWindow();
+  if (!state.window) return 1;
   GpuSupport support = detectGpuSupport();
   GlCaps caps;
   caps.floatTargets = support.float32;
@@ -178,16 +216,7 @@ int main(int argc, char** argv) {
     App app(params, caps);
     if (!app.error().empty()) { std::fprintf(stderr, "sumyeon-app: %s\n", app.error().c_str()); return 1; }
     state.app = &app;
-    if (!script.mesh.empty()) {
-      std::ifstream file(script.mesh, std::ios::binary);
-      std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-      CustomObject obj = makeCustomObject(bytes.data(), bytes.size(), script.mesh, CustomObjectOptions{});
-      if (!file || !obj.error.empty()) {
-        std::fprintf(stderr, "sumyeon-app: --mesh: %s\n", file ? obj.error.c_str() : ("cannot read '" + printable(script.mesh) + "'").c_str());
-        return 2;
-      }
-      app.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
-    }
+    if (!script.mesh.empty() && !loadMesh(app, script.mesh)) return 2;
     glfwSetKeyCallback(state.window, onKey);
     glfwSetMouseButtonCallback(state.window, onButton);
     glfwSetCursorPosCallback(state.window, onMove);
@@ -197,20 +226,7 @@ int main(int argc, char** argv) {
     if (script.fish) onKey(state.window, GLFW_KEY_F, 0, GLFW_PRESS, 0);
     if (script.floaters)
       for (int i = 0; i < 3; ++i) placeFloater(app);  // a buoy, a boat and a duck
-    auto last = std::chrono::steady_clock::now();
-    int width = 1, height = 1;
-    for (int frame = 0; !glfwWindowShouldClose(state.window) && frame != script.frames; ++frame) {
-      glfwPollEvents();
-      auto now = std::chrono::steady_clock::now();
-      double seconds = std::chrono::duration<double>(now - last).count();
-      last = now;
-      glfwGetFramebufferSize(state.window, &width, &height);
-      app.frame(seconds, width, height);
-      bool last = frame + 1 == script.frames;
-      if (last && !script.screenshot.empty() && !saveScreenshot(script.screenshot, width, height))
-        std::fprintf(stderr, "sumyeon-app: could not write %s\n", script.screenshot.c_str());
-      glfwSwapBuffers(state.window);
-    }
+    runFrames(app, script);
     AppStats s = app.stats();
     std::printf("sumyeon-app: %d steps, sim %.2f ms, draw %.2f ms per frame\n", s.steps, s.simMs, s.drawMs);
     state.app = nullptr;

@@ -15,6 +15,28 @@ std::string GpuGather::build() {
   return program_.build("fullscreen", "float_samples");
 }
 
+bool GpuGather::grow(int rows) {
+  // NOTE: grown, never shrunk: a few kB at most (48 bodies x 16 points).
+  destroyTarget(target_);
+  if (!createTarget(target_, kWidth, rows, GL_RGBA32F, GL_RGBA, nullptr).empty()) {
+    destroyTarget(target_);
+    return false;
+  }
+  if (!points_) glGenTextures(1, &points_);
+  glBindTexture(GL_TEXTURE_2D, points_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, kWidth, rows, 0, GL_RG, GL_FLOAT, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  if (!buffers_[0]) glGenBuffers(2, buffers_);
+  for (GLuint b : buffers_) {
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, b);
+    glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(kWidth) * rows * 4 * sizeof(float),
+                 nullptr, GL_STREAM_READ);
+  }
+  rows_ = rows;
+  return true;
+}
+
 void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::vec2>& points,
                         GLuint vertexArray) {
   if (fence_) { glDeleteSync(fence_); fence_ = nullptr; }  // a newer request replaces it
@@ -25,26 +47,9 @@ void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::
   GLint previousTexture = 0, previousPack = 0;
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &previousTexture);
   glGetIntegerv(GL_PIXEL_PACK_BUFFER_BINDING, &previousPack);
-  if (rows > rows_) {
-    // NOTE: grown, never shrunk: a few kB at most (48 bodies x 16 points).
-    destroyTarget(target_);
-    if (!createTarget(target_, kWidth, rows, GL_RGBA32F, GL_RGBA, nullptr).empty()) {
-      destroyTarget(target_);
-      count_ = 0;
-      return;
-    }
-    if (!points_) glGenTextures(1, &points_);
-    glBindTexture(GL_TEXTURE_2D, points_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, kWidth, rows, 0, GL_RG, GL_FLOAT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    if (!buffers_[0]) glGenBuffers(2, buffers_);
-    for (GLuint b : buffers_) {
-      glBindBuffer(GL_PIXEL_PACK_BUFFER, b);
-      glBufferData(GL_PIXEL_PACK_BUFFER, static_cast<GLsizeiptr>(kWidth) * rows * 4 * sizeof(float),
-                   nullptr, GL_STREAM_READ);
-    }
-    rows_ = rows;
+  if (rows > rows_ && !grow(rows)) {
+    count_ = 0;
+    return;
   }
   std::vector<float> packed(static_cast<size_t>(kWidth) * rows * 2, 0.0f);
   for (int i = 0; i < count_; ++i) { packed[2 * i] = points[i].x; packed[2 * i + 1] = points[i].y; }

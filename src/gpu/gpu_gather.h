@@ -41,6 +41,9 @@ class GpuGather {
   void abandon();  // a lost context took the objects
 
  private:
+  // The target, the points texture and the two pack buffers made for `rows` rows; false if
+  // the target could not be made.
+  bool grow(int rows);
   GlProgram program_;
   RenderTarget target_;
   GLuint points_ = 0;

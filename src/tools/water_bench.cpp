@@ -148,14 +148,39 @@ Decay measureDecay(int n, StepOptions options, double budget, int threads, StepI
   return r;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// water-bench's flags, checked: 0 to run, else the exit code (1 for --help: 0 then).
+struct BenchArgs {
   double budget = 0.5;
   std::vector<int> grids = {256, 512, 1024, 2048, 4096};
   int threads = stepThreads();
   int decayGrid = 256;  // the "dp 0.95 decayed" row's grid; 0: no such row
   StepIsa isa = bestStepIsa();
+  bool help = false;
+};
+
+// One flag and its value into `a`; false (the reason printed) if refused.
+bool benchFlag(const std::string& flag, const char* value, BenchArgs& a) {
+  if (flag == "--seconds") a.budget = std::atof(value);
+  else if (flag == "--grid") a.grids = {std::atoi(value)};
+  else if (flag == "--threads") a.threads = std::atoi(value);
+  else if (flag == "--decayed") a.decayGrid = std::atoi(value);
+  else if (flag == "--vector") {
+    if (!stepIsaByName(value, a.isa)) {
+      std::fprintf(stderr, "water-bench: --vector must be base, avx2 or avx512\n");
+      return false;
+    }
+    if (!stepIsaSupported(a.isa)) {
+      std::fprintf(stderr, "water-bench: --vector %s is not supported by this CPU (best: %s)\n", value,
+                   stepIsaName(bestStepIsa()));
+      return false;
+    }
+  }
+  else { std::fprintf(stderr, "water-bench: unknown flag %s (use --seconds S, --grid N, --threads T, --vector W, --decayed N; --help)\n", flag.c_str()); return false; }
+  return true;
+}
+
+// The flags into `a`; false (the reason printed) if refused. --help prints the usage.
+bool parseBenchArgs(int argc, char** argv, BenchArgs& a) {
   for (int i = 1; i < argc; i += 2) {
     std::string flag = argv[i];
     if (flag == "--help") {
@@ -169,37 +194,36 @@ int main(int argc, char** argv) {
           "               the step in the %d steps after a drop and in %d once its waves have died\n"
           "               out (every cell 0, or %d steps), and the ratio of their step times\n",
           kSample, kSample, kDecaySteps);
-      return 0;
+      a.help = true;
+      return true;
     }
-    if (i + 1 >= argc) { std::fprintf(stderr, "water-bench: %s needs a value\n", argv[i]); return 2; }
-    if (flag == "--seconds") budget = std::atof(argv[i + 1]);
-    else if (flag == "--grid") grids = {std::atoi(argv[i + 1])};
-    else if (flag == "--threads") threads = std::atoi(argv[i + 1]);
-    else if (flag == "--decayed") decayGrid = std::atoi(argv[i + 1]);
-    else if (flag == "--vector") {
-      if (!stepIsaByName(argv[i + 1], isa)) {
-        std::fprintf(stderr, "water-bench: --vector must be base, avx2 or avx512\n");
-        return 2;
-      }
-      if (!stepIsaSupported(isa)) {
-        std::fprintf(stderr, "water-bench: --vector %s is not supported by this CPU (best: %s)\n", argv[i + 1],
-                     stepIsaName(bestStepIsa()));
-        return 2;
-      }
-    }
-    else { std::fprintf(stderr, "water-bench: unknown flag %s (use --seconds S, --grid N, --threads T, --vector W, --decayed N; --help)\n", argv[i]); return 2; }
+    if (i + 1 >= argc) { std::fprintf(stderr, "water-bench: %s needs a value\n", argv[i]); return false; }
+    if (!benchFlag(flag, argv[i + 1], a)) return false;
   }
-  if (decayGrid != 0 && (decayGrid < 8 || decayGrid > 1024)) {
+  if (a.decayGrid != 0 && (a.decayGrid < 8 || a.decayGrid > 1024)) {
     std::fprintf(stderr, "water-bench: --decayed must be 0 or in [8, 1024]\n");
-    return 2;
+    return false;
   }
-  if (threads < 1 || threads > 64) { std::fprintf(stderr, "water-bench: --threads must be in [1, 64]\n"); return 2; }
+  if (a.threads < 1 || a.threads > 64) { std::fprintf(stderr, "water-bench: --threads must be in [1, 64]\n"); return false; }
 #ifdef __EMSCRIPTEN__
-  threads = 1;  // the WASM build is single-threaded
+  a.threads = 1;  // the WASM build is single-threaded
 #endif
-  if (!(budget > 0.0 && budget <= 60.0)) { std::fprintf(stderr, "water-bench: --seconds must be in (0, 60]\n"); return 2; }
-  for (int n : grids)
-    if (n < 8 || n > 8192) { std::fprintf(stderr, "water-bench: --grid must be in [8, 8192]\n"); return 2; }
+  if (!(a.budget > 0.0 && a.budget <= 60.0)) { std::fprintf(stderr, "water-bench: --seconds must be in (0, 60]\n"); return false; }
+  for (int n : a.grids)
+    if (n < 8 || n > 8192) { std::fprintf(stderr, "water-bench: --grid must be in [8, 8192]\n"); return false; }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  BenchArgs args;
+  if (!parseBenchArgs(argc, argv, args)) return 2;
+  if (args.help) return 0;
+  const double budget = args.budget;
+  const std::vector<int>& grids = args.grids;
+  const int threads = args.threads, decayGrid = args.decayGrid;
+  const StepIsa isa = args.isa;
 #ifdef __EMSCRIPTEN__
   const char* build = "wasm";
 #else

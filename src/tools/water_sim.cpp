@@ -180,6 +180,35 @@ bool isPngStep(const SimOptions& o, int step) {
   return false;
 }
 
+// --mesh FILE: your own object in the scene; false (the reason printed) if it is refused.
+bool loadMesh(Scene& scene, const SimOptions& o) {
+  // Your own object: a bad or huge file is refused with the importer's message.
+  std::ifstream file(o.mesh, std::ios::binary | std::ios::ate);
+  if (!file) { std::fprintf(stderr, "water-sim: --mesh: cannot read '%s'\n", printable(o.mesh).c_str()); return false; }
+  std::streamsize bytes = file.tellg();
+  if (bytes > static_cast<std::streamsize>(MeshImportOptions{}.maxBytes)) {
+    std::fprintf(stderr, "water-sim: --mesh: '%s' is %lld bytes; the limit is %zu (32 MiB)\n", printable(o.mesh).c_str(),
+                 static_cast<long long>(bytes), MeshImportOptions{}.maxBytes);
+    return false;
+  }
+  std::vector<uint8_t> data(static_cast<size_t>(std::max<std::streamsize>(bytes, 0)));
+  file.seekg(0);
+  file.read(reinterpret_cast<char*>(data.data()), bytes);
+  CustomObjectOptions co;
+  co.size = o.meshSize;
+  co.density = o.meshDensity;
+  co.spheres = o.meshSpheres;
+  CustomObject obj = makeCustomObject(data.data(), data.size(), o.mesh, co);
+  if (!obj.error.empty()) { std::fprintf(stderr, "water-sim: --mesh: %s\n", obj.error.c_str()); return false; }
+  for (const std::string& w : obj.warnings) std::fprintf(stderr, "water-sim: --mesh: %s\n", w.c_str());
+  if (o.json)
+    std::fprintf(stderr, "water-sim: --mesh: %s, %zu triangles, %.4g m^3, %.4g kg, %zu spheres, coverage %.3f, excess %.3f\n",
+                 obj.format.c_str(), obj.triangles, obj.volume, static_cast<double>(obj.mass), obj.spheres.size(),
+                 obj.quality.coverage, obj.quality.excess);
+  scene.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -196,32 +225,7 @@ int main(int argc, char** argv) {
   if (!backend) { std::fprintf(stderr, "water-sim: %s\n", error.c_str()); return 2; }
   Scene scene(o.params, std::move(backend));
   for (const Dent& d : o.dents) scene.addDent(d.x, d.z, d.depth, d.radius);
-  if (!o.mesh.empty()) {
-    // Your own object: a bad or huge file is refused with the importer's message.
-    std::ifstream file(o.mesh, std::ios::binary | std::ios::ate);
-    if (!file) { std::fprintf(stderr, "water-sim: --mesh: cannot read '%s'\n", printable(o.mesh).c_str()); return 2; }
-    std::streamsize bytes = file.tellg();
-    if (bytes > static_cast<std::streamsize>(MeshImportOptions{}.maxBytes)) {
-      std::fprintf(stderr, "water-sim: --mesh: '%s' is %lld bytes; the limit is %zu (32 MiB)\n", printable(o.mesh).c_str(),
-                   static_cast<long long>(bytes), MeshImportOptions{}.maxBytes);
-      return 2;
-    }
-    std::vector<uint8_t> data(static_cast<size_t>(std::max<std::streamsize>(bytes, 0)));
-    file.seekg(0);
-    file.read(reinterpret_cast<char*>(data.data()), bytes);
-    CustomObjectOptions co;
-    co.size = o.meshSize;
-    co.density = o.meshDensity;
-    co.spheres = o.meshSpheres;
-    CustomObject obj = makeCustomObject(data.data(), data.size(), o.mesh, co);
-    if (!obj.error.empty()) { std::fprintf(stderr, "water-sim: --mesh: %s\n", obj.error.c_str()); return 2; }
-    for (const std::string& w : obj.warnings) std::fprintf(stderr, "water-sim: --mesh: %s\n", w.c_str());
-    if (o.json)
-      std::fprintf(stderr, "water-sim: --mesh: %s, %zu triangles, %.4g m^3, %.4g kg, %zu spheres, coverage %.3f, excess %.3f\n",
-                   obj.format.c_str(), obj.triangles, obj.volume, static_cast<double>(obj.mass), obj.spheres.size(),
-                   obj.quality.coverage, obj.quality.excess);
-    scene.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
-  }
+  if (!o.mesh.empty() && !loadMesh(scene, o)) return 2;
   startBodies(scene, o);
   std::unique_ptr<CsvLog> csv;
   if (!o.csv.empty()) {

@@ -155,27 +155,72 @@ FishWave fishWave(const Params& preset, const std::vector<BoundingSphere>& spher
 // Process CPU time: the fits are single-threaded, and the machine may be shared.
 double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
+// The re-entry: where the hand-placed fish first touches the water on its way down (z, m).
+float fishEntryZ(const Params& p) {
+  Scene s(p);
+  Body b = makeFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
+  int id = s.addBody(b);
+  bool was = true, up = false;
+  for (int k = 0; k < 400; ++k) {
+    s.step();
+    const Body& body = s.history()[static_cast<size_t>(id)];
+    if (!body.touching && body.position.y > 0) up = true;
+    if (up && body.touching && !was) return body.position.z;
+    was = body.touching;
+  }
+  return 0;
+}
+
+// A 5,000-triangle body of revolution (an ellipsoid), a mesh the page might get.
+TriMesh ellipsoidMesh() {
+  TriMesh m;
+  int rings = 51, segs = 50;
+  m.positions.push_back({-0.5f, 0, 0});
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < segs; ++j) {
+      double t = 3.14159265358979 * (rings - i) / rings, a = 2 * 3.14159265358979 * j / segs;
+      m.positions.push_back({static_cast<float>(0.5 * std::cos(t)), static_cast<float>(0.5 * std::sin(t) * std::cos(a)),
+                             static_cast<float>(0.3 * std::sin(t) * std::sin(a))});
+    }
+  m.positions.push_back({0.5f, 0, 0});
+  auto ring = [&](int i, int j) { return static_cast<uint32_t>(1 + (i - 1) * segs + j % segs); };
+  uint32_t tip = static_cast<uint32_t>(m.positions.size() - 1);
+  for (int j = 0; j < segs; ++j) m.indices.insert(m.indices.end(), {0u, ring(1, j + 1), ring(1, j)});
+  for (int i = 1; i + 1 < rings; ++i)
+    for (int j = 0; j < segs; ++j)
+      m.indices.insert(m.indices.end(), {ring(i, j), ring(i + 1, j + 1), ring(i + 1, j), ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
+  for (int j = 0; j < segs; ++j) m.indices.insert(m.indices.end(), {tip, ring(rings - 1, j), ring(rings - 1, j + 1)});
+  return m;
+}
+
+// Fit speed: 16 spheres fitted to the ellipsoid by each method at two resolutions.
+void fitSpeed() {
+  TriMesh m = ellipsoidMesh();
+  for (const char* method : {"bisect", "inscribed"})
+    for (int res : {64, 96}) {
+      SphereFitOptions o;
+      o.count = 16;
+      o.method = method;
+      o.resolution = res;
+      double best = 1e9;
+      SphereFit fit;
+      for (int k = 0; k < 3; ++k) {
+        double t0 = cpuSeconds();
+        fit = fitSpheres(m, o);
+        best = std::min(best, cpuSeconds() - t0);
+      }
+      std::printf("fit 16 spheres (%s, resolution %d) of a %zu-triangle ellipsoid: %.0f ms (CPU time, best of 3, measure included); "
+                  "coverage %.3f, excess %.3f\n", method, res, m.triangles(), 1000 * best, fit.quality.coverage, fit.quality.excess);
+    }
+}
+
 int sphereStudy(int grid) {
   Params p;
   p.set(ParamId::Grid, grid);
   applyScenarioPreset(p, Scenario::Fish);
   TriMesh fish = fishTriMesh();
   std::vector<BoundingSphere> hand = makeFish(fishFrom(p, 0, 0, 0)).spheres;
-  // The re-entry: where the hand-placed fish first touches the water on its way down.
-  float entryZ = 0;
-  {
-    Scene s(p);
-    Body b = makeFish(fishFrom(p, 0.0f, 0.0f, 0.0f));
-    int id = s.addBody(b);
-    bool was = true, up = false;
-    for (int k = 0; k < 400; ++k) {
-      s.step();
-      const Body& body = s.history()[static_cast<size_t>(id)];
-      if (!body.touching && body.position.y > 0) up = true;
-      if (up && body.touching && !was) { entryZ = body.position.z; break; }
-      was = body.touching;
-    }
-  }
+  float entryZ = fishEntryZ(p);
   float probeZ = entryZ + 1.5f;
   std::printf("fish: %zu triangles closed part (of makeFishMesh), volume %.5f m^3; grid %d, size %g m, "
               "probe at (0, %.2f) m, re-entry z %.2f m\n", fish.triangles(), signedVolume(fish), grid, p.size(), probeZ, entryZ);
@@ -205,123 +250,103 @@ int sphereStudy(int grid) {
       for (const FitSphere& s : fit.spheres) set.push_back({s.centre, s.radius});
       row((std::string(method) + (std::string(method) == "inscribed" ? " (default)" : "")).c_str(), set, ms);
     }
-  // Fit speed on a mesh the page might get: a 5,000-triangle body of revolution.
-  TriMesh m;
-  int rings = 51, segs = 50;
-  m.positions.push_back({-0.5f, 0, 0});
-  for (int i = 1; i < rings; ++i)
-    for (int j = 0; j < segs; ++j) {
-      double t = 3.14159265358979 * (rings - i) / rings, a = 2 * 3.14159265358979 * j / segs;
-      m.positions.push_back({static_cast<float>(0.5 * std::cos(t)), static_cast<float>(0.5 * std::sin(t) * std::cos(a)),
-                             static_cast<float>(0.3 * std::sin(t) * std::sin(a))});
-    }
-  m.positions.push_back({0.5f, 0, 0});
-  auto ring = [&](int i, int j) { return static_cast<uint32_t>(1 + (i - 1) * segs + j % segs); };
-  uint32_t tip = static_cast<uint32_t>(m.positions.size() - 1);
-  for (int j = 0; j < segs; ++j) m.indices.insert(m.indices.end(), {0u, ring(1, j + 1), ring(1, j)});
-  for (int i = 1; i + 1 < rings; ++i)
-    for (int j = 0; j < segs; ++j)
-      m.indices.insert(m.indices.end(), {ring(i, j), ring(i + 1, j + 1), ring(i + 1, j), ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
-  for (int j = 0; j < segs; ++j) m.indices.insert(m.indices.end(), {tip, ring(rings - 1, j), ring(rings - 1, j + 1)});
-  for (const char* method : {"bisect", "inscribed"})
-    for (int res : {64, 96}) {
-      SphereFitOptions o;
-      o.count = 16;
-      o.method = method;
-      o.resolution = res;
-      double best = 1e9;
-      SphereFit fit;
-      for (int k = 0; k < 3; ++k) {
-        double t0 = cpuSeconds();
-        fit = fitSpheres(m, o);
-        best = std::min(best, cpuSeconds() - t0);
-      }
-      std::printf("fit 16 spheres (%s, resolution %d) of a %zu-triangle ellipsoid: %.0f ms (CPU time, best of 3, measure included); "
-                  "coverage %.3f, excess %.3f\n", method, res, m.triangles(), 1000 * best, fit.quality.coverage, fit.quality.excess);
-    }
+  fitSpeed();
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// water-study's flags.
+struct StudyArgs {
   std::vector<std::string> forms = {"offset", "push", "body", "share"};
   float softness = 3.0f;
   int grid = 256;
   std::string volume = "keep";
   bool speckleOnly = false, spheres = false;
+};
+
+// The flags into `a`; false (the usage printed) if one is unknown.
+bool parseStudyArgs(int argc, char** argv, StudyArgs& a) {
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--forms") && i + 1 < argc) {
-      forms.clear();
+      a.forms.clear();
       std::string all = argv[++i];
       size_t pos = 0;
       while (pos <= all.size()) {
         size_t e = all.find(',', pos);
         if (e == std::string::npos) e = all.size();
-        forms.push_back(all.substr(pos, e - pos));
+        a.forms.push_back(all.substr(pos, e - pos));
         pos = e + 1;
       }
-    } else if (!std::strcmp(argv[i], "--softness") && i + 1 < argc) softness = std::stof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc) grid = std::stoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--volume") && i + 1 < argc) volume = argv[++i];
-    else if (!std::strcmp(argv[i], "--speckle")) speckleOnly = true;
-    else if (!std::strcmp(argv[i], "--spheres")) spheres = true;
+    } else if (!std::strcmp(argv[i], "--softness") && i + 1 < argc) a.softness = std::stof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc) a.grid = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--volume") && i + 1 < argc) a.volume = argv[++i];
+    else if (!std::strcmp(argv[i], "--speckle")) a.speckleOnly = true;
+    else if (!std::strcmp(argv[i], "--spheres")) a.spheres = true;
     else {
       std::fprintf(stderr, "usage: water-study [--forms a,b] [--softness C] [--grid N] [--volume keep|free] [--speckle] [--spheres]\n");
-      return 2;
+      return false;
     }
   }
-  if (spheres) return sphereStudy(grid);
+  return true;
+}
+
+// One case's row of a form's table (or its speckle line with --speckle).
+void caseRow(const Case& c, Params p, bool speckleOnly) {
+  const float afs[] = {-0.5f, -0.3f, 0.0f, 0.3f, 0.5f};
+  bool fish = c.scenario == Scenario::Fish;
+  applyScenarioPreset(p, fish ? Scenario::Fish : Scenario::Cannon);
+  if (speckleOnly) {
+    if (c.scenario == Scenario::Drop) return;
+    Result r0 = run(c, p, fish ? 80 : 110, fish ? 81 : 111, 0.0f);
+    std::printf("  speckle %s: %.4f\n", c.name, r0.speckle);
+    return;
+  }
+  // Energy at Dp = 1, where (1)-(2) conserve it: "once the body stops touching" is then
+  // one number. The settling time runs at the preset's Dp.
+  Params pe = p;
+  pe.set(ParamId::Damping, 1.0);
+  float settle = 0.05f * (fish ? 0.1f : c.radius);
+  Result res[5];
+  for (int a = 0; a < 5; ++a) {
+    pe.set(ParamId::AccelFactor, afs[a]);
+    res[a].energy = run(c, pe, 0, 300, settle).energy;
+  }
+  for (int a = 0; a < 5; ++a) {
+    p.set(ParamId::AccelFactor, afs[a]);
+    double e = res[a].energy;
+    res[a] = run(c, p, 0, 300, settle);
+    res[a].energy = e;
+  }
+  bool rising = true;
+  for (int a = 1; a < 5; ++a) rising = rising && res[a].energy > res[a - 1].energy;
+  std::printf("| %s | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %.3f / %.3f / %.3f | %d / %d / %d | %.2f / %.2f / %.2f | %.2f |\n", c.name,
+              res[0].energy, res[1].energy, res[2].energy, res[3].energy, res[4].energy,
+              rising ? "yes" : "NO", res[1].departure, res[2].departure, res[3].departure,
+              res[1].recover, res[2].recover, res[3].recover, res[1].halfway, res[2].halfway, res[3].halfway, fish ? 0.0f : res[2].crater);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  StudyArgs a;
+  if (!parseStudyArgs(argc, argv, a)) return 2;
+  if (a.spheres) return sphereStudy(a.grid);
   const Case cases[] = {{"drop r 0.25", Scenario::Drop, 0.25f, 0},
                         {"drop r 0.5", Scenario::Drop, 0.5f, 0},
                         {"cannon 30 deg", Scenario::Cannon, 0.25f, 30},
                         {"cannon 50 deg", Scenario::Cannon, 0.25f, 50},
                         {"fish", Scenario::Fish, 0, 0}};
-  const float afs[] = {-0.5f, -0.3f, 0.0f, 0.3f, 0.5f};
-  for (const std::string& form : forms) {
+  for (const std::string& form : a.forms) {
     Params base;
-    base.set(ParamId::Grid, grid);
-    base.set(ParamId::Softness, softness);
-    if (!parseForm(form.c_str(), base) || !base.setText(ParamId::Volume, volume).empty()) {
+    base.set(ParamId::Grid, a.grid);
+    base.set(ParamId::Softness, a.softness);
+    if (!parseForm(form.c_str(), base) || !base.setText(ParamId::Volume, a.volume).empty()) {
       std::fprintf(stderr, "water-study: bad form or volume\n");
       return 2;
     }
-    std::printf("form %s (softness %.1f, volume %s, grid %d)\n", form.c_str(), softness, volume.c_str(), grid);
-    if (!speckleOnly)
+    std::printf("form %s (softness %.1f, volume %s, grid %d)\n", form.c_str(), a.softness, a.volume.c_str(), a.grid);
+    if (!a.speckleOnly)
       std::printf("| case | E(-0.5) | E(-0.3) | E(0) | E(+0.3) | E(+0.5) | rising | t+1 dep. -0.3/0/+0.3 (m) | settled after -0.3/0/+0.3 (steps) | back halfway -0.3/0/+0.3 (steps) | crater at AF 0 (r) |\n");
-    for (const Case& c : cases) {
-      Params p = base;
-      bool fish = c.scenario == Scenario::Fish;
-      applyScenarioPreset(p, fish ? Scenario::Fish : Scenario::Cannon);
-      if (speckleOnly) {
-        if (c.scenario == Scenario::Drop) continue;
-        Result r0 = run(c, p, fish ? 80 : 110, fish ? 81 : 111, 0.0f);
-        std::printf("  speckle %s: %.4f\n", c.name, r0.speckle);
-        continue;
-      }
-      // Energy at Dp = 1, where (1)-(2) conserve it: "once the body stops touching" is then
-      // one number. The settling time runs at the preset's Dp.
-      Params pe = p;
-      pe.set(ParamId::Damping, 1.0);
-      float settle = 0.05f * (fish ? 0.1f : c.radius);
-      Result res[5];
-      for (int a = 0; a < 5; ++a) {
-        pe.set(ParamId::AccelFactor, afs[a]);
-        res[a].energy = run(c, pe, 0, 300, settle).energy;
-      }
-      for (int a = 0; a < 5; ++a) {
-        p.set(ParamId::AccelFactor, afs[a]);
-        double e = res[a].energy;
-        res[a] = run(c, p, 0, 300, settle);
-        res[a].energy = e;
-      }
-      bool rising = true;
-      for (int a = 1; a < 5; ++a) rising = rising && res[a].energy > res[a - 1].energy;
-      std::printf("| %s | %.3g | %.3g | %.3g | %.3g | %.3g | %s | %.3f / %.3f / %.3f | %d / %d / %d | %.2f / %.2f / %.2f | %.2f |\n", c.name,
-                  res[0].energy, res[1].energy, res[2].energy, res[3].energy, res[4].energy,
-                  rising ? "yes" : "NO", res[1].departure, res[2].departure, res[3].departure,
-                  res[1].recover, res[2].recover, res[3].recover, res[1].halfway, res[2].halfway, res[3].halfway, fish ? 0.0f : res[2].crater);
-    }
+    for (const Case& c : cases) caseRow(c, base, a.speckleOnly);
   }
   return 0;
 }
