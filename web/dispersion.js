@@ -122,8 +122,17 @@
     // Text in the page's colour (the panel is dark, a lecture page may be light).
     const ink = (global.getComputedStyle && global.getComputedStyle(canvas).color) || '#333';
     const k = PLOT_WORDS[opts.lang] || PLOT_WORDS.en;
+    const lab = { g, W, H, ink, k, f, w, dp, opts, playground };
+    const speedPlot = drawSpeeds(lab);
+    const polarPlot = drawPolar(lab, speedPlot);
+    const ring = drawNumbers(lab, polarPlot.oy + polarPlot.R + 18);
+    return { filter: f, axis: speedPlot.curves.axis, diagonal: speedPlot.curves.diagonal, polar: polarPlot.polar, ring };
+  }
 
-    // Speed against wavelength (2 to 64 cells, log scale), axis and diagonal.
+  // Speed against wavelength (2 to 64 cells, log scale), axis and diagonal: the lab's top plot.
+  // Returns {plot (its box), curves, top (the speed axis's top)}.
+  function drawSpeeds(lab) {
+    const { g, W, H, ink, k, w, dp } = lab;
     const plot = { x: 30, y: 14, w: W - 40, h: H * 0.34 };
     const lengths = [];
     for (let l = 2; l <= 64.0001; l *= Math.pow(2, 1 / 24)) lengths.push(l);
@@ -156,8 +165,14 @@
     g.fillStyle = '#4f8fef'; g.fillText(k.axis, plot.x + plot.w - 70, plot.y + plot.h - 16);
     g.fillStyle = '#e2793e'; g.fillText(k.diagonal, plot.x + plot.w - 70, plot.y + plot.h - 5);
     g.fillStyle = ink; g.fillText(k.legend, plot.x + 4, plot.y + plot.h - 5);
+    return { plot, curves, top };
+  }
 
-    // Polar plot of the phase speed by direction at the chosen wavelength.
+  // Polar plot of the phase speed by direction at the chosen wavelength, under the top plot.
+  // Returns {polar (its points), oy, R (its centre's height and radius)}.
+  function drawPolar(lab, speedPlot) {
+    const { g, W, H, ink, k, w, dp, opts } = lab;
+    const { plot, top } = speedPlot;
     const R = Math.min(H * 0.16, W * 0.3), ox = 12 + R, oy = plot.y + plot.h + 34 + R;
     const polar = [];
     for (let a = 0; a <= 2 * Math.PI + 1e-9; a += Math.PI / 90) polar.push([a, speeds(w, dp, opts.wavelength, a).phase]);
@@ -172,10 +187,14 @@
     g.stroke();
     g.fillStyle = ink;
     g.fillText(k.polar(fmt(opts.wavelength, 1), fmt(pmax / 2, 1), fmt(pmax, 1)), 4, oy - R - 6);
+    return { polar, oy, R };
+  }
 
-    // The numbers: stability, predicted and measured ring.
+  // The numbers from height ty down: stability, predicted and measured ring. Returns the ring
+  // record (null without options.ring).
+  function drawNumbers(lab, ty) {
+    const { g, ink, k, f, w, dp, opts, playground } = lab;
     const tx = 6;
-    let ty = oy + R + 18;
     const text = (s, colour) => { g.fillStyle = colour || ink; g.fillText(s, tx, ty); ty += 13; };
     text(k.kernel(f.kernel, fmt(f.sum, 4)));
     text('S(k) in [' + fmt(f.symbolMin) + ', ' + fmt(f.symbolMax) + ']');
@@ -205,7 +224,7 @@
         (measured ? k.ratio(fmt(measured.diagonal / measured.axis, 3)) : ''));
       text(k.measured(speed ? fmt(speed.axis, 2) + ' / ' + fmt(speed.diagonal, 2) : '-', fmt(f.speedAxis, 2) + ' / ' + fmt(f.speedDiagonal, 2)));
     }
-    return { filter: f, axis: curves.axis, diagonal: curves.diagonal, polar, ring };
+    return ring;
   }
 
   /**
@@ -281,11 +300,6 @@
 
   const NAMES = ['w00', 'w01', 'w02', 'w10', 'w11', 'w12', 'w20', 'w21', 'w22'];
 
-  /**
-   * Builds the group. make(name) is the panel's control maker for a table parameter,
-   * register(control) adds a control the panel refreshes with get()[control.dataset.param],
-   * refreshAll() refreshes every control. Returns the group's element.
-   */
   const WORDS = {
     en: { weight: (n, c) => 'weight ' + n + ': ' + c, use: 'Use these weights (filter custom)',
       weights: 'Custom weights C(i,j): row z-1 on top, columns x-1, x, x+1',
@@ -299,9 +313,9 @@
       badWavelength: '파장은 2에서 64칸 사이여야 합니다.' },
   };
 
-  function panelGroup(playground, make, register, refreshAll, idOf, lang) {
-    const id = idOf || ((x) => x);  // the panel's id prefix: two panels on a page never clash
-    const words = WORDS[lang] || WORDS.en;
+  // The custom weights: a number field per weight (each a control of its parameter, w00 ..
+  // w22), the button that uses them, and their error line.
+  function weightsBlock(playground, register, refreshAll, id, words) {
     const error = el('div', { class: 'error', role: 'alert', id: id('p-weights-error') });
     error.hidden = true;
     const show = (message, field) => {
@@ -309,7 +323,6 @@
       error.hidden = !message;
       if (field) { if (message) field.setAttribute('aria-invalid', 'true'); else field.removeAttribute('aria-invalid'); }
     };
-    // One number field per weight, each a control of its parameter (w00 .. w22).
     const cells = NAMES.map((name, i) => {
       const field = el('input', { type: 'text', inputmode: 'decimal', class: 'number weight', id: id('p-' + name),
         'aria-label': words.weight(name, 'C(' + ((i % 3) - 1) + ', ' + (Math.floor(i / 3) - 1) + ')'),
@@ -332,16 +345,18 @@
       onclick: () => {
         try { playground.set({ kernel: 'custom' }); show(''); refreshAll(); } catch (e) { show(e.message); }
       } });
-    const weights = el('div', { class: 'weights' }, [
+    return el('div', { class: 'weights' }, [
       el('div', { class: 'label', text: words.weights }),
       el('div', { class: 'weight-grid' }, cells),
       el('div', { class: 'buttons' }, [use]), error]);
-    const canvas = el('canvas', { class: 'dispersion', id: id('dispersion'), width: 300, height: 470, role: 'img',
-      'aria-label': words.plot });
+  }
+
+  // The polar plot's wavelength field (2 to 64 cells) and its error line, for the lab drawn
+  // (lab.current, while the group is open).
+  function wavelengthControl(id, words, lab) {
     const wavelength = el('input', { type: 'text', inputmode: 'decimal', class: 'number', id: id('lab-wavelength'), value: '4' });
     const wavelengthError = el('div', { class: 'error', role: 'alert', id: id('lab-wavelength-error'), text: words.badWavelength });
     wavelengthError.hidden = true;
-    const lab = { current: null };
     wavelength.addEventListener('change', () => {
       const v = Number(wavelength.value);
       if (v >= 2 && v <= 64) {
@@ -353,6 +368,23 @@
         wavelengthError.hidden = false;
       }
     });
+    return { wavelength, wavelengthError };
+  }
+
+  /**
+   * Builds the group. make(name) is the panel's control maker for a table parameter,
+   * register(control) adds a control the panel refreshes with get()[control.dataset.param],
+   * refreshAll() refreshes every control, idOf(id) gives the panel's prefixed id. Returns the
+   * group's element.
+   */
+  function panelGroup(playground, make, register, refreshAll, idOf, lang) {
+    const id = idOf || ((x) => x);  // the panel's id prefix: two panels on a page never clash
+    const words = WORDS[lang] || WORDS.en;
+    const weights = weightsBlock(playground, register, refreshAll, id, words);
+    const canvas = el('canvas', { class: 'dispersion', id: id('dispersion'), width: 300, height: 470, role: 'img',
+      'aria-label': words.plot });
+    const lab = { current: null };
+    const { wavelength, wavelengthError } = wavelengthControl(id, words, lab);
     const ringButton = el('button', { type: 'button', id: id('ring-test'), text: words.ring,
       onclick: () => { if (lab.current) lab.current.ringTest(); } });
     const group = el('details', { class: 'group', id: id('filter-lab') }, [el('summary', { text: words.lab }),

@@ -35,7 +35,8 @@
   const fmt = (v, d = 3) => Number(v).toFixed(d);
 
   // ---- one figure ----
-  async function figure(spec) {
+  // Its section: the title, caption, views, optional chart, numbers and buttons, in the page.
+  function figureSection(spec) {
     const section = document.createElement('section');
     section.className = 'figure';
     section.id = spec.id;
@@ -64,69 +65,84 @@
     buttons.className = 'buttons';
     section.append(numbers, buttons);
     main.appendChild(section);
+    return { views, numbers, chart, buttons };
+  }
+
+  // One view of a figure: its canvas and label, and its playground (paused, on the CPU).
+  async function addView(spec, v, views) {
+    const wrap = document.createElement('div');
+    wrap.className = 'view';
+    const canvas = document.createElement('canvas');
+    canvas.className = 'fig-canvas';
+    canvas.setAttribute('aria-label', spec.title + ': ' + v.label);
+    const label = document.createElement('p');
+    label.className = 'label';
+    label.textContent = v.label;
+    wrap.append(canvas, label);
+    views.appendChild(wrap);
+    // NOTE: the cpu backend: the figures measure by stepping and reading the field at every
+    // step, which a GPU readback would stall; their grids are small.
+    const p = await Sumyeon.create(canvas, Object.assign({ paused: true, backend: 'cpu', view: { trajectory: false } }, v.options));
+    p.onFrame(() => { if (lecture.firstFrameMs === null) lecture.firstFrameMs = performance.now() - lecture.startedMs; });
+    return p;
+  }
+
+  // The filter lab's plot for each view's filter: speed against wavelength along the axis and
+  // the diagonal, and by direction at 4 cells (web/dispersion.js).
+  function labPlots(spec, views, ps) {
+    [...views.children].forEach((wrap, i) => {
+      const plot = document.createElement('canvas');
+      plot.className = 'dispersion';
+      plot.width = 300;
+      plot.height = 470;
+      plot.setAttribute('role', 'img');
+      plot.setAttribute('aria-label', 'wave speed of ' + spec.views[i].label + ' against wavelength and direction');
+      wrap.appendChild(plot);
+      SumyeonDispersion.draw(plot, ps[i], { wavelength: 4 });
+    });
+  }
+
+  // Pause/Play, Step and Again for the figure's playgrounds, and its first run (or still).
+  function figureButtons(spec, ps, buttons) {
+    const again = () => { for (const p of ps) p.reset(); spec.animate(ps); for (const p of ps) p.resume(); };
+    const add = (text, fn) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = text;
+      b.addEventListener('click', fn);
+      buttons.appendChild(b);
+      return b;
+    };
+    const play = add('Pause', () => {
+      const paused = ps[0].stats().paused;
+      for (const p of ps) { if (paused) p.resume(); else p.pause(); }
+      play.textContent = paused ? 'Pause' : 'Play';
+    });
+    add('Step', () => { for (const p of ps) { p.pause(); p.step(1); } play.textContent = 'Play'; });
+    add('Again', again);
+    if (spec.still) { spec.still(ps); play.textContent = 'Play'; }
+    else {
+      again();
+      if (spec.every) setInterval(() => { if (!ps[0].stats().paused) again(); }, spec.every * 1000);
+    }
+  }
+
+  async function figure(spec) {
+    const { views, numbers, chart, buttons } = figureSection(spec);
     const entry = { id: spec.id, numbers: [], playgrounds: [], error: null };
     lecture.figures.push(entry);
     try {
-      for (const v of spec.views) {
-        const wrap = document.createElement('div');
-        wrap.className = 'view';
-        const canvas = document.createElement('canvas');
-        canvas.className = 'fig-canvas';
-        canvas.setAttribute('aria-label', spec.title + ': ' + v.label);
-        const label = document.createElement('p');
-        label.className = 'label';
-        label.textContent = v.label;
-        wrap.append(canvas, label);
-        views.appendChild(wrap);
-        // NOTE: the cpu backend: the figures measure by stepping and reading the field at every
-        // step, which a GPU readback would stall; their grids are small.
-        const p = await Sumyeon.create(canvas, Object.assign({ paused: true, backend: 'cpu', view: { trajectory: false } }, v.options));
-        p.onFrame(() => { if (lecture.firstFrameMs === null) lecture.firstFrameMs = performance.now() - lecture.startedMs; });
-        entry.playgrounds.push(p);
-      }
+      for (const v of spec.views) entry.playgrounds.push(await addView(spec, v, views));
       const ps = entry.playgrounds;
       entry.numbers = spec.measure(ps, chart);
-      if (spec.lab && window.SumyeonDispersion) {
-        // The filter lab's plot for each view's filter: speed against wavelength along the
-        // axis and the diagonal, and by direction at 4 cells (web/dispersion.js).
-        [...views.children].forEach((wrap, i) => {
-          const plot = document.createElement('canvas');
-          plot.className = 'dispersion';
-          plot.width = 300;
-          plot.height = 470;
-          plot.setAttribute('role', 'img');
-          plot.setAttribute('aria-label', 'wave speed of ' + spec.views[i].label + ' against wavelength and direction');
-          wrap.appendChild(plot);
-          SumyeonDispersion.draw(plot, ps[i], { wavelength: 4 });
-        });
-      }
+      if (spec.lab && window.SumyeonDispersion) labPlots(spec, views, ps);
       numbers.replaceChildren(...entry.numbers.map((n) => {
         const line = document.createElement('div');
         line.className = n.ok ? 'ok' : 'bad';
         line.textContent = (n.ok ? '✓ ' : '✗ ') + n.text;
         return line;
       }));
-      const again = () => { for (const p of ps) p.reset(); spec.animate(ps); for (const p of ps) p.resume(); };
-      const add = (text, fn) => {
-        const b = document.createElement('button');
-        b.type = 'button';
-        b.textContent = text;
-        b.addEventListener('click', fn);
-        buttons.appendChild(b);
-        return b;
-      };
-      const play = add('Pause', () => {
-        const paused = ps[0].stats().paused;
-        for (const p of ps) { if (paused) p.resume(); else p.pause(); }
-        play.textContent = paused ? 'Pause' : 'Play';
-      });
-      add('Step', () => { for (const p of ps) { p.pause(); p.step(1); } play.textContent = 'Play'; });
-      add('Again', again);
-      if (spec.still) { spec.still(ps); play.textContent = 'Play'; }
-      else {
-        again();
-        if (spec.every) setInterval(() => { if (!ps[0].stats().paused) again(); }, spec.every * 1000);
-      }
+      figureButtons(spec, ps, buttons);
     } catch (error) {
       entry.error = String(error.message || error);
       numbers.textContent = 'This figure could not start: ' + entry.error;

@@ -38,6 +38,35 @@
 
   const PAGE_KEYS = ['sumyeon', 'preset', 'panel', 'lang', 'theme', 'autoplay', 'camera'];
 
+  // The element's stage (canvas, readouts, messages) and panel, in the element.
+  function buildStage(element) {
+    const stage = document.createElement('div');
+    stage.className = 'stage';
+    const canvas = document.createElement('canvas');
+    canvas.className = 'sumyeon-canvas';
+    canvas.setAttribute('aria-label', 'Water surface; drag to turn, wheel to zoom, click to drop a sphere');
+    const readouts = document.createElement('div');
+    readouts.className = 'readouts';
+    const messages = document.createElement('div');
+    messages.className = 'messages';
+    stage.append(canvas, readouts, messages);
+    const panel = document.createElement('aside');
+    panel.className = 'panel';
+    element.append(stage, panel);
+    return { stage, canvas, readouts, messages, panel };
+  }
+
+  // Sumyeon.create's options from the data- attributes: every parameter, and the camera.
+  function optionsOf(d) {
+    const options = {};
+    for (const [key, value] of Object.entries(d)) if (!PAGE_KEYS.includes(key)) options[key] = value;
+    if (d.camera) {
+      const v = d.camera.split(',').map(Number);
+      if (v.length === 3 && v.every(Number.isFinite)) options.camera = { yaw: v[0], pitch: v[1], distance: v[2] };
+    }
+    return options;
+  }
+
   async function mount(element) {
     if (element.sumyeon) return element.sumyeon;
     const started = (async () => {
@@ -47,25 +76,8 @@
       const panelMode = ['compact', 'full'].includes(d.panel) ? d.panel : 'none';
       element.classList.add('sumyeon-auto', 'panel-' + panelMode);
       if (d.theme === 'projector') element.classList.add('theme-projector');
-      const stage = document.createElement('div');
-      stage.className = 'stage';
-      const canvas = document.createElement('canvas');
-      canvas.className = 'sumyeon-canvas';
-      canvas.setAttribute('aria-label', 'Water surface; drag to turn, wheel to zoom, click to drop a sphere');
-      const readouts = document.createElement('div');
-      readouts.className = 'readouts';
-      const messages = document.createElement('div');
-      messages.className = 'messages';
-      stage.append(canvas, readouts, messages);
-      const panel = document.createElement('aside');
-      panel.className = 'panel';
-      element.append(stage, panel);
-      const options = {};
-      for (const [key, value] of Object.entries(d)) if (!PAGE_KEYS.includes(key)) options[key] = value;
-      if (d.camera) {
-        const v = d.camera.split(',').map(Number);
-        if (v.length === 3 && v.every(Number.isFinite)) options.camera = { yaw: v[0], pitch: v[1], distance: v[2] };
-      }
+      const { stage, canvas, readouts, messages, panel } = buildStage(element);
+      const options = optionsOf(d);
       const begin = async () => {
         let playground;
         try {
