@@ -39,6 +39,19 @@ add_test(NAME cli_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${SU
   ${SUMYEON_WEB_BUILD}/water-sim.js)
 add_test(NAME hash_native_vs_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hash_parity.sh
   $<TARGET_FILE:water-sim> ${SUMYEON_WEB_BUILD}/water-sim.js)
+# The room check (issue 21 item 5, scripts/room_check.py): no source file over 500 lines and no
+# function over 60 (tables marked `// room-check: table` aside). The --allow list is exactly
+# the files still over the bounds, owned by the action-table work (web/sumyeon.js split by
+# idea, water-sim's flags a table in sim_cli.cpp): the check fails once one of them is fixed
+# until its entry here is removed, so the list only shrinks. room_check_selftest runs the
+# script on fixtures (a 61-line function reported, a 60-line one not, ...).
+find_program(SUMYEON_PYTHON python3 REQUIRED)
+add_test(NAME room_check COMMAND ${SUMYEON_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/room_check.py
+  --root ${PROJECT_SOURCE_DIR}
+  --allow src/tools/sim_cli.cpp
+  --allow web/sumyeon.js)
+add_test(NAME room_check_selftest COMMAND ${SUMYEON_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/room_check/test_room_check.py ${PROJECT_SOURCE_DIR}/scripts/room_check.py)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()
