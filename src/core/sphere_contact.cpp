@@ -1,4 +1,8 @@
-// Table 1, steps 1, 4 and 6 on the CPU height field (see sphere_contact.h for the formulas).
+// Table 1 on the CPU height field (see sphere_contact.h for the formulas): the capture (step 1),
+// the imprint's plan, and applyImprints in the phases of the GPU's passes, one function each
+// (imprintWinners and imprintShape: imprint.glsl, steps 3 and 4; imprintPrevPass:
+// imprint_prev.glsl, step 6, with imprint_rows.glsl's and imprint_total.glsl's sums;
+// imprintRimPass: imprint_rim.glsl, the volume-keeping rim).
 #include "core/sphere_contact.h"
 
 #include <algorithm>
