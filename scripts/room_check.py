@@ -65,110 +65,82 @@ def source_files(root):
     return sorted(os.path.relpath(f, root).replace(os.sep, '/') for f in out)
 
 
+REGEX_AFTER = '(,=:[!&|?{};+-*%<>~^'  # a JS `/` after one of these (or first) opens a regex
+
+
+def keep_newlines(s):
+    return ''.join('\n' if c == '\n' else ' ' for c in s)
+
+
+def literal_end(text, i, quote):
+    """Where the literal opened at text[i] by `quote` ends: the index of its closing quote, of a
+    template's `${`, or of the line's end (an unclosed string or regex)."""
+    n = len(text)
+    j = i + 1
+    in_class = False  # inside a regex's [...]
+    while j < n:
+        d = text[j]
+        if d == '\\':
+            j += 2
+            continue
+        if quote == '`':
+            if d == '`' or (d == '$' and j + 1 < n and text[j + 1] == '{'):
+                return j
+        elif d == '\n':
+            return j
+        elif quote == '/' and d in '[]':
+            in_class = d == '['
+        elif d == quote and not in_class:
+            return j
+        j += 1
+    return n
+
+
 def blank(text, js):
     """The text with comments and literals replaced by spaces, line breaks kept."""
     out = []
     i, n = 0, len(text)
-    last = ''  # the last significant character, to tell a JS regex from a division
-    # JS template literals nest: each entry is the brace depth at which a `${` opened.
-    tmpl = []
+    last = ''     # the last significant character, to tell a JS regex from a division
+    tmpl = []     # JS template literals nest: the brace depth at which each open `${` began
     depth = 0
 
-    def keep_newlines(s):
-        return ''.join('\n' if c == '\n' else ' ' for c in s)
+    def literal_from(start, quote):
+        """Blanks the literal (or the rest of a template) from start; returns where code resumes."""
+        nonlocal depth, last
+        j = literal_end(text, start, quote)
+        if quote == '`' and j < n and text[j] == '$':  # `...${: the expression inside is code
+            out.append(keep_newlines(text[i:j]) + '  ')
+            depth += 1
+            tmpl.append(depth)
+            last = '{'
+            return j + 2
+        out.append(keep_newlines(text[i:j + 1]))
+        last = 'a'
+        return j + 1
 
     while i < n:
         c = text[i]
         nxt = text[i + 1] if i + 1 < n else ''
-        if c == '/' and nxt == '/':
-            j = text.find('\n', i)
-            j = n if j < 0 else j
-            out.append(' ' * (j - i))
-            i = j
-            continue
-        if c == '/' and nxt == '*':
-            j = text.find('*/', i + 2)
-            j = n if j < 0 else j + 2
+        if c == '/' and nxt and nxt in '/*':
+            j = text.find('\n', i) if nxt == '/' else text.find('*/', i + 2)
+            j = n if j < 0 else (j if nxt == '/' else j + 2)
             out.append(keep_newlines(text[i:j]))
             i = j
-            continue
-        if c in '"\'' or (js and c == '`') or (js and c == '/' and (last == '' or last in '(,=:[!&|?{};+-*%<>~^')):
-            if c == '\'' and not js and i > 0 and (text[i - 1].isalnum()):
-                # C++14 digit separator (1'000'000)
-                out.append(c)
-                i += 1
-                continue
-            quote = c
-            j = i + 1
-            in_class = False
-            while j < n:
-                d = text[j]
-                if d == '\\':
-                    j += 2
-                    continue
-                if quote == '/':
-                    if d == '[':
-                        in_class = True
-                    elif d == ']':
-                        in_class = False
-                    elif d == '/' and not in_class:
-                        break
-                    elif d == '\n':
-                        break
-                elif quote == '`' and d == '$' and j + 1 < n and text[j + 1] == '{':
-                    break
-                elif d == quote:
-                    break
-                elif d == '\n' and quote != '`':
-                    break
-                j += 1
-            if quote == '`' and j < n and text[j] == '$':
-                # `...${ : the expression inside is code; its closing brace resumes the literal
-                out.append(keep_newlines(text[i:j]))
-                out.append('  ')
-                depth += 1
-                tmpl.append(depth)
-                i = j + 2
-                last = '{'
-                continue
-            out.append(keep_newlines(text[i:j + 1]))
-            i = j + 1
-            last = 'a'
-            continue
-        if js and c == '}' and tmpl and tmpl[-1] == depth:
-            # the end of a template literal's `${...}`: the literal goes on
-            tmpl.pop()
+        elif c == '\'' and not js and i > 0 and text[i - 1].isalnum():
+            out.append(c)  # a C++14 digit separator (1'000'000)
+            i += 1
+        elif c in '"\'' or (js and c == '`') or (js and c == '/' and (last == '' or last in REGEX_AFTER)):
+            i = literal_from(i, c)
+        elif js and c == '}' and tmpl and tmpl[-1] == depth:
+            tmpl.pop()  # the end of a template literal's `${...}`: the literal goes on
             depth -= 1
-            j = i + 1
-            while j < n:
-                d = text[j]
-                if d == '\\':
-                    j += 2
-                    continue
-                if d == '`':
-                    break
-                if d == '$' and j + 1 < n and text[j + 1] == '{':
-                    break
-                j += 1
-            if j < n and text[j] == '$':
-                out.append(keep_newlines(text[i:j]) + '  ')
-                depth += 1
-                tmpl.append(depth)
-                i = j + 2
-                last = '{'
-                continue
-            out.append(keep_newlines(text[i:j + 1]))
-            i = j + 1
-            last = 'a'
-            continue
-        if c == '{':
-            depth += 1
-        elif c == '}':
-            depth -= 1
-        out.append(c)
-        if not c.isspace():
-            last = c if not (c.isalnum() or c in '_$') else 'a'
-        i += 1
+            i = literal_from(i, '`')
+        else:
+            depth += (c == '{') - (c == '}')
+            out.append(c)
+            if not c.isspace():
+                last = 'a' if (c.isalnum() or c in '_$') else c
+            i += 1
     return ''.join(out)
 
 
