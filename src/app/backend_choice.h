@@ -35,7 +35,7 @@ bool isSoftwareRenderer(const std::string& renderer);
 BackendChoice chooseBackend(Backend requested, const GlCaps& caps, bool gpuBuilt);
 
 // The largest grid whose GPU water `snapshot=auto` mirrors on a software rasteriser: the
-// largest whose snapshot interval is 0.5 s (app.cpp), where reads cost the most.
+// largest whose snapshot interval is 0.5 s (snapshot_policy.cpp), where reads cost the most.
 constexpr int kMirrorMaxGrid = 1024;
 
 // Whether the GPU water's context-loss snapshot comes from a CPU copy of the water that follows
