@@ -46,6 +46,16 @@ add_test(NAME hash_native_vs_wasm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hash_
 add_test(NAME doc_links COMMAND ${SUMYEON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.mjs ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_reference COMMAND ${SUMYEON_NODE} ${PROJECT_SOURCE_DIR}/scripts/reference.mjs --check
   $<TARGET_FILE:water-reference>)
+# The room check (issue 21 item 5, scripts/room_check.py): no source file over 500 lines and no
+# function over 60 (tables marked `// room-check: table` aside). A file still over the bounds
+# may be listed with --allow FILE (none is now); the check fails once an allowed file is within
+# them until its entry here is removed, so the list only shrinks. room_check_selftest runs the
+# script on fixtures (a 61-line function reported, a 60-line one not, ...).
+find_program(SUMYEON_PYTHON python3 REQUIRED)
+add_test(NAME room_check COMMAND ${SUMYEON_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/room_check.py
+  --root ${PROJECT_SOURCE_DIR})
+add_test(NAME room_check_selftest COMMAND ${SUMYEON_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/room_check/test_room_check.py ${PROJECT_SOURCE_DIR}/scripts/room_check.py)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()

@@ -112,6 +112,7 @@ const char* const kZHelpKo = "수면 위, 중심에서 남쪽으로 (m)";
 // name, help, helpKo, args {name, spec, help, helpKo}, text argument, water-sim flag, the
 // flag's values, their names in its messages, its form, the arguments with flags of their own,
 // window key, panel button, scene function.
+// room-check: table
 const std::vector<ActionDef>& allActions() {
   static const std::vector<ActionDef> table = {
       {"fire", "fires a shell from the cannon (the launch parameters, or those given)",
