@@ -2,7 +2,7 @@
 // and Dp, the wave speed against wavelength along the axis and the diagonal, a polar plot of
 // the speed by direction at one wavelength, the stability numbers, and the ring's radius
 // measured from the running field beside the predicted one. A classic script; it uses only
-// the public API (web/sumyeon.js), so any page can drop it in:
+// the public API (build/web/sumyeon.js), so any page can drop it in:
 //
 //   <canvas id="lab" width="320" height="300"></canvas>
 //   <script src="dispersion.js"></script>

@@ -1,7 +1,7 @@
 // NOTE: the build puts panel_text.js (the panel's words) in front of this file in
 // build/web/panel.js (web/CMakeLists.txt), so pages load one script.
 // The control panel and the readouts, generated from the core's parameter table and driven
-// only through the public API (web/sumyeon.js): sliders with number fields and units, the
+// only through the public API (build/web/sumyeon.js): sliders with number fields and units, the
 // actions, the paper's presets, the choices, a cross-section of the water, and sharing
 // (link, embed code, PNG, a recorded clip, fullscreen). In English or Korean (`lang`).
 //

@@ -36,7 +36,7 @@ void enableExtensions(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx) {
 // One playground's core. It owns no DOM listener and no frame loop: the JS API owns
 // those (and removes them on destroy), calls frame() from its own requestAnimationFrame, and
 // forwards the canvas's webglcontextlost / restored events. The canvas is this module
-// instance's Module.canvas, reached through the selector "!canvas" (post_js.js), never
+// instance's Module.canvas, reached through the selector "!canvas" (web_post.js), never
 // looked up in the document by id: two playgrounds, two copies of the scripts or a canvas
 // in shadow DOM each draw into their own canvas.
 class WebPlayground {

@@ -1,6 +1,6 @@
 // The page's URL query (index.html?grid=128&dp=0.9): split and decoded as URLSearchParams
 // does ('&' between pairs, the first '=' in a pair, '+' a space, %XX a byte), each known key
-// tried as its string value the way web/sumyeon.js does (a refused value keeps the default),
+// tried as its string value the way web/sumyeon_values.js does (a refused value keeps the default),
 // then the whole set checked. Also: parseDecimal agrees with strtod wherever it accepts.
 #include <cmath>
 #include <cstdint>
