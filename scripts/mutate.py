@@ -10,10 +10,11 @@ in build/mutate (core, tools, no GL) and runs core_tests, tests/cli_test.sh and 
 A mutant of the web layer (a file under web/, or src/app/web_*) names the browser test files
 that cover it: `@@ web/embed.js | description | tests: embedding.test.mjs api.test.mjs` (names
 in tests/web/). It rebuilds the web build's page (build/web, `cmake --build build/web --target
-web_page`: copies web/*.js into it and relinks sumyeon-wasm when src/app changed) and runs
+web_page`: copies web/*.js into it and relinks sumyeon-wasm when C++ changed) and runs
 those files one at a time with `node --test` (SUMYEON_WEB=build/web); the first file that
-fails kills it. Before the mutants, every named file must pass unmutated; after them build/web
-is rebuilt from the restored sources.
+fails kills it. A mutant of another file that names test files (the core's message
+formatter, seen in the page) runs the same way. Before the mutants, every named file must
+pass unmutated; after them build/web is rebuilt from the restored sources.
 
 usage: scripts/mutate.py [--file PATH] [--only REGEX] [--list] [--jobs N]
 """
@@ -42,8 +43,9 @@ def load(mutants_file):
             if is_web(cur["file"]) and not cur["tests"]:
                 sys.exit("mutate: the web mutant '%s' (%s) names no test files ('| tests: a.test.mjs ...')"
                          % (cur["desc"], cur["file"]))
-            if not is_web(cur["file"]) and cur["tests"]:
-                sys.exit("mutate: '%s' (%s) names test files, but only a web mutant does" % (cur["desc"], cur["file"]))
+            # A mutant of the core that names test files (its effect shows in the page: the
+            # messages' one formatter) runs as a web mutant: build/web relinks the WASM.
+            cur["web"] = is_web(cur["file"]) or bool(cur["tests"])
             for t in cur["tests"]:
                 if not os.path.isfile(os.path.join(WEB_TESTS, t)):
                     sys.exit("mutate: '%s' (%s): no test file tests/web/%s" % (cur["desc"], cur["file"], t))
@@ -130,8 +132,8 @@ def main():
             tests = " (tests: %s)" % " ".join(m["tests"]) if m["tests"] else ""
             print("%2d %s: %s%s" % (i + 1, m["file"], m["desc"], tests))
         return 0
-    native = [m for m in mutants if not is_web(m["file"])]
-    web = [m for m in mutants if is_web(m["file"])]
+    native = [m for m in mutants if not m["web"]]
+    web = [m for m in mutants if m["web"]]
     if native:
         if not os.path.exists(os.path.join(BUILD, "build.ninja")):
             subprocess.run(["cmake", "-S", ROOT, "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
@@ -154,7 +156,7 @@ def main():
     for i, m in enumerate(mutants):
         path = os.path.join(ROOT, m["file"])
         original = open(path).read()
-        web_mutant = is_web(m["file"])
+        web_mutant = m["web"]
         try:
             open(path, "w").write(original.replace(m["old"], m["new"], 1))
             if not (web_build(args.jobs) if web_mutant else build(args.jobs)):
