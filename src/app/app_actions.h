@@ -30,6 +30,10 @@ class AppActionHost : public ActionHost {
     lastMesh_ = std::move(obj);
     return "";
   }
+  int addLabItem(const LabItem& item, std::string& error) override { return app_.scene().addLabItem(item, &error); }
+  std::string moveLabItem(int id, double dx, double dz) override { return app_.scene().moveLabItem(id, dx, dz); }
+  bool removeLabItem(int id) override { return app_.scene().removeLabItem(id); }
+  void clearLab() override { app_.scene().clearLab(); }
   const CustomObject& lastMesh() const { return lastMesh_; }
 
  private:

@@ -6,6 +6,7 @@ add_library(sumyeon_core STATIC
   body_kinds.cpp
   custom_object.cpp
   filter.cpp
+  lab_actions.cpp
   fish_mesh.cpp
   height_field.cpp
   line_read.cpp
@@ -20,7 +21,8 @@ add_library(sumyeon_core STATIC
   scene.cpp
   sphere_fit.cpp
   sphere_contact.cpp
-  water_backend.cpp)
+  water_backend.cpp
+  wave_lab.cpp)
 target_include_directories(sumyeon_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(sumyeon_core SYSTEM PUBLIC ${SUMYEON_GLM_INCLUDE})
 target_include_directories(sumyeon_core SYSTEM PRIVATE ${SUMYEON_STB_INCLUDE})

@@ -1,5 +1,6 @@
 // The action table and its checks (see action_table.h).
 #include "core/action_table.h"
+#include "core/lab_actions.h"
 
 #include <cmath>
 
@@ -14,6 +15,10 @@ ParamSpec renamed(ParamSpec spec, const char* name) {
   return spec;
 }
 double spacingOf(const Params& p) { return p.size() / (p.grid() - 1.0); }
+const char* const kXHelp0 = "metres east of the centre, on the water";
+const char* const kXHelpKo0 = "수면 위, 중심에서 동쪽으로 (m)";
+const char* const kZHelp0 = "metres south of the centre, on the water";
+const char* const kZHelpKo0 = "수면 위, 중심에서 남쪽으로 (m)";
 ParamSpec integerSpec(const char* name, double def, double lo, double hi) {
   return ParamSpec{P::Count, name, name, "", def, lo, hi, true, nullptr, ""};
 }
@@ -102,6 +107,49 @@ ParamSpec lineEnd(const char* name, const Params& p) {
   return s;
 }
 
+// The wave lab's arguments (wave_lab.h). Lengths default to fractions of the square.
+ParamSpec metres(const char* name, double def, double lo, double hi) {
+  return ParamSpec{P::Count, name, name, "m", def, lo, hi, false, nullptr, ""};
+}
+ParamSpec labCoord(const char* name, const Params& p) { return worldSpec(name, p.size()); }
+ParamSpec number(const char* name, const char* unit, double def, double lo, double hi) {
+  return ParamSpec{P::Count, name, name, unit, def, lo, hi, false, nullptr, ""};
+}
+ActionArg coordArg(const char* name, const char* help, const char* helpKo) {
+  // NOTE: one spec function a key: the table holds plain function pointers.
+  static const struct { const char* name; ParamSpec (*spec)(const Params&); } kCoords[] = {
+      {"x0", [](const Params& p) { return labCoord("x0", p); }}, {"z0", [](const Params& p) { return labCoord("z0", p); }},
+      {"x1", [](const Params& p) { return labCoord("x1", p); }}, {"z1", [](const Params& p) { return labCoord("z1", p); }},
+      {"x2", [](const Params& p) { return labCoord("x2", p); }}, {"z2", [](const Params& p) { return labCoord("z2", p); }},
+      {"x", [](const Params& p) { return labCoord("x", p); }}, {"z", [](const Params& p) { return labCoord("z", p); }}};
+  for (const auto& c : kCoords)
+    if (std::string_view(c.name) == name) return ActionArg{c.name, c.spec, help, helpKo};
+  return ActionArg{name, nullptr, help, helpKo};
+}
+const ActionArg kSegment[] = {
+    coordArg("x0", "start x (m)", "시작 x (m)"), coordArg("z0", "start z (m)", "시작 z (m)"),
+    coordArg("x1", "end x (m)", "끝 x (m)"), coordArg("z1", "end z (m)", "끝 z (m)")};
+const ActionArg kThickness{"t", [](const Params& p) { return metres("t", 0, 0, 0.5 * p.size()); },
+                           "thickness (0: the thinnest that blocks, 1.5 cells)", "두께 (0: 막는 가장 얇은 벽, 1.5칸)"};
+const ActionArg kRadius{"r", [](const Params& p) { return metres("r", p.size() / 20, 0, p.size()); }, "radius", "반지름"};
+const ActionArg kSpeed{"s", [](const Params&) { return number("s", "", 0.5, 1e-3, 1); },
+                       "speed factor in the region (a ramp's at its end), (0, 1]", "영역의 속도 배율 (램프는 끝에서), (0, 1]"};
+std::vector<ActionArg> sourceArgs(bool line) {
+  std::vector<ActionArg> args;
+  if (line) args.assign(std::begin(kSegment), std::end(kSegment));
+  else args = {coordArg("x", kXHelp0, kXHelpKo0), coordArg("z", kZHelp0, kZHelpKo0)};
+  args.push_back({"f", [](const Params&) { return number("f", "Hz", 2, 1e-3, 1000); }, "frequency", "진동수"});
+  args.push_back({"a", [](const Params&) { return number("a", "m", 0.01, -1, 1); }, "amplitude", "진폭"});
+  args.push_back({"phase", [](const Params&) { return number("phase", "degrees", 0, -360, 360); }, "phase", "위상"});
+  if (!line) {
+    args.push_back({"vx", [](const Params&) { return number("vx", "m/s", 0, -1e3, 1e3); }, "velocity x (it moves)", "속도 x (움직이는 파원)"});
+    args.push_back({"vz", [](const Params&) { return number("vz", "m/s", 0, -1e3, 1e3); }, "velocity z", "속도 z"});
+  }
+  args.push_back({"start", [](const Params&) { return number("start", "s", 0, 0, 1e9); }, "on from this time", "시작 시각"});
+  args.push_back({"stop", [](const Params&) { return number("stop", "s", 1e9, 0, 1e9); }, "off from this time", "멈춤 시각"});
+  return args;
+}
+
 const char* const kXHelp = "metres east of the centre, on the water";
 const char* const kXHelpKo = "수면 위, 중심에서 동쪽으로 (m)";
 const char* const kZHelp = "metres south of the centre, on the water";
@@ -174,6 +222,53 @@ const std::vector<ActionDef>& allActions() {
         {"samples", [](const Params&) { return integerSpec("samples", 2, 1, kMaxLineSamples); },
          "points on the segment, both ends included", "선분 위 점의 수 (양 끝 포함)"}},
        nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runLine},
+      // The wave lab (wave_lab.h): each returns the item's id.
+      {"wall", "a wall in the water from (x0, z0) to (x1, z1): it holds the water at rest and reflects waves",
+       "(x0, z0)에서 (x1, z1)까지의 벽: 물을 정지시켜 파동을 반사합니다",
+       {kSegment[0], kSegment[1], kSegment[2], kSegment[3], kThickness},
+       nullptr, "wall", nullptr, nullptr, "x0=,z0=,x1=,z1=[,t=] (metres)", nullptr, 0, nullptr, runWall, true},
+      {"slits", "a barrier from (x0, z0) to (x1, z1) with n slits of width w, centres d apart",
+       "(x0, z0)에서 (x1, z1)까지, 폭 w의 틈 n개가 d 간격으로 난 장벽",
+       {kSegment[0], kSegment[1], kSegment[2], kSegment[3],
+        {"n", [](const Params&) { return integerSpec("n", 2, 1, 16); }, "how many slits", "틈의 수"},
+        {"w", [](const Params& p) { return metres("w", p.size() / 40, 0, p.size()); }, "each slit's width", "틈의 폭"},
+        {"d", [](const Params& p) { return metres("d", p.size() / 10, 0, p.size()); }, "centre-to-centre separation", "틈 중심 사이 간격"},
+        kThickness},
+       nullptr, "slits", nullptr, nullptr, "x0=,z0=,x1=,z1=,n=,w=,d=[,t=] (metres)", nullptr, 0, nullptr, runSlits, true},
+      {"block", "a solid box from corner (x0, z0) to corner (x1, z1)", "모서리 (x0, z0)에서 (x1, z1)까지의 상자 장애물",
+       {kSegment[0], kSegment[1], kSegment[2], kSegment[3]},
+       nullptr, "block", nullptr, nullptr, "x0=,z0=,x1=,z1= (metres)", nullptr, 0, nullptr, runBlock, true},
+      {"disc", "a solid disc of radius r at (x, z)", "(x, z)에 반지름 r인 원판 장애물",
+       {coordArg("x", kXHelp0, kXHelpKo0), coordArg("z", kZHelp0, kZHelpKo0), kRadius},
+       nullptr, "disc", nullptr, nullptr, "x=,z=,r= (metres)", nullptr, 0, nullptr, runDisc, true},
+      {"medium", "a region of slower waves (shallow water), shape box, disc, lens, prism or ramp, speed factor s",
+       "느린 파동의 영역 (얕은 물): 모양 box, disc, lens, prism, ramp, 속도 배율 s",
+       {kSegment[0], kSegment[1], kSegment[2], kSegment[3],
+        coordArg("x2", "a prism's third corner x (m)", "프리즘 세 번째 꼭짓점 x (m)"),
+        coordArg("z2", "a prism's third corner z (m)", "프리즘 세 번째 꼭짓점 z (m)"),
+        coordArg("x", "a disc's or lens's centre x (m)", "원판/렌즈 중심 x (m)"),
+        coordArg("z", "a disc's or lens's centre z (m)", "원판/렌즈 중심 z (m)"),
+        kRadius,
+        {"w", [](const Params& p) { return metres("w", p.size() / 20, 0, p.size()); }, "a lens's thickness on its axis (x)", "렌즈 축(x) 방향 두께"},
+        kSpeed},
+       "shape", "medium", nullptr, nullptr, "shape=box|disc|lens|prism|ramp,...,s= (metres)", nullptr, 0, nullptr, runMedium, true},
+      {"source", "a point source at (x, z): wave sine, pulse or packet, frequency f, amplitude a; it may move (vx, vz)",
+       "(x, z)의 점 파원: 파형 sine, pulse, packet, 진동수 f, 진폭 a; 움직일 수 있음 (vx, vz)",
+       sourceArgs(false), "wave", "source", nullptr, nullptr,
+       "x=,z=,f=,a=[,phase=][,wave=][,vx=,vz=][,start=,stop=]", nullptr, 0, nullptr, runSource, true},
+      {"lineSource", "a line source from (x0, z0) to (x1, z1): a plane wave", "(x0, z0)에서 (x1, z1)까지의 선 파원: 평면파",
+       sourceArgs(true), "wave", "line-source", nullptr, nullptr,
+       "x0=,z0=,x1=,z1=,f=,a=[,phase=][,wave=]", nullptr, 0, nullptr, runLineSource, true},
+      {"moveLab", "moves a lab item by (dx, dz) metres", "실험 항목을 (dx, dz) m 옮깁니다",
+       {{"id", [](const Params&) { return integerSpec("id", 0, 0, 1e9); }, "the item's id", "항목 번호"},
+        {"dx", [](const Params& p) { return metres("dx", 0, -p.size(), p.size()); }, "east (m)", "동쪽 (m)"},
+        {"dz", [](const Params& p) { return metres("dz", 0, -p.size(), p.size()); }, "south (m)", "남쪽 (m)"}},
+       nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runMoveLab},
+      {"removeLab", "removes a lab item", "실험 항목을 지웁니다",
+       {{"id", [](const Params&) { return integerSpec("id", 0, 0, 1e9); }, "the item's id", "항목 번호"}},
+       nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runRemoveLab},
+      {"clearLab", "removes every wall, medium and source", "모든 벽, 매질, 파원을 지웁니다",
+       {}, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runClearLab},
   };
   return table;
 }

@@ -18,6 +18,7 @@
 #include "core/custom_object.h"
 #include "core/line_read.h"
 #include "core/params.h"
+#include "core/wave_lab.h"
 
 namespace sumyeon {
 
@@ -54,6 +55,11 @@ class ActionHost {
   // "" or the importer's message; a bad file changes nothing.
   virtual std::string loadMesh(const std::string& bytes, const std::string& name,
                                const CustomObjectOptions& options) = 0;
+  // The wave lab (Scene::addLabItem and the others): the item's id, or -1 with `error` set.
+  virtual int addLabItem(const LabItem& item, std::string& error) = 0;
+  virtual std::string moveLabItem(int id, double dx, double dz) = 0;
+  virtual bool removeLabItem(int id) = 0;
+  virtual void clearLab() = 0;
 };
 
 // What an action gave back: "" or the message (naming the argument and its valid range), the
@@ -89,6 +95,9 @@ struct ActionDef {
   int key;                 // the window's key (GLFW's code: ' ' Space, 'F'), or 0
   const char* button;      // the panel's button (its words' key in panel_text.js), or nullptr
   ActionRun run;           // checks the input and calls the scene function
+  // The flag takes key=value pairs (--wall x0=-2,z0=0,x1=2,z1=0), its text argument too
+  // (shape=lens), and may be repeated; false: positional values (flagArgs).
+  bool keyValueFlag = false;
 };
 
 const std::vector<ActionDef>& allActions();
@@ -119,5 +128,9 @@ std::string dentWith(const Params& params, const ActionValues& values, DentSpec&
 // `kind`: a placeable kind's name (buoy|boat|duck|mesh).
 std::string floatWith(const Params& params, const std::string& kind, const ActionValues& values, FloatSpec& out);
 std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out);
+// A wave-lab action's item (wall, slits, block, disc, medium, source, lineSource): the keys
+// its kind (and a medium's shape, a source's wave: `text`) reads, the geometry's keys all
+// given, then checkLabItem.
+std::string labItemWith(const ActionDef& def, const Params& params, const ActionInput& input, LabItem& out);
 
 }  // namespace sumyeon

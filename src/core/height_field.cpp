@@ -75,25 +75,35 @@ inline float update(float t, float p, float b, float damping) {
   return flush(damping * (b * t - (2.0f * b - 1.0f) * p));
 }
 
+// The wave lab's speed factor (wave_lab.h): with s^2 = speed[x] below 1, equation (1)'s spread
+// about the centre is scaled, temp = 2 h + s^2 (temp - 2 h); a cell with s^2 = 1 keeps temp as
+// it is (so a lab with no medium there gives the plain step's bits). Lab = false: no lab.
+template <bool Lab>
+inline float spread(float t, float h, const float* speed, int x) {
+  if (!Lab) return t;
+  float s2 = speed[x], two = 2.0f * h;
+  return s2 == 1.0f ? t : two + s2 * (t - two);
+}
+
 // One output row; b = rowFriction * colFriction[x]. `band` columns at each side carry
 // friction; between them, in a row without friction, b = 1 and equation (2) is used as is:
 // the same numbers (b * t = t, 2b - 1 = 1 exactly), fewer operations.
 // Columns [from, to) of a row, all with both neighbours (1 <= from, to <= n - 1).
-template <Kernel K>
+template <Kernel K, bool Lab>
 SUMYEON_ROW_INLINE void withFriction(const float* up, const float* mid, const float* dn, const float* prev,
                   float* out, int from, int to, float damping, float rowFriction,
-                  const float* colFriction, const float* w) {
+                  const float* colFriction, const float* w, const float* speed) {
   for (int x = from; x < to; ++x)
-    out[x] = update(temp<K>(up, mid, dn, x - 1, x, x + 1, w), prev[x], rowFriction * colFriction[x],
-                    damping);
+    out[x] = update(spread<Lab>(temp<K>(up, mid, dn, x - 1, x, x + 1, w), mid[x], speed, x), prev[x],
+                    rowFriction * colFriction[x], damping);
 }
 
-template <Kernel K>
+template <Kernel K, bool Lab>
 SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn, const float* prev, float* out,
-           int from, int to, float damping, const float* w) {
+           int from, int to, float damping, const float* w, const float* speed) {
   int x = from;
 #if defined(__wasm_simd128__)
-  if (K != Kernel::Custom) {
+  if (K != Kernel::Custom && !Lab) {
   // NOTE: under V8, clang's auto-vectorised form of this loop ran at 850 Mcells/s (grid 512)
   // against 1140 for this hand-written one; same operations, same order, same bits.
   const v128_t dp = wasm_f32x4_splat(damping);
@@ -123,27 +133,31 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
   }
   }
 #endif
-  for (; x < to; ++x) out[x] = flush(damping * (temp<K>(up, mid, dn, x - 1, x, x + 1, w) - prev[x]));
+  for (; x < to; ++x)
+    out[x] = flush(damping * (spread<Lab>(temp<K>(up, mid, dn, x - 1, x, x + 1, w), mid[x], speed, x) - prev[x]));
 }
 
-template <Kernel K>
+template <Kernel K, bool Lab>
 SUMYEON_ROW_INLINE void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
              int n, float damping, float rowFriction, const float* colFriction, int band,
-             const float* w) {
+             const float* w, const float* speed) {
   int lo = std::max(band, 1), hi = std::min(n - band, n - 1);
   if (rowFriction != 1.0f) lo = hi = n - 1;  // a row of the band: friction everywhere
-  withFriction<K>(up, mid, dn, prev, out, 1, lo, damping, rowFriction, colFriction, w);
-  plain<K>(up, mid, dn, prev, out, lo, hi, damping, w);
-  withFriction<K>(up, mid, dn, prev, out, std::max(hi, lo), n - 1, damping, rowFriction, colFriction, w);
+  withFriction<K, Lab>(up, mid, dn, prev, out, 1, lo, damping, rowFriction, colFriction, w, speed);
+  plain<K, Lab>(up, mid, dn, prev, out, lo, hi, damping, w, speed);
+  withFriction<K, Lab>(up, mid, dn, prev, out, std::max(hi, lo), n - 1, damping, rowFriction, colFriction, w, speed);
   // The two border columns clamp their missing neighbour (the reflecting edge).
   int e = n - 1;
-  out[0] = update(temp<K>(up, mid, dn, 0, 0, 1, w), prev[0], rowFriction * colFriction[0], damping);
-  out[e] = update(temp<K>(up, mid, dn, e - 1, e, e, w), prev[e], rowFriction * colFriction[e], damping);
+  out[0] = update(spread<Lab>(temp<K>(up, mid, dn, 0, 0, 1, w), mid[0], speed, 0), prev[0],
+                  rowFriction * colFriction[0], damping);
+  out[e] = update(spread<Lab>(temp<K>(up, mid, dn, e - 1, e, e, w), mid[e], speed, e), prev[e],
+                  rowFriction * colFriction[e], damping);
 }
 
-template <Kernel K>
+// speed: the lab's s^2 per cell (wave_lab.h), or nullptr for the plain step.
+template <Kernel K, bool Lab = false>
 SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* next, int n, float damping,
-              const float* profile, const float* w, int first, int last) {
+              const float* profile, const float* w, int first, int last, const float* speed = nullptr) {
   int band = 0;
   while (band < n / 2 && profile[band] != 1.0f) ++band;
   for (int y = first; y < last; ++y) {
@@ -151,52 +165,60 @@ SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* nex
     const float* mid = cur + static_cast<size_t>(y) * n;
     const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
     size_t row = static_cast<size_t>(y) * n;
-    stepRow<K>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w);
+    stepRow<K, Lab>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w,
+                    Lab ? speed + row : nullptr);
   }
 }
 
 #if SUMYEON_X86_WIDTHS
 // The same rows compiled for AVX2 (8 lanes) and AVX-512 (16 lanes); step_isa.h picks one.
-template <Kernel K>
+template <Kernel K, bool Lab>
 __attribute__((target("avx2"))) void stepRowsAvx2(const float* cur, const float* prev, float* next, int n,
                                                   float damping, const float* profile, const float* w,
-                                                  int first, int last) {
-  stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
+                                                  int first, int last, const float* speed) {
+  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
 }
-template <Kernel K>
+template <Kernel K, bool Lab>
 SUMYEON_AVX512 void stepRowsAvx512(
     const float* cur, const float* prev, float* next, int n, float damping, const float* profile,
-    const float* w, int first, int last) {
-  stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
+    const float* w, int first, int last, const float* speed) {
+  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
 }
 #endif
 
-template <Kernel K>
+template <Kernel K, bool Lab>
 void stepRowsWith(StepIsa isa, const float* cur, const float* prev, float* next, int n, float damping,
-                  const float* profile, const float* w, int first, int last) {
+                  const float* profile, const float* w, int first, int last, const float* speed) {
 #if SUMYEON_X86_WIDTHS
-  if (isa == StepIsa::Avx512) return stepRowsAvx512<K>(cur, prev, next, n, damping, profile, w, first, last);
-  if (isa == StepIsa::Avx2) return stepRowsAvx2<K>(cur, prev, next, n, damping, profile, w, first, last);
+  if (isa == StepIsa::Avx512) return stepRowsAvx512<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
+  if (isa == StepIsa::Avx2) return stepRowsAvx2<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
 #else
   (void)isa;
 #endif
-  stepRows<K>(cur, prev, next, n, damping, profile, w, first, last);
+  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
 }
 
 // Every row, in bands over `threads` threads: each row reads only h[t] and h[t-1], so the
 // bands are independent and give the same bits as one thread.
 constexpr int kThreadedGrid = 256;
 
-template <Kernel K>
+template <Kernel K, bool Lab>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
-             const float* profile, const float* w, int threads) {
+             const float* profile, const float* w, int threads, const float* speed) {
   // NOTE: measured on 2 vCPUs (src/tools/README.md, Benchmarks): below 256 x 256 a step (tens of
   // microseconds) is too short for sharing it to pay.
   StepIsa isa = stepIsa();
-  if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K>(isa, cur, prev, next, n, damping, profile, w, 0, n); return; }
+  if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K, Lab>(isa, cur, prev, next, n, damping, profile, w, 0, n, speed); return; }
   forRowBands(n, threads, [&](int first, int last) {
-    stepRowsWith<K>(isa, cur, prev, next, n, damping, profile, w, first, last);
+    stepRowsWith<K, Lab>(isa, cur, prev, next, n, damping, profile, w, first, last, speed);
   });
+}
+
+template <Kernel K>
+void stepKernel(const float* cur, const float* prev, float* next, int n, float damping,
+                const float* profile, const float* w, int threads, const float* speed) {
+  if (speed) stepAll<K, true>(cur, prev, next, n, damping, profile, w, threads, speed);
+  else stepAll<K, false>(cur, prev, next, n, damping, profile, w, threads, nullptr);
 }
 
 }  // namespace
@@ -235,12 +257,19 @@ void HeightField::step(const StepOptions& o) {
     profileValid_ = true;
   }
   const float* w = o.weights.data();
+  bool lab = o.lab && o.lab->n == n_;
+  const float* speed = lab && !o.lab->speed2.empty() ? o.lab->speed2.data() : nullptr;
   if (o.kernel == Kernel::Eight)
-    stepAll<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads);
+    stepKernel<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads, speed);
   else if (o.kernel == Kernel::Four)
-    stepAll<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads);
+    stepKernel<Kernel::Four>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads, speed);
   else
-    stepAll<Kernel::Custom>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads);
+    stepKernel<Kernel::Custom>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads, speed);
+  // The lab's walls hold the water at rest; then its sources drive their footprints.
+  if (lab && !o.lab->wall.empty())
+    for (size_t i = 0; i < next_.size(); ++i)
+      if (o.lab->wall[i]) next_[i] = 0.0f;
+  if (o.drives) applyDrives(next_.data(), n_, *o.drives);
   // "Update the height field after all vertices are done": rotate the three buffers.
   std::swap(prev_, cur_);
   std::swap(cur_, next_);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/params.h"
+#include "core/wave_lab.h"
 
 namespace sumyeon {
 
@@ -17,6 +18,10 @@ struct StepOptions {
   FilterWeights weights = presetWeights(Kernel::Eight);
   // Threads for the rows (row_pool.h); the result does not depend on it.
   int threads = 1;
+  // The wave lab (wave_lab.h): its speeds and walls on this grid, and its sources' drives this
+  // step; nullptr for none (the paper's step).
+  const LabField* lab = nullptr;
+  const std::vector<SourceDrive>* drives = nullptr;
 };
 
 StepOptions stepOptionsFrom(const Params& params);

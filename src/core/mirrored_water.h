@@ -28,6 +28,7 @@ class MirroredWater final : public WaterBackend {
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
   void convolve(const StepOptions& options) override;
+  bool supportsLab() const override { return primary_->supportsLab(); }
   void readHeights(std::vector<float>& out) override { primary_->readHeights(out); }
   void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) override {
     primary_->readCorners(cells, out);

@@ -157,7 +157,13 @@ void Scene::step() {
   if (plan.captures.size() > static_cast<size_t>(kMaxCaptures)) plan.captures.resize(kMaxCaptures);
   water_->capture(plan.captures);   // Table 1, step 1
   water_->imprint(plan.imprints, imprintOptionsFrom(params_));   // steps 3-6
-  water_->convolve(stepOptionsFrom(params_));  // step 8
+  StepOptions options = stepOptionsFrom(params_);
+  if (!lab_.empty()) {  // the wave lab: its field, and its sources at the new level's time
+    drives_ = sourceDrives(lab_, (steps_ + 1) * static_cast<double>(params_.dt()), params_.grid(), params_.size());
+    options.lab = &labField_;
+    options.drives = &drives_;
+  }
+  water_->convolve(options);  // step 8
   for (const Body& b : bodies_) history_[static_cast<size_t>(b.id)] = b;
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());
@@ -183,6 +189,7 @@ void Scene::setParams(const Params& next) {
   watchFilter();
   if (reclock) clock_ = FixedClock(params_.dt(), params_.stepsPerFrame());
   if (resize) reset();
+  if (resize && !lab_.empty()) rasterize();
 }
 
 void Scene::reset() {
@@ -198,6 +205,56 @@ void Scene::reset() {
   stopped_.clear();
   sampleIds_.clear();
   lateSamples_ = 0;
+}
+
+void Scene::rasterize() { labField_ = rasterizeLab(lab_, params_.grid(), params_.size()); }
+
+int Scene::addLabItem(LabItem item, std::string* error) {
+  std::string e = checkLabItem(item, params_);
+  if (e.empty() && !water_->supportsLab())
+    e = std::string("the wave lab runs on the cpu backend; this water is on ") + water_->name() + " (set backend cpu)";
+  if (e.empty() && lab_.size() >= static_cast<size_t>(kMaxLabItems))
+    e = "the lab holds at most " + std::to_string(kMaxLabItems) + " items; remove one first";
+  bool source = item.kind == LabKind::Source || item.kind == LabKind::LineSource;
+  if (e.empty() && source) {
+    int sources = 0;
+    for (const LabItem& it : lab_) sources += it.kind == LabKind::Source || it.kind == LabKind::LineSource;
+    if (sources >= kMaxSources) e = "at most " + std::to_string(kMaxSources) + " sources at once; remove one first";
+  }
+  if (!e.empty()) {
+    if (error) *error = std::string(labKindName(item.kind)) + " " + e;
+    return -1;
+  }
+  item.id = nextLabId_++;
+  lab_.push_back(item);
+  if (!source) rasterize();
+  return item.id;
+}
+
+bool Scene::removeLabItem(int id) {
+  auto it = std::find_if(lab_.begin(), lab_.end(), [id](const LabItem& i) { return i.id == id; });
+  if (it == lab_.end()) return false;
+  lab_.erase(it);
+  rasterize();
+  return true;
+}
+
+std::string Scene::moveLabItem(int id, double dx, double dz) {
+  auto it = std::find_if(lab_.begin(), lab_.end(), [id](const LabItem& i) { return i.id == id; });
+  if (it == lab_.end()) return "id: " + std::to_string(id) + " is not an item of the lab";
+  LabItem moved = *it;
+  moved.x0 += dx, moved.x1 += dx, moved.x2 += dx;
+  moved.z0 += dz, moved.z1 += dz, moved.z2 += dz;
+  if (std::string e = checkLabItem(moved, params_); !e.empty()) return std::string(labKindName(moved.kind)) + " " + e;
+  *it = moved;
+  rasterize();
+  return "";
+}
+
+void Scene::clearLab() {
+  lab_.clear();
+  labField_ = LabField{};
+  drives_.clear();
 }
 
 int Scene::addBody(Body body) {

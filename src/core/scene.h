@@ -11,6 +11,7 @@
 #include "core/fixed_clock.h"
 #include "core/params.h"
 #include "core/water_backend.h"
+#include "core/wave_lab.h"
 
 namespace sumyeon {
 
@@ -75,6 +76,17 @@ class Scene {
   // time levels so it starts from rest.
   void addDent(float x, float z, float depth, float radius);
 
+  // The wave lab (wave_lab.h): walls, media and sources, kept through reset() and a new grid
+  // (they are in metres). addLabItem() checks the item (checkLabItem) and returns its id, or
+  // -1 with the message in *error; removeLabItem() and moveLabItem() say whether the id was
+  // there; a move shifts every point of the item by (dx, dz) metres and is checked again.
+  int addLabItem(LabItem item, std::string* error = nullptr);
+  bool removeLabItem(int id);
+  std::string moveLabItem(int id, double dx, double dz);
+  void clearLab();
+  const std::vector<LabItem>& lab() const { return lab_; }
+  const LabField& labField() const { return labField_; }
+
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
   const Body* body(int id) const;
@@ -132,6 +144,11 @@ class Scene {
   bool sampleWait_ = true;
   int lateSamples_ = 0;
   int sampleStep_ = 0;  // steps_ when the request in flight read the water
+  std::vector<LabItem> lab_;
+  LabField labField_;
+  std::vector<SourceDrive> drives_;
+  int nextLabId_ = 0;
+  void rasterize();
   Mesh customMesh_;
   std::vector<BoundingSphere> customSpheres_;
   float customMass_ = 0.0f;

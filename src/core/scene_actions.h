@@ -28,6 +28,10 @@ class SceneActionHost : public ActionHost {
     if (obj.error.empty()) scene_.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
     return obj.error;
   }
+  int addLabItem(const LabItem& item, std::string& error) override { return scene_.addLabItem(item, &error); }
+  std::string moveLabItem(int id, double dx, double dz) override { return scene_.moveLabItem(id, dx, dz); }
+  bool removeLabItem(int id) override { return scene_.removeLabItem(id); }
+  void clearLab() override { scene_.clearLab(); }
 
  private:
   Scene& scene_;

@@ -59,6 +59,8 @@ class WaterBackend {
   // h[t] in place (n * n floats) where the field lives in memory (the CPU), else nullptr: lets
   // a reader hash, draw or write it without a copy. Valid until the next step or reset.
   virtual const float* currentData() const { return nullptr; }
+  // Whether convolve() runs the wave lab's speeds, walls and sources (StepOptions::lab).
+  virtual bool supportsLab() const { return false; }
   virtual FieldState readState() = 0;
   // Replaces the whole state. One contract for every backend: a state whose three fields do
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
@@ -93,6 +95,7 @@ class CpuWater final : public WaterBackend {
   void requestSamples(const std::vector<glm::vec2>& points) override;
   bool takeSamples(std::vector<float>& out, bool wait) override;
   const float* currentData() const override { return field_.current().data(); }
+  bool supportsLab() const override { return true; }
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 

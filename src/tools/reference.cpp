@@ -54,7 +54,8 @@ void flags(std::ostream& out) {
       size_t text = gap == std::string::npos ? line.size() : line.find_first_not_of(' ', gap);
       entries.emplace_back(flag, text == std::string::npos ? "" : line.substr(text));
     } else if (!entries.empty() && line.rfind("    ", 0) == 0) {
-      entries.back().second += " " + line.substr(line.find_first_not_of(' '));
+      std::string more = line.substr(line.find_first_not_of(' '));
+      entries.back().second += entries.back().second.empty() ? more : " " + more;
     }
   }
   out << "| flag | meaning |\n| --- | --- |\n";

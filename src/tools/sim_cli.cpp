@@ -81,6 +81,7 @@ struct Parser {
   std::vector<std::pair<ParamId, std::string>> params;  // applied after the scenario's preset
   std::vector<std::pair<const ActionDef*, std::string>> actions;  // checked once the size is final
   std::vector<std::string> probes;                                 // --probe X,Z: the same
+  std::vector<std::pair<const ActionDef*, std::string>> labs;      // --wall k=v,...: the same
   double size = 0.0;     // L, known once the params are final
 
   bool fail(const std::string& message) {
@@ -131,7 +132,33 @@ struct Parser {
     return true;
   }
   bool action(const ActionDef& def, const std::string& v);
+  bool labItem(const ActionDef& def, const std::string& v);
 };
+
+// A key=value flag (--wall x0=-2,z0=0,x1=2,z1=0): its pairs, the text argument by its key
+// (shape=lens, wave=pulse), the numbers as decimals; then the lab item's own check.
+bool Parser::labItem(const ActionDef& def, const std::string& v) {
+  std::string flag = std::string("--") + def.flag;
+  ActionInput in;
+  for (const std::string& pair : split(v)) {
+    size_t eq = pair.find('=');
+    if (eq == std::string::npos || eq == 0)
+      return fail(flag + ": expected key=value pairs (" + def.flagForm + "), got '" + printable(pair) + "'");
+    std::string key = pair.substr(0, eq), text = pair.substr(eq + 1);
+    if (def.textArg && key == def.textArg) { in.text = text; continue; }
+    const ActionArg* arg = findArg(def, key);
+    if (!arg) return fail(flag + " " + unknownKey(def, key));
+    double d;
+    if (!parseNumber(text, d)) return fail(valueError(flag + " " + key, text, arg->spec(o.params), Problem::NotNumber));
+    for (const auto& kv : in.values)
+      if (kv.first == key) return fail(flag + " " + key + ": given twice");
+    in.values.emplace_back(key, d);
+  }
+  LabItem item;
+  if (std::string e = labItemWith(def, o.params, in, item); !e.empty()) return fail(flag + " " + e);
+  o.labItems.push_back(item);
+  return true;
+}
 
 // An action flag's value (--drop X,Z,A,R): its values by the table's flagArgs, each in its
 // argument's range (the message names the flag and the value's label), then the action's own
@@ -186,9 +213,15 @@ const FlagDef kFlags[] = {
     {"out", true, false, [](Parser& p, const std::string& v) { p.o.out = v; return true; }},
     {"png", true, false, [](Parser& p, const std::string& v) { p.o.png = v; return true; }},
     {"probe", true, true, [](Parser& p, const std::string& v) { p.probes.push_back(v); return true; }},
+    {"intensity", true, false, [](Parser& p, const std::string& v) { p.o.intensity = v; return true; }},
+    {"intensity-from", true, false, [](Parser& p, const std::string& v) {
+       return p.integer("intensity-from", v, 0, kMaxSteps, p.o.intensityFrom);
+     }},
 };
 // Action flags that may be given more than once (each a dent, each a floater).
-bool repeatableAction(const ActionDef& def) { return std::string(def.name) == "dent" || std::string(def.name) == "add"; }
+bool repeatableAction(const ActionDef& def) {
+  return def.keyValueFlag || std::string(def.name) == "dent" || std::string(def.name) == "add";
+}
 
 // What a flag is: one of kFlags, a parameter, an action (or one of its --<flag>-<arg>).
 struct FlagRef {
@@ -239,6 +272,7 @@ bool readFlags(Parser& p, int argc, const char* const* argv) {
     if (ref.param) p.params.emplace_back(*ref.param, v);
     else if (ref.fixed) { if (!ref.fixed->apply(p, v)) return false; }
     else if (!ref.actionArg.empty()) { if (!p.option(*ref.action, ref.actionArg, flag, v)) return false; }
+    else if (ref.action->keyValueFlag) p.labs.emplace_back(ref.action, v);
     else if (!ref.action->flagArgs) p.o.mesh = v;  // --mesh FILE: the file, read by water_sim.cpp
     else p.actions.emplace_back(ref.action, v);
   }
@@ -286,6 +320,11 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   }
   for (auto& [def, v] : p.actions)
     if (!p.action(*def, v)) return false;
+  for (auto& [def, v] : p.labs)
+    if (!p.labItem(*def, v)) return false;
+  if (o.intensityFrom > o.steps)
+    return p.fail("--intensity-from: " + std::to_string(o.intensityFrom) + " is past --steps (" + std::to_string(o.steps) + ")");
+  if (o.intensityFrom > 0 && o.intensity.empty()) return p.fail("--intensity-from: needs --intensity FILE");
   ParamSpec pngStep{ParamId::Count, "png-step", "png-step", "", 0, 0, double(o.steps), true,
                      nullptr, ""};
   for (int k : o.pngSteps)
@@ -329,6 +368,14 @@ std::string simUsage() {
        "  --weights C00,...,C22   the custom 3x3 filter, nine weights row-major (row z-1 first,\n"
        "                          columns x-1, x, x+1); implies --kernel custom\n"
        "  --filter-report         print the filter's stability and wave speeds as JSON\n"
+       "  --intensity FILE        the mean of h^2 over the steps after --intensity-from STEP\n"
+       "                          (default 0), raw float32 row-major N*N like --out\n"
+       "wave lab (metres, seconds, Hz; key=value pairs; each repeatable):\n";
+  for (const ActionDef& d : allActions()) {
+    if (!d.keyValueFlag) continue;
+    s << "  --" << d.flag << " " << d.flagForm << "\n                          " << d.help << "\n";
+  }
+  s << 
        "parameters:\n";
   for (const ParamSpec& spec : allParamSpecs()) {
     std::string flag = std::string("--") + spec.flag;

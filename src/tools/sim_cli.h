@@ -35,6 +35,11 @@ struct SimOptions {
   std::vector<int> pngSteps;
   bool hash = false, json = false, help = false, version = false;
   bool filterReport = false;  // --filter-report
+  // The wave lab: --wall, --slits, --block, --disc, --medium, --source, --line-source
+  // (key=value, repeatable), checked, in the order given.
+  std::vector<LabItem> labItems;
+  std::string intensity;      // --intensity FILE: the mean of h^2, raw float32 like --out
+  int intensityFrom = 0;      // --intensity-from STEP: from the step after this one
 };
 
 // Parses argv into options. On a bad argument returns false with a one-line message that

@@ -211,6 +211,46 @@ bool loadMesh(Scene& scene, const SimOptions& o) {
 
 }  // namespace
 
+// The wave lab's items, checked when parsed; the scene refuses them on a backend without it.
+bool addLab(Scene& scene, const SimOptions& o) {
+  for (const LabItem& item : o.labItems) {
+    std::string e;
+    if (scene.addLabItem(item, &e) < 0) { std::fprintf(stderr, "water-sim: %s\n", e.c_str()); return false; }
+  }
+  return true;
+}
+
+// --intensity FILE: the mean of h^2 over the steps after --intensity-from (sums in double).
+class IntensityLog {
+ public:
+  explicit IntensityLog(const SimOptions& o) : path_(o.intensity), from_(o.intensityFrom) {
+    if (!path_.empty()) sum_.assign(static_cast<size_t>(o.params.grid()) * o.params.grid(), 0.0);
+  }
+  void add(Scene& scene) {
+    if (sum_.empty() || scene.steps() <= from_) return;
+    const float* h = scene.water().currentData();
+    if (!h) { scene.heights(frame_); h = frame_.data(); }
+    for (size_t i = 0; i < sum_.size(); ++i) sum_[i] += static_cast<double>(h[i]) * h[i];
+    ++count_;
+  }
+  bool write() const {
+    if (path_.empty()) return true;
+    std::vector<float> mean(sum_.size(), 0.0f);
+    for (size_t i = 0; i < mean.size() && count_ > 0; ++i) mean[i] = static_cast<float>(sum_[i] / count_);
+    std::ofstream f(path_, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(mean.data()), static_cast<std::streamsize>(mean.size() * 4));
+    if (!f) std::fprintf(stderr, "water-sim: cannot write %s\n", path_.c_str());
+    return static_cast<bool>(f);
+  }
+
+ private:
+  std::string path_;
+  int from_;
+  std::vector<double> sum_;
+  std::vector<float> frame_;
+  int count_ = 0;
+};
+
 int main(int argc, char** argv) {
   SimOptions o;
   std::string error;
@@ -224,6 +264,7 @@ int main(int argc, char** argv) {
   auto backend = makeToolBackend(o.params.backend(), o.params, error);
   if (!backend) { std::fprintf(stderr, "water-sim: %s\n", error.c_str()); return 2; }
   Scene scene(o.params, std::move(backend));
+  if (!addLab(scene, o)) return 2;
   for (const Dent& d : o.dents) scene.addDent(d.x, d.z, d.depth, d.radius);
   if (!o.mesh.empty() && !loadMesh(scene, o)) return 2;
   startBodies(scene, o);
@@ -235,8 +276,10 @@ int main(int argc, char** argv) {
   }
   bool perStep = !o.pngSteps.empty();
   if (perStep && isPngStep(o, 0) && !writeFigure(scene, o, true)) return 1;
+  IntensityLog intensity(o);
   for (int k = 0; k < o.steps && scene.stopped().empty(); ++k) {
     scene.step();
+    intensity.add(scene);
     if (csv) csv->row(scene);
     if (perStep && isPngStep(o, scene.steps()) && !writeFigure(scene, o, true)) return 1;
   }
@@ -250,6 +293,7 @@ int main(int argc, char** argv) {
     f.write(reinterpret_cast<const char*>(h), static_cast<std::streamsize>(cells * 4));
     if (!f) { std::fprintf(stderr, "water-sim: cannot write %s\n", o.out.c_str()); return 1; }
   }
+  if (!intensity.write()) return 1;
   if (!o.png.empty() && !perStep && !writeFigure(scene, o, false)) return 1;
   std::string hash = hex16(fnv1a64(h, cells * sizeof(float)));
   if (o.hash) std::cout << hash << "\n";
