@@ -207,7 +207,10 @@ void Scene::reset() {
   lateSamples_ = 0;
 }
 
-void Scene::rasterize() { labField_ = rasterizeLab(lab_, params_.grid(), params_.size()); }
+void Scene::rasterize() {
+  labField_ = rasterizeLab(lab_, params_.grid(), params_.size());
+  ++labVersion_;
+}
 
 int Scene::addLabItem(LabItem item, std::string* error) {
   std::string e = checkLabItem(item, params_);
@@ -228,6 +231,7 @@ int Scene::addLabItem(LabItem item, std::string* error) {
   item.id = nextLabId_++;
   lab_.push_back(item);
   if (!source) rasterize();
+  else ++labVersion_;
   return item.id;
 }
 
@@ -255,6 +259,7 @@ void Scene::clearLab() {
   lab_.clear();
   labField_ = LabField{};
   drives_.clear();
+  ++labVersion_;
 }
 
 int Scene::addBody(Body body) {

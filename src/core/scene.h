@@ -86,6 +86,8 @@ class Scene {
   void clearLab();
   const std::vector<LabItem>& lab() const { return lab_; }
   const LabField& labField() const { return labField_; }
+  // Changes whenever an item is added, moved or removed (for renderers' caches).
+  int labVersion() const { return labVersion_; }
 
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
@@ -148,6 +150,7 @@ class Scene {
   LabField labField_;
   std::vector<SourceDrive> drives_;
   int nextLabId_ = 0;
+  int labVersion_ = 0;
   void rasterize();
   Mesh customMesh_;
   std::vector<BoundingSphere> customSpheres_;

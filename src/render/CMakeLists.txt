@@ -8,6 +8,7 @@ add_library(sumyeon_render STATIC
   gpu_mesh.cpp
   line_renderer.cpp
   mesh_shapes.cpp
+  lab_shapes.cpp
   scene_renderer.cpp
   splash.cpp
   water_renderer.cpp)

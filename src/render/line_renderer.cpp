@@ -58,6 +58,13 @@ void LineRenderer::drawSpheres(const FrameView& view, const std::vector<Body>& b
     }
 }
 
+void LineRenderer::drawLines(const FrameView& view, const GpuMesh& mesh, const glm::vec4& color) const {
+  if (!program_.id() || mesh.empty()) return;
+  program_.use();
+  setStyle(view.viewProj, color);
+  mesh.draw();
+}
+
 void LineRenderer::release() {
   if (stripVao_) glDeleteVertexArrays(1, &stripVao_);
   if (stripVbo_) glDeleteBuffers(1, &stripVbo_);

@@ -21,6 +21,8 @@ class LineRenderer {
   std::string build();
   void drawTrajectory(const FrameView& view, const Trajectory& path, float shellRadius);
   void drawSpheres(const FrameView& view, const std::vector<Body>& bodies) const;
+  // Any GL_LINES mesh in world coordinates, in one colour.
+  void drawLines(const FrameView& view, const GpuMesh& mesh, const glm::vec4& color) const;
 
   void release();
   void abandon();

@@ -1,6 +1,8 @@
 // The frame's draw order (solids, water, sky, lines) and the solids (see scene_renderer.h).
 #include "render/scene_renderer.h"
 
+#include "render/lab_shapes.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -203,6 +205,37 @@ void SceneRenderer::drawBodies(const Scene& scene) {
   }
 }
 
+void SceneRenderer::drawLab(const Scene& scene) {
+  const Params& params = scene.params();
+  if (labVersion_ != scene.labVersion()) {
+    float spacing = params.size() / static_cast<float>(params.grid() - 1);
+    labSolids_.upload(makeLabSolids(scene.lab(), spacing));
+    labLines_.upload(makeLabOutlines(scene.lab(), params.size(), 0.03f));
+    labVersion_ = scene.labVersion();
+  }
+  if (!labSolids_.empty()) drawSolid(labSolids_, glm::mat4(1.0f), {0.55f, 0.56f, 0.6f}, kPlain, 0.15f);
+  if (labRod_.empty()) labRod_.upload(makeCylinder(1.0f, 1.0f, 1.0f, 16));
+  // A source's rod: it dips where the source drives the water (an orange dipper, PhET's tap).
+  float r = std::max(0.04f, 1.2f * params.size() / static_cast<float>(params.grid() - 1));
+  double t = scene.time();
+  for (const LabItem& it : scene.lab()) {
+    double v, x, z;
+    if (!sourceValue(it, t, v)) v = 0.0;
+    if (it.kind == LabKind::Source) {
+      sourcePosition(it, t, x, z);
+      // +z of the cylinder turned to +y, from the water's height up 0.5 m.
+      glm::mat4 m = glm::translate(glm::mat4(1.0f), {static_cast<float>(x), static_cast<float>(v), static_cast<float>(z)});
+      m = glm::rotate(m, -1.5707963f, {1.0f, 0.0f, 0.0f});
+      drawSolid(labRod_, glm::scale(m, {r, r, 0.5f}), {0.95f, 0.55f, 0.15f}, kPlain, 0.5f);
+    } else if (it.kind == LabKind::LineSource) {
+      glm::vec2 a(it.x0, it.z0), b(it.x1, it.z1), d = b - a;
+      glm::mat4 m = glm::translate(glm::mat4(1.0f), {a.x, static_cast<float>(v) + r, a.y});
+      m = glm::rotate(m, std::atan2(d.x, d.y), {0.0f, 1.0f, 0.0f});  // +z along the segment
+      drawSolid(labRod_, glm::scale(m, {r, r, glm::length(d)}), {0.95f, 0.55f, 0.15f}, kPlain, 0.5f);
+    }
+  }
+}
+
 bool SceneRenderer::eyeUnderwater(const glm::vec3& eye, float size) {
   float h = 0.5f * size;
   return std::abs(eye.x) < h && std::abs(eye.z) < h && eye.y < 0.0f && eye.y > -kPoolDepth;
@@ -261,6 +294,7 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   drawSolid(pool_, glm::mat4(1.0f), glm::vec3(0.6f), kGround, 0.05f);
   drawCannon(params);
   drawBodies(scene);
+  drawLab(scene);
   if (look.underwater) drawPoolInterior(view, params.size(), look);
 
   water_.draw(view, heightTexture, skyMap_.texture, look);
@@ -275,6 +309,10 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   glDepthMask(GL_TRUE);
   if (options.showTrajectory)
     lines_.drawTrajectory(view, shot, static_cast<float>(params.value(ParamId::Radius)));
+  // The media's outlines through the water: where the waves slow down.
+  glDisable(GL_DEPTH_TEST);
+  lines_.drawLines(view, labLines_, {0.95f, 0.85f, 0.45f, 0.9f});
+  glEnable(GL_DEPTH_TEST);
   if (options.showSpheres) {
     // NOTE: drawn through the water: the spheres matter most where they cut the surface.
     glDisable(GL_DEPTH_TEST);
@@ -291,7 +329,7 @@ void SceneRenderer::release() {
   solid_.release();
   poolInside_.release();
   caustics_.release();
-  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_}) m->release();
+  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_}) m->release();
   kindMeshes_.clear();
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
   emptyVao_ = 0;
@@ -307,7 +345,8 @@ void SceneRenderer::abandon() {
   solid_.abandon();
   poolInside_.abandon();
   caustics_.abandon();
-  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_}) m->abandon();
+  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_}) m->abandon();
+  labVersion_ = -1;
   for (KindMeshes& k : kindMeshes_)
     for (auto& g : k.gpu) g->abandon();
   kindMeshes_.clear();

@@ -63,6 +63,8 @@ class SceneRenderer {
                  int pattern, float shine) const;
   void drawCannon(const Params& params) const;
   void drawBodies(const Scene& scene);
+  // The wave lab (render/lab_shapes.h): its obstacles, and each source's rod where it is.
+  void drawLab(const Scene& scene);
   void drawPoolInterior(const FrameView& view, float size, const WaterLook& look) const;
   // Each kind's parts (body_kinds.h) in GL buffers, built on first use; the imported
   // object's when its version changes.
@@ -77,6 +79,8 @@ class SceneRenderer {
   GlProgram sky_, skyMapper_, solid_, poolInside_;
   RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
   GpuMesh pool_, poolInterior_, barrel_, base_, cheek_;
+  GpuMesh labSolids_, labLines_, labRod_;
+  int labVersion_ = -1;
   Caustics caustics_;
   GLuint emptyVao_ = 0;
   WaterRenderer water_;
