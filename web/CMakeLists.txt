@@ -51,3 +51,5 @@ add_custom_command(OUTPUT ${offline}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake
   DEPENDS ${copied} sumyeon-wasm ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake VERBATIM)
 add_custom_target(web_page ALL DEPENDS ${copied} sumyeon-wasm ${offline})
+# build/package (the npm package) and build/dist/sumyeon-web-<version>.zip (web/package/).
+include(package/package.cmake)

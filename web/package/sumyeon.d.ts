@@ -1,0 +1,509 @@
+// Sumyeon's JavaScript API as TypeScript declarations: the classic scripts' globals
+// (sumyeon-wasm.js, sumyeon.js: window.Sumyeon; panel.js: SumyeonPanel; the auto-mount
+// script's SumyeonAuto and its opt-out) and the iframe player's postMessage protocol,
+// version 1 (Sumyeon.Embed). The ES module (sumyeon.mjs) has its own sumyeon.d.mts, which
+// refers to these. web/README.md describes every call; the package's browser test
+// (tests/web/package.test.mjs) checks that every public method of a live playground and every
+// parameter of the core's table is declared here.
+//
+// A page of classic scripts: `/// <reference types="sumyeon/classic" />`.
+
+declare namespace Sumyeon {
+  /** The core's parameters by their API names (src/core/README.md, Parameters). */
+  interface Params {
+    /** height-field vertices per side (N x N), an integer in [8, 4096] */
+    grid: number;
+    /** side of the water square, metres, [1, 1000] */
+    size: number;
+    /** fixed simulation step, seconds, [0.0001, 0.1] */
+    dt: number;
+    /** the paper's Dp, the wave lifetime, [0, 1] */
+    dp: number;
+    /** the 3x3 filter C(i,j) */
+    kernel: 4 | 8 | 'iso' | 'custom' | 'iwave';
+    /** kernel iso: the long-wave speed c, cells a step, [0.01, 1] */
+    isoSpeed: number;
+    /** kernel iwave: the gain beta, [0.01, 2] */
+    iwaveGain: number;
+    /** kernel custom: C(-1,-1) .. C(1,1), each in [-4, 4] */
+    w00: number; w01: number; w02: number;
+    w10: number; w11: number; w12: number;
+    w20: number; w21: number; w22: number;
+    /** yes: run a filter the stability check refuses */
+    allowUnstable: 'no' | 'yes';
+    boundary: 'reflect' | 'absorb';
+    /** width of the absorbing band, cells, [1, 256] */
+    sponge: number;
+    /** the paper's AF, the acceleration factor of equation (3), [-1, 1] */
+    af: number;
+    afMode: 'fixed' | 'physical';
+    /** physical AF = afCoeff * ln(mass * speed / afRef), [0, 1] */
+    afCoeff: number;
+    /** kg m/s, [1, 1000000] */
+    afRef: number;
+    /** equation (3)'s form (offset: the rejected first form) */
+    afForm: 'offset' | 'push' | 'body' | 'share';
+    /** the sphere footprint's smooth edge, cells, [0, 4] */
+    softness: number;
+    volume: 'keep' | 'free';
+    /** cannon launch angle, degrees, [0, 89] */
+    elevation: number;
+    /** cannon steering angle from +z toward +x, degrees, [-80, 80] */
+    azimuth: number;
+    /** launch impulse J, N s, [10, 5000] */
+    force: number;
+    /** shell radius, metres, [0.05, 1] */
+    radius: number;
+    /** shell density, kg/m^3, [1100, 20000] */
+    density: number;
+    material: 'custom' | 'brick' | 'stone' | 'iron' | 'steel' | 'lead';
+    /** m/s, [0.5, 15] */
+    fishSpeed: number;
+    /** degrees, [10, 85] */
+    fishAngle: number;
+    fishSpheres: 'paper' | 'fit3' | 'fit8' | 'fit16';
+    /** most steps for one displayed frame, [1, 64] */
+    stepsPerFrame: number;
+    backend: 'auto' | 'gpu' | 'cpu';
+    /** drawing buffer as a share of devicePixelRatio, [0, 1]; 0 adapts it */
+    resolution: number;
+    caustics: 'off' | 'on';
+    underwater: 'off' | 'on';
+    snapshot: 'auto' | 'read' | 'mirror';
+  }
+  /** What get() returns: every parameter, and the custom filter's nine weights as one list. */
+  interface ParamValues extends Params {
+    weights: number[];
+  }
+  /** What set() and create() take: any of the parameters, and `weights` (nine numbers, row-major). */
+  type ParamInput = Partial<Params> & { weights?: readonly number[] };
+
+  interface ViewOptions {
+    /** draw the bodies' bounding spheres (the paper's Figure 9 view) */
+    spheres?: boolean;
+    /** draw the predicted trajectory */
+    trajectory?: boolean;
+    /** the drawn water heights and slopes times 1..10 (default 1) */
+    exaggeration?: number;
+  }
+  interface CameraInput {
+    /** degrees */
+    yaw?: number;
+    /** degrees */
+    pitch?: number;
+    /** metres */
+    distance?: number;
+  }
+  interface Camera {
+    yaw: number;
+    pitch: number;
+    distance: number;
+    /** where the eye is, metres */
+    eye: [number, number, number];
+    /** the point it turns around, metres */
+    target: [number, number, number];
+  }
+
+  /** Sumyeon.create's options: page options, and any parameter by its name. */
+  interface CreateOptions extends ParamInput {
+    /** parameters as one object (the same as giving them at the top level) */
+    params?: ParamInput;
+    /** a URL query (location.search): its parameters are lenient, see Playground.messages */
+    query?: string;
+    view?: ViewOptions;
+    camera?: CameraInput;
+    /** start paused */
+    paused?: boolean;
+    /** 'view' (default): keys only while the view has focus; 'page': Space, F, P from anywhere but a text field */
+    keys?: 'view' | 'page';
+  }
+
+  interface ParamSpec {
+    name: keyof Params;
+    unit: string;
+    min: number;
+    max: number;
+    integer: boolean;
+    default: number | string;
+    /** the names of a choice parameter's values, else null */
+    choices: string[] | null;
+    help: string;
+    /** the range as the messages word it: "[0, 1]" or "reflect|absorb" */
+    range: string;
+  }
+
+  interface ActionArg {
+    key: string;
+    name: string;
+    unit: string;
+    min: number;
+    max: number;
+    integer: boolean;
+    default: number | string | null;
+    range: string;
+    help: string;
+    helpKo: string;
+  }
+  interface ActionSpec {
+    name: ActionName;
+    help: string;
+    helpKo: string;
+    text: string | null;
+    flag: string | null;
+    key: string | null;
+    button: string | null;
+    args: ActionArg[];
+  }
+  /** The rows of the core's action table (core/action_table.h); a later minor version may add rows. */
+  type ActionName = 'fire' | 'jumpFish' | 'drop' | 'dent' | 'add' | 'loadMesh' | 'step' | 'line';
+
+  interface Shot {
+    /** degrees */
+    elevation?: number;
+    /** degrees */
+    azimuth?: number;
+    /** N s */
+    force?: number;
+    /** metres */
+    radius?: number;
+    /** kg/m^3 */
+    density?: number;
+  }
+  interface FishJump {
+    /** metres */
+    x?: number;
+    z?: number;
+    /** degrees */
+    heading?: number;
+    /** m/s */
+    speed?: number;
+    /** degrees */
+    angle?: number;
+  }
+  interface Drop {
+    /** metres on the water */
+    x?: number;
+    z?: number;
+    radius?: number;
+    height?: number;
+    /** kg/m^3 */
+    density?: number;
+  }
+  interface Dent {
+    /** metres */
+    x?: number;
+    z?: number;
+    depth?: number;
+    radius?: number;
+  }
+  type FloaterKind = 'buoy' | 'boat' | 'duck' | 'mesh';
+  interface Floater {
+    kind: FloaterKind;
+    /** metres on the water */
+    x?: number;
+    z?: number;
+    /** degrees */
+    heading?: number;
+    /** the centre of mass above the rest level, metres (default: at its draft) */
+    height?: number;
+    /** a throw, m/s */
+    vx?: number;
+    vy?: number;
+    vz?: number;
+  }
+  interface MeshOptions {
+    name?: string;
+    /** metres, the largest extent (default 1) */
+    size?: number;
+    /** kg/m^3 (default 500; below 1000 it floats) */
+    density?: number;
+    /** 1..64 (default 8) */
+    spheres?: number;
+  }
+  interface MeshInfo {
+    format: string;
+    triangles: number;
+    closed: boolean;
+    volume: number;
+    mass: number;
+    spheres: number;
+    coverage: number;
+    excess: number;
+    warnings: string[];
+  }
+  interface BodyKind {
+    name: string;
+    label: string;
+    labelKo: string;
+    motion: string;
+    placeable: boolean;
+    spheres: number;
+    mass: number;
+    help: string;
+  }
+  interface Body {
+    id: number;
+    kind: string;
+    motion: string;
+    mass: number;
+    x: number; y: number; z: number;
+    vx: number; vy: number; vz: number;
+    touching: boolean;
+    contacts: number;
+    spheres: number;
+    accelFactor: number;
+    /** floaters only */
+    tilt?: number;
+    heading?: number;
+    attitude?: [number, number, number, number];
+    waterLevel?: number;
+  }
+  interface Preset {
+    name: 'cannon' | 'fish';
+    values: ParamInput;
+  }
+  /** {row} or {column}: the grid's own floats; a segment in metres: bilinear samples. */
+  type LineSpec =
+    | { row: number }
+    | { column: number }
+    | { x0: number; z0: number; x1: number; z1: number; samples: number };
+  type LineResult<S extends LineSpec> = S extends { row: number } | { column: number } ? Float32Array : Float64Array;
+
+  interface FilterSpeed {
+    wavelength: number;
+    axis: number;
+    diagonal: number;
+    groupAxis: number;
+    groupDiagonal: number;
+  }
+  interface Filter {
+    kernel: Params['kernel'];
+    dp: number;
+    weights: number[];
+    sum: number;
+    symbolMin: number;
+    symbolMax: number;
+    growth: number;
+    growthMode: [number, number];
+    stable: boolean;
+    marginal: boolean;
+    problem: string;
+    speedAxis: number;
+    speedDiagonal: number;
+    speeds: FilterSpeed[];
+  }
+  interface Memory {
+    wasmBytes: number;
+    snapshotBytes: number;
+    gpuBytes: number;
+    snapshotSeconds: number;
+    snapshots: number;
+    snapshotStep: number;
+    snapshotWorstMs: number;
+    snapshotMsPerSecond: number;
+    snapshotSource: '' | 'read' | 'mirror';
+  }
+  type ContextState = 'running' | 'suspended' | 'waiting' | 'lost' | 'no-webgl';
+  interface Impact {
+    x: number;
+    z: number;
+    step: number;
+  }
+  interface Stats {
+    backend: string;
+    reason: string;
+    renderer: string;
+    grid: number;
+    steps: number;
+    bodies: number;
+    stepMs: number;
+    simMs: number;
+    drawMs: number;
+    frameMs: number;
+    fps: number;
+    paused: boolean;
+    impacts: number;
+    lastImpact: Impact | null;
+    /** why an allowed unstable filter was stopped ("" while it runs) */
+    stopped: string;
+    resolution: number;
+    meshLevel: number;
+    meshCells: number;
+    adaptStep: number;
+    floaterLag: number;
+    exaggeration: number;
+    context: ContextState;
+    contextNote: string;
+  }
+  interface ShotLine {
+    start: [number, number, number];
+    landing: { x: number; z: number } | null;
+  }
+  interface Benchmark {
+    convolveMs: number;
+    copyMs: number;
+    ratio: number;
+  }
+  interface Recording {
+    /** stops it; resolves with the clip */
+    stop(): Promise<Blob>;
+    /** the WebM clip, once stopped */
+    done: Promise<Blob>;
+    /** seconds since it started */
+    elapsed(): number;
+    readonly recording: boolean;
+  }
+
+  /** One playground: what Sumyeon.create resolves to. */
+  interface Playground {
+    /** messages about options left out (bad URL values), for the page to show */
+    readonly messages: string[];
+    /** the canvas it draws into */
+    readonly canvas: HTMLCanvasElement;
+    /** frames the last lineAsync() read took */
+    readonly lineFrames?: number;
+
+    specs(): ParamSpec[];
+    get(): ParamValues;
+    filter(): Filter;
+    /** all or nothing: a bad value throws a RangeError naming it and its range */
+    set(params: ParamInput): void;
+    actions(): ActionSpec[];
+    fire(shot?: Shot): void;
+    jumpFish(options?: FishJump): void;
+    drop(options?: Drop): void;
+    /** places a floater; returns its id */
+    add(options: Floater): number;
+    loadMesh(file: Blob | ArrayBuffer | ArrayBufferView, options?: MeshOptions): Promise<MeshInfo>;
+    kinds(): BodyKind[];
+    dent(options?: Dent): void;
+    bodies(): Body[];
+    energy(): number;
+    presets(): Preset[];
+    /** runs n fixed steps now, paused or not (default 1) */
+    step(n?: number): void;
+    pause(): void;
+    resume(): void;
+    reset(): void;
+    /** a copy of h[t]: grid x grid floats, row-major (row = z), metres from rest */
+    heights(): Float32Array;
+    line<S extends LineSpec>(spec: S): LineResult<S>;
+    lineAsync<S extends LineSpec>(spec: S): Promise<LineResult<S>>;
+    memory(): Memory;
+    stats(): Stats;
+    shotLine(): ShotLine;
+    camera(): Camera;
+    /** camera()'s own object goes back as it is (its eye and target are left out) */
+    setCamera(camera: CameraInput | Camera): void;
+    resetView(): void;
+    /** returns what is drawn now */
+    view(options?: ViewOptions): Required<ViewOptions>;
+    /** after every change made through the API; returns an off() */
+    onChange(fn: (playground: Playground) => void): () => boolean;
+    /** after every drawn frame; returns an off() */
+    onFrame(fn: (playground: Playground) => void): () => boolean;
+    syncTiming(on: boolean): void;
+    /** the gpu backend only; throws on the cpu backend */
+    benchmark(iterations?: number): Benchmark;
+    /** a link that restores this setup; `base`: default this page's address */
+    shareLink(base?: string): string;
+    /** an <iframe> of the embed player with this setup */
+    embedSnippet(embedUrl?: string, title?: string): string;
+    /** the view as a PNG, taken after the next frame */
+    savePNG(): Promise<Blob>;
+    /** WebM through MediaRecorder; seconds in (0, 600] stops it by itself */
+    record(options?: { seconds?: number }): Recording;
+    /** gives everything back: loop, listeners, GL objects, core memory, the canvas it made */
+    destroy(): void;
+  }
+
+  /** A canvas, an element to fill with a new canvas, or a selector. */
+  type Target = HTMLCanvasElement | Element | string;
+  function create(target: Target, options?: CreateOptions): Promise<Playground>;
+  /** the package's version (the CMake project's) */
+  const version: string;
+  /** shared by every copy of the scripts on a page */
+  const registry: {
+    readonly canvases: WeakMap<HTMLCanvasElement, Playground | 'starting'>;
+    readonly instances: Set<Playground>;
+    budget: number;
+  };
+
+  /** The iframe player's postMessage protocol, version 1 (web/README.md, "The iframe player"). */
+  namespace Embed {
+    /** the player's own calls and the core's actions; a later minor version may add calls */
+    type Call =
+      | 'set' | 'get' | 'filter' | 'pause' | 'resume' | 'reset' | 'stats'
+      | 'camera' | 'setCamera' | 'resetView' | 'shareLink' | 'energy'
+      | ActionName;
+    /** a value as JSON carries it: typed arrays as lists */
+    type Json<T> = T extends ArrayBufferView ? number[] : T;
+    type Args<C extends Call> = Parameters<Playground[C]>;
+    type Value<C extends Call> = Json<Awaited<ReturnType<Playground[C]>>> extends infer V ? (V extends void ? null : V) : never;
+    /** host -> player */
+    interface Request<C extends Call = Call> {
+      type: `sumyeon:${C}`;
+      id: string | number;
+      args: Args<C>;
+    }
+    /** player -> host: the reply, to the requesting window and origin only */
+    type Result<C extends Call = Call> =
+      | { type: 'sumyeon:result'; protocol: 1; id: string | number; ok: true; value: Value<C> }
+      | { type: 'sumyeon:result'; protocol: 1; id: string | number; ok: false; error: string };
+    interface EventDetails {
+      ready: { version: string; grid: number };
+      /** a body's first touch of the water */
+      impact: Impact;
+      error: { message: string };
+    }
+    /** player -> host: to the parent, when its origin is allowed */
+    type Event<E extends keyof EventDetails = keyof EventDetails> = {
+      [K in E]: { type: 'sumyeon:event'; protocol: 1; event: K; detail: EventDetails[K] };
+    }[E];
+    /** anything the player sends */
+    type Message = Result | Event;
+  }
+}
+
+/** panel.js: the control panel, readouts and messages of the playground page. */
+declare namespace SumyeonPanel {
+  interface Options {
+    lang?: 'en' | 'ko';
+    mode?: 'compact' | 'full';
+    /** where embed.html is, for the Share group's embed code */
+    embedUrl?: string;
+    /** false: no cross-section strip */
+    strip?: boolean;
+  }
+  interface Panel {
+    destroy(): void;
+  }
+  function attach(playground: Sumyeon.Playground, panel: HTMLElement, readouts: HTMLElement | null, options?: Options): Panel;
+  function showMessage(container: HTMLElement, text: string, isError?: boolean, lang?: 'en' | 'ko'): HTMLElement;
+  /** seconds for a wave's height to fall to 1% at this Dp and step (null at Dp 1: never) */
+  function lifetimeSeconds(dp: number, dt: number): number | null;
+  function pageWords(doc: Document, lang?: 'en' | 'ko'): void;
+}
+
+/** sumyeon-auto.js: one script tag turns every <div data-sumyeon> into a playground. */
+declare namespace SumyeonAuto {
+  /** mounts one element added later; resolves to its playground */
+  function mount(element: HTMLElement): Promise<Sumyeon.Playground>;
+  /** mounts every [data-sumyeon] of the page (the script does this once by itself) */
+  function mountAll(): void;
+  /** resolves once the scripts it needs are loaded */
+  function ready(): Promise<void>;
+}
+
+interface HTMLElement {
+  /** auto-mount: the element's playground (a Promise while it starts) */
+  sumyeon?: Sumyeon.Playground | Promise<Sumyeon.Playground>;
+}
+
+interface Window {
+  Sumyeon: typeof Sumyeon;
+  SumyeonPanel: typeof SumyeonPanel;
+  SumyeonAuto: typeof SumyeonAuto;
+  /** set before sumyeon-auto.js loads: it adds no stylesheet of its own */
+  __sumyeonNoStyle?: boolean;
+}
