@@ -3,6 +3,8 @@
 # project"). VERSION is the CMake project's, the one version; package.json, the zip's name and
 # its HOW-TO.txt take it from here. SRC is web/package, CHANGELOG web/CHANGELOG.md.
 
+set(SUMYEON_VERSION ${VERSION})  # what @SUMYEON_VERSION@ in package.json.in and HOW-TO.txt becomes
+
 # What a page needs, in the package and the zip alike.
 set(runtime sumyeon-wasm.js sumyeon.js sumyeon.mjs sumyeon-auto.js section_plot.js dispersion.js
   panel.js page_options.js embed.html embed.js style.css favicon.svg sumyeon-offline.html)
