@@ -115,7 +115,9 @@ const quoted = (text) => [...text.matchAll(/'([^']+)'/g)].map((m) => m[1]);
 
 test('the declarations name every public method, property, parameter, action and protocol call of the live API', async () => {
   const page = await bundledPage();
+  await page.waitForFunction(() => window.consumer || window.consumerError, null, { timeout: 60000 });
   const live = await page.evaluate(() => window.consumer);
+  assert.ok(live, await page.evaluate(() => window.consumerError));
   const dts = readFileSync(path.join(consumer, 'node_modules/sumyeon/sumyeon.d.ts'), 'utf8');
   const playground = block(dts, '  interface Playground {');
   const members = (re) => [...playground.matchAll(re)].map((m) => m[1]).sort();
@@ -131,6 +133,16 @@ test('the declarations name every public method, property, parameter, action and
   const globals = (name) => [...block(dts, `declare namespace ${name} {`).matchAll(/^ {2}(?:function|const) (\w+)/gm)].map((m) => m[1]).sort();
   assert.deepEqual(globals('Sumyeon'), live.globals.Sumyeon, 'window.Sumyeon');
   assert.deepEqual(globals('SumyeonPanel'), live.globals.SumyeonPanel, 'window.SumyeonPanel');
+  // What each call returns has the fields its interface declares (a floater's Body: all of them).
+  for (const [name, keys] of Object.entries(live.shapes)) {
+    let text = block(dts, `  interface ${name} `).replace(/\/\*\*.*?\*\//g, '');
+    if (name === 'ParamValues') text += block(dts, '  interface Params {').replace(/\/\*\*.*?\*\//g, '');
+    // Its own members only: the braces of inline types ({x: number; z: number}) emptied first.
+    let body = text.slice(text.indexOf('{') + 1);
+    while (/\{[^{}]*\}/.test(body)) body = body.replace(/\{[^{}]*\}/g, '()');
+    const declared = [...body.matchAll(/(?:^|;) *(?:readonly )?(\w+)\??: /gm)].map((m) => m[1]).sort();
+    assert.deepEqual(declared, keys, `interface ${name}: the keys of what the API returns`);
+  }
   const mts = readFileSync(path.join(consumer, 'node_modules/sumyeon/sumyeon.d.mts'), 'utf8');
   assert.deepEqual([...mts.matchAll(/^export function (\w+)/gm)].map((m) => m[1]).sort(), live.moduleExports, 'sumyeon.mjs exports');
   await page.context().close();
@@ -165,6 +177,7 @@ async function waterRuns(page) {
   await page.waitForFunction((s) => window.playground.stats().steps >= s + 20, first, { timeout: 60000 });
   return page.evaluate(async () => {
     const p = window.playground, n = p.get().grid;
+    p.reset();  // still water, no bodies
     p.dent({ x: 0, z: 0, depth: 0.3, radius: 1 });
     const at = () => {
       const h = p.heights();
@@ -176,7 +189,7 @@ async function waterRuns(page) {
   });
 }
 
-test('a page bundled by esbuild from the installed package runs the water', async () => {
+test('a page bundled by esbuild from the installed package runs the water', async (t) => {
   const page = await bundledPage();
   await page.waitForFunction(() => window.consumer || window.consumerError, null, { timeout: 60000 });
   assert.equal(await page.evaluate(() => window.consumerError), undefined);
@@ -187,6 +200,7 @@ test('a page bundled by esbuild from the installed package runs the water', asyn
   assert.ok(r.before.rms > 0.005, 'the dent is in the water: ' + JSON.stringify(r));
   assert.ok(r.after.edge > 1e-4 && r.before.edge === 0, 'the ring reached 16 cells from the edge: ' + JSON.stringify(r));
   assert.deepEqual(r.size, [320, 200], 'the canvas keeps the size its page gives it');
+  t.diagnostic('the water: ' + JSON.stringify(r));
   assert.deepEqual(problems(page.consoleMessages), []);
   await page.context().close();
 });

@@ -257,6 +257,9 @@ declare namespace Sumyeon {
     heading?: number;
     attitude?: [number, number, number, number];
     waterLevel?: number;
+    /** the water's slope under a floater along x and z */
+    waterSlopeX?: number;
+    waterSlopeZ?: number;
   }
   interface Preset {
     name: 'cannon' | 'fish';
@@ -283,6 +286,8 @@ declare namespace Sumyeon {
     sum: number;
     symbolMin: number;
     symbolMax: number;
+    /** the largest imaginary part of the filter's symbol (0 for a symmetric filter) */
+    imagMax: number;
     growth: number;
     growthMode: [number, number];
     stable: boolean;
