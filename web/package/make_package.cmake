@@ -1,7 +1,8 @@
 # Writes the npm package folder PKG and the course-site zip DIST/sumyeon-web-VERSION.zip from
 # the web build WEB (web/package/package.cmake runs it; web/package/README.md, "For the
-# project"). VERSION is the CMake project's, the one version; package.json, the zip's name and
-# its HOW-TO.txt take it from here. SRC is web/package, CHANGELOG web/CHANGELOG.md.
+# project"). VERSION is the CMake project's, the one version: package.json, the zip's name and
+# its HOW-TO.txt take it from here. SRC is web/package, CHANGELOG web/CHANGELOG.md, PYTHON
+# python3 (make_zip.py).
 
 set(SUMYEON_VERSION ${VERSION})  # what @SUMYEON_VERSION@ in package.json.in and HOW-TO.txt becomes
 
@@ -59,9 +60,9 @@ set(members "")
 foreach(file ${runtime} ${pages} CHANGELOG.md THIRD-PARTY-LICENSES.txt HOW-TO.txt)
   list(APPEND members ${name}/${file})
 endforeach()
-# NOTE: cmake -E tar writes zip itself (no zip package needed); a fixed mtime and the listed
-# order make the same build give the same bytes.
-execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf ${name}.zip --format=zip "--mtime=2000-01-01 00:00:00Z" ${members}
+# NOTE: make_zip.py, not cmake -E tar (which stores each file's access and change times): the
+# same build gives the same bytes; python3 is there wherever emscripten is.
+execute_process(COMMAND ${PYTHON} ${SRC}/make_zip.py ${name}.zip ${DIST} ${members}
   WORKING_DIRECTORY ${DIST} RESULT_VARIABLE failed)
 if(failed)
   message(FATAL_ERROR "package: writing ${DIST}/${name}.zip failed")
