@@ -76,6 +76,26 @@ test('package.json: one version, exports and types that exist, files; the change
   assert.match(readFileSync(path.join(pkgDir, 'sumyeon.js'), 'utf8'), new RegExp(`const VERSION = '${version.replace(/\./g, '\\.')}'`));
 });
 
+// The version is written in one place (CMakeLists.txt) and stated where npm needs it
+// (package.json, its lockfile) and as history (web/CHANGELOG.md); every other file takes it
+// from the build or says <version>.
+test('no other file of the repository writes the version out', () => {
+  const allowed = new Set(['CMakeLists.txt', 'package.json', 'package-lock.json', 'web/CHANGELOG.md']);
+  const skip = new Set(['.git', 'node_modules', 'build', 'shared']);
+  const pattern = new RegExp(`(?<![\\d.])${version.replace(/\./g, '\\.')}(?![\\d.])`);
+  const found = [];
+  const walk = (dir) => {
+    for (const entry of readdirSync(path.join(repo, dir), { withFileTypes: true })) {
+      const rel = dir ? dir + '/' + entry.name : entry.name;
+      if (entry.isDirectory()) { if (!skip.has(entry.name)) walk(rel); continue; }
+      if (!/\.(md|js|mjs|ts|cpp|h|glsl|html|css|json|txt|in|cmake|sh|py)$|^CMakeLists\.txt$/.test(entry.name) || allowed.has(rel)) continue;
+      if (pattern.test(readFileSync(path.join(repo, rel), 'utf8'))) found.push(rel);
+    }
+  };
+  walk('');
+  assert.deepEqual(found, [], `these files write ${version} out; let the build put it in (@SUMYEON_VERSION@) or write <version>`);
+});
+
 test('build/dist/sumyeon-web-<version>.zip holds the pages, the offline file, the licences and a how-to', (t) => {
   const zip = path.join(distDir, `sumyeon-web-${version}.zip`);
   assert.ok(existsSync(zip), zip + ' is missing');
