@@ -151,8 +151,7 @@ test('the declarations name every public method, property, parameter, action and
   const own = quoted(embed.match(/const OWN_CALLS = \[([\s\S]*?)\];/)[1]).sort();
   assert.deepEqual(quoted(dts.match(/type Call =([\s\S]*?)\| ActionName;/)[1]).sort(), own, 'Embed.Call: embed.js OWN_CALLS');
   const globals = (name) => [...block(dts, `declare namespace ${name} {`).matchAll(/^ {2}(?:function|const) (\w+)/gm)].map((m) => m[1]).sort();
-  assert.deepEqual(globals('Sumyeon'), live.globals.Sumyeon, 'window.Sumyeon');
-  assert.deepEqual(globals('SumyeonPanel'), live.globals.SumyeonPanel, 'window.SumyeonPanel');
+  for (const [name, keys] of Object.entries(live.globals)) assert.deepEqual(globals(name), keys, 'window.' + name);
   // What each call returns has the fields its interface declares (a floater's Body: all of them).
   for (const [name, keys] of Object.entries(live.shapes)) {
     let text = block(dts, `  interface ${name} `).replace(/\/\*\*.*?\*\//g, '');
@@ -232,6 +231,10 @@ test('auto-mount from the installed package runs the water', async () => {
   await page.evaluate(() => { window.playground = document.querySelector('[data-sumyeon]').sumyeon; });
   const r = await waterRuns(page);
   assert.ok(r.before.rms > 0.005 && r.after.edge > 1e-4, JSON.stringify(r));
+  // The auto-mount script's global, as declared.
+  const declared = [...block(readFileSync(path.join(consumer, 'node_modules/sumyeon/sumyeon.d.ts'), 'utf8'), 'declare namespace SumyeonAuto {')
+    .matchAll(/^ {2}function (\w+)/gm)].map((m) => m[1]).sort();
+  assert.deepEqual(declared, await page.evaluate(() => Object.keys(window.SumyeonAuto).sort()), 'window.SumyeonAuto');
   assert.deepEqual(problems(page.consoleMessages), []);
   await page.context().close();
 });

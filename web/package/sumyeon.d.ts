@@ -1,6 +1,7 @@
 // Sumyeon's JavaScript API as TypeScript declarations: the classic scripts' globals
-// (sumyeon-wasm.js, sumyeon.js: window.Sumyeon; panel.js: SumyeonPanel; the auto-mount
-// script's SumyeonAuto and its opt-out) and the iframe player's postMessage protocol,
+// (sumyeon-wasm.js, sumyeon.js: window.Sumyeon; panel.js: SumyeonPanel; dispersion.js:
+// SumyeonDispersion; section_plot.js: SumyeonSection; the auto-mount script's SumyeonAuto
+// and its opt-out) and the iframe player's postMessage protocol,
 // version 1 (Sumyeon.Embed). The ES module (sumyeon.mjs) has its own sumyeon.d.mts, which
 // refers to these. web/README.md describes every call; the package's browser test
 // (tests/web/package.test.mjs) checks that every public method of a live playground and every
@@ -445,16 +446,15 @@ declare namespace Sumyeon {
     type Json<T> = T extends ArrayBufferView ? number[] : T;
     type Args<C extends Call> = Parameters<Playground[C]>;
     type Value<C extends Call> = Json<Awaited<ReturnType<Playground[C]>>> extends infer V ? (V extends void ? null : V) : never;
-    /** host -> player */
-    interface Request<C extends Call = Call> {
-      type: `sumyeon:${C}`;
-      id: string | number;
-      args: Args<C>;
-    }
+    /** host -> player: a call and its arguments, as the playground's method takes them */
+    type Request<C extends Call = Call> = C extends Call
+      ? { type: `sumyeon:${C}`; id: string | number; args: Args<C> }
+      : never;
     /** player -> host: the reply, to the requesting window and origin only */
-    type Result<C extends Call = Call> =
-      | { type: 'sumyeon:result'; protocol: 1; id: string | number; ok: true; value: Value<C> }
-      | { type: 'sumyeon:result'; protocol: 1; id: string | number; ok: false; error: string };
+    type Result<C extends Call = Call> = C extends Call
+      ? | { type: 'sumyeon:result'; protocol: 1; id: string | number; ok: true; value: Value<C> }
+        | { type: 'sumyeon:result'; protocol: 1; id: string | number; ok: false; error: string }
+      : never;
     interface EventDetails {
       ready: { version: string; grid: number };
       /** a body's first touch of the water */
@@ -490,6 +490,60 @@ declare namespace SumyeonPanel {
   function pageWords(doc: Document, lang?: 'en' | 'ko'): void;
 }
 
+/** dispersion.js: the filter lab's plots (the speeds of the current filter), for any page. */
+declare namespace SumyeonDispersion {
+  interface Ring {
+    start: number;
+    centre: { x: number; z: number };
+    radius: number;
+  }
+  interface Drawn {
+    filter: Sumyeon.Filter;
+    axis: unknown[];
+    diagonal: unknown[];
+    polar: unknown;
+    /** during a ring test: its steps, the measured radii (cells) and speeds against the predicted */
+    ring: {
+      steps: number;
+      measured: { axis: number; diagonal: number } | null;
+      speed: { axis: number; diagonal: number } | null;
+      predictedSpeed: { axis: number; diagonal: number };
+    } | null;
+  }
+  interface Lab {
+    /** what the last draw drew */
+    last: Drawn | null;
+    draw(): Drawn | null;
+    /** {wavelength} (cells): the polar plot's wavelength */
+    set(values: { wavelength?: number }): Drawn | null;
+    /** resets the water and drops a sphere at the centre; the ring's measured radii follow it */
+    ringTest(options?: { radius?: number }): Drawn | null;
+    destroy(): void;
+  }
+  /** keeps the canvas drawn for the playground (every change, and every `every` ms during a ring test) */
+  function attach(playground: Sumyeon.Playground, canvas: HTMLCanvasElement,
+    options?: { wavelength?: number; every?: number; lang?: 'en' | 'ko' }): Lab;
+  function draw(canvas: HTMLCanvasElement, playground: Sumyeon.Playground,
+    options?: { wavelength?: number; ring?: Ring | null; filter?: Sumyeon.Filter; lang?: 'en' | 'ko' }): Drawn;
+  /** phase and group speed in cells a step, for a wavelength in cells and a direction in radians from +x */
+  function speeds(weights: readonly number[], dp: number, wavelength: number, direction: number): { phase: number; group: number };
+  /** the ring's radius along the axes and the diagonals, cells; null where the field is flat */
+  function measureRing(playground: Sumyeon.Playground, centre?: { x: number; z: number }, from?: number): { axis: number; diagonal: number } | null;
+  /** Re S(k) of the nine weights (row-major) */
+  function symbol(weights: readonly number[], kx: number, ky: number): number;
+  /** @internal the panel's Filter lab group (panel.js builds it) */
+  function panelGroup(...args: unknown[]): unknown;
+  /** @internal the parameters the panel's Filter lab group holds */
+  const labParams: readonly string[];
+}
+
+/** section_plot.js: the live cross-section along the shot's line. */
+declare namespace SumyeonSection {
+  /** scale: metres above and below rest (default: follows the field); axis, landing: the words for the axis and the landing line */
+  function draw(canvas: HTMLCanvasElement, playground: Sumyeon.Playground,
+    options?: { scale?: number; axis?: string; landing?: string }): void;
+}
+
 /** sumyeon-auto.js: one script tag turns every <div data-sumyeon> into a playground. */
 declare namespace SumyeonAuto {
   /** mounts one element added later; resolves to its playground */
@@ -509,6 +563,8 @@ interface Window {
   Sumyeon: typeof Sumyeon;
   SumyeonPanel: typeof SumyeonPanel;
   SumyeonAuto: typeof SumyeonAuto;
+  SumyeonDispersion: typeof SumyeonDispersion;
+  SumyeonSection: typeof SumyeonSection;
   /** set before sumyeon-auto.js loads: it adds no stylesheet of its own */
   __sumyeonNoStyle?: boolean;
 }
