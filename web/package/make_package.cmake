@@ -39,6 +39,13 @@ foreach(name ${types} README.md)
 endforeach()
 file(COPY ${CHANGELOG} DESTINATION ${PKG})
 file(WRITE ${PKG}/THIRD-PARTY-LICENSES.txt "${licences}")
+# package.json's "files": the lists above, so a file added there is packed.
+set(quoted "")
+foreach(name ${runtime} ${types} CHANGELOG.md THIRD-PARTY-LICENSES.txt)
+  list(APPEND quoted "\"${name}\"")
+endforeach()
+string(JOIN ",\n    " SUMYEON_PACKAGE_FILES ${quoted})
+set(SUMYEON_PACKAGE_FILES "[\n    ${SUMYEON_PACKAGE_FILES}\n  ]")
 configure_file(${SRC}/package.json.in ${PKG}/package.json @ONLY)
 
 # The zip: one folder, sumyeon-web-VERSION/, for a course site's file area.
