@@ -9,6 +9,7 @@ import { execFileSync, spawnSync } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { launch, openUrl, problems, repo, serveFolder, webDir, closeLeftovers } from './page_helpers.mjs';
 
 const version = readFileSync(path.join(repo, 'CMakeLists.txt'), 'utf8').match(/project\(Sumyeon VERSION (\d+\.\d+\.\d+)/)[1];
@@ -117,6 +118,25 @@ print(json.dumps({'sizes': {i.filename: i.file_size for i in z.infolist()}, 'how
     assert.match(licences, new RegExp(`==== ${part} `), 'the licences lack ' + part);
   }
   t.diagnostic(`${path.basename(zip)}: ${statSync(zip).size} bytes, ${names.length} files`);
+});
+
+test('the zip, unpacked, opens its playground from disk and its player runs', async () => {
+  const zip = path.join(distDir, `sumyeon-web-${version}.zip`);
+  const folder = path.join(work, 'course-site');
+  execFileSync('python3', ['-c', 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])', zip, folder]);
+  const site = path.join(folder, `sumyeon-web-${version}`);
+  const { page, console: messages } = await openUrl(browser, pathToFileURL(path.join(site, 'index.html')).href + '?grid=64&backend=cpu&sponge=8');
+  await page.waitForFunction(() => window.playground && window.playground.stats().steps > 20, null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => window.Sumyeon.version), version);
+  assert.deepEqual(problems(messages), []);
+  await page.context().close();
+  const served = await serveFolder(site);
+  try {
+    const player = await openUrl(browser, served.url + 'embed.html?grid=64&backend=cpu&sponge=8');
+    await player.page.waitForFunction(() => window.playground && window.playground.stats().steps > 20, null, { timeout: 60000 });
+    assert.deepEqual(problems(player.console), []);
+    await player.page.context().close();
+  } finally { served.close(); }
 });
 
 test('tsc compiles a consumer example against the installed declarations (strict, its own errors expected)', () => {
