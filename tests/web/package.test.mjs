@@ -170,6 +170,9 @@ test('the declarations name every public method, property, parameter, action and
   const embed = readFileSync(path.join(consumer, 'node_modules/sumyeon/embed.js'), 'utf8');
   const own = quoted(embed.match(/const OWN_CALLS = \[([\s\S]*?)\];/)[1]).sort();
   assert.deepEqual(quoted(dts.match(/type Call =([\s\S]*?)\| ActionName;/)[1]).sort(), own, 'Embed.Call: embed.js OWN_CALLS');
+  const events = [...new Set([...embed.matchAll(/event: '(\w+)'/g)].map((m) => m[1]))].sort();
+  const details = block(dts, '    interface EventDetails {').replace(/\/\*\*.*?\*\//g, '');
+  assert.deepEqual([...details.matchAll(/^ {6}(\w+): /gm)].map((m) => m[1]).sort(), events, 'Embed.EventDetails: the events embed.js sends');
   const globals = (name) => [...block(dts, `declare namespace ${name} {`).matchAll(/^ {2}(?:function|const) (\w+)/gm)].map((m) => m[1]).sort();
   for (const [name, keys] of Object.entries(live.globals)) assert.deepEqual(globals(name), keys, 'window.' + name);
   // What each call returns has the fields its interface declares (a floater's Body: all of them).
