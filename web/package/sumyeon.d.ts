@@ -156,7 +156,8 @@ declare namespace Sumyeon {
     args: ActionArg[];
   }
   /** The rows of the core's action table (core/action_table.h); a later minor version may add rows. */
-  type ActionName = 'fire' | 'jumpFish' | 'drop' | 'dent' | 'add' | 'loadMesh' | 'step' | 'line';
+  type ActionName = 'fire' | 'jumpFish' | 'drop' | 'dent' | 'add' | 'loadMesh' | 'step' | 'line'
+    | 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource' | 'moveLab' | 'removeLab' | 'clearLab';
 
   interface Shot {
     /** degrees */
@@ -444,8 +445,13 @@ declare namespace Sumyeon {
       | ActionName;
     /** a value as JSON carries it: typed arrays as lists */
     type Json<T> = T extends ArrayBufferView ? number[] : T;
-    type Args<C extends Call> = Parameters<Playground[C]>;
-    type Value<C extends Call> = Json<Awaited<ReturnType<Playground[C]>>> extends infer V ? (V extends void ? null : V) : never;
+    /** a call's arguments: its method's; a row of the action table the playground has no method for takes one object */
+    type Args<C extends Call> = C extends keyof Playground
+      ? Playground[C] extends (...args: infer A) => unknown ? A : never
+      : [values?: Record<string, number | string>];
+    type Value<C extends Call> = C extends keyof Playground
+      ? Playground[C] extends (...args: never[]) => infer R ? (Json<Awaited<R>> extends infer V ? (V extends void ? null : V) : never) : never
+      : unknown;
     /** host -> player: a call and its arguments, as the playground's method takes them */
     type Request<C extends Call = Call> = C extends Call
       ? { type: `sumyeon:${C}`; id: string | number; args: Args<C> }
