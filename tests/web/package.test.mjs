@@ -130,7 +130,7 @@ test('the zip, unpacked, opens its playground from disk and its player runs', as
   assert.equal(await page.evaluate(() => window.Sumyeon.version), version);
   assert.deepEqual(problems(messages), []);
   await page.context().close();
-  const served = await serveFolder(site);
+  const served = await serveFolder(site, { csp: true });
   try {
     const player = await openUrl(browser, served.url + 'embed.html?grid=64&backend=cpu&sponge=8');
     await player.page.waitForFunction(() => window.playground && window.playground.stats().steps > 20, null, { timeout: 60000 });
@@ -205,7 +205,7 @@ function buildPublic() {
 }
 let server = null;
 async function bundledPage(file = 'index.html') {
-  if (!server) server = await serveFolder(buildPublic());
+  if (!server) server = await serveFolder(buildPublic(), { csp: true });  // the policy web/README.md recommends
   const opened = await openUrl(browser, server.url + file);
   opened.page.consoleMessages = opened.console;
   return opened.page;

@@ -59,13 +59,14 @@ export async function fieldStats(page) {
 }
 
 // A static server of `root` on 127.0.0.1 (a free port), for pages kept outside build/web
-// (the bench's peers). Resolves {url, close()}.
-export function serveFolder(root) {
+// (the bench's peers). options.csp: send STRICT_CSP with every response. Resolves {url, close()}.
+export function serveFolder(root, options = {}) {
   const server = http.createServer((req, res) => {
     const file = path.join(root, path.normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)));
     readFile(file.endsWith(path.sep) ? path.join(file, 'index.html') : file, (err, body) => {
       if (err) { res.writeHead(404); res.end(); return; }
-      res.writeHead(200, { 'content-type': TYPES[path.extname(file)] || 'application/octet-stream' });
+      res.writeHead(200, Object.assign({ 'content-type': TYPES[path.extname(file)] || 'application/octet-stream' },
+        options.csp ? { 'Content-Security-Policy': STRICT_CSP } : {}));
       res.end(body);
     });
   });
