@@ -124,6 +124,33 @@
     energy() { return this._live().energy(); }
     /** The paper's presets from the core: [{name: 'cannon' | 'fish', values: {af, dp, afMode}}]. */
     presets() { return toArray(this._parts.module.presets()).map((p) => ({ name: p.name, values: Object.assign({}, p.values) })); }
+    // ---- the wave lab (src/core/wave_lab.h): each placing call returns the item's id ----
+    /** A wall from (x0, z0) to (x1, z1), thickness t (m; 0: the thinnest that blocks): it holds the water at rest. */
+    wall(opts) { return this._act('wall', actionValues(opts, 'wall')).id; }
+    /** A barrier from (x0, z0) to (x1, z1) with n slits of width w, centres d apart (m). */
+    slits(opts) { return this._act('slits', actionValues(opts, 'slits')).id; }
+    /** A solid box from corner (x0, z0) to corner (x1, z1). */
+    block(opts) { return this._act('block', actionValues(opts, 'block')).id; }
+    /** A solid disc {x, z, r}. */
+    disc(opts) { return this._act('disc', actionValues(opts, 'disc')).id; }
+    /**
+     * A region of slower waves (shallow water): {shape: 'box' | 'disc' | 'lens' | 'prism' | 'ramp',
+     * its points (box, ramp: x0, z0, x1, z1; disc: x, z, r; lens: x, z, r, w; prism: x0..z2),
+     * s: the speed factor in (0, 1]}.
+     */
+    medium(opts) { return this._act('medium', actionValues(opts, 'medium')).id; }
+    /** A point source {x, z, f (Hz), a (m), phase (degrees), wave: 'sine' | 'pulse' | 'packet', vx, vz (m/s), start, stop (s)}. */
+    source(opts) { return this._act('source', actionValues(opts, 'source')).id; }
+    /** A line source (a plane wave) {x0, z0, x1, z1, f, a, phase, wave, start, stop}. */
+    lineSource(opts) { return this._act('lineSource', actionValues(opts, 'lineSource')).id; }
+    /** Moves a lab item by {id, dx, dz} metres. */
+    moveLab(opts) { this._act('moveLab', actionValues(opts, 'moveLab')); }
+    /** Removes the lab item with this id. */
+    removeLab(id) { this._act('removeLab', id !== null && typeof id === 'object' ? actionValues(id, 'removeLab') : { id }); }
+    /** Removes every wall, medium and source. */
+    clearLab() { this._act('clearLab', {}); }
+    /** The lab's items: [{id, kind, shape | wave, and the keys of their kind}]. */
+    lab() { return toArray(this._live().lab()).map((it) => Object.assign({}, it)); }
     /** Runs n fixed steps now, paused or not (default 1; an integer in [0, 100000]). */
     step(n) { this._act('step', { n: n === undefined ? 1 : n }); }
     pause() { this._live().pause(true); this._changed(); }

@@ -118,6 +118,7 @@ class WebPlayground {
   val kinds() const { return kindsValue(); }
   double energy() { current(); return app_->energy(); }
   val bodies() const { return bodiesOf(app_->bodies()); }
+  val lab() { return labItemsOf(app_->scene().lab()); }
   void pause(bool paused) { app_->setPaused(paused); }
   void reset() { current(); app_->reset(); }
   val heights() {
@@ -274,6 +275,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("frame", &WebPlayground::frame)
       .function("energy", &WebPlayground::energy)
       .function("bodies", &WebPlayground::bodies)
+      .function("lab", &WebPlayground::lab)
       .function("camera", &WebPlayground::camera)
       .function("setCamera", &WebPlayground::setCamera)
       .function("resetView", &WebPlayground::resetView)

@@ -8,6 +8,7 @@
 
 #include "app/actions.h"
 #include "app/app.h"
+#include "core/wave_lab.h"
 #include "core/custom_object.h"
 
 namespace sumyeon {
@@ -44,6 +45,9 @@ emscripten::val cameraOf(const OrbitCamera& camera);
 // motion, mass}], floaters also {tilt, heading (degrees), attitude: [x, y, z, w], waterLevel,
 // waterSlopeX, waterSlopeZ}.
 emscripten::val bodiesOf(const std::vector<Body>& bodies);
+// The wave lab's items: [{id, kind, shape (a medium), wave (a source), and the keys the kind
+// reads (core/wave_lab.h labKeys)}], in metres, Hz, seconds and degrees.
+emscripten::val labItemsOf(const std::vector<LabItem>& items);
 // The body kinds' table (body_kinds.h) for menus and docs: [{name, label, labelKo, motion,
 // placeable, spheres, mass, help}].
 emscripten::val kindsValue();

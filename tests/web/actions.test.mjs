@@ -110,7 +110,13 @@ test('the embed protocol offers every action of the table with the API\'s ranges
   for (const action of table) {
     // A call that must succeed (the protocol has it), then each argument past its range.
     const good = { fire: [], jumpFish: [], drop: [{ radius: 0.2 }], dent: [{ depth: 0.1 }], add: [{ kind: 'buoy', x: 1 }],
-      step: [2], line: [{ row: 3 }], loadMesh: [new TextEncoder().encode('not a mesh').buffer] }[action.name];
+      step: [2], line: [{ row: 3 }], loadMesh: [new TextEncoder().encode('not a mesh').buffer],
+      // The wave lab's rows (ids from 0 in the order placed: the wall is 0, the slits 1).
+      wall: [{ x0: -3, z0: 0, x1: 3, z1: 0 }], slits: [{ x0: -5, z0: 2, x1: 5, z1: 2, n: 2, w: 0.5, d: 2 }],
+      block: [{ x0: 1, z0: 1, x1: 2, z1: 2 }], disc: [{ x: -3, z: -3, r: 0.5 }],
+      medium: [{ shape: 'disc', x: 3, z: -3, r: 1, s: 0.5 }], source: [{ x: 0, z: -4, f: 1 }],
+      lineSource: [{ x0: -5, z0: -5, x1: 5, z1: -5, f: 1, wave: 'pulse' }], moveLab: [{ id: 0, dx: 0.5 }],
+      removeLab: [1], clearLab: [] }[action.name];
     assert.ok(good, 'a good call for ' + action.name);
     calls.push({ id: ++id, action: action.name, type: 'sumyeon:' + action.name, args: good, good: true });
     if (action.name === 'line' || action.name === 'loadMesh') continue;

@@ -191,6 +191,40 @@ declare namespace Sumyeon {
     /** kg/m^3 */
     density?: number;
   }
+  /** The wave lab's items (metres, Hz, seconds, degrees); see the action table for ranges. */
+  interface Segment { x0: number; z0: number; x1: number; z1: number }
+  interface Wall extends Segment { t?: number }
+  interface Slits extends Segment { n?: number; w?: number; d?: number; t?: number }
+  interface DiscShape { x: number; z: number; r: number }
+  interface Medium {
+    shape?: 'box' | 'disc' | 'lens' | 'prism' | 'ramp';
+    x0?: number; z0?: number; x1?: number; z1?: number; x2?: number; z2?: number;
+    x?: number; z?: number; r?: number; w?: number;
+    /** the speed factor, (0, 1] */
+    s?: number;
+  }
+  interface Wave {
+    /** Hz */
+    f?: number;
+    /** metres */
+    a?: number;
+    /** degrees */
+    phase?: number;
+    wave?: 'sine' | 'pulse' | 'packet';
+    /** seconds of simulated time */
+    start?: number;
+    stop?: number;
+  }
+  interface PointSource extends Wave { x: number; z: number; vx?: number; vz?: number }
+  interface LineSource extends Wave, Segment {}
+  interface LabMove { id: number; dx?: number; dz?: number }
+  interface LabItem {
+    id: number;
+    kind: 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource';
+    shape?: string;
+    wave?: string;
+    [key: string]: number | string | undefined;
+  }
   interface Dent {
     /** metres */
     x?: number;
@@ -384,6 +418,18 @@ declare namespace Sumyeon {
     loadMesh(file: Blob | ArrayBuffer | ArrayBufferView, options?: MeshOptions): Promise<MeshInfo>;
     kinds(): BodyKind[];
     dent(options?: Dent): void;
+    /** the wave lab: each placing call returns the item's id */
+    wall(options: Wall): number;
+    slits(options: Slits): number;
+    block(options: Segment): number;
+    disc(options: DiscShape): number;
+    medium(options: Medium): number;
+    source(options: PointSource): number;
+    lineSource(options: LineSource): number;
+    moveLab(options: LabMove): void;
+    removeLab(id: number): void;
+    clearLab(): void;
+    lab(): LabItem[];
     bodies(): Body[];
     energy(): number;
     presets(): Preset[];
