@@ -18,6 +18,8 @@
 #include "core/action_table.h"
 #include "core/scene.h"
 #include "core/scene_actions.h"
+#include "core/setup.h"
+#include "tools/sim_cli.h"
 #include "core/wave_lab.h"
 
 using namespace sumyeon;
@@ -411,4 +413,95 @@ TEST(WaveLab, RefusesWhatTheWaterCannotCarry) {
   EXPECT_NE(error("removeLab", {{"id", 99}}).find("not an item"), std::string::npos);
   EXPECT_EQ(error("removeLab", {{"id", scene.lab()[0].id}}), "");
   EXPECT_EQ(scene.lab().size(), 1u);
+}
+
+// The gallery: at least 20 setups, each one reads, runs on the scene and makes waves; its
+// text written back reads as the same setup.
+TEST(Setups, EveryGallerySetupReadsRunsAndRoundTrips) {
+  EXPECT_GE(setupGallery().size(), 20u);
+  for (const GallerySetup& g : setupGallery()) {
+    sumyeon::Setup s;
+    ASSERT_EQ(parseSetup(g.text, s), "") << g.name;
+    EXPECT_EQ(s.name, g.name);
+    EXPECT_FALSE(s.title.empty() || s.titleKo.empty() || s.about.empty()) << g.name;
+    Params p;
+    ASSERT_EQ(setupParams(s, p), "") << g.name;
+    ASSERT_EQ(p.set(ParamId::Grid, 96), "");  // small, for the test: the setup's metres still fit
+    Scene scene(p);
+    SceneActionHost host(scene);
+    ASSERT_EQ(runSetupActions(s, host, p), "") << g.name;
+    float peak = 0;  // over 150 steps: the shell and the fish reach the water by then
+    std::vector<float> h;
+    for (int k = 0; k < 150; ++k) {
+      scene.step();
+      scene.heights(h);
+      for (float v : h) peak = std::max(peak, std::fabs(v));
+    }
+    EXPECT_GT(peak, 1e-4f) << g.name << " makes no wave";
+    sumyeon::Setup again;
+    ASSERT_EQ(parseSetup(setupText(s), again), "") << setupText(s);
+    EXPECT_EQ(setupText(again), setupText(s)) << g.name;
+    EXPECT_EQ(again.actions.size(), s.actions.size());
+  }
+}
+
+// A bad setup is refused, the message naming the field and why.
+TEST(Setups, BadSetupsNameTheField) {
+  struct Case { const char* text; const char* wanted; };
+  const Case cases[] = {
+      {"[1, 2]", "setup: expected an object, got a list"},
+      {"{\"params\": {\"dp\": 1}", "setup: not JSON: expected ',' or '}' at character 21"},
+      {"{\"colour\": 1}", "'colour' is not a key of a setup"},
+      {"{\"params\": {\"dp\": 2}}", "params.dp: "},
+      {"{\"params\": {\"depth\": 2}}", "params.depth: not a parameter"},
+      {"{\"params\": {\"dp\": true}}", "params.dp: expected a number or a choice's label, got a boolean"},
+      {"{\"do\": [{\"x\": 1}]}", "do[0]: no \"action\""},
+      {"{\"do\": [{\"action\": \"teleport\"}]}", "do[0].action: 'teleport' is not an action of the table"},
+      {"{\"do\": [{\"action\": \"wall\", \"x0\": 0}]}", "do[0] (wall): z0: missing"},
+      {"{\"do\": [{\"action\": \"wall\", \"x0\": -1, \"z0\": 0, \"x1\": 1, \"z1\": 0, \"colour\": 3}]}",
+       "do[0] (wall): 'colour' is not a known key"},
+      {"{\"do\": [{\"action\": \"source\", \"x\": 0, \"z\": 0, \"f\": \"3\"}]}", "do[0] (source).f: expected a number, got a string"},
+      {"{\"params\": {\"size\": 10}, \"do\": [{\"action\": \"disc\", \"x\": 7, \"z\": 0, \"r\": 1}]}",
+       "do[0] (disc): x: '7' is out of range [-5, 5] m"},
+      {"{\"params\": {\"dp\": 1}, \"do\": [{\"action\": \"source\", \"x\": 0, \"z\": 0, \"f\": 25}]}",
+       "do[0] (source): f: 25 Hz makes waves shorter than 4 cells"},
+      {"{\"probes\": [[0, 99]]}", "probes[0]: 99 is off the water"},
+      {"{\"probes\": [[0]]}", "probes[0]: expected [x, z]"},
+      {"{\"a\": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]}", "nested deeper than 16"},
+  };
+  for (const Case& c : cases) {
+    sumyeon::Setup s;
+    std::string e = parseSetup(c.text, s);
+    EXPECT_NE(e.find(c.wanted), std::string::npos) << c.text << "\n  said: " << e;
+    EXPECT_TRUE(s.actions.empty() && s.params.empty()) << "a refused setup leaves nothing";
+  }
+}
+
+// water-sim --setup runs a gallery setup or a file the same way: the same field, bit for bit.
+TEST(Setups, WaterSimOpensAGallerySetupAndItsFile) {
+  std::string path = ::testing::TempDir() + "/two-sources.json";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    ASSERT_TRUE(f);
+    std::fputs(findGallerySetup("two-sources"), f);
+    std::fclose(f);
+  }
+  auto run = [](const std::string& setup) {
+    const char* argv[] = {"water-sim", "--setup", setup.c_str(), "--grid", "112"};
+    SimOptions o;
+    std::string e;
+    EXPECT_TRUE(parseSimArgs(5, argv, o, e)) << e;
+    EXPECT_EQ(o.params.grid(), 112);  // the flag given wins
+    EXPECT_EQ(o.params.damping(), 1.0f);  // the setup's
+    Scene scene(o.params);
+    SceneActionHost host(scene);
+    EXPECT_EQ(runSetupActions(*o.setup, host, scene.params()), "");
+    for (int k = 0; k < 40; ++k) scene.step();
+    std::vector<float> h;
+    scene.heights(h);
+    return h;
+  };
+  std::vector<float> a = run("two-sources"), b = run(path);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(*std::max_element(a.begin(), a.end()), 1e-4f);
 }

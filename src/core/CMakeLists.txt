@@ -19,6 +19,8 @@ add_library(sumyeon_core STATIC
   row_pool.cpp
   step_isa.cpp
   scene.cpp
+  setup.cpp
+  setup_gallery.cpp
   sphere_fit.cpp
   sphere_contact.cpp
   water_backend.cpp

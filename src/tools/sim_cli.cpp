@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -213,6 +214,21 @@ const FlagDef kFlags[] = {
     {"out", true, false, [](Parser& p, const std::string& v) { p.o.out = v; return true; }},
     {"png", true, false, [](Parser& p, const std::string& v) { p.o.png = v; return true; }},
     {"probe", true, true, [](Parser& p, const std::string& v) { p.probes.push_back(v); return true; }},
+    {"setup", true, false, [](Parser& p, const std::string& v) {
+       std::string text;
+       if (const char* g = findGallerySetup(v)) text = g;
+       else {
+         std::ifstream f(v, std::ios::binary);
+         if (!f)
+           return p.fail("--setup: '" + printable(v) + "' is neither a setup of the gallery (" + galleryNames() +
+                         ") nor a file that can be read");
+         text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+       }
+       Setup s;
+       if (std::string e = parseSetup(text, s); !e.empty()) return p.fail("--" + e);
+       p.o.setup = std::move(s);
+       return true;
+     }},
     {"intensity", true, false, [](Parser& p, const std::string& v) { p.o.intensity = v; return true; }},
     {"intensity-from", true, false, [](Parser& p, const std::string& v) {
        return p.integer("intensity-from", v, 0, kMaxSteps, p.o.intensityFrom);
@@ -282,6 +298,8 @@ bool readFlags(Parser& p, int argc, const char* const* argv) {
 // Scenario presets first, so that flags given explicitly win over them; then --weights.
 bool applyParams(Parser& p) {
   SimOptions& o = p.o;
+  if (o.setup)  // its parameters first: every flag given explicitly wins over them
+    if (std::string e = setupParams(*o.setup, o.params); !e.empty()) return p.fail("--setup: " + e);
   applyScenarioPreset(o.params, o.scenario);
   bool kernelGiven = false;
   for (auto& [id, v] : p.params) {
@@ -313,6 +331,8 @@ bool parseSimArgs(int argc, const char* const* argv, SimOptions& o, std::string&
   if (!applyParams(p)) return false;
   p.size = o.params.size();
   // The flags whose ranges depend on the final size, in the order given.
+  if (o.setup)
+    for (auto [x, z] : o.setup->probes) o.probes.push_back({static_cast<float>(x), static_cast<float>(z)});
   for (const std::string& v : p.probes) {
     std::vector<double> d;
     if (!p.point("probe", v, "X,Z (metres)", 2, d)) return false;
@@ -368,6 +388,8 @@ std::string simUsage() {
        "  --weights C00,...,C22   the custom 3x3 filter, nine weights row-major (row z-1 first,\n"
        "                          columns x-1, x, x+1); implies --kernel custom\n"
        "  --filter-report         print the filter's stability and wave speeds as JSON\n"
+       "  --setup NAME|FILE       a setup of the gallery, or a setup's JSON file (src/core/setup.h):\n"
+       "                          its parameters (flags given win), its actions, its probes\n"
        "  --intensity FILE        the mean of h^2 over the steps after --intensity-from STEP\n"
        "                          (default 0), raw float32 row-major N*N like --out\n"
        "wave lab (metres, seconds, Hz; key=value pairs; each repeatable):\n";

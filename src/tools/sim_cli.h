@@ -8,6 +8,7 @@
 #include "core/bodies.h"
 #include "core/params.h"
 #include "core/scene.h"
+#include "core/setup.h"
 
 namespace sumyeon {
 
@@ -38,6 +39,7 @@ struct SimOptions {
   // The wave lab: --wall, --slits, --block, --disc, --medium, --source, --line-source
   // (key=value, repeatable), checked, in the order given.
   std::vector<LabItem> labItems;
+  std::optional<Setup> setup;  // --setup NAME|FILE: its parameters are the base, its actions run first
   std::string intensity;      // --intensity FILE: the mean of h^2, raw float32 like --out
   int intensityFrom = 0;      // --intensity-from STEP: from the step after this one
 };

@@ -11,6 +11,7 @@
 #include "core/custom_object.h"
 #include "core/fnv_hash.h"
 #include "core/scene.h"
+#include "core/scene_actions.h"
 #include "tools/backend_factory.h"
 #include "core/png_image.h"
 #include "tools/sim_cli.h"
@@ -213,6 +214,13 @@ bool loadMesh(Scene& scene, const SimOptions& o) {
 
 // The wave lab's items, checked when parsed; the scene refuses them on a backend without it.
 bool addLab(Scene& scene, const SimOptions& o) {
+  if (o.setup) {
+    SceneActionHost host(scene);
+    if (std::string e = runSetupActions(*o.setup, host, scene.params()); !e.empty()) {
+      std::fprintf(stderr, "water-sim: %s\n", e.c_str());
+      return false;
+    }
+  }
   for (const LabItem& item : o.labItems) {
     std::string e;
     if (scene.addLabItem(item, &e) < 0) { std::fprintf(stderr, "water-sim: %s\n", e.c_str()); return false; }
