@@ -467,6 +467,7 @@ TEST(Setups, BadSetupsNameTheField) {
        "do[0] (source): f: 25 Hz makes waves shorter than 4 cells"},
       {"{\"probes\": [[0, 99]]}", "probes[0]: 99 is off the water"},
       {"{\"probes\": [[0]]}", "probes[0]: expected [x, z]"},
+      {"{\"camera\": {\"zoom\": 2}}", "camera: 'zoom' is not yaw, pitch or distance"},
       {"{\"a\": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]}", "nested deeper than 16"},
   };
   for (const Case& c : cases) {

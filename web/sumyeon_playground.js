@@ -30,6 +30,7 @@
         exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {}, parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
+      this._labFromQuery(parts.options.query);
       if (parts.options.paused) this.pause();
       // Out of view from the start: the first frame is drawn (for the still), then it pauses.
       if (!this._visible && this._loseExt) this._pendingSuspend = 'out of view';
@@ -37,6 +38,25 @@
       this._raf = requestAnimationFrame(this._loop);
     }
 
+    // ?setup=NAME opens a gallery setup (the URL's own parameters then win over its); ?lab=
+    // runs a setup's "do" list on the scene (what shareLink() writes). A bad one is a message.
+    _labFromQuery(search) {
+      const query = new URLSearchParams(search || '');
+      try {
+        if (query.has('setup')) {
+          const given = {}, values = this.get();
+          for (const spec of this._parts.specs) if (query.has(spec.name)) given[spec.name] = values[spec.name];
+          this.setup(query.get('setup'));
+          if (Object.keys(given).length) this.set(given);
+        }
+        if (query.has('lab')) {
+          const e = this._live().setup(query.get('lab'), true);
+          if (e) throw new RangeError(e);
+        }
+      } catch (e) {
+        this.messages.push('URL: ' + e.message);
+      }
+    }
     /** The parameter table: [{name, unit, min, max, default, integer, choices, help, range}]. */
     specs() { return this._parts.specs.map((s) => Object.assign({}, s)); }
     /** Every parameter's current value, by its name. */
@@ -151,6 +171,29 @@
     clearLab() { this._act('clearLab', {}); }
     /** The lab's items: [{id, kind, shape | wave, and the keys of their kind}]. */
     lab() { return toArray(this._live().lab()).map((it) => Object.assign({}, it)); }
+    /** The gallery of setups: [{name, title, titleKo, about, text (its JSON)}]. */
+    setups() { return toArray(this._parts.module.setups()).map((g) => Object.assign({}, g)); }
+    /**
+     * Opens a setup (src/core/setup.h): a gallery name ('double-slit'), a setup's JSON text or
+     * the object itself. The whole scene is replaced; a bad setup throws a RangeError naming
+     * the field and changes nothing. Its camera ({yaw, pitch, distance}) is applied too.
+     */
+    setup(what) {
+      let text = what;
+      if (what !== null && typeof what === 'object') text = JSON.stringify(what);
+      else if (typeof what !== 'string') throw new TypeError('setup: expected a gallery name, a JSON text or an object, got ' + describe(what));
+      const named = this.setups().find((g) => g.name === text);
+      if (named) text = named.text;
+      else if (!/^\s*[{[]/.test(text)) throw new RangeError("setup: '" + String(text).slice(0, 80) + "' is not a setup of the gallery (" + this.setups().map((g) => g.name).join(', ') + ')');
+      const e = this._live().setup(text, false);
+      if (e) throw new RangeError(e);
+      const camera = JSON.parse(text).camera;
+      if (camera) this.setCamera(camera);
+      this._setupProbes = JSON.parse(text).probes || [];
+      this._changed();
+    }
+    /** The scene as a setup's JSON text: the parameters that differ from their defaults and the lab's items. */
+    setupText() { return this._live().setupText(); }
     /** Runs n fixed steps now, paused or not (default 1; an integer in [0, 100000]). */
     step(n) { this._act('step', { n: n === undefined ? 1 : n }); }
     pause() { this._live().pause(true); this._changed(); }
@@ -326,7 +369,17 @@
       if (this._view.exaggeration !== 1) query.set('exaggeration', String(this._view.exaggeration));
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
+      // The wave lab's items as a setup's "do" list (the parameters are already in the query).
+      query.delete('setup');
+      query.delete('lab');
+      const lab = JSON.parse(this.setupText()).do;
+      if (lab.length) query.set('lab', JSON.stringify({ do: lab }));
       url.search = query.toString();
+      if (url.href.length > 2000) {
+        const warning = 'shareLink: the link is ' + url.href.length + ' characters; some sites cut links past 2000 (save the setup as a file instead: setupText())';
+        if (!this.messages.includes(warning)) this.messages.push(warning);
+        if (typeof console !== 'undefined') console.warn(warning);
+      }
       return url.href;
     }
     /** An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup. */

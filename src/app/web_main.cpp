@@ -15,6 +15,7 @@
 
 #include "app/app_actions.h"
 #include "app/backend_choice.h"
+#include "core/setup.h"
 #include "core/custom_object.h"
 #include "app/app.h"
 #include "app/web_values.h"
@@ -119,6 +120,23 @@ class WebPlayground {
   double energy() { current(); return app_->energy(); }
   val bodies() const { return bodiesOf(app_->bodies()); }
   val lab() { return labItemsOf(app_->scene().lab()); }
+  // A setup (core/setup.h) as JSON text: the whole scene replaced, or with actionsOnly its
+  // "do" list run on the scene as it is (the share link's lab=). "" or the message; a bad
+  // setup changes nothing.
+  std::string setup(std::string text, bool actionsOnly) {
+    Setup s;
+    if (std::string e = parseSetup(text, s); !e.empty()) return e;
+    current();
+    if (!actionsOnly) {
+      Params next = app_->params();
+      if (std::string e = setupParams(s, next); !e.empty()) return "setup: " + e;
+      app_->setParams(next);
+      app_->scene().clearLab();
+      app_->reset();
+    }
+    return runSetupActions(s, *host_, app_->params());
+  }
+  std::string setupText() const { return sumyeon::setupText(setupOf(app_->params(), app_->scene().lab())); }
   void pause(bool paused) { app_->setPaused(paused); }
   void reset() { current(); app_->reset(); }
   val heights() {
@@ -243,6 +261,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
   function("presets", &sumyeon::presetsValue);
   function("actionSpecs", &sumyeon::actionSpecsValue);
   function("isSoftwareRenderer", &sumyeon::isSoftwareRenderer);
+  function("setups", &sumyeon::setupsValue);
   class_<WebPlayground>("WebPlayground")
       .constructor<>()
       .function("start", &WebPlayground::start)
@@ -276,6 +295,8 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("energy", &WebPlayground::energy)
       .function("bodies", &WebPlayground::bodies)
       .function("lab", &WebPlayground::lab)
+      .function("setup", &WebPlayground::setup)
+      .function("setupText", &WebPlayground::setupText)
       .function("camera", &WebPlayground::camera)
       .function("setCamera", &WebPlayground::setCamera)
       .function("resetView", &WebPlayground::resetView)

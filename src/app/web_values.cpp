@@ -1,6 +1,8 @@
 // JavaScript values <-> core data (see web_values.h).
 #include "app/web_values.h"
 
+#include "core/setup.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -284,6 +286,22 @@ val labItemsOf(const std::vector<LabItem>& items) {
     std::string keys = "," + labKeys(it.kind, it.shape) + ",";
     for (auto [key, v] : fields)
       if (keys.find(std::string(",") + key + ",") != std::string::npos) o.set(key, v);
+    list.call<void>("push", o);
+  }
+  return list;
+}
+
+val setupsValue() {
+  val list = val::array();
+  for (const GallerySetup& g : setupGallery()) {
+    Setup s;
+    parseSetup(g.text, s);  // the gallery reads (tests/test_wave_lab.cpp)
+    val o = val::object();
+    o.set("name", std::string(g.name));
+    o.set("title", s.title);
+    o.set("titleKo", s.titleKo);
+    o.set("about", s.about);
+    o.set("text", std::string(g.text));
     list.call<void>("push", o);
   }
   return list;

@@ -48,6 +48,8 @@ emscripten::val bodiesOf(const std::vector<Body>& bodies);
 // The wave lab's items: [{id, kind, shape (a medium), wave (a source), and the keys the kind
 // reads (core/wave_lab.h labKeys)}], in metres, Hz, seconds and degrees.
 emscripten::val labItemsOf(const std::vector<LabItem>& items);
+// The gallery (core/setup.h): [{name, title, titleKo, about, text}].
+emscripten::val setupsValue();
 // The body kinds' table (body_kinds.h) for menus and docs: [{name, label, labelKo, motion,
 // placeable, spheres, mass, help}].
 emscripten::val kindsValue();

@@ -193,6 +193,8 @@ std::string readMembers(const Json& root, Setup& out) {
     } else if (key == "camera") {
       if (v.type != Json::Object) return std::string("camera: expected an object, got ") + typeName(v);
       for (const auto& [ck, cv] : v.members) {
+        if (ck != "yaw" && ck != "pitch" && ck != "distance")
+          return "camera: '" + printable(ck) + "' is not yaw, pitch or distance (degrees, degrees, metres)";
         if (cv.type != Json::Number) return "camera." + printable(ck) + ": expected a number, got " + typeName(cv);
         out.camera.emplace_back(ck, cv.number);
       }
@@ -274,6 +276,32 @@ std::string runSetupActions(const Setup& setup, ActionHost& host, const Params& 
     if (!r.error.empty()) return "setup: do[" + std::to_string(k) + "] (" + a.action + "): " + r.error;
   }
   return "";
+}
+
+Setup setupOf(const Params& params, const std::vector<LabItem>& lab) {
+  Setup s;
+  Params defaults;
+  for (const ParamSpec& spec : allParamSpecs()) {
+    bool device = spec.id == ParamId::Backend || spec.id == ParamId::Resolution || spec.id == ParamId::Caustics ||
+                  spec.id == ParamId::Underwater;
+    if (!device && params.text(spec.id) != defaults.text(spec.id)) s.params.emplace_back(spec.id, params.text(spec.id));
+  }
+  for (const LabItem& it : lab) {
+    SetupAction a;
+    a.action = labKindName(it.kind);
+    if (it.kind == LabKind::Medium) a.input.text = mediumShapeName(it.shape);
+    if (it.kind == LabKind::Source || it.kind == LabKind::LineSource) a.input.text = waveformName(it.wave);
+    const std::pair<const char*, double> fields[] = {
+        {"x0", it.x0}, {"z0", it.z0}, {"x1", it.x1}, {"z1", it.z1}, {"x2", it.x2}, {"z2", it.z2}, {"x", it.x0},
+        {"z", it.z0}, {"r", it.r}, {"t", it.t}, {"n", static_cast<double>(it.n)}, {"w", it.w}, {"d", it.d},
+        {"s", it.s}, {"f", it.f}, {"a", it.a}, {"phase", it.phase}, {"vx", it.vx}, {"vz", it.vz},
+        {"start", it.start}, {"stop", it.stop}};
+    std::string keys = "," + labKeys(it.kind, it.shape) + ",";
+    for (auto [key, v] : fields)
+      if (keys.find(std::string(",") + key + ",") != std::string::npos) a.input.values.emplace_back(key, v);
+    s.actions.push_back(std::move(a));
+  }
+  return s;
 }
 
 std::string setupText(const Setup& s) {

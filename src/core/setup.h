@@ -50,6 +50,9 @@ std::string setupParams(const Setup& setup, Params& out);
 // Runs the setup's actions on `host` with these parameters (the scene already reset to
 // them): "" or the first action's message.
 std::string runSetupActions(const Setup& setup, ActionHost& host, const Params& params);
+// The scene's setup now: every parameter that differs from its default (not the device's
+// and the view's: backend, resolution, caustics, underwater) and the lab's items in order.
+Setup setupOf(const Params& params, const std::vector<LabItem>& lab);
 // The setup as JSON text (the form parseSetup reads).
 std::string setupText(const Setup& setup);
 

@@ -36,7 +36,7 @@ const std::vector<GallerySetup>& setupGallery() {
  "about": "Young's experiment: two 0.5 m slits 2.5 m apart, bright lines at d sin(theta) = m lambda",
  "params": {)" SUMYEON_TANK R"(},
  "do": [)" SUMYEON_PLANE_WAVE(-9.6, 3) R"(, {"action": "slits", "x0": -10, "z0": -6, "x1": 10, "z1": -6, "n": 2, "w": 0.5, "d": 2.5}],
- "camera": {"view": 1}})"},
+ "camera": {"yaw": 0, "pitch": 70, "distance": 26}})"},
       {"triple-slit", R"({"name": "triple-slit", "title": "Triple slit", "titleKo": "삼중 슬릿",
  "about": "three slits: sharper bright lines, with a faint one between each pair",
  "params": {)" SUMYEON_TANK R"(},
