@@ -1,6 +1,6 @@
 # The playground page: build/web/index.html with its scripts and styles beside
 # sumyeon-wasm.js (src/app), copied at build time so an edit needs no reconfigure.
-set(page_files index.html main.js favicon.svg section_plot.js dispersion.js style.css bench.html bench.js
+set(page_files index.html main.js favicon.svg section_plot.js dispersion.js style.css sumyeon.css poster.jpg bench.html bench.js
   embed.html embed.js page_options.js lecture.html lecture.js lecture.css)
 set(copied "")
 foreach(file ${page_files})

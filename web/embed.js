@@ -4,6 +4,7 @@
 //   preset=cannon|fish   the paper's values, then one shot or one leap
 //   panel=none|compact|full (default none)   autoplay=1|0 (0: a still with a play button)
 //   lang=en|ko   theme=projector   cam=yaw,pitch,distance
+//   readouts=none|line|full (default line; none with panel=none)
 //   allowOrigins=https://a.example,https://b.example   origins whose messages are obeyed: each
 //     entry an origin (http or https, host, port; no path, not even '/'; its case does not
 //     matter); an entry that is not one ('*', 'null', a path, a trailing slash) is refused
@@ -24,7 +25,9 @@
   let CALLS = OWN_CALLS;
   const query = new URLSearchParams(location.search);
   // lang, theme, panel, autoplay and preset: read as every entry page reads them (page_options.js).
-  const page = SumyeonPageOptions.fromQuery(location.search, { panel: 'none' });
+  // readouts=none|line|full: the line by default (no renderer, no timings for a class); with
+  // panel=none none unless given.
+  const page = SumyeonPageOptions.fromQuery(location.search, { panel: 'none', readouts: 'line' });
   const lang = page.lang;
   const panelMode = page.panel;
   // allowOrigins: each entry parsed as an origin, lower-cased ('HTTPS://A.Example' is
@@ -74,9 +77,12 @@
     for (const text of playground.messages) say(text, false);
     const presetError = SumyeonPageOptions.applyPreset(playground, page);
     if (presetError) say(presetError, false);
+    const readoutsOption = page.given('readouts') ? page.readouts : undefined;
     if (panelMode !== 'none') {
       SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
-        { lang, mode: panelMode, embedUrl: location.href.split('?')[0] });
+        { lang, mode: panelMode, embedUrl: location.href.split('?')[0], readouts: readoutsOption || page.readouts });
+    } else if (readoutsOption) {
+      SumyeonPanel.attachReadouts(playground, document.getElementById('readouts'), { lang, readouts: readoutsOption, given: true });
     }
     let impacts = 0;
     playground.onFrame((p) => {

@@ -337,7 +337,7 @@
     },
     {
       id: 'eq3', title: 'Equation (3) — the rejected form and the chosen one',
-      caption: 'The paper’s equation (3) does not survive in its text. A first reconstruction (offset) makes AF = 0 the energy ' +
+      caption: 'Equation (3) can be read in two ways. The first (offset) makes AF = 0 the energy ' +
         'minimum, so AF = -0.3 adds waves; the chosen form (body) starts from the water at rest and adds the body’s velocity times ' +
         '(1 + AF), so the energy grows with AF. Both views: AF -0.3. Numbers: energy once the sphere is under, AF -0.3 against AF 0.',
       views: ['offset', 'body'].map((afForm) => ({ label: 'afForm ' + afForm + ', AF -0.3', options: { grid: 96, size: 10, dp: 1, af: -0.3, afForm, camera: TOP } })),

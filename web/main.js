@@ -1,7 +1,8 @@
 // The playground's own page (index.html): the view, the full panel and the readouts. A
 // separate file, not an inline script, so the page runs under a strict Content-Security-
 // Policy. Page options in the query (web/page_options.js, as embed.html's): lang=en|ko,
-// theme=projector, preset=cannon|fish (the core's presets), autoplay=1|0 (0: a play button).
+// theme=projector, preset=cannon|fish (the core's presets), autoplay=1|0 (0: a play button),
+// readouts=none|line|full (default full; in fullscreen the line unless given).
 (async function () {
   'use strict';
   const page = SumyeonPageOptions.fromQuery(location.search, { panel: false });
@@ -25,7 +26,8 @@
     const presetError = SumyeonPageOptions.applyPreset(playground, page);
     if (presetError) say(presetError, false);
     window.panel = SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
-      { lang, embedUrl: new URL('embed.html', location.href).href });
+      { lang, embedUrl: new URL('embed.html', location.href).href,
+        readouts: page.given('readouts') ? page.readouts : undefined });
     // Your own object: drop a mesh file on the view; it falls into the water where the shot lands.
     const view = document.getElementById('view');
     view.addEventListener('dragover', (event) => { event.preventDefault(); });

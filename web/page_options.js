@@ -2,8 +2,8 @@
 // embed.html (embed.js), the auto-mount script (sumyeon-auto.js) and the ES module
 // (sumyeon.mjs). window.SumyeonPageOptions:
 //   fromQuery(search, defaults), fromDataset(dataset, defaults): the options {lang, theme,
-//     panel, autoplay, preset, messages, given(key)} from a URL query (lang=, theme=, panel=,
-//     autoplay=, preset=) or an element's data-* attributes (data-lang, ...). A bad value is
+//     panel, autoplay, readouts, preset, messages, given(key)} from a URL query (lang=, theme=,
+//     panel=, autoplay=, readouts=none|line|full, preset=) or an element's data-* attributes (data-lang, ...). A bad value is
 //     left out with a message naming the option and its valid values, in the core's words
 //     ("URL: lang: 'fr' is not one of en|ko; en is used"); the page goes on with the default.
 //   applyPreset(playground, options): sets one of the core's presets (playground.presets()),
@@ -17,7 +17,8 @@
 (function (global) {
   'use strict';
 
-  const CHOICES = { lang: ['en', 'ko'], theme: ['projector'], panel: ['none', 'compact', 'full'], autoplay: ['1', '0'] };
+  const CHOICES = { lang: ['en', 'ko'], theme: ['projector'], panel: ['none', 'compact', 'full'], autoplay: ['1', '0'],
+    readouts: ['none', 'line', 'full'] };
   const WORDS = {
     en: { play: '▶ Play', playLabel: 'Start the water simulation' },
     ko: { play: '▶ 시작', playLabel: '물 시뮬레이션 시작' },
@@ -44,8 +45,9 @@
     const theme = choice('theme', null, 'the default theme is used');
     const panel = d.panel === false ? null : choice('panel', d.panel);
     const autoplay = choice('autoplay', '1') !== '0';
+    const readouts = choice('readouts', d.readouts || 'full');
     const preset = get('preset');
-    return { lang, theme, panel, autoplay, preset: preset === null || preset === undefined || preset === '' ? null : preset,
+    return { lang, theme, panel, autoplay, readouts, preset: preset === null || preset === undefined || preset === '' ? null : preset,
       messages, given, label };
   }
 
@@ -82,12 +84,19 @@
     const play = doc.createElement('button');
     play.type = 'button';
     play.className = 'play-button';
-    play.textContent = words.play;
-    play.setAttribute('aria-label', words.playLabel);
+    // NOTE: the name is the visible word (axe: label-content-name-mismatch); the triangle is
+    // decoration, what it does is the tooltip.
+    const mark = doc.createElement('span');
+    mark.setAttribute('aria-hidden', 'true');
+    mark.textContent = words.play.slice(0, 1);
+    play.append(mark, doc.createTextNode(words.play.slice(1)));
+    play.title = words.playLabel;
     for (const [key, value] of Object.entries(attrs || {})) play.setAttribute(key, value);
+    // The poster (sumyeon.css, .sumyeon-waiting: a still of the scene) instead of a black stage.
+    stage.classList.add('sumyeon-waiting');
     stage.appendChild(play);
     return new Promise((resolve) => {
-      play.addEventListener('click', () => { play.remove(); resolve(); }, { once: true });
+      play.addEventListener('click', () => { play.remove(); stage.classList.remove('sumyeon-waiting'); resolve(); }, { once: true });
     });
   }
 

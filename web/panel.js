@@ -17,6 +17,7 @@
     isoSpeed: 0.01, iwaveGain: 0.01, resolution: 0.05,
     fishAngle: 1, stepsPerFrame: 1,
   };
+  const READOUTS = ['none', 'line', 'full'];  // what the readouts show: nothing, the line, the line and Details
   const GRID_CHOICES = [64, 128, 256, 512, 1024];
   const PRESET_LABELS = { cannon: 'presetCannon', fish: 'presetFish' };  // values: the core's
   const EXAGGERATIONS = [1, 2, 3, 4, 5, 6, 8, 10];
@@ -81,6 +82,8 @@
       this.lang = this.t.lang;
       this.mode = options.mode === 'compact' ? 'compact' : 'full';
       this.embedUrl = options.embedUrl;
+      this.readoutsMode = READOUTS.includes(options.readouts) ? options.readouts : 'full';
+      this.readoutsGiven = options.readouts !== undefined;
       global.__sumyeonPanels = (global.__sumyeonPanels || 0) + 1;
       // NOTE: the first panel on a page keeps plain ids (pages and tests address them); the
       // others get a prefix, so two panels never clash.
@@ -253,8 +256,8 @@
           this.group('fishGroup', GROUPS.fishGroup.map(make), true),
           this.group('simulation', [...GROUPS.simulation.map(make),
             this.e('div', { class: 'buttons' }, [this.pauseButton, this.actionButton('step', { id: this.id('step') })]),
-            this.checkbox('spheres', false, (on) => p.view({ spheres: on })),
-            this.checkbox('trajectory', true, (on) => p.view({ trajectory: on }))], true),
+            this.checkbox('spheres', p.view({}).spheres, (on) => p.view({ spheres: on })),
+            this.checkbox('trajectory', p.view({}).trajectory, (on) => p.view({ trajectory: on }))], true),
           this.objectsGroup(),
           this.group('look', [...GROUPS.look.map(make), ...this.lookControls()], true),
           this.shareGroup(),
@@ -391,42 +394,11 @@
     }
 
     // The readouts: one line (step, simulated time, fps; the height exaggeration when not x1);
-    // Details shows the timings, the backend and why, and the renderer.
+    // Details shows the timings, the backend and why, and the renderer (readouts: 'full').
     startReadouts(readouts) {
       const p = this.playground, t = this.t;
-      let line = null, more = null;
-      if (readouts) {
-        line = this.e('span', { class: 'readout-line' });
-        more = this.e('div', { class: 'readout-more', id: this.id('readout-more') });
-        more.hidden = true;
-        const toggle = this.e('button', { type: 'button', class: 'readout-toggle', id: this.id('readout-toggle'),
-          'aria-expanded': 'false', 'aria-controls': this.id('readout-more'), text: t.details });
-        toggle.addEventListener('click', () => {
-          more.hidden = !more.hidden;
-          toggle.textContent = more.hidden ? t.details : t.lessDetails;
-          toggle.setAttribute('aria-expanded', String(!more.hidden));
-          tick();
-        });
-        const nodes = [line, toggle, more];
-        readouts.append(...nodes);
-        this.added.push(...nodes);
-      }
-      const tick = () => {
-        if (this.stopped) return;
-        clearTimeout(this.timer);
-        let s;
-        try { s = p.stats(); } catch (err) { this.stopped = true; return; }
-        if (line) {
-          const seconds = s.steps * p.get().dt;
-          const parts = [t.readStep + ' ' + s.steps, seconds.toFixed(1) + ' s', s.fps.toFixed(0) + ' ' + t.readFps];
-          if (s.exaggeration && s.exaggeration !== 1) parts.push(t.readHeight + ' ×' + format(s.exaggeration));
-          if (s.paused) parts.push(t.readPaused);
-          line.textContent = parts.join(' · ');
-          this.fillDetails(more, s);  // hidden or not: the page's text holds it (tests read it)
-        }
-        this.timer = setTimeout(tick, 200);
-      };
-      tick();
+      this.readouts = attachReadouts(this.playground, readouts, { lang: this.lang, readouts: this.readoutsMode,
+        given: this.readoutsGiven, prefix: this.prefix });
       if (this.stripCanvas && global.SumyeonSection) {
         let last = 0;
         this.offFrame = p.onFrame(() => {
@@ -438,22 +410,9 @@
       }
     }
 
-    fillDetails(more, s) {
-      const t = this.t, ms = (v, d) => v.toFixed(d) + ' ms';
-      const rows = [
-        t.readFrame + ' ' + ms(s.frameMs, 1) + ' · ' + t.readSim + ' ' + ms(s.simMs, 2) + ' (' + t.readPerStep + ' ' + ms(s.stepMs, 3) + ') · ' +
-          t.readDraw + ' ' + ms(s.drawMs, 1),
-        t.choice(s.backend) + ' · ' + t.readGrid + ' ' + s.grid + '² · ' + t.readResolution + ' ' + Math.round(s.resolution * 100) + '%' +
-          (s.meshCells ? ' · ' + t.readMesh + ' ' + s.meshCells + '²' : ''),
-        t.reason(s.contextNote || s.reason)];
-      if (s.stopped) rows.push(s.stopped);
-      more.replaceChildren(this.doc.createTextNode(rows.filter(Boolean).join('\n') + '\n' + t.readRenderer + ': '),
-        this.e('span', { translate: 'no', text: s.renderer || '' }));
-    }
-
     destroy() {
       this.stopped = true;
-      clearTimeout(this.timer);
+      this.readouts.destroy();
       if (this.offFrame) this.offFrame();
       if (this.stopRecording) this.stopRecording();
       this.offChange();
@@ -461,6 +420,75 @@
       this.added = [];
       this.controls = [];
     }
+  }
+
+  // The readouts over the view, with or without a panel: `readouts` 'line' (step, simulated
+  // time, fps; the height exaggeration when not x1; paused), 'full' (the line and a Details
+  // toggle: the timings, the backend and why, the resolution, the renderer) or 'none'. The
+  // element gets class readouts-<mode> (readouts-default too where the page did not choose:
+  // in fullscreen those show the line only). Returns {destroy()}.
+  function attachReadouts(p, readouts, options) {
+    const o = options || {}, t = textFor(o.lang), mode = READOUTS.includes(o.readouts) ? o.readouts : 'full';
+    const prefix = o.prefix || '', added = [], classes = ['readouts-' + mode].concat(o.given ? [] : ['readouts-default']);
+    let line = null, more = null, timer = 0, stopped = false;
+    if (readouts) {
+      const doc = readouts.ownerDocument, e = (tag, attrs, children) => el(doc, tag, attrs, children);
+      readouts.classList.add(...classes);
+      if (mode !== 'none') {
+        line = e('span', { class: 'readout-line' });
+        added.push(line);
+      }
+      if (mode === 'full') {
+        more = e('div', { class: 'readout-more', id: prefix + 'readout-more' });
+        more.hidden = true;
+        const toggle = e('button', { type: 'button', class: 'readout-toggle', id: prefix + 'readout-toggle',
+          'aria-expanded': 'false', 'aria-controls': prefix + 'readout-more', text: t.details });
+        toggle.addEventListener('click', () => {
+          more.hidden = !more.hidden;
+          toggle.textContent = more.hidden ? t.details : t.lessDetails;
+          toggle.setAttribute('aria-expanded', String(!more.hidden));
+          tick();
+        });
+        added.push(toggle, more);
+      }
+      readouts.append(...added);
+    }
+    const tick = () => {
+      if (stopped) return;
+      clearTimeout(timer);
+      let s;
+      try { s = p.stats(); } catch (err) { stopped = true; return; }
+      if (line) {
+        const seconds = s.steps * p.get().dt;
+        const parts = [t.readStep + ' ' + s.steps, seconds.toFixed(1) + ' s', s.fps.toFixed(0) + ' ' + t.readFps];
+        if (s.exaggeration && s.exaggeration !== 1) parts.push(t.readHeight + ' ×' + format(s.exaggeration));
+        if (s.paused) parts.push(t.readPaused);
+        line.textContent = parts.join(' · ');
+        if (more) fillDetails(more, s);  // hidden or not: the page's text holds it (tests read it)
+      }
+      timer = setTimeout(tick, 200);
+    };
+    function fillDetails(more, s) {
+      const ms = (v, d) => v.toFixed(d) + ' ms';
+      const rows = [
+        t.readFrame + ' ' + ms(s.frameMs, 1) + ' · ' + t.readSim + ' ' + ms(s.simMs, 2) + ' (' + t.readPerStep + ' ' + ms(s.stepMs, 3) + ') · ' +
+          t.readDraw + ' ' + ms(s.drawMs, 1),
+        t.choice(s.backend) + ' · ' + t.readGrid + ' ' + s.grid + '² · ' + t.readResolution + ' ' + Math.round(s.resolution * 100) + '%' +
+          (s.meshCells ? ' · ' + t.readMesh + ' ' + s.meshCells + '²' : ''),
+        t.reason(s.contextNote || s.reason)];
+      if (s.stopped) rows.push(s.stopped);
+      more.replaceChildren(more.ownerDocument.createTextNode(rows.filter(Boolean).join('\n') + '\n' + t.readRenderer + ': '),
+        el(more.ownerDocument, 'span', { translate: 'no', text: s.renderer || '' }));
+    }
+    tick();
+    return {
+      destroy() {
+        stopped = true;
+        clearTimeout(timer);
+        for (const node of added) node.remove();
+        if (readouts) readouts.classList.remove(...classes);
+      },
+    };
   }
 
   function attach(playground, panel, readouts, options) {
@@ -493,5 +521,5 @@
     set('#view', 'aria-label', coarsePointer() ? t.viewTouch : t.viewMouse);
   }
 
-  global.SumyeonPanel = { attach, showMessage, lifetimeSeconds, pageWords };
+  global.SumyeonPanel = { attach, attachReadouts, showMessage, lifetimeSeconds, pageWords, READOUTS };
 })(window);

@@ -1,7 +1,8 @@
 // Auto-mount: one script tag, `<script src=".../sumyeon-auto.js"></script>`, turns every
 // `<div data-sumyeon ...>` of the page into a playground. Attributes: data-preset
 // (cannon|fish), data-panel (none|compact|full, default none), data-lang (en|ko),
-// data-theme (projector), data-autoplay (1|0), data-camera ("yaw,pitch,distance") and any
+// data-theme (projector), data-autoplay (1|0), data-camera ("yaw,pitch,distance"),
+// data-readouts (none|line|full, default line), data-width, data-height (the size) and any
 // parameter of the table as data-<name> (data-grid="128", data-af-mode="physical"). The
 // scripts it needs are loaded from beside it. window.SumyeonAuto.mount(element) mounts one
 // added later; element.sumyeon is its playground (a Promise while it starts).
@@ -19,10 +20,13 @@
   function ready() {
     if (!loading) {
       loading = PageOptions.loadScripts(base, NEEDED);
+      // The playground's stylesheet (sumyeon.css: every rule scoped to class "sumyeon", so
+      // the host's own elements keep their look), unless the page links it (or its own
+      // styles) with a data-sumyeon-style attribute, or set window.__sumyeonNoStyle = true.
       if (!document.querySelector('link[data-sumyeon-style]') && !global.__sumyeonNoStyle) {
         const link = document.createElement('link');
         link.rel = 'stylesheet';
-        link.href = new URL('style.css', base).href;
+        link.href = new URL('sumyeon.css', base).href;
         link.setAttribute('data-sumyeon-style', '');
         document.head.appendChild(link);
       }
@@ -30,7 +34,7 @@
     return loading;
   }
 
-  const PAGE_KEYS = ['sumyeon', 'preset', 'panel', 'lang', 'theme', 'autoplay', 'camera'];
+  const PAGE_KEYS = ['sumyeon', 'preset', 'panel', 'lang', 'theme', 'autoplay', 'camera', 'readouts', 'width', 'height'];
 
   // The element's stage (canvas, readouts, messages) and panel, in the element.
   function buildStage(element) {
@@ -66,13 +70,22 @@
     const started = (async () => {
       await ready();
       const d = element.dataset;
-      const page = PageOptions.fromDataset(d, { panel: 'none' });
+      const page = PageOptions.fromDataset(d, { panel: 'none', readouts: 'line' });
       const lang = page.lang;
       const panelMode = page.panel;
-      element.classList.add('sumyeon-auto', 'panel-' + panelMode);
+      element.classList.add('sumyeon', 'sumyeon-auto', 'panel-' + panelMode);
       if (page.theme === 'projector') element.classList.add('theme-projector');
       const { stage, canvas, readouts, messages, panel } = buildStage(element);
       for (const text of page.messages) SumyeonPanel.showMessage(messages, text, false, lang);
+      // data-width, data-height: the element's size (CSS pixels, or a CSS length), set through
+      // the CSSOM, so a page under a strict style-src needs no style attribute.
+      for (const side of ['width', 'height']) {
+        const text = d[side];
+        if (text === undefined) continue;
+        if (/^\d+(\.\d+)?$/.test(text)) element.style[side] = text + 'px';
+        else if (/^\d+(\.\d+)?(px|em|rem|vh|vw|%)$/.test(text)) element.style[side] = text;
+        else SumyeonPanel.showMessage(messages, 'data-' + side + ": '" + text + "' is not a size (a number of CSS pixels, or px|em|rem|vh|vw|%); it is left out", false, lang);
+      }
       const options = optionsOf(d);
       const begin = async () => {
         let playground;
@@ -85,7 +98,9 @@
         // The preset's names and values are the core's (playground.presets()).
         const presetError = PageOptions.applyPreset(playground, page);
         if (presetError) SumyeonPanel.showMessage(messages, presetError, false, lang);
-        if (panelMode !== 'none') SumyeonPanel.attach(playground, panel, readouts, { lang, mode: panelMode });
+        const readoutsOption = page.given('readouts') ? page.readouts : undefined;
+        if (panelMode !== 'none') SumyeonPanel.attach(playground, panel, readouts, { lang, mode: panelMode, readouts: readoutsOption || page.readouts });
+        else if (readoutsOption) SumyeonPanel.attachReadouts(playground, readouts, { lang, readouts: readoutsOption, given: true });
         element.sumyeon = playground;
         return playground;
       };

@@ -85,12 +85,29 @@
       this._meshLevel = level;
       this._core.setMeshLevel(level);
     }
+    // NOTE: a canvas its page gives no CSS size (width/height attributes only, or none) is laid
+    // out at its drawing buffer's size: sizing the buffer to the layout times the scale would
+    // shrink it frame by frame (issue 24: 640x400 became 133x67 at scale 0.4). So when a new
+    // buffer size moves the layout, the layout size it had is kept as the canvas's own CSS
+    // size (that dimension only; destroy() gives the canvas its own style back).
     _fitCanvas() {
       const c = this._canvas;
-      const dpr = (global.devicePixelRatio || 1) * this._scale;
-      const w = Math.max(1, Math.round((c.clientWidth || 300) * dpr));
-      const h = Math.max(1, Math.round((c.clientHeight || 150) * dpr));
-      if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+      const cw = c.clientWidth, ch = c.clientHeight;
+      // savePNG's frame: its own scale of the full resolution.
+      const dpr = (global.devicePixelRatio || 1) * (this._shot ? this._shot.scale : this._scale);
+      const w = Math.max(1, Math.round((cw || 300) * dpr));
+      const h = Math.max(1, Math.round((ch || 150) * dpr));
+      if (c.width !== w || c.height !== h) {
+        c.width = w;
+        c.height = h;
+        const keep = (side, was, now) => {
+          if (!was || Math.abs(now - was) <= 1) return;
+          if (!this._keptSize) this._keptSize = { width: c.style.width, height: c.style.height };
+          c.style[side] = was + 'px';
+        };
+        keep('width', cw, c.clientWidth);
+        keep('height', ch, c.clientHeight);
+      }
       return [w, h];
     }
 

@@ -27,7 +27,8 @@
       this._syncResolution();
       const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
       this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
-        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {}, parts.view));
+        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {},
+        toggleViewFromQuery(parts.options.query, this.messages), parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
       if (parts.options.paused) this.pause();
@@ -285,7 +286,8 @@
     /**
      * A link that restores this setup: `base` (default: this page's address without its
      * query) with every parameter that differs from its default, the camera (`cam=yaw,
-     * pitch,distance`) and an exaggeration other than 1 as query values.
+     * pitch,distance`), an exaggeration other than 1 and the view's toggles that differ from
+     * their defaults (`spheres=1`, `trajectory=0`) as query values.
      */
     shareLink(base) {
       const url = new URL(base || (typeof location !== 'undefined' ? location.href : 'embed.html'), typeof location !== 'undefined' ? location.href : undefined);
@@ -297,6 +299,11 @@
       }
       query.delete('exaggeration');
       if (this._view.exaggeration !== 1) query.set('exaggeration', String(this._view.exaggeration));
+      // The view's toggles where they differ from the default (spheres off, trajectory on).
+      query.delete('spheres');
+      query.delete('trajectory');
+      if (this._view.spheres) query.set('spheres', '1');
+      if (!this._view.trajectory) query.set('trajectory', '0');
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
       url.search = query.toString();
@@ -310,15 +317,34 @@
       return '<iframe src="' + esc(src) + '" title="' + esc(title || 'Sumyeon water surface playground') +
         '" width="800" height="500" loading="lazy" allow="fullscreen" style="border:0"></iframe>';
     }
-    /** The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. */
-    savePNG() {
+    /**
+     * The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. That
+     * frame is drawn at the view's full resolution (its CSS size times devicePixelRatio), not
+     * the adaptive scale, times `scale` (0.25 to 4, default 1: 2 for a slide twice as sharp),
+     * at most the GPU's largest viewport a side; the view goes back to its scale after it.
+     */
+    savePNG(options) {
       this._live();
+      let scale;
+      try {
+        const o = plainNumbers(options, 'savePNG') || {};
+        for (const key of Object.keys(o)) if (key !== 'scale') throw new RangeError("savePNG: '" + key + "' is not an option (scale)");
+        scale = o.scale === undefined ? 1 : o.scale;
+        if (!(scale >= 0.25 && scale <= 4)) throw new RangeError("savePNG: scale '" + scale + "' is out of range [0.25, 4] (1: the view's full resolution)");
+      } catch (error) {
+        return Promise.reject(error);
+      }
       return new Promise((resolve, reject) => {
+        if (this._state !== 'running') { reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); return; }
+        const c = this._canvas, gl = c.getContext('webgl2');
+        const most = gl ? Math.min(8192, ...gl.getParameter(gl.MAX_VIEWPORT_DIMS)) : 4096;
+        const side = Math.max(c.clientWidth || 300, c.clientHeight || 150) * (global.devicePixelRatio || 1);
+        this._shot = { scale: Math.min(scale, most / side) };
         const off = this.onFrame(() => {
           off();
-          this._canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
+          this._shot = null;
+          c.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
         });
-        if (this._state !== 'running') { off(); reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); }
       });
     }
     /**
@@ -374,7 +400,10 @@
       if (this._still) this._still.remove();
       if (this._parts.note) this._parts.note.remove();
       if (this._parts.created) this._canvas.remove();
-      else this._canvas.style.display = '';
+      else {
+        this._canvas.style.display = '';
+        if (this._keptSize) Object.assign(this._canvas.style, this._keptSize);
+      }
       this._listeners.clear();
       this._frameHooks.clear();
       registry.instances.delete(this);

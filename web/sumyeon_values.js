@@ -125,6 +125,19 @@
     try { return exaggerationOf(text); } catch (e) { messages.push('URL: ' + e.message + '; the default is used'); return undefined; }
   }
 
+  // spheres=1|0, trajectory=1|0 from a query (the view's toggles, as a share link writes them;
+  // lenient: a bad value is reported and the default kept).
+  function toggleViewFromQuery(query, messages) {
+    const out = {}, search = new URLSearchParams(query || '');
+    for (const key of ['spheres', 'trajectory']) {
+      const text = search.get(key);
+      if (text === null) continue;
+      if (text === '1' || text === '0') out[key] = text === '1';
+      else messages.push('URL: ' + key + ": '" + text + "' is not one of 1|0; the default is used");
+    }
+    return out;
+  }
+
   // Parameter values: the URL query's (lenient: a bad value is left out with a message naming
   // it), then the embedder's explicit options on top (strict: a bad one rejects create()).
   // Decisions about the query do not depend on the order of its keys.
