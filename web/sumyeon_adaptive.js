@@ -105,8 +105,9 @@
           if (!this._keptSize) this._keptSize = { width: c.style.width, height: c.style.height };
           c.style[side] = was + 'px';
         };
-        keep('width', cw, c.clientWidth);
-        keep('height', ch, c.clientHeight);
+        const nw = c.clientWidth, nh = c.clientHeight;  // both read before either is kept
+        keep('width', cw, nw);
+        keep('height', ch, nh);
       }
       return [w, h];
     }

@@ -309,13 +309,17 @@
       url.search = query.toString();
       return url.href;
     }
-    /** An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup. */
+    /**
+     * An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup:
+     * its size in width/height attributes, no inline style (a strict style-src refuses one);
+     * class "sumyeon-frame" for the host's stylesheet (`iframe.sumyeon-frame { border: 0 }`).
+     */
     embedSnippet(embedUrl, title) {
       const base = embedUrl || new URL('embed.html', typeof location !== 'undefined' ? location.href : 'file:///').href;
       const src = this.shareLink(base);
       const esc = (t) => String(t).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
       return '<iframe src="' + esc(src) + '" title="' + esc(title || 'Sumyeon water surface playground') +
-        '" width="800" height="500" loading="lazy" allow="fullscreen" style="border:0"></iframe>';
+        '" width="800" height="500" class="sumyeon-frame" loading="lazy" allow="fullscreen"></iframe>';
     }
     /**
      * The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. That
