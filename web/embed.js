@@ -53,6 +53,8 @@
   if (page.theme === 'projector') document.body.classList.add('theme-projector');
   const root = document.getElementById('embed');
   if (panelMode === 'none') root.classList.add('no-panel');
+  // The page's heading for a screen reader, visually hidden, until the panel brings its own.
+  const heading = panelMode === 'none' || !page.autoplay ? SumyeonPageOptions.hiddenHeading(root, SumyeonPanelText.for(lang).title) : null;
   const messages = document.getElementById('messages');
   const say = (text, error) => SumyeonPanel.showMessage(messages, text, error, lang);
   window.playgroundRefusedOrigins = refusedOrigins;
@@ -79,6 +81,7 @@
     if (presetError) say(presetError, false);
     const readoutsOption = page.given('readouts') ? page.readouts : undefined;
     if (panelMode !== 'none') {
+      if (heading) heading.remove();
       SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),
         { lang, mode: panelMode, embedUrl: location.href.split('?')[0], readouts: readoutsOption || page.readouts });
     } else if (readoutsOption) {

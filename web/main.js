@@ -15,9 +15,12 @@
   for (const text of page.messages) say(text, false);
   try {
     if (!page.autoplay) {
+      // Until the panel brings its own, the page's heading for a screen reader (visually hidden).
+      const heading = SumyeonPageOptions.hiddenHeading(document.querySelector('.layout'), SumyeonPanelText.for(lang).title);
       window.playgroundWaiting = true;
       await SumyeonPageOptions.playButton(document.querySelector('.stage'), lang, { id: 'play' });
       window.playgroundWaiting = false;
+      heading.remove();
     }
     // keys: 'page': Space, F and P act from anywhere on this page but a text field.
     const playground = await Sumyeon.create(document.getElementById('view'), { query: location.search, keys: 'page' });

@@ -9,7 +9,8 @@
 //   applyPreset(playground, options): sets one of the core's presets (playground.presets()),
 //     the page's own values winning over the preset's, then fires (or jumps the fish); returns
 //     null, or the message naming the preset option and the core's preset names.
-//   playButton(stage, lang, attrs): a "Play" button over the view; resolves when pressed.
+//   playButton(stage, lang, attrs): a "Play" button over the view and its poster; resolves when pressed.
+//   hiddenHeading(root, text): a visually hidden <h1> (for a page with no panel yet).
 //   loadScripts(base, needed): loads each [globalName, file] not yet present, in order.
 // NOTE: a classic script, not a module (browsers refuse module scripts from file://); the
 // build puts it in front of sumyeon-auto.js and sumyeon.mjs (web/CMakeLists.txt), so those
@@ -100,6 +101,16 @@
     });
   }
 
+  // A visually hidden <h1> (sumyeon.css) at the start of `root`, for a page whose heading is not
+  // shown yet (no panel, or the panel not built before Play).
+  function hiddenHeading(root, text) {
+    const heading = root.ownerDocument.createElement('h1');
+    heading.className = 'sumyeon-visually-hidden';
+    heading.textContent = text;
+    root.prepend(heading);
+    return heading;
+  }
+
   function loadScript(url) {
     return new Promise((resolve, reject) => {
       const s = document.createElement('script');
@@ -114,5 +125,5 @@
       chain.then(() => (global[name] ? null : loadScript(new URL(file, base).href))), Promise.resolve());
   }
 
-  global.SumyeonPageOptions = { fromQuery, fromDataset, applyPreset, playButton, loadScripts, CHOICES };
+  global.SumyeonPageOptions = { fromQuery, fromDataset, applyPreset, playButton, hiddenHeading, loadScripts, CHOICES };
 })(typeof window !== 'undefined' ? window : globalThis);

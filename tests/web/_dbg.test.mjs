@@ -1,18 +1,17 @@
 import { test } from 'node:test';
-import { launch, openUrl, serve } from './page_helpers.mjs';
+import { readFileSync } from 'node:fs';
+import { launch, openUrl, serve, repo } from './page_helpers.mjs';
+const axe = readFileSync(repo + '/node_modules/axe-core/axe.min.js', 'utf8');
 test('dbg', async () => {
-  const browser = await launch(); const strict = await serve({ csp: true });
-  const { page } = await openUrl(browser, strict.url('/fixtures/guest_host.html'));
-  const log = await page.evaluate(async () => {
-    await new Promise((resolve) => { const s = document.createElement('script'); s.src = '/sumyeon-wasm.js'; s.onload = resolve; document.head.append(s); });
-    await new Promise((resolve) => { const s = document.createElement('script'); s.src = '/sumyeon.js'; s.onload = resolve; document.head.append(s); });
-    const bare = document.createElement('canvas'); document.body.prepend(bare);
-    const A = await Sumyeon.create(bare, { grid: 64, backend: 'cpu' });
-    A._fakeFrameMs = 200; const log = [];
-    A.onFrame(() => log.push([A.stats().resolution, bare.clientWidth, bare.clientHeight, bare.width, bare.height, bare.style.cssText].join(' ')));
-    await new Promise((r) => setTimeout(r, 5000));
-    return log;
-  });
-  console.log([...new Set(log)].join('\n'));
-  await browser.close(); await strict.close();
+  const browser = await launch(); const s = await serve();
+  for (const q of ['/index.html?backend=cpu&grid=64', '/index.html?backend=cpu&grid=64&lang=ko&theme=projector', '/embed.html?grid=64&sponge=8', '/embed.html?grid=64&sponge=8&panel=compact', '/embed.html?grid=64&sponge=8&panel=full', '/embed.html?autoplay=0', '/lecture.html']) {
+    const { page, context } = await openUrl(browser, s.url(q));
+    await page.waitForFunction(() => window.playground || window.playgroundWaiting || (window.lecture && window.lecture.readyMs), null, { timeout: 120000 }).catch(() => {});
+    await page.waitForTimeout(1000);
+    await page.addScriptTag({ content: axe });
+    const v = await page.evaluate(async () => (await axe.run(document)).violations.map((x) => x.id + ' ' + x.impact + ' ' + x.nodes.length + ' ' + x.nodes.slice(0, 3).map((n) => n.target.join(' ') + ' :: ' + (n.failureSummary || '').slice(0, 160).replace(/\n/g, ' ')).join(' | ')));
+    console.log(q, '\n  ' + v.join('\n  '));
+    await context.close();
+  }
+  await browser.close(); await s.close();
 });
