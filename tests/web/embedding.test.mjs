@@ -356,7 +356,8 @@ test('share: the link restores the setup and the camera; the embed snippet; PNG 
     return { link: p.shareLink(), snippet: p.embedSnippet(), values: p.get(), camera: p.camera(),
       png: { type: png.type, size: png.size }, clip: { type: clip.type, size: clip.size } };
   });
-  assert.match(r.snippet, /^<iframe src="[^"]*embed\.html\?[^"]*dp=0\.9[^"]*" title="[^"]+" width="800" height="500" loading="lazy" allow="fullscreen"/);
+  assert.match(r.snippet, /^<iframe src="[^"]*embed\.html\?[^"]*dp=0\.9[^"]*" title="[^"]+" width="800" height="500" class="sumyeon-frame" loading="lazy" allow="fullscreen"/);
+  assert.doesNotMatch(r.snippet, /style=/, 'no inline style: a strict style-src refuses it');
   assert.equal(r.png.type, 'image/png');
   assert.ok(r.png.size > 2000, `PNG ${r.png.size} bytes`);
   assert.equal(r.clip.type, 'video/webm');

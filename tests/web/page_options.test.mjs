@@ -52,7 +52,7 @@ test('every entry page: lang=ko and autoplay=0 give a Korean play button; nothin
       const el = document.querySelector('[data-sumyeon]');
       const p = window.playground || (el && el.sumyeon);
       return { running: !!(p && typeof p.stats === 'function'), play: document.querySelector('.play-button').textContent,
-        label: document.querySelector('.play-button').getAttribute('aria-label') };
+        label: document.querySelector('.play-button').getAttribute('title') };
     });
     assert.deepEqual(before, { running: false, play: '▶ 시작', label: '물 시뮬레이션 시작' }, entry.name);
     await page.click('.play-button');
