@@ -325,7 +325,8 @@
      * The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. That
      * frame is drawn at the view's full resolution (its CSS size times devicePixelRatio), not
      * the adaptive scale, times `scale` (0.25 to 4, default 1: 2 for a slide twice as sharp),
-     * at most the GPU's largest viewport a side; the view goes back to its scale after it.
+     * at most the GPU's largest viewport a side, with the full water mesh; the view goes back
+     * to its scale and mesh after it.
      */
     savePNG(options) {
       this._live();
@@ -347,6 +348,7 @@
         const off = this.onFrame(() => {
           off();
           this._shot = null;
+          if (this._meshLevel && this._core) this._core.setMeshLevel(this._meshLevel);
           c.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
         });
       });
@@ -365,14 +367,17 @@
       // NOTE: the clip records a 2D copy of each drawn frame, made right after it is drawn:
       // Chromium 156 records nothing from a WebGL canvas's own stream on SwiftShader (0 bytes),
       // and a copy taken in the frame never depends on preserveDrawingBuffer.
+      // NOTE: the copy keeps the view's size at the start (its page size times devicePixelRatio
+      // times the scale, not a savePNG frame's) and each frame is drawn into it at that size: a
+      // stream whose size changes mid-clip gave an empty clip.
       const source = this._canvas, copy = source.ownerDocument.createElement('canvas');
-      copy.width = source.width;
-      copy.height = source.height;
+      const dpr = (global.devicePixelRatio || 1) * this._scale;
+      copy.width = Math.max(1, Math.round((source.clientWidth || source.width) * dpr));
+      copy.height = Math.max(1, Math.round((source.clientHeight || source.height) * dpr));
       const g = copy.getContext('2d');
-      g.drawImage(source, 0, 0);
+      g.drawImage(source, 0, 0, copy.width, copy.height);
       const offFrame = this.onFrame(() => {
-        if (copy.width !== source.width || copy.height !== source.height) { copy.width = source.width; copy.height = source.height; }
-        g.drawImage(source, 0, 0);
+        if (!this._shot) g.drawImage(source, 0, 0, copy.width, copy.height);
       });
       const stream = copy.captureStream(30);
       const recorder = new MediaRecorder(stream, { mimeType: type });
@@ -424,6 +429,7 @@
       if (this._state === 'suspended' || this._state === 'waiting') return;
       this._adapt(seconds);
       const [w, h] = this._fitCanvas();
+      if (this._shot && this._meshLevel) this._core.setMeshLevel(0);  // savePNG's frame: the full water mesh too
       this._core.frame(Math.min(seconds, 0.25), w, h);
       if (this._lineWait) this._pollLine();
       if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
