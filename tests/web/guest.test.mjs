@@ -12,8 +12,8 @@ before(async () => { browser = await launch(); strict = await serve({ csp: true 
 afterEach(closeLeftovers);
 after(async () => { await browser.close(); await strict.close(); });
 
-// NOTE: sizes that follow the content (the body grows by the widgets) are left out; every
-// other computed property of every host element is compared.
+// NOTE: the resolved sizes that follow the content (the body grows by the widgets) are left
+// out; every other computed property of every host element is compared.
 const LAYOUT = ['width', 'height', 'block-size', 'inline-size', 'perspective-origin', 'transform-origin'];
 function snapshot(page) {
   return page.evaluate((layout) => {
@@ -22,8 +22,16 @@ function snapshot(page) {
     const elements = [document.documentElement, document.body, ...document.body.querySelectorAll('*')]
       .filter((e) => !widgets.some((w) => w.contains(e)) && e.tagName !== 'SCRIPT' && e.tagName !== 'LINK');
     elements.forEach((e, i) => {
-      const cs = getComputedStyle(e), props = {};
-      for (const name of cs) if (!layout.includes(name)) props[name] = cs.getPropertyValue(name);
+      // NOTE: the computed values (computedStyleMap: 'auto' stays 'auto'), not the resolved ones
+      // getComputedStyle gives for margins and sizes, which follow the layout of the moment
+      // (an auto margin read as 150px, then 0px, with the body 900 px wide in 1200 all along).
+      const cs = getComputedStyle(e), map = e.computedStyleMap(), props = {};
+      for (const name of cs) {
+        if (layout.includes(name)) continue;
+        let value;
+        try { value = String(map.get(name)); } catch (err) { value = cs.getPropertyValue(name); }
+        props[name] = value;
+      }
       out[i + ':' + e.tagName.toLowerCase() + (e.id ? '#' + e.id : '') + (e.className ? '.' + e.className : '')] = props;
     });
     return out;
@@ -46,7 +54,8 @@ test('auto-mount, the API with its panel and plot, and the player snippet change
       if (afterMount[el][name] !== value) changed.push(el + ' ' + name + ': ' + value + ' -> ' + afterMount[el][name]);
     }
   }
-  assert.deepEqual(changed.slice(0, 20), [], 'no host element changes its computed style (' + changed.length + ' changed)');
+  const widths = await page.evaluate(() => [document.documentElement.clientWidth, innerWidth, document.body.getBoundingClientRect().width]);
+  assert.deepEqual(changed.slice(0, 20), [], 'no host element changes its computed style (' + changed.length + ' changed; html, window, body widths ' + widths + ')');
   assert.ok(await page.evaluate(() => !!document.querySelector('link[href$="sumyeon.css"]')), 'the playground\'s stylesheet is on the page');
   assert.equal(await page.evaluate(() => document.querySelectorAll('link[href$="sumyeon.css"]').length), 1, 'one copy');
   // The widgets do get their own look: the auto-mounted element is dark, its panel's font the playground's.
