@@ -27,7 +27,8 @@
       this._syncResolution();
       const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
       this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
-        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {}, parts.view));
+        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {},
+        toggleViewFromQuery(parts.options.query, this.messages), parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
       this._labFromQuery(parts.options.query);
@@ -355,7 +356,8 @@
     /**
      * A link that restores this setup: `base` (default: this page's address without its
      * query) with every parameter that differs from its default, the camera (`cam=yaw,
-     * pitch,distance`) and an exaggeration other than 1 as query values.
+     * pitch,distance`), an exaggeration other than 1 and the view's toggles that differ from
+     * their defaults (`spheres=1`, `trajectory=0`) as query values.
      */
     shareLink(base) {
       const url = new URL(base || (typeof location !== 'undefined' ? location.href : 'embed.html'), typeof location !== 'undefined' ? location.href : undefined);
@@ -367,6 +369,11 @@
       }
       query.delete('exaggeration');
       if (this._view.exaggeration !== 1) query.set('exaggeration', String(this._view.exaggeration));
+      // The view's toggles where they differ from the default (spheres off, trajectory on).
+      query.delete('spheres');
+      query.delete('trajectory');
+      if (this._view.spheres) query.set('spheres', '1');
+      if (!this._view.trajectory) query.set('trajectory', '0');
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
       // The wave lab's items as a setup's "do" list (the parameters are already in the query).
@@ -382,23 +389,48 @@
       }
       return url.href;
     }
-    /** An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup. */
+    /**
+     * An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup:
+     * its size in width/height attributes, no inline style (a strict style-src refuses one);
+     * class "sumyeon-frame" for the host's stylesheet (`iframe.sumyeon-frame { border: 0 }`).
+     */
     embedSnippet(embedUrl, title) {
       const base = embedUrl || new URL('embed.html', typeof location !== 'undefined' ? location.href : 'file:///').href;
       const src = this.shareLink(base);
       const esc = (t) => String(t).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
       return '<iframe src="' + esc(src) + '" title="' + esc(title || 'Sumyeon water surface playground') +
-        '" width="800" height="500" loading="lazy" allow="fullscreen" style="border:0"></iframe>';
+        '" width="800" height="500" class="sumyeon-frame" loading="lazy" allow="fullscreen"></iframe>';
     }
-    /** The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. */
-    savePNG() {
+    /**
+     * The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. That
+     * frame is drawn at the view's full resolution (its CSS size times devicePixelRatio), not
+     * the adaptive scale, times `scale` (0.25 to 4, default 1: 2 for a slide twice as sharp),
+     * at most the GPU's largest viewport a side, with the full water mesh; the view goes back
+     * to its scale and mesh after it.
+     */
+    savePNG(options) {
       this._live();
+      let scale;
+      try {
+        const o = plainNumbers(options, 'savePNG') || {};
+        for (const key of Object.keys(o)) if (key !== 'scale') throw new RangeError("savePNG: '" + key + "' is not an option (scale)");
+        scale = o.scale === undefined ? 1 : o.scale;
+        if (!(scale >= 0.25 && scale <= 4)) throw new RangeError("savePNG: scale '" + scale + "' is out of range [0.25, 4] (1: the view's full resolution)");
+      } catch (error) {
+        return Promise.reject(error);
+      }
       return new Promise((resolve, reject) => {
+        if (this._state !== 'running') { reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); return; }
+        const c = this._canvas, gl = c.getContext('webgl2');
+        const most = gl ? Math.min(8192, ...gl.getParameter(gl.MAX_VIEWPORT_DIMS)) : 4096;
+        const side = Math.max(c.clientWidth || 300, c.clientHeight || 150) * (global.devicePixelRatio || 1);
+        this._shot = { scale: Math.min(scale, most / side) };
         const off = this.onFrame(() => {
           off();
-          this._canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
+          this._shot = null;
+          if (this._meshLevel && this._core) this._core.setMeshLevel(this._meshLevel);
+          c.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
         });
-        if (this._state !== 'running') { off(); reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); }
       });
     }
     /**
@@ -415,14 +447,17 @@
       // NOTE: the clip records a 2D copy of each drawn frame, made right after it is drawn:
       // Chromium 156 records nothing from a WebGL canvas's own stream on SwiftShader (0 bytes),
       // and a copy taken in the frame never depends on preserveDrawingBuffer.
+      // NOTE: the copy keeps the view's size at the start (its page size times devicePixelRatio
+      // times the scale, not a savePNG frame's) and each frame is drawn into it at that size: a
+      // stream whose size changes mid-clip gave an empty clip.
       const source = this._canvas, copy = source.ownerDocument.createElement('canvas');
-      copy.width = source.width;
-      copy.height = source.height;
+      const dpr = (global.devicePixelRatio || 1) * this._scale;
+      copy.width = Math.max(1, Math.round((source.clientWidth || source.width) * dpr));
+      copy.height = Math.max(1, Math.round((source.clientHeight || source.height) * dpr));
       const g = copy.getContext('2d');
-      g.drawImage(source, 0, 0);
+      g.drawImage(source, 0, 0, copy.width, copy.height);
       const offFrame = this.onFrame(() => {
-        if (copy.width !== source.width || copy.height !== source.height) { copy.width = source.width; copy.height = source.height; }
-        g.drawImage(source, 0, 0);
+        if (!this._shot) g.drawImage(source, 0, 0, copy.width, copy.height);
       });
       const stream = copy.captureStream(30);
       const recorder = new MediaRecorder(stream, { mimeType: type });
@@ -454,7 +489,10 @@
       if (this._still) this._still.remove();
       if (this._parts.note) this._parts.note.remove();
       if (this._parts.created) this._canvas.remove();
-      else this._canvas.style.display = '';
+      else {
+        this._canvas.style.display = '';
+        if (this._keptSize) Object.assign(this._canvas.style, this._keptSize);
+      }
       this._listeners.clear();
       this._frameHooks.clear();
       registry.instances.delete(this);
@@ -471,6 +509,7 @@
       if (this._state === 'suspended' || this._state === 'waiting') return;
       this._adapt(seconds);
       const [w, h] = this._fitCanvas();
+      if (this._shot && this._meshLevel) this._core.setMeshLevel(0);  // savePNG's frame: the full water mesh too
       this._core.frame(Math.min(seconds, 0.25), w, h);
       if (this._lineWait) this._pollLine();
       if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }

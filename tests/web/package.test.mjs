@@ -19,7 +19,7 @@ const fixtures = path.join(repo, 'tests/web/fixtures/package_consumer');
 const bin = (name) => path.join(repo, 'node_modules/.bin', name);
 // What a page needs (web/package/make_package.cmake), the declarations, and the notes.
 const RUNTIME = ['sumyeon-wasm.js', 'sumyeon.js', 'sumyeon.mjs', 'sumyeon-auto.js', 'section_plot.js', 'dispersion.js',
-  'panel.js', 'page_options.js', 'embed.html', 'embed.js', 'style.css', 'favicon.svg', 'sumyeon-offline.html'];
+  'panel.js', 'page_options.js', 'embed.html', 'embed.js', 'style.css', 'sumyeon.css', 'poster.jpg', 'favicon.svg', 'sumyeon-offline.html'];
 const PACKAGE_FILES = [...RUNTIME, 'sumyeon.d.ts', 'sumyeon.d.mts', 'sumyeon-auto.d.ts', 'CHANGELOG.md',
   'THIRD-PARTY-LICENSES.txt', 'README.md', 'package.json'];
 

@@ -8,7 +8,7 @@ set(SUMYEON_VERSION ${VERSION})  # what @SUMYEON_VERSION@ in package.json.in and
 
 # What a page needs, in the package and the zip alike.
 set(runtime sumyeon-wasm.js sumyeon.js sumyeon.mjs sumyeon-auto.js section_plot.js dispersion.js
-  panel.js page_options.js embed.html embed.js style.css favicon.svg sumyeon-offline.html)
+  panel.js page_options.js embed.html embed.js style.css sumyeon.css poster.jpg favicon.svg sumyeon-offline.html)
 set(types sumyeon.d.ts sumyeon.d.mts sumyeon-auto.d.ts)
 # The zip adds the playground and the lecture page.
 set(pages index.html main.js lecture.html lecture.js lecture.css)

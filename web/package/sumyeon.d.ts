@@ -462,8 +462,9 @@ declare namespace Sumyeon {
     shareLink(base?: string): string;
     /** an <iframe> of the embed player with this setup */
     embedSnippet(embedUrl?: string, title?: string): string;
-    /** the view as a PNG, taken after the next frame */
-    savePNG(): Promise<Blob>;
+    /** the view as a PNG, taken after the next frame, drawn at the view's full resolution (CSS
+     *  size x devicePixelRatio, not the adaptive scale) times scale, 0.25 to 4 (default 1) */
+    savePNG(options?: { scale?: number }): Promise<Blob>;
     /** WebM through MediaRecorder; seconds in (0, 600] stops it by itself */
     record(options?: { seconds?: number }): Recording;
     /** gives everything back: loop, listeners, GL objects, core memory, the canvas it made */
@@ -531,11 +532,25 @@ declare namespace SumyeonPanel {
     embedUrl?: string;
     /** false: no cross-section strip */
     strip?: boolean;
+    /** what the readouts show: nothing, the one line, the line and Details (default) */
+    readouts?: Readouts;
+  }
+  type Readouts = 'none' | 'line' | 'full';
+  interface ReadoutsOptions {
+    lang?: 'en' | 'ko';
+    readouts?: Readouts;
+    /** the page chose the mode (no readouts-default class: fullscreen keeps it) */
+    given?: boolean;
+    /** a prefix for the ids it makes */
+    prefix?: string;
   }
   interface Panel {
     destroy(): void;
   }
   function attach(playground: Sumyeon.Playground, panel: HTMLElement, readouts: HTMLElement | null, options?: Options): Panel;
+  /** the readouts alone, without a panel (embed.html's panel=none&readouts=line) */
+  function attachReadouts(playground: Sumyeon.Playground, readouts: HTMLElement | null, options?: ReadoutsOptions): { destroy(): void };
+  const READOUTS: readonly Readouts[];
   function showMessage(container: HTMLElement, text: string, isError?: boolean, lang?: 'en' | 'ko'): HTMLElement;
   /** seconds for a wave's height to fall to 1% at this Dp and step (null at Dp 1: never) */
   function lifetimeSeconds(dp: number, dt: number): number | null;
