@@ -225,6 +225,7 @@ declare namespace Sumyeon {
     wave?: string;
     [key: string]: number | string | undefined;
   }
+  interface GallerySetup { name: string; title: string; titleKo: string; about: string; text: string }
   interface Dent {
     /** metres */
     x?: number;
@@ -430,6 +431,12 @@ declare namespace Sumyeon {
     removeLab(id: number): void;
     clearLab(): void;
     lab(): LabItem[];
+    /** the gallery of setups */
+    setups(): GallerySetup[];
+    /** opens a setup: a gallery name, a setup's JSON text or the object; a bad one throws a RangeError */
+    setup(setup: string | object): void;
+    /** the scene as a setup's JSON text */
+    setupText(): string;
     bodies(): Body[];
     energy(): number;
     presets(): Preset[];
