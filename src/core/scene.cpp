@@ -211,8 +211,10 @@ void Scene::rasterize() { labField_ = rasterizeLab(lab_, params_.grid(), params_
 
 int Scene::addLabItem(LabItem item, std::string* error) {
   std::string e = checkLabItem(item, params_);
+  // NOTE: the cpu and gpu backends (and the mirror of the gpu) run the lab, to the same bits;
+  // only a backend without it (a test's stand-in) is refused.
   if (e.empty() && !water_->supportsLab())
-    e = std::string("the wave lab runs on the cpu backend; this water is on ") + water_->name() + " (set backend cpu)";
+    e = std::string("the wave lab runs on the cpu and gpu backends; this water is on ") + water_->name();
   if (e.empty() && lab_.size() >= static_cast<size_t>(kMaxLabItems))
     e = "the lab holds at most " + std::to_string(kMaxLabItems) + " items; remove one first";
   bool source = item.kind == LabKind::Source || item.kind == LabKind::LineSource;

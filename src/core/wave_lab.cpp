@@ -2,6 +2,7 @@
 #include "core/wave_lab.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "core/det_math.h"
@@ -167,8 +168,10 @@ void sourcePosition(const LabItem& src, double t, double& x, double& z) {
 }
 
 LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size) {
+  static std::atomic<uint64_t> versions{0};
   LabField f;
   f.n = n;
+  f.version = ++versions;
   double sp = size / (n - 1.0), half = 0.5 * size;
   size_t cells = static_cast<size_t>(n) * n;
   for (const LabItem& it : items) {
@@ -216,13 +219,19 @@ std::vector<SourceDrive> sourceDrives(const std::vector<LabItem>& items, double 
   return out;
 }
 
+float driveInvLength2(const SourceDrive& d) {
+  if (!d.segment) return 0.0f;
+  float ux = d.ex - d.cx, uy = d.ez - d.cz, len2 = ux * ux + uy * uy;
+  return len2 > 0.0f ? 1.0f / len2 : 0.0f;
+}
+
 float driveDistance2(const SourceDrive& d, float x, float y) {
   if (!d.segment) {
     float dx = x - d.cx, dy = y - d.cz;
     return dx * dx + dy * dy;
   }
-  float ux = d.ex - d.cx, uy = d.ez - d.cz, len2 = ux * ux + uy * uy;
-  float u = len2 > 0.0f ? ((x - d.cx) * ux + (y - d.cz) * uy) / len2 : 0.0f;
+  float ux = d.ex - d.cx, uy = d.ez - d.cz;
+  float u = ((x - d.cx) * ux + (y - d.cz) * uy) * driveInvLength2(d);
   u = std::min(std::max(u, 0.0f), 1.0f);
   float dx = x - (d.cx + u * ux), dy = y - (d.cz + u * uy);
   return dx * dx + dy * dy;

@@ -10,7 +10,10 @@
 // scales the long-wave speed by s and keeps a filter of sum 2 at rest; a cell with s = 1 uses
 // temp exactly); then a wall cell's h[t+1] is 0; then each source blends its value v into its
 // footprint, h = h (1 - g) + g v with g = (1 - d^2 / R^2)^2 for d < R (d the distance in
-// cells from the point or the segment, R = kSourceRadius cells).
+// cells from the point or the segment, R = kSourceRadius cells). Both backends run it (the
+// GPU's convolve.glsl in the same operations and order, to the bit): the formulas below that
+// both share take no division, since GLSL does not promise to round one as IEEE does; the
+// CPU computes each reciprocal once and the GPU is given it.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +54,9 @@ struct LabItem {
 // within 0.75 cells of a segment is in a wall, so a diagonal wall leaves no gap that the 3x3
 // filter could reach across.
 constexpr double kSourceRadius = 1.5;
+// R^2 and 1 / R^2 as the floats sourceWeight() uses (convolve.glsl gets their bits).
+constexpr float kSourceRadius2 = static_cast<float>(kSourceRadius * kSourceRadius);
+constexpr float kSourceInvRadius2 = static_cast<float>(1.0 / (kSourceRadius * kSourceRadius));
 constexpr double kMinWallHalf = 0.75;
 constexpr int kMaxLabItems = 64;
 constexpr int kMaxSources = 8;
@@ -69,10 +75,14 @@ void sourcePosition(const LabItem& source, double t, double& x, double& z);
 
 // The lab on an n x n grid of side `size`: per cell the speed factor squared (1 outside
 // every medium; the slowest where media overlap) and whether it is a wall.
+// version: a number no other rasterizeLab() result has (0: not from rasterizeLab), so a
+// backend that keeps a copy (the GPU's texture) knows when to upload it anew; a field changed
+// by hand must set it to 0 (then it is uploaded at every step).
 struct LabField {
   int n = 0;
   std::vector<float> speed2;    // empty: no medium
   std::vector<uint8_t> wall;    // empty: no wall
+  uint64_t version = 0;
   bool empty() const { return speed2.empty() && wall.empty(); }
 };
 LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size);
@@ -85,15 +95,18 @@ struct SourceDrive {
   float value = 0;
 };
 std::vector<SourceDrive> sourceDrives(const std::vector<LabItem>& items, double t, int n, float size);
-// The blend weight at squared distance d2 (cells^2): (1 - d2/R^2)^2 below R^2, else 0. One
-// formula, in one order, for the CPU and the shader.
+// The blend weight at squared distance d2 (cells^2): (1 - d2 (1/R^2))^2 below R^2, else 0.
+// One formula, in one order, for the CPU and the shader (convolve.glsl).
 inline float sourceWeight(float d2) {
-  const float r2 = static_cast<float>(kSourceRadius * kSourceRadius);
-  if (!(d2 < r2)) return 0.0f;
-  float u = 1.0f - d2 / r2;
+  if (!(d2 < kSourceRadius2)) return 0.0f;
+  float u = 1.0f - d2 * kSourceInvRadius2;
   return u * u;
 }
-// Squared distance, cells, from cell (x, y) to a drive's point or segment.
+// A segment drive's 1 / |e - c|^2 (cells^-2; 0 for a point or a segment of length 0): the
+// one division of driveDistance2, made here and given to the GPU as it is.
+float driveInvLength2(const SourceDrive& drive);
+// Squared distance, cells, from cell (x, y) to a drive's point or segment (the position along
+// a segment is the dot product times driveInvLength2; convolve.glsl computes the same).
 float driveDistance2(const SourceDrive& drive, float x, float y);
 // Applies the drives to h (n x n) in place: h = h (1 - g) + g v, in the drives' order.
 void applyDrives(float* h, int n, const std::vector<SourceDrive>& drives);

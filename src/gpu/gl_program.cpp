@@ -27,14 +27,16 @@ std::string programLog(GLuint program) {
   return log.data();
 }
 
-// Compiles shaders/<name>.glsl; returns 0 with `error` set on failure.
-GLuint compile(GLenum type, const std::string& name, std::string& error) {
+// Compiles shaders/<name>.glsl after the prelude and `defines` (#define lines); returns 0
+// with `error` set on failure.
+GLuint compile(GLenum type, const std::string& name, std::string& error, const std::string& defines = "") {
   const char* body = shaderSource(name);
   if (!body) { error = "shader '" + name + "' is not embedded in this build"; return 0; }
   GLuint shader = glCreateShader(type);
   if (!shader) { error = "glCreateShader failed for '" + name + "' (no GL context?)"; return 0; }
-  const char* parts[2] = {glslPrelude().c_str(), body};
-  glShaderSource(shader, 2, parts, nullptr);
+  std::string head = defines.empty() ? std::string() : defines + "#line 1\n";
+  const char* parts[3] = {glslPrelude().c_str(), head.c_str(), body};
+  glShaderSource(shader, 3, parts, nullptr);
   glCompileShader(shader);
   GLint okFlag = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &okFlag);
@@ -53,12 +55,18 @@ const std::string& glslPrelude() {
     s += "#define SUMYEON_IMPRINT_VEC4S " + std::to_string(kImprintVec4s * kMaxImprints) + "\n";
     s += "#define SUMYEON_IMPRINT_STRIDE " + std::to_string(kImprintVec4s) + "\n";
     s += "#define SUMYEON_SPONGE_VEC4S " + std::to_string(kSpongeSlots / 4) + "\n";
-    // NOTE: as its bits, so the shader has exactly the core's float (no decimal to parse).
-    uint32_t flushBits = 0;
-    std::memcpy(&flushBits, &kFlushHeight, sizeof flushBits);
-    char flush[64];
-    std::snprintf(flush, sizeof flush, "#define SUMYEON_FLUSH_HEIGHT uintBitsToFloat(0x%08xu)\n", flushBits);
-    s += flush;
+    s += "#define SUMYEON_MAX_SOURCES " + std::to_string(kMaxSources) + "\n";
+    // NOTE: as their bits, so the shader has exactly the core's floats (no decimal to parse).
+    auto bits = [&s](const char* name, float v) {
+      uint32_t u = 0;
+      std::memcpy(&u, &v, sizeof u);
+      char line[96];
+      std::snprintf(line, sizeof line, "#define %s uintBitsToFloat(0x%08xu)\n", name, u);
+      s += line;
+    };
+    bits("SUMYEON_FLUSH_HEIGHT", kFlushHeight);
+    bits("SUMYEON_SOURCE_R2", kSourceRadius2);
+    bits("SUMYEON_SOURCE_INV_R2", kSourceInvRadius2);
     s += "#line 1\n";
     s += shaderSource("prelude");
     s += "#line 1\n";
@@ -74,12 +82,13 @@ void GlProgram::release() {
   id_ = 0;
 }
 
-std::string GlProgram::build(const std::string& vertex, const std::string& fragment) {
+std::string GlProgram::build(const std::string& vertex, const std::string& fragment,
+                             const std::string& defines) {
   release();
   std::string error;
   GLuint vs = compile(GL_VERTEX_SHADER, vertex, error);
   if (!vs) return error;
-  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error);
+  GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, error, defines);
   if (!fs) { glDeleteShader(vs); return error; }
   id_ = glCreateProgram();
   glAttachShader(id_, vs);

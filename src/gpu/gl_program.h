@@ -23,7 +23,8 @@ class GlProgram {
   GlProgram& operator=(const GlProgram&) = delete;
 
   // Builds from shaders/<vertex>.glsl and shaders/<fragment>.glsl; "" or the error.
-  std::string build(const std::string& vertex, const std::string& fragment);
+  // `defines` (#define lines) go before the fragment body: a variant of one shader.
+  std::string build(const std::string& vertex, const std::string& fragment, const std::string& defines = "");
   void use() const { glUseProgram(id_); }
   GLuint id() const { return id_; }
   GLint uniform(const char* name) const { return glGetUniformLocation(id_, name); }

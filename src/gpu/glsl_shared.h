@@ -16,7 +16,9 @@ constexpr int kImprintVec4s = 3;    // vec4s per imprint in u_imprints: SUMYEON_
 constexpr int kSpongeSlots = kMaxSponge;  // friction values in u_sponge[SUMYEON_SPONGE_VEC4S] (vec4s)
 static_assert(kSpongeSlots % 4 == 0, "the sponge profile travels as vec4s");
 // convolve.glsl: SUMYEON_FLUSH_HEIGHT is the core's kFlushHeight (height_field.h, equation
-// (2)'s flush), written as uintBitsToFloat of its bits.
+// (2)'s flush), and SUMYEON_SOURCE_R2 / SUMYEON_SOURCE_INV_R2 the wave lab's kSourceRadius2 /
+// kSourceInvRadius2 (wave_lab.h), each written as uintBitsToFloat of its bits;
+// SUMYEON_MAX_SOURCES is kMaxSources, the drives' uniform arrays.
 
 // "#version 300 es", precisions, the #defines and shaders/prelude.glsl.
 const std::string& glslPrelude();

@@ -21,7 +21,9 @@ GLint kernelCode(Kernel k) { return k == Kernel::Eight ? 8 : k == Kernel::Four ?
 constexpr const char* kPrograms[kProgramCount] = {"convolve", "capture", "imprint", "copy",
                                                   "imprint_prev", "imprint_rows",
                                                   "imprint_total", "imprint_rim", "gather",
-                                                  "snapshot_pack"};
+                                                  "snapshot_pack", "convolve"};
+// A variant's #defines: the last program is convolve.glsl with the wave lab.
+const char* programDefines(int i) { return i == 10 ? "#define SUMYEON_LAB 1\n" : ""; }
 constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
 
 }  // namespace
@@ -35,6 +37,7 @@ GpuWater::~GpuWater() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).release();
   for (RenderTarget* t : impl_->targets) destroyTarget(*t);
   impl_->dropAsync(true);
+  impl_->dropLab(true);
   if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
 }
 
@@ -46,7 +49,7 @@ bool GpuWater::rebuild() {
   }
   enableFloatTargets();  // again after a context loss: a restored context has none
   for (int i = 0; i < kProgramCount; ++i) {
-    std::string e = impl_->program(i).build("fullscreen", kPrograms[i]);
+    std::string e = impl_->program(i).build("fullscreen", kPrograms[i], programDefines(i));
     if (!e.empty()) { error_ = "GpuWater: " + e; return false; }
   }
   if (!impl_->vertexArray) glGenVertexArrays(1, &impl_->vertexArray);
@@ -60,6 +63,7 @@ void GpuWater::abandonGlObjects() {
   for (RenderTarget* t : impl_->targets) abandonTarget(*t);
   impl_->floatSamples.abandon();
   impl_->dropAsync(false);
+  impl_->dropLab(false);  // re-uploaded at the next step with a lab
   impl_->vertexArray = 0;
 }
 
@@ -70,6 +74,7 @@ void GpuWater::reset(int n, float size) {
   ++impl_->imprints;   // a snapshot under way reads a target that is gone
   impl_->snapRow = -1;
   impl_->snapRead.drop();
+  impl_->labVersion = 0;  // the lab's field is uploaded anew (at the new grid)
   const char* what = precision_ == GpuPrecision::Float32 ? "32-bit" : "16-bit";
   for (int i = 0; i < 2; ++i) {
     std::string e = createTarget(impl_->state[i], n, n, stateFormat(precision_), GL_RG, nullptr);
@@ -220,8 +225,67 @@ void GpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOption
   imprintRimPass(im, before, size_, plan, count, packed);
 }
 
+namespace {
+
+// The lab's field into its RG32F texture (r = s^2, 1 without a medium; g = 1 in a wall),
+// when it is not the one the texture holds already.
+void uploadLab(GpuWater::Impl& im, const LabField& f, int n) {
+  if (im.labTexture && im.labN == n && f.version != 0 && f.version == im.labVersion) return;
+  size_t cells = static_cast<size_t>(n) * n;
+  std::vector<float> rg(cells * 2);
+  for (size_t i = 0; i < cells; ++i) {
+    rg[2 * i] = f.speed2.empty() ? 1.0f : f.speed2[i];
+    rg[2 * i + 1] = !f.wall.empty() && f.wall[i] ? 1.0f : 0.0f;
+  }
+  GLint previous = 0;
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+  bool fresh = !im.labTexture || im.labN != n;
+  if (!im.labTexture) glGenTextures(1, &im.labTexture);
+  glBindTexture(GL_TEXTURE_2D, im.labTexture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  if (fresh) {
+    // NOTE: RG32F is not filterable: nearest, or the texture is incomplete (texelFetch reads 0).
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, n, n, 0, GL_RG, GL_FLOAT, rg.data());
+  } else {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n, n, GL_RG, GL_FLOAT, rg.data());
+  }
+  glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
+  im.labN = n;
+  im.labVersion = f.version;
+  ++im.labUploads;
+}
+
+// The wave lab's uniforms of convolve.glsl (SUMYEON_LAB): its field (bound to unit 1) and
+// the drives, as many as the uniform arrays hold (the Scene allows no more: kMaxSources).
+void labUniforms(GpuWater::Impl& im, GlProgram& p, const LabField* field, const std::vector<SourceDrive>* drives) {
+  glUniform1i(p.uniform("u_labField"), field ? 1 : 0);
+  // NOTE: a sampler is bound either way: a unit with no texture reads as incomplete, unused.
+  bindTexture(p.uniform("u_lab"), 1, field ? im.labTexture : 0);
+  size_t count = drives ? std::min(drives->size(), static_cast<size_t>(kMaxSources)) : 0;
+  std::vector<float> points(static_cast<size_t>(kMaxSources) * 4, 0.0f), values(points.size(), 0.0f);
+  for (size_t k = 0; k < count; ++k) {
+    const SourceDrive& d = (*drives)[k];
+    float* a = &points[k * 4];
+    float* b = &values[k * 4];
+    a[0] = d.cx, a[1] = d.cz, a[2] = d.ex, a[3] = d.ez;
+    b[0] = d.segment ? 1.0f : 0.0f, b[1] = d.value, b[2] = driveInvLength2(d);
+  }
+  glUniform1i(p.uniform("u_driveCount"), static_cast<GLint>(count));
+  glUniform4fv(p.uniform("u_drivePoints"), kMaxSources, points.data());
+  glUniform4fv(p.uniform("u_driveValues"), kMaxSources, values.data());
+}
+
+}  // namespace
+
 void GpuWater::convolve(const StepOptions& o) {
   if (!ok()) return;
+  // The wave lab as the CPU step takes it (HeightField::step): a field of this grid, drives.
+  const LabField* field = o.lab && o.lab->n == n_ && !o.lab->empty() ? o.lab : nullptr;
+  const std::vector<SourceDrive>* drives = o.drives && !o.drives->empty() ? o.drives : nullptr;
+  if (field) uploadLab(*impl_, *field, n_);
   bool same = impl_->spongeForN == n_ && o.boundary == impl_->spongeFor.boundary &&
               o.sponge == impl_->spongeFor.sponge;
   if (!same) {
@@ -233,8 +297,9 @@ void GpuWater::convolve(const StepOptions& o) {
     impl_->spongeForN = n_;
   }
   PassScope scope;
-  GlProgram& p = impl_->convolve;
+  GlProgram& p = field || drives ? impl_->convolveLab : impl_->convolve;
   p.use();
+  if (field || drives) labUniforms(*impl_, p, field, drives);
   bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
   glUniform1i(p.uniform("u_n"), n_);
   glUniform1i(p.uniform("u_kernel"), kernelCode(o.kernel));
@@ -269,6 +334,7 @@ size_t GpuWater::targetBytes() const {
     else texel = precision_ == GpuPrecision::Float32 ? 16 : 8;
     bytes += texel * static_cast<size_t>(t->width) * t->height;
   }
+  if (impl_->labTexture) bytes += 8 * static_cast<size_t>(impl_->labN) * impl_->labN;  // RG32F
   return bytes;
 }
 
@@ -291,6 +357,8 @@ std::string GpuWater::writeState(const FieldState& s) {
   glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous));
   return "";
 }
+
+int GpuWater::labUploads() const { return impl_->labUploads; }
 
 GLuint GpuWater::stateTexture() const { return impl_->state[impl_->cur].texture; }
 

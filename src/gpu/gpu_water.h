@@ -38,11 +38,18 @@ class GpuWater final : public WaterBackend {
 
   const char* name() const override { return "gpu"; }
   void reset(int n, float size) override;
-  // GPU memory of the water's targets, bytes (texel size x count, as allocated).
+  // GPU memory of the water's targets and the lab's field texture, bytes (texel size x
+  // count, as allocated).
   size_t targetBytes() const;
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
+  // With a wave lab (options.lab, options.drives) a second build of convolve.glsl runs it,
+  // to the CPU's bits; the lab's field is uploaded when its version changes.
   void convolve(const StepOptions& options) override;
+  bool supportsLab() const override { return true; }
+  // How many times the lab's field went to the GPU (once per rasterizeLab() result it stepped
+  // with, and again after a lost context or a reset).
+  int labUploads() const;
   void readHeights(std::vector<float>& out) override;
   void requestSamples(const std::vector<glm::vec2>& points) override;
   bool takeSamples(std::vector<float>& out, bool wait) override;

@@ -3,6 +3,7 @@
 // corners and the chunked snapshot, with their fences). Not for use outside src/gpu.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "gpu/gl.h"
@@ -14,7 +15,7 @@
 
 namespace sumyeon {
 
-constexpr int kProgramCount = 10;  // GpuWater::Impl::programs, named in gpu_water.cpp
+constexpr int kProgramCount = 11;  // GpuWater::Impl::programs, named in gpu_water.cpp
 
 // A read-back that waits for a frame to end with the GPU idle: fenced anew after every frame
 // (frameEnded(), from GpuWater::endFrame()), so once the newest fence has passed, the GPU has
@@ -51,6 +52,11 @@ struct GpuWater::Impl {
   RenderTarget aux, rows, total;  // the imprint's working texels, the rim's row and total sums
   RenderTarget gather;            // the line read's corners (RGBA), sized to the last request
   GLuint cellsTexture = 0;        // RG32I: the cells the gather pass reads
+  // RG32F: the wave lab's field (r = s^2, g = wall), n x n; uploaded when its version changes.
+  GLuint labTexture = 0;
+  uint64_t labVersion = 0;  // the LabField::version it holds (0: none, or one to upload anew)
+  int labN = 0;
+  int labUploads = 0;       // uploads so far (GpuWater::labUploads)
   GLuint lineBuffer = 0, snapBuffer = 0;  // pixel-pack buffers of the async reads
   IdleRead lineRead, snapRead;  // the line's texels, the snapshot's band in flight
   size_t lineCount = 0;
@@ -61,7 +67,7 @@ struct GpuWater::Impl {
   GlProgram &convolve = programs[0], &capture = programs[1], &imprint = programs[2],
             &copy = programs[3], &imprintPrev = programs[4], &imprintRows = programs[5],
             &imprintTotal = programs[6], &imprintRim = programs[7], &gatherProgram = programs[8],
-            &snapshotPack = programs[9];
+            &snapshotPack = programs[9], &convolveLab = programs[10];
   GLuint vertexArray = 0;
   GpuGather floatSamples;  // the floaters' water samples (gpu_gather.h)
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
@@ -85,6 +91,14 @@ struct GpuWater::Impl {
     lineCount = 0;
     snapRow = -1;
     snapNext = 0;
+  }
+  // The lab's texture gone (deleteObject: deleted; else a lost context took it): the next
+  // step with a lab uploads its field anew.
+  void dropLab(bool deleteObject) {
+    if (deleteObject && labTexture) glDeleteTextures(1, &labTexture);
+    labTexture = 0;
+    labVersion = 0;
+    labN = 0;
   }
   RenderTarget& curState() { return state[cur]; }
   RenderTarget& nextState() { return state[1 - cur]; }

@@ -9,11 +9,16 @@ add_executable(gpu_tests
   test_gpu_caustics.cpp
   test_gpu_contact.cpp
   test_gpu_floating.cpp
+  test_gpu_lab.cpp
   test_gpu_scene.cpp
   test_gpu_state.cpp
   test_mesh_budget.cpp
   gpu_equivalence.cpp)
 target_link_libraries(gpu_tests PRIVATE sumyeon_tools sumyeon_render sumyeon_gpu_headless GTest::gtest GTest::gtest_main)
+if(TARGET sumyeon_app)  # the page's App through a lost context (test_gpu_lab.cpp)
+  target_link_libraries(gpu_tests PRIVATE sumyeon_app)
+  target_compile_definitions(gpu_tests PRIVATE SUMYEON_TEST_APP=1)
+endif()
 gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 
 # water-sim --backend gpu natively against cpu, and the WASM build's refusal of gpu.

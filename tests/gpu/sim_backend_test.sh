@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # water-sim --backend gpu (issue 4 item 4): natively the GPU path gives the CPU's field,
-# fields compared through --out: within 1e-5 of the peak (on llvmpipe they are bit-identical);
+# fields compared through --out: within 1e-5 of the peak (on llvmpipe they are bit-identical),
+# the paper's scenarios and a wave lab (walls, slits, a lens, a moving source, a line source);
 # the WASM water-sim refuses gpu with exit code 2 and names the choices.
 # usage: sim_backend_test.sh <native water-sim> <wasm water-sim.js>   (needs a display: xvfb-run)
 set -u
@@ -34,6 +35,7 @@ done <<'EOF_CASES'
 --scenario cannon --steps 120 --grid 128
 --scenario fish --steps 90 --grid 128 --kernel 4 --boundary reflect
 --drop 1,2,0.2,1 --steps 300 --grid 96 --kernel 8 --boundary absorb --sponge 8
+--steps 250 --grid 64 --wall x0=-6,z0=-8,x1=-1,z1=-3 --slits x0=-9,z0=3,x1=-1,z1=3,n=2,w=0.8,d=2.4 --medium shape=lens,x=0,z=5,r=2,w=1.5,s=0.5 --source x=0.13,z=-2.71,f=5,a=0.02,vx=0.3 --line-source x0=-7,z0=-6,x1=-2,z1=8,f=4,a=0.01,wave=packet
 EOF_CASES
 msg=$(node "$wasm" --backend gpu --steps 1 2>&1); rc=$?
 if [ $rc -eq 2 ] && [[ "$msg" == *"--backend"* ]] && [[ "$msg" == *"auto|cpu"* ]]; then
