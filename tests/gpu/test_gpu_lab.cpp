@@ -62,7 +62,7 @@ LabItem medium(MediumShape shape, double s) {
   return it;
 }
 
-// The lab on the 20 m square: every kind and shape, four point sources and a line source.
+// The lab on the 20 m square: every kind and shape, five point sources and a line source.
 std::vector<LabItem> labFor(const Params& p) {
   std::vector<LabItem> items;
   items.push_back(segment(LabKind::Wall, -6, -8, -1, -3));  // diagonal, thinnest
@@ -103,6 +103,9 @@ std::vector<LabItem> labFor(const Params& p) {
   LabItem line = segment(LabKind::LineSource, -7.1, -6.2, -2.3, 8.4);  // diagonal, across media
   line.f = f12, line.a = 0.01, line.phase = -90, line.stop = 3.0;
   items.push_back(line);
+  LabItem onLine = sine;  // its footprint overlaps the line's: the drives' order shows
+  onLine.x0 = -4.62, onLine.z0 = 1.23, onLine.f = f8, onLine.a = 0.015, onLine.phase = 45;
+  items.push_back(onLine);
   return items;
 }
 
@@ -277,6 +280,7 @@ TEST_P(LabThroughTheApp, ContextLossKeepsTheCpusBits) {
   ASSERT_EQ(app.stats().backend, "gpu");
   app.step(90);
   for (int k = 0; k < 90; ++k) cpu.step();
+  EXPECT_EQ(app.stats().backend, "gpu") << app.stats().reason;
   std::vector<float> hg, hc;
   app.heights(hg);
   cpu.heights(hc);
