@@ -26,6 +26,7 @@ class HeadlessGpuWater final : public WaterBackend {
   void capture(const std::vector<CaptureDisk>& d) override { water_->capture(d); }
   void imprint(const std::vector<Imprint>& i, const ImprintOptions& o) override { water_->imprint(i, o); }
   void convolve(const StepOptions& o) override { water_->convolve(o); }
+  bool supportsLab() const override { return water_->supportsLab(); }
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }
   void requestSamples(const std::vector<glm::vec2>& p) override { water_->requestSamples(p); }
   bool takeSamples(std::vector<float>& out, bool wait) override { return water_->takeSamples(out, wait); }
