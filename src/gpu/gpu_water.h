@@ -5,6 +5,7 @@
 // Texture layout (see src/gpu/README.md):
 //   state  RG32F (RG16F fallback): r = h[t], g = h[t-1]; two of them, ping-ponged
 //   fix    R32F  (R16F fallback):  fixHeight; two of them, ping-ponged by the capture pass
+//   lab    RG32F (sampled only):   the wave lab's s^2 and wall flag, with a lab only
 // Why RG: the convolution reads h[t] at nine texels and h[t-1] at one, and writes (h[t+1],
 // h[t]): one target per step carries both time levels, so the swap is one index flip. The
 // capture pass (Table 1, step 1) writes fixHeight; the imprint pass (steps 4, 6) rewrites
