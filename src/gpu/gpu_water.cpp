@@ -262,8 +262,9 @@ void uploadLab(GpuWater::Impl& im, const LabField& f, int n) {
 // the drives, as many as the uniform arrays hold (the Scene allows no more: kMaxSources).
 void labUniforms(GpuWater::Impl& im, GlProgram& p, const LabField* field, const std::vector<SourceDrive>* drives) {
   glUniform1i(p.uniform("u_labField"), field ? 1 : 0);
-  // NOTE: without a field the unit gets the state texture, never read (u_labField 0): WebGL
-  // warns at a draw whose program has a sampler on a unit with no complete texture.
+  // NOTE: without a field the unit gets the state texture, never read (u_labField 0), so no
+  // sampler of the program points at a unit without a complete texture (WebGL implementations
+  // may warn of one at the draw; this Chromium on SwiftShader did not, either way).
   bindTexture(p.uniform("u_lab"), 1, field ? im.labTexture : im.curState().texture);
   size_t count = drives ? std::min(drives->size(), static_cast<size_t>(kMaxSources)) : 0;
   std::vector<float> points(static_cast<size_t>(kMaxSources) * 4, 0.0f), values(points.size(), 0.0f);
