@@ -290,7 +290,8 @@ TEST_P(LabThroughTheApp, ContextLossKeepsTheCpusBits) {
   EXPECT_GT(maxAbs(hc), 5e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(SnapshotSources, LabThroughTheApp, ::testing::Values("read", "mirror"));
+std::string sourceName(const ::testing::TestParamInfo<const char*>& info) { return info.param; }
+INSTANTIATE_TEST_SUITE_P(SnapshotSources, LabThroughTheApp, ::testing::Values("read", "mirror"), sourceName);
 #endif
 
 }  // namespace
