@@ -5,6 +5,7 @@
 // Texture layout (see src/gpu/README.md):
 //   state  RG32F (RG16F fallback): r = h[t], g = h[t-1]; two of them, ping-ponged
 //   fix    R32F  (R16F fallback):  fixHeight; two of them, ping-ponged by the capture pass
+//   lab    RG32F (sampled only):   the wave lab's s^2 and wall flag, with a lab only
 // Why RG: the convolution reads h[t] at nine texels and h[t-1] at one, and writes (h[t+1],
 // h[t]): one target per step carries both time levels, so the swap is one index flip. The
 // capture pass (Table 1, step 1) writes fixHeight; the imprint pass (steps 4, 6) rewrites
@@ -38,11 +39,18 @@ class GpuWater final : public WaterBackend {
 
   const char* name() const override { return "gpu"; }
   void reset(int n, float size) override;
-  // GPU memory of the water's targets, bytes (texel size x count, as allocated).
+  // GPU memory of the water's targets and the lab's field texture, bytes (texel size x
+  // count, as allocated).
   size_t targetBytes() const;
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
+  // With a wave lab (options.lab, options.drives) a second build of convolve.glsl runs it,
+  // to the CPU's bits; the lab's field is uploaded when its version changes.
   void convolve(const StepOptions& options) override;
+  bool supportsLab() const override { return true; }
+  // How many times the lab's field went to the GPU (once per rasterizeLab() result it stepped
+  // with, and again after a lost context or a reset).
+  int labUploads() const;
   void readHeights(std::vector<float>& out) override;
   void requestSamples(const std::vector<glm::vec2>& points) override;
   bool takeSamples(std::vector<float>& out, bool wait) override;
