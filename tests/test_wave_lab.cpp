@@ -57,7 +57,7 @@ Params labParams(int grid, const Filter& filter, int sponge = 24) {
   EXPECT_EQ(p.set(ParamId::Size, grid - 1.0), "");
   EXPECT_EQ(p.set(ParamId::Damping, 1.0), "");
   EXPECT_EQ(p.setText(ParamId::Kernel, filter.kernel), "");
-  if (filter.iso > 0) EXPECT_EQ(p.set(ParamId::IsoSpeed, filter.iso), "");
+  if (filter.iso > 0) { EXPECT_EQ(p.set(ParamId::IsoSpeed, filter.iso), ""); }
   EXPECT_EQ(p.setText(ParamId::Boundary, "absorb"), "");
   EXPECT_EQ(p.set(ParamId::Sponge, sponge), "");
   return p;

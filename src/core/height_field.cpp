@@ -103,7 +103,7 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
            int from, int to, float damping, const float* w, const float* speed) {
   int x = from;
 #if defined(__wasm_simd128__)
-  if (K != Kernel::Custom && !Lab) {
+  if (K != Kernel::Custom) {
   // NOTE: under V8, clang's auto-vectorised form of this loop ran at 850 Mcells/s (grid 512)
   // against 1140 for this hand-written one; same operations, same order, same bits.
   const v128_t dp = wasm_f32x4_splat(damping);
@@ -121,6 +121,11 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
       v128_t v = wasm_f32x4_add(at(up + x), at(dn + x));
       v128_t h = wasm_f32x4_add(at(mid + x - 1), at(mid + x + 1));
       t = wasm_f32x4_mul(c, wasm_f32x4_add(v, h));
+    }
+    if (Lab) {  // spread(): 2h + s^2 (temp - 2h) where s^2 != 1, in its order
+      v128_t s2 = at(speed + x), two = wasm_f32x4_mul(wasm_f32x4_splat(2.0f), at(mid + x));
+      v128_t slowed = wasm_f32x4_add(two, wasm_f32x4_mul(s2, wasm_f32x4_sub(t, two)));
+      t = wasm_v128_bitselect(t, slowed, wasm_f32x4_eq(s2, wasm_f32x4_splat(1.0f)));
     }
     v128_t next = wasm_f32x4_mul(dp, wasm_f32x4_sub(t, at(prev + x)));
     // flush(): the lanes with |h[t+1]| < 2^-64 cleared to +0.
@@ -140,11 +145,18 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
 template <Kernel K, bool Lab>
 SUMYEON_ROW_INLINE void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
              int n, float damping, float rowFriction, const float* colFriction, int band,
-             const float* w, const float* speed) {
+             const float* w, const float* speed, int slowFrom = 0, int slowTo = 0) {
   int lo = std::max(band, 1), hi = std::min(n - band, n - 1);
   if (rowFriction != 1.0f) lo = hi = n - 1;  // a row of the band: friction everywhere
   withFriction<K, Lab>(up, mid, dn, prev, out, 1, lo, damping, rowFriction, colFriction, w, speed);
-  plain<K, Lab>(up, mid, dn, prev, out, lo, hi, damping, w, speed);
+  if (Lab) {  // only the row's slowed columns [slowFrom, slowTo) take the lab's path
+    int a = std::clamp(slowFrom, lo, std::max(hi, lo)), b = std::clamp(slowTo, a, std::max(hi, lo));
+    plain<K, false>(up, mid, dn, prev, out, lo, a, damping, w, nullptr);
+    plain<K, true>(up, mid, dn, prev, out, a, b, damping, w, speed);
+    plain<K, false>(up, mid, dn, prev, out, b, hi, damping, w, nullptr);
+  } else {
+    plain<K, Lab>(up, mid, dn, prev, out, lo, hi, damping, w, speed);
+  }
   withFriction<K, Lab>(up, mid, dn, prev, out, std::max(hi, lo), n - 1, damping, rowFriction, colFriction, w, speed);
   // The two border columns clamp their missing neighbour (the reflecting edge).
   int e = n - 1;
@@ -154,10 +166,11 @@ SUMYEON_ROW_INLINE void stepRow(const float* up, const float* mid, const float* 
                   rowFriction * colFriction[e], damping);
 }
 
-// speed: the lab's s^2 per cell (wave_lab.h), or nullptr for the plain step.
+// lab: the wave lab's speeds (wave_lab.h: s^2 per cell, each row's slowed columns), or
+// nullptr for the plain step. A row with no slowed cell takes the plain step.
 template <Kernel K, bool Lab = false>
 SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* next, int n, float damping,
-              const float* profile, const float* w, int first, int last, const float* speed = nullptr) {
+              const float* profile, const float* w, int first, int last, const LabField* lab = nullptr) {
   int band = 0;
   while (band < n / 2 && profile[band] != 1.0f) ++band;
   for (int y = first; y < last; ++y) {
@@ -165,8 +178,11 @@ SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* nex
     const float* mid = cur + static_cast<size_t>(y) * n;
     const float* dn = cur + static_cast<size_t>(std::min(y + 1, n - 1)) * n;
     size_t row = static_cast<size_t>(y) * n;
-    stepRow<K, Lab>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w,
-                    Lab ? speed + row : nullptr);
+    if (Lab && lab->slowFrom[y] < lab->slowTo[y])
+      stepRow<K, true>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w,
+                       lab->speed2.data() + row, lab->slowFrom[y], lab->slowTo[y]);
+    else
+      stepRow<K, false>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w, nullptr);
   }
 }
 
@@ -175,27 +191,27 @@ SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* nex
 template <Kernel K, bool Lab>
 __attribute__((target("avx2"))) void stepRowsAvx2(const float* cur, const float* prev, float* next, int n,
                                                   float damping, const float* profile, const float* w,
-                                                  int first, int last, const float* speed) {
-  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
+                                                  int first, int last, const LabField* lab) {
+  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, lab);
 }
 template <Kernel K, bool Lab>
 SUMYEON_AVX512 void stepRowsAvx512(
     const float* cur, const float* prev, float* next, int n, float damping, const float* profile,
-    const float* w, int first, int last, const float* speed) {
-  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
+    const float* w, int first, int last, const LabField* lab) {
+  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, lab);
 }
 #endif
 
 template <Kernel K, bool Lab>
 void stepRowsWith(StepIsa isa, const float* cur, const float* prev, float* next, int n, float damping,
-                  const float* profile, const float* w, int first, int last, const float* speed) {
+                  const float* profile, const float* w, int first, int last, const LabField* lab) {
 #if SUMYEON_X86_WIDTHS
-  if (isa == StepIsa::Avx512) return stepRowsAvx512<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
-  if (isa == StepIsa::Avx2) return stepRowsAvx2<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
+  if (isa == StepIsa::Avx512) return stepRowsAvx512<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, lab);
+  if (isa == StepIsa::Avx2) return stepRowsAvx2<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, lab);
 #else
   (void)isa;
 #endif
-  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, speed);
+  stepRows<K, Lab>(cur, prev, next, n, damping, profile, w, first, last, lab);
 }
 
 // Every row, in bands over `threads` threads: each row reads only h[t] and h[t-1], so the
@@ -204,20 +220,20 @@ constexpr int kThreadedGrid = 256;
 
 template <Kernel K, bool Lab>
 void stepAll(const float* cur, const float* prev, float* next, int n, float damping,
-             const float* profile, const float* w, int threads, const float* speed) {
+             const float* profile, const float* w, int threads, const LabField* lab) {
   // NOTE: measured on 2 vCPUs (src/tools/README.md, Benchmarks): below 256 x 256 a step (tens of
   // microseconds) is too short for sharing it to pay.
   StepIsa isa = stepIsa();
-  if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K, Lab>(isa, cur, prev, next, n, damping, profile, w, 0, n, speed); return; }
+  if (threads <= 1 || n < kThreadedGrid) { stepRowsWith<K, Lab>(isa, cur, prev, next, n, damping, profile, w, 0, n, lab); return; }
   forRowBands(n, threads, [&](int first, int last) {
-    stepRowsWith<K, Lab>(isa, cur, prev, next, n, damping, profile, w, first, last, speed);
+    stepRowsWith<K, Lab>(isa, cur, prev, next, n, damping, profile, w, first, last, lab);
   });
 }
 
 template <Kernel K>
 void stepKernel(const float* cur, const float* prev, float* next, int n, float damping,
-                const float* profile, const float* w, int threads, const float* speed) {
-  if (speed) stepAll<K, true>(cur, prev, next, n, damping, profile, w, threads, speed);
+                const float* profile, const float* w, int threads, const LabField* lab) {
+  if (lab) stepAll<K, true>(cur, prev, next, n, damping, profile, w, threads, lab);
   else stepAll<K, false>(cur, prev, next, n, damping, profile, w, threads, nullptr);
 }
 
@@ -258,7 +274,7 @@ void HeightField::step(const StepOptions& o) {
   }
   const float* w = o.weights.data();
   bool lab = o.lab && o.lab->n == n_;
-  const float* speed = lab && !o.lab->speed2.empty() ? o.lab->speed2.data() : nullptr;
+  const LabField* speed = lab && !o.lab->speed2.empty() ? o.lab : nullptr;
   if (o.kernel == Kernel::Eight)
     stepKernel<Kernel::Eight>(cur_.data(), prev_.data(), next_.data(), n_, o.damping, profile_.data(), w, o.threads, speed);
   else if (o.kernel == Kernel::Four)

@@ -167,6 +167,22 @@ void sourcePosition(const LabItem& src, double t, double& x, double& z) {
   z = src.z0 + src.vz * tau;
 }
 
+namespace {
+void findSlowSpans(LabField& f) {
+  if (f.speed2.empty()) return;
+  f.slowFrom.assign(static_cast<size_t>(f.n), 0);
+  f.slowTo.assign(static_cast<size_t>(f.n), 0);
+  for (int row = 0; row < f.n; ++row) {
+    const float* s = f.speed2.data() + static_cast<size_t>(row) * f.n;
+    int a = 0, b = f.n;
+    while (a < f.n && s[a] == 1.0f) ++a;
+    while (b > a && s[b - 1] == 1.0f) --b;
+    f.slowFrom[static_cast<size_t>(row)] = a;
+    f.slowTo[static_cast<size_t>(row)] = b;
+  }
+}
+}  // namespace
+
 LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size) {
   static std::atomic<uint64_t> versions{0};
   LabField f;
@@ -192,6 +208,7 @@ LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size) {
         }
       }
   }
+  findSlowSpans(f);
   return f;
 }
 

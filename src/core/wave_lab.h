@@ -81,6 +81,9 @@ void sourcePosition(const LabItem& source, double t, double& x, double& z);
 struct LabField {
   int n = 0;
   std::vector<float> speed2;    // empty: no medium
+  // Each row's slowed columns, [slowFrom, slowTo) (empty: none): the step's lab path runs
+  // only there, the plain step elsewhere (the same numbers where s^2 = 1).
+  std::vector<int> slowFrom, slowTo;
   std::vector<uint8_t> wall;    // empty: no wall
   uint64_t version = 0;
   bool empty() const { return speed2.empty() && wall.empty(); }

@@ -11,6 +11,7 @@
 
 #include "core/det_math.h"
 #include "core/height_field.h"
+#include "core/wave_lab.h"
 #include "core/row_pool.h"
 #include "core/step_isa.h"
 
@@ -216,6 +217,29 @@ bool parseBenchArgs(int argc, char** argv, BenchArgs& a) {
 
 }  // namespace
 
+// The wave lab's varying speed (issue 22, item 2): the step with a medium of s = 0.5 over half
+// the square against the uniform step, same grid, threads and width (target: at most 1.5x).
+struct MediumCost {
+  double uniformMcells, mediumMcells;
+};
+MediumCost measureMedium(int n, StepOptions options, double budget, int threads, StepIsa isa) {
+  HeightField field(n, 10.0f);
+  double cells = static_cast<double>(n) * n;
+  setStepIsa(isa);
+  options.threads = threads;
+  fill(field);
+  double uniform = rate([&] { field.step(options); }, budget);
+  LabItem half;
+  half.kind = LabKind::Medium;
+  half.shape = MediumShape::Box;
+  half.x0 = -5, half.z0 = -5, half.x1 = 0, half.z1 = 5, half.s = 0.5;
+  LabField lab = rasterizeLab({half}, n, 10.0f);
+  options.lab = &lab;
+  fill(field);
+  double medium = rate([&] { field.step(options); }, budget);
+  return {uniform * cells / 1e6, medium * cells / 1e6};
+}
+
 int main(int argc, char** argv) {
   BenchArgs args;
   if (!parseBenchArgs(argc, argv, args)) return 2;
@@ -243,6 +267,15 @@ int main(int argc, char** argv) {
     Row r = measure(n, options, budget, threads, isa);
     std::printf("%6d %16.1f %16.1f %8.2f %18.1f %18.1f %10.2f\n", r.n, r.stepMcells, r.copyMcells,
                 r.stepMcells / r.copyMcells, r.singleMcells, r.baseMcells, r.stepMcells / r.baseMcells);
+  }
+  {
+    int n = grids.size() == 1 ? grids[0] : 512;
+    MediumCost m = measureMedium(n, options, budget, threads, isa);
+    std::printf("\nmedium: the wave lab's varying speed (s = 0.5 over half the square) against the uniform step;\n"
+                "medium/uniform: the ratio of their step times (issue 22's target: at most 1.5)\n");
+    std::printf("%-16s %6s %18s %17s %16s\n", "run", "grid", "uniform Mcells/s", "medium Mcells/s", "medium/uniform");
+    std::printf("%-16s %6d %18.1f %17.1f %16.2f\n", "medium s 0.5", n, m.uniformMcells, m.mediumMcells,
+                m.uniformMcells / m.mediumMcells);
   }
   if (decayGrid) {
     // After the table, so its rows stay as they were. Same threads and vector width.
