@@ -168,6 +168,21 @@ TEST(ParamRanges, ControlCharactersAreEscapedInMessages) {
     for (unsigned char c : m) EXPECT_TRUE(c >= 0x20 && c != 0x7f) << printable(m);
 }
 
+// A long value is quoted by its first 80 bytes (params.h kQuoteMax), cut back to a whole UTF-8
+// character, and its length: a 20 MB string gives a message of about 150 bytes (issue 24).
+TEST(ParamRanges, LongValuesAreQuotedShort) {
+  Params p;
+  std::string e = p.setText(ParamId::Damping, std::string(20 * 1000 * 1000, 'x'));
+  EXPECT_EQ(e, "dp: '" + std::string(80, 'x') + "... (20000000 bytes in all)' is not a decimal number; range [0, 1]");
+  std::string korean;
+  for (int i = 0; i < 40; i++) korean += "\xeb\xac\xbc";  // 26 whole characters (78 bytes) fit in 80
+  e = p.setText(ParamId::Boundary, korean);
+  std::string shown;
+  for (int i = 0; i < 26; i++) shown += "\xeb\xac\xbc";
+  EXPECT_EQ(e, "boundary: '" + shown + "... (120 bytes in all)' is not one of reflect|absorb");
+  EXPECT_EQ(printable(std::string(80, 'y')), std::string(80, 'y'));
+}
+
 // A zero-width sponge: refused as a parameter (documented range [1, 256]); and a band of
 // width 0 is no band: the friction b is 1 everywhere (height_field.h: "1 outside the band").
 TEST(ParamRanges, ZeroWidthSponge) {

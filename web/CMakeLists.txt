@@ -10,13 +10,14 @@ foreach(file ${page_files})
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file} VERBATIM)
   list(APPEND copied ${out})
 endforeach()
-# build/web/panel.js: the panel's words (panel_text.js) then the panel, one script, so a page
-# loads the panel with one tag as it always has.
+# build/web/panel.js: the panel's words (panel_text.js), the panel, then the live region
+# (narrator.js), one script, so a page loads the panel with one tag as it always has.
 set(panel_out ${CMAKE_BINARY_DIR}/panel.js)
 add_custom_command(OUTPUT ${panel_out}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js
+  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js|${CMAKE_CURRENT_SOURCE_DIR}/narrator.js
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/narrator.js
+          ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${panel_out})
 # build/web/sumyeon-auto.js and sumyeon.mjs: the entry pages' options (page_options.js, which
 # index.html and embed.html load with their own tag) then the script, so each stays one file.

@@ -44,7 +44,7 @@
   const allowed = [];
   for (const entry of (query.get('allowOrigins') || '').split(',').map((s) => s.trim()).filter(Boolean)) {
     const r = originOf(entry);
-    if (r.origin) { if (!allowed.includes(r.origin)) allowed.push(r.origin); } else refusedOrigins.push("allowOrigins: '" + entry + "' is refused: " + r.why);
+    if (r.origin) { if (!allowed.includes(r.origin)) allowed.push(r.origin); } else refusedOrigins.push("allowOrigins: '" + (entry.length > 80 ? entry.slice(0, 80) + '...' : entry) + "' is refused: " + r.why);
   }
   document.documentElement.lang = lang;
   if (page.theme === 'projector') document.body.classList.add('theme-projector');
@@ -55,15 +55,49 @@
   window.playgroundRefusedOrigins = refusedOrigins;
 
   // The host page's origin, where the browser tells it (events go there only if allowed).
+  // 'null' for a file:// or sandboxed parent (every such page alike).
   function parentOrigin() {
-    if (location.ancestorOrigins && location.ancestorOrigins.length) return location.ancestorOrigins[0];
-    try { return new URL(document.referrer).origin; } catch (e) { return null; }
+    let origin = null;
+    if (location.ancestorOrigins && location.ancestorOrigins.length) origin = location.ancestorOrigins[0];
+    else { try { origin = new URL(document.referrer).origin; } catch (e) { return null; } }
+    return origin === 'null' || /^file:/i.test(origin) ? 'null' : origin;
   }
-  function post(message) {
+  // `anyParent`: the refusal of an allowOrigins entry, which only repeats what the parent
+  // wrote in the frame's address, goes to the parent's origin even when it is not listed
+  // (never to '*': a parent whose origin is 'null' cannot be told it).
+  function post(message, anyParent) {
     if (window.parent === window) return;
     const origin = parentOrigin();
-    if (!origin || !allowed.includes(origin)) return;
-    window.parent.postMessage(Object.assign({ protocol: PROTOCOL }, message), origin);
+    if (!origin || origin === 'null' || !(anyParent || allowed.includes(origin))) return;
+    try { window.parent.postMessage(Object.assign({ protocol: PROTOCOL }, message), origin); } catch (e) { /* not an origin */ }
+  }
+
+  // What is wrong with a request of a known call, or '': it is {type, id, args} (and, if
+  // given, protocol: 1), a plain object with no other key, id a string or a finite number,
+  // args an array. Quotes at most 80 characters of what was sent.
+  const REQUEST_KEYS = ['type', 'id', 'args', 'protocol'];
+  const shown = (v) => { const t = String(v); return t.length > 80 ? t.slice(0, 80) + '... (' + t.length + ' characters in all)' : t; };
+  function requestProblem(m, call, validId) {
+    const proto = Object.getPrototypeOf(m);
+    if (Object.prototype.toString.call(m) !== '[object Object]' || (proto !== null && Object.getPrototypeOf(proto) !== null)) {
+      return call + ': a request is a plain object {type, id, args}';
+    }
+    const extra = Object.keys(m).filter((k) => !REQUEST_KEYS.includes(k));
+    if (extra.length) return call + ": '" + shown(extra[0]) + "' is not a key of a request; a request is {type, id, args}";
+    if (!validId) return call + ': id: ' + what(m.id) + ' is not a string or a finite number';
+    if ('protocol' in m && m.protocol !== PROTOCOL) return call + ': protocol: ' + what(m.protocol) + ' is not ' + PROTOCOL + ', the protocol this player speaks';
+    if (!Array.isArray(m.args)) return call + ': args: ' + what(m.args) + ' is not an array of arguments ([] for none)';
+    return '';
+  }
+  // A value as a message names it: 'missing', 'null', 'an object', 'a Map', "a string ('x')", "a number ('NaN')".
+  function what(v) {
+    if (v === undefined) return 'missing';
+    if (v === null) return 'null';
+    if (typeof v === 'object') {
+      const tag = Object.prototype.toString.call(v).slice(8, -1);
+      return tag === 'Object' ? 'an object' : (/^[AEIOU]/.test(tag) ? 'an ' : 'a ') + tag;
+    }
+    return 'a ' + typeof v + " ('" + shown(v) + "')";
   }
 
   async function start() {
@@ -72,6 +106,7 @@
     window.playground = playground;
     CALLS = OWN_CALLS.concat(playground.actions().map((a) => a.name));
     for (const text of playground.messages) say(text, false);
+    window.narrator = SumyeonNarrator.attach(playground, { lang });  // what happens, for a screen reader
     const presetError = SumyeonPageOptions.applyPreset(playground, page);
     if (presetError) say(presetError, false);
     if (panelMode !== 'none') {
@@ -88,12 +123,16 @@
       const m = event.data;
       if (!m || typeof m !== 'object' || typeof m.type !== 'string' || !m.type.startsWith('sumyeon:')) return;
       const call = m.type.slice('sumyeon:'.length);
-      if (!CALLS.includes(call)) return;
-      const args = Array.isArray(m.args) ? m.args : [];
+      if (!CALLS.includes(call)) return;  // version 1: a call this player does not know is ignored
       const answer = (reply) => {
         try { event.source.postMessage(JSON.parse(JSON.stringify(reply)), event.origin); } catch (e) { /* the host is gone */ }
       };
-      const fail = (error) => answer({ type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: false, error: String(error.message || error) });
+      const validId = typeof m.id === 'string' || (typeof m.id === 'number' && Number.isFinite(m.id));
+      const fail = (error) => answer({ type: 'sumyeon:result', protocol: PROTOCOL, id: validId ? m.id : null, ok: false,
+        error: String(error.message || error) });
+      const wrong = requestProblem(m, call, validId);
+      if (wrong) { fail(wrong); return; }
+      const args = m.args;
       // A value as JSON carries it: a typed array (line) as a list; a promise (loadMesh) once it settles.
       const done = (value) => answer({ type: 'sumyeon:result', protocol: PROTOCOL, id: m.id, ok: true,
         value: value === undefined ? null : ArrayBuffer.isView(value) ? Array.from(value) : value });
@@ -117,7 +156,15 @@
   for (const text of refusedOrigins) {
     say(text, true);
     console.warn('Sumyeon embed: ' + text);
-    post({ type: 'sumyeon:event', event: 'error', detail: { message: text } });
+    post({ type: 'sumyeon:event', event: 'error', detail: { message: text } }, true);
+  }
+  // A host opened from file:// (or sandboxed) has the origin 'null', shared by every such
+  // page: it cannot be told apart, so it cannot be allowed to drive the player. Said aloud.
+  if (window.parent !== window && parentOrigin() === 'null' && (query.get('allowOrigins') || '').trim()) {
+    const text = "allowOrigins: the host page has no origin of its own (a file:// or sandboxed page is 'null', " +
+      'as is every other such page), so it cannot drive the player; serve the host page over http or https';
+    say(text, true);
+    console.warn('Sumyeon embed: ' + text);
   }
 
   for (const text of page.messages) say(text, false);

@@ -22,6 +22,7 @@
     const playground = await Sumyeon.create(document.getElementById('view'), { query: location.search, keys: 'page' });
     window.playground = playground;
     for (const text of playground.messages) say(text, false);
+    window.narrator = SumyeonNarrator.attach(playground, { lang });  // what happens, for a screen reader
     const presetError = SumyeonPageOptions.applyPreset(playground, page);
     if (presetError) say(presetError, false);
     window.panel = SumyeonPanel.attach(playground, document.getElementById('panel'), document.getElementById('readouts'),

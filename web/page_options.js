@@ -2,8 +2,9 @@
 // embed.html (embed.js), the auto-mount script (sumyeon-auto.js) and the ES module
 // (sumyeon.mjs). window.SumyeonPageOptions:
 //   fromQuery(search, defaults), fromDataset(dataset, defaults): the options {lang, theme,
-//     panel, autoplay, preset, messages, given(key)} from a URL query (lang=, theme=, panel=,
-//     autoplay=, preset=) or an element's data-* attributes (data-lang, ...). A bad value is
+//     panel, autoplay, reducedMotion, preset, messages, given(key)} from a URL query (lang=,
+//     theme=, panel=, autoplay=, preset=) or an element's data-* attributes (data-lang, ...);
+//     autoplay is false where the reader prefers reduced motion. A bad value is
 //     left out with a message naming the option and its valid values, in the core's words
 //     ("URL: lang: 'fr' is not one of en|ko; en is used"); the page goes on with the default.
 //   applyPreset(playground, options): sets one of the core's presets (playground.presets()),
@@ -43,10 +44,17 @@
     const lang = choice('lang', 'en');
     const theme = choice('theme', null, 'the default theme is used');
     const panel = d.panel === false ? null : choice('panel', d.panel);
-    const autoplay = choice('autoplay', '1') !== '0';
+    // prefers-reduced-motion: reduce: nothing moves until the reader presses Play, whatever
+    // autoplay says (the water, a preset's shot or leap; the camera never moves by itself).
+    const reducedMotion = prefersReducedMotion();
+    const autoplay = choice('autoplay', '1') !== '0' && !reducedMotion;
     const preset = get('preset');
-    return { lang, theme, panel, autoplay, preset: preset === null || preset === undefined || preset === '' ? null : preset,
+    return { lang, theme, panel, autoplay, reducedMotion, preset: preset === null || preset === undefined || preset === '' ? null : preset,
       messages, given, label };
+  }
+
+  function prefersReducedMotion() {
+    return typeof global.matchMedia === 'function' && global.matchMedia('(prefers-reduced-motion: reduce)').matches;
   }
 
   function fromQuery(search, defaults) {

@@ -279,7 +279,23 @@
         controls.push(this.choiceList('stripScale', STRIP_SCALES, this.strip.scale, (v) => '±' + v + ' m',
           (v) => { this.strip.scale = v; }));
       }
+      if (global.SumyeonSection && global.SumyeonSection.table) controls.push(this.sectionTable());
       return controls;
+    }
+    // The cross-section as a data table, on request: read when the button is pressed (again: read anew).
+    sectionTable() {
+      const p = this.playground, t = this.t;
+      const holder = this.e('div', { class: 'section-table-holder', id: this.id('section-table') });
+      const hide = this.button('stripTableHide', () => { holder.replaceChildren(); hide.hidden = true; }, { id: this.id('section-table-hide') });
+      hide.hidden = true;
+      const show = this.button('stripTable', () => {
+        global.SumyeonSection.table(this.doc, p, { caption: t.stripTableCaption, distance: t.stripTableDistance,
+          height: t.stripTableHeight, landing: t.stripLanding }).then((table) => {
+          holder.replaceChildren(table);
+          hide.hidden = false;
+        }, () => {});
+      }, { id: this.id('section-table-show') });
+      return this.e('div', { class: 'section-table-block' }, [this.e('div', { class: 'buttons' }, [show, hide]), holder]);
     }
 
     // Over the view: the cross-section strip along the shot and, on phones and tablets, the

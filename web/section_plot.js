@@ -11,17 +11,21 @@
   // NOTE: issue 11: the plot reads only its line (playground.lineAsync: a strided read on the
   // cpu backend, a 1 x N gather pass read back through a fence on the GPU), never the field.
   const pending = new WeakMap();  // canvas -> a read under way: one at a time
-  function draw(canvas, playground, options) {
-    const o = options || {};
-    if (pending.get(canvas)) return;
+  // The shot's line: from the cannon along the steering angle to where it leaves the square.
+  function shotSegment(playground) {
     const p = playground.get(), line = playground.shotLine();
     const size = p.size, az = p.azimuth * Math.PI / 180;
     const dir = [Math.sin(az), Math.cos(az)], start = [line.start[0], line.start[2]];
-    // The line runs from the cannon to where it leaves the square.
     const exit = (o, d) => (d > 1e-6 ? (size / 2 - o) / d : d < -1e-6 ? (-size / 2 - o) / d : Infinity);
     const reach = Math.max(1, Math.min(exit(start[0], dir[0]), exit(start[1], dir[1])));
-    const samples = 241;
     const landingT = line.landing ? Math.hypot(line.landing.x - start[0], line.landing.z - start[1]) : null;
+    return { start, dir, reach, landingT };
+  }
+  function draw(canvas, playground, options) {
+    const o = options || {};
+    if (pending.get(canvas)) return;
+    const { start, dir, reach, landingT } = shotSegment(playground);
+    const samples = 241;
     pending.set(canvas, true);
     playground.lineAsync({ x0: start[0], z0: start[1], x1: start[0] + dir[0] * reach, z1: start[1] + dir[1] * reach, samples })
       .then((ys) => {
@@ -110,5 +114,43 @@
     if (landingT !== null && o.landing) ctx.fillText(o.landing, Math.min(x(landingT) + 4, w - 60), 12);
   }
 
-  global.SumyeonSection = { draw };
+  // The cross-section as a data table, on request (issue 24 item 7): a Promise of a <table>
+  // of the water's height (cm) every `spacing` metres (default 0.5) along the shot's line,
+  // read when asked (not live). words: {caption, distance, height} (panel_text.js's
+  // stripTableCaption, stripTableDistance, stripTableHeight); a row at the predicted landing is marked.
+  function table(doc, playground, words, spacing) {
+    const step = spacing > 0 ? spacing : 0.5;
+    const { start, dir, reach, landingT } = shotSegment(playground);
+    const n = Math.floor(reach / step + 1e-9);
+    const end = n * step;
+    return playground.lineAsync({ x0: start[0], z0: start[1], x1: start[0] + dir[0] * end, z1: start[1] + dir[1] * end, samples: n + 1 })
+      .then((ys) => {
+        const make = (tag, text, attrs) => {
+          const e = doc.createElement(tag);
+          if (text !== undefined) e.textContent = text;
+          for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+          return e;
+        };
+        const t = make('table', undefined, { class: 'section-table' });
+        t.append(make('caption', words.caption));
+        const head = make('tr');
+        head.append(make('th', words.distance, { scope: 'col' }), make('th', words.height, { scope: 'col' }));
+        t.append(make('thead'));
+        t.tHead.append(head);
+        const body = make('tbody');
+        const near = landingT === null ? -1 : Math.round(landingT / step);
+        for (let k = 0; k <= n; k++) {
+          const y = ys[k];
+          const row = make('tr');
+          row.append(make('th', (k * step).toFixed(1), { scope: 'row' }),
+            make('td', Number.isFinite(y) ? (y * 100).toFixed(1) : '—'));
+          if (k === near && words.landing) row.cells[0].textContent += ' (' + words.landing + ')';
+          body.append(row);
+        }
+        t.append(body);
+        return t;
+      });
+  }
+
+  global.SumyeonSection = { draw, table };
 })(window);

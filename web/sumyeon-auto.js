@@ -82,6 +82,8 @@
           SumyeonPanel.showMessage(messages, String(error.message || error), true, lang);
           throw error;
         }
+        // What happens, said for a screen reader (web/narrator.js), from the first shot on.
+        if (global.SumyeonNarrator) element.sumyeonNarrator = SumyeonNarrator.attach(playground, { lang });
         // The preset's names and values are the core's (playground.presets()).
         const presetError = PageOptions.applyPreset(playground, page);
         if (presetError) SumyeonPanel.showMessage(messages, presetError, false, lang);

@@ -100,12 +100,23 @@
       const o = opts === undefined ? {} : readObject(opts, 'loadMesh');
       o.name = typeof o.name === 'string' ? o.name : (file && typeof file.name === 'string' ? file.name : 'mesh');
       let bytes;
+      const size = file instanceof ArrayBuffer || ArrayBuffer.isView(file) ? file.byteLength
+        : file && typeof file.arrayBuffer === 'function' ? file.size : -1;
+      if (size < 0) throw new TypeError('loadMesh: expected a File, a Blob, an ArrayBuffer or a Uint8Array, got ' + describe(file));
+      // Checked here, before a byte is read or copied into the core's memory (which never shrinks).
+      if (size > MESH_MAX_BYTES) {
+        throw new RangeError('mesh: ' + quote(o.name) + ' is ' + size + ' bytes; the limit is ' + MESH_MAX_BYTES + ' (32 MiB)');
+      }
       if (file instanceof ArrayBuffer) bytes = new Uint8Array(file);
       else if (ArrayBuffer.isView(file)) bytes = new Uint8Array(file.buffer, file.byteOffset, file.byteLength);
-      else if (file && typeof file.arrayBuffer === 'function') {
-        if (file.size > 32 * 1024 * 1024) throw new RangeError('mesh: ' + o.name + ' is ' + file.size + ' bytes; the limit is 33554432 (32 MiB)');
-        bytes = new Uint8Array(await file.arrayBuffer());
-      } else throw new TypeError('loadMesh: expected a File, a Blob, an ArrayBuffer or a Uint8Array, got ' + describe(file));
+      else bytes = new Uint8Array(await file.arrayBuffer());
+      // The triangles counted in slices across frames: a file over the core's limit is refused
+      // before the core parses it (a refused 2M-face OBJ grew its memory by 445 MB).
+      const triangles = await countTriangles(bytes);
+      this._live();
+      if (triangles > MESH_MAX_TRIANGLES) {
+        throw new RangeError(quote(o.name) + ': too many triangles: ' + triangles + ' (the limit is ' + MESH_MAX_TRIANGLES + ')');
+      }
       this._act('loadMesh', o, bytes);
       const info = this._live().lastMesh();
       return Object.assign({}, info, { warnings: toArray(info.warnings) });
@@ -124,8 +135,59 @@
     energy() { return this._live().energy(); }
     /** The paper's presets from the core: [{name: 'cannon' | 'fish', values: {af, dp, afMode}}]. */
     presets() { return toArray(this._parts.module.presets()).map((p) => ({ name: p.name, values: Object.assign({}, p.values) })); }
-    /** Runs n fixed steps now, paused or not (default 1; an integer in [0, 100000]). */
-    step(n) { this._act('step', { n: n === undefined ? 1 : n }); }
+    /**
+     * Runs n fixed steps, paused or not (default 1; an integer in [0, 100000]) and returns a
+     * Promise of n once they are done. Up to STEP_NOW_MAX (400) steps run now, done when it
+     * returns, as before; more run in slices of about SLICE_MS (8 ms) a task across frames, so
+     * the page's own timers and input go on (await it). `{now: true}` asks for the steps now,
+     * and refuses more than STEP_NOW_MAX saying so. Sliced steps run in the order asked.
+     */
+    step(n, options) {
+      const count = n === undefined ? 1 : n;
+      const o = options === undefined ? {} : readObject(options, 'step options');
+      for (const key of Object.keys(o)) if (key !== 'now') throw new RangeError("step: '" + quote(key) + "' is not an option; options: now");
+      if (!(Number.isInteger(count) && count > STEP_NOW_MAX && count <= STEP_MAX)) {
+        this._act('step', { n: count });  // the core checks the value and words the message
+        return Promise.resolve(count);
+      }
+      if (o.now) {
+        throw new RangeError('step: ' + count + ' steps at once are more than the ' + STEP_NOW_MAX + ' that run now ' +
+          '(the page would wait for them); without {now: true} they run across frames: await p.step(' + count + ')');
+      }
+      this._live();
+      return new Promise((resolve, reject) => {
+        (this._stepJobs || (this._stepJobs = [])).push({ count, left: count, resolve, reject });
+        if (!this._stepTimer) this._stepTimer = setTimeout(() => this._pumpSteps(), 0);
+      });
+    }
+    // One slice of the queued steps: chunks sized from a running mean of a step's time to
+    // fill what is left of SLICE_MS (growing at most twofold a chunk), then the next slice in
+    // a new task, so the page's timers, input and frames come in between.
+    _pumpSteps() {
+      this._stepTimer = null;
+      const job = this._stepJobs && this._stepJobs[0];
+      if (!job || !this._core) return;
+      const start = performance.now();
+      let chunk = this._stepMs ? Math.max(1, Math.min(STEP_NOW_MAX, Math.floor(SLICE_MS / 2 / this._stepMs))) : 1;
+      try {
+        while (job.left > 0) {
+          const k = Math.min(chunk, job.left), t = performance.now();
+          this._act('step', { n: k });
+          job.left -= k;
+          const now = performance.now(), each = (now - t) / k;
+          this._stepMs = this._stepMs === undefined ? each : 0.7 * this._stepMs + 0.3 * each;
+          const left = SLICE_MS - (now - start);
+          if (left <= 0) break;
+          chunk = Math.max(1, Math.min(2 * k + 1, STEP_NOW_MAX, Math.floor(left / Math.max(this._stepMs, 0.001))));
+          if (chunk * this._stepMs > left * 1.5) break;  // even one more step would overrun the slice
+        }
+      } catch (error) {
+        this._stepJobs.shift();
+        job.reject(error);
+      }
+      if (job.left === 0 && this._stepJobs[0] === job) { this._stepJobs.shift(); job.resolve(job.count); }
+      if (this._stepJobs.length) this._stepTimer = setTimeout(() => this._pumpSteps(), 0);
+    }
     pause() { this._live().pause(true); this._changed(); }
     resume() { this._live().pause(false); this._changed(); }
     reset() { this._live().reset(); this._changed(); }
@@ -186,7 +248,7 @@
      */
     memory() {
       const m = this._live().memory();
-      return { wasmBytes: m.wasmBytes, snapshotBytes: m.snapshotBytes,
+      return { wasmBytes: m.wasmBytes, heapUsedBytes: m.heapUsedBytes, snapshotBytes: m.snapshotBytes,
         gpuBytes: m.gpuBytes, snapshotSeconds: m.snapshotSeconds,
         snapshots: m.snapshots, snapshotStep: m.snapshotStep, snapshotWorstMs: m.snapshotWorstMs, snapshotMsPerSecond: m.seconds > 0 ? m.snapshotMs / m.seconds : 0,
         snapshotSource: m.snapshotSource };
@@ -235,8 +297,8 @@
       }
       const v = plainNumbers(c, 'setCamera') || {};
       for (const key of Object.keys(v)) {
-        if (!['yaw', 'pitch', 'distance'].includes(key)) throw new RangeError("setCamera: '" + key + "' is not yaw, pitch or distance");
-        if (!Number.isFinite(v[key])) throw new RangeError('setCamera: ' + key + " '" + v[key] + "' is not a finite number");
+        if (!['yaw', 'pitch', 'distance'].includes(key)) throw new RangeError("setCamera: '" + quote(key) + "' is not yaw, pitch or distance");
+        if (!Number.isFinite(v[key])) throw new RangeError('setCamera: ' + key + " '" + quote(v[key]) + "' is not a finite number");
       }
       const now = this.camera(), rad = Math.PI / 180;
       this._live().setCamera((v.yaw ?? now.yaw) * rad, (v.pitch ?? now.pitch) * rad, v.distance ?? now.distance);
@@ -273,7 +335,7 @@
     benchmark(iterations) {
       if (iterations === undefined) iterations = 50;
       if (!Number.isInteger(iterations) || iterations < 1 || iterations > 10000) {
-        throw new RangeError("benchmark: '" + String(iterations) + "' is out of range: an integer in [1, 10000]");
+        throw new RangeError("benchmark: '" + quote(iterations) + "' is out of range: an integer in [1, 10000]");
       }
       const core = this._live();
       const copyMs = core.benchmarkPass(true, iterations);
@@ -288,7 +350,16 @@
      * pitch,distance`) and an exaggeration other than 1 as query values.
      */
     shareLink(base) {
-      const url = new URL(base || (typeof location !== 'undefined' ? location.href : 'embed.html'), typeof location !== 'undefined' ? location.href : undefined);
+      if (base !== undefined && base !== null && base !== '' && typeof base !== 'string' && !(base instanceof URL)) {
+        throw new TypeError('shareLink: base: expected an http, https or file address (a string), got ' + describe(base));
+      }
+      const here = typeof location !== 'undefined' ? location.href : undefined;
+      let url;
+      try { url = new URL(base || here || 'embed.html', here); } catch (e) { url = null; }
+      // Only a page's address: a javascript:, data: or blob: base would make a link that runs or hides something.
+      if (!url || !SHARE_SCHEMES.includes(url.protocol)) {
+        throw new RangeError("shareLink: base '" + quote(base || here) + "' is not an http, https or file address");
+      }
       const query = new URLSearchParams(url.search);
       const values = this.get();
       for (const spec of this._parts.specs) {
@@ -367,6 +438,9 @@
       this._domListeners = [];
       if (this._observer) this._observer.disconnect();
       for (const stop of this._recorders || []) stop();
+      if (this._stepTimer) clearTimeout(this._stepTimer);
+      for (const job of this._stepJobs || []) job.reject(new Error('Sumyeon: this playground was destroyed'));
+      this._stepJobs = [];
       const core = this._core;
       this._core = null;
       core.destroy();

@@ -24,7 +24,10 @@
   // NOTE: Chromium keeps at most 16 WebGL contexts a page and silently drops the oldest
   // beyond; the registry keeps its playgrounds under this many, leaving the page some.
   const CONTEXT_BUDGET = 12;
-  const FIRE_INTERVAL_MS = 250;  // a held Space fires at most four shells a second
+  const FIRE_INTERVAL_MS = 250;
+  // step(n): up to STEP_NOW_MAX steps run at once; more in slices of SLICE_MS across frames.
+  const STEP_NOW_MAX = 400, STEP_MAX = 100000, SLICE_MS = 8;
+  const SHARE_SCHEMES = ['http:', 'https:', 'file:'];  // the bases shareLink() takes  // a held Space fires at most four shells a second
   // Copies the methods of `source` (a class) onto `target`'s prototype: the Playground is
   // one class written in several parts.
   function mixIn(target, source) {
@@ -33,14 +36,35 @@
     }
   }
 
+  // Text of the input as a message quotes it: at most QUOTE_MAX characters, then how long it
+  // was (as the core's printable(), core/params.h kQuoteMax), so a 20 MB value gives a short message.
+  const QUOTE_MAX = 80;
+  function quote(text) {
+    text = String(text);
+    return text.length > QUOTE_MAX ? text.slice(0, QUOTE_MAX) + '... (' + text.length + ' characters in all)' : text;
+  }
   // A value as an error message shows it: what it is and what type.
   function describe(v) {
-    if (typeof v === 'bigint') return v + 'n (a bigint)';
-    if (Array.isArray(v)) return '[' + v.map(String).join(', ') + '] (an array)';
+    if (typeof v === 'bigint') return quote(v) + 'n (a bigint)';
+    if (Array.isArray(v)) return '[' + quote(v.slice(0, QUOTE_MAX).map((x) => quote(x)).join(', ')) + '] (an array)';
     if (v === null) return 'null';
     if (typeof v === 'object') return 'an object';
-    if (typeof v === 'string') return "'" + v + "' (a string)";
-    return String(v) + ' (a ' + typeof v + ')';
+    if (typeof v === 'string') return "'" + quote(v) + "' (a string)";
+    return quote(v) + ' (a ' + typeof v + ')';
+  }
+  // A plain object: {...} or Object.create(null), of any realm (a frame's objects too); not a
+  // Date, a Map, an array or a class's instance, whose keys are not what it holds.
+  function isPlainObject(v) {
+    if (v === null || typeof v !== 'object' || Array.isArray(v)) return false;
+    if (Object.prototype.toString.call(v) !== '[object Object]') return false;
+    const proto = Object.getPrototypeOf(v);
+    return proto === null || Object.getPrototypeOf(proto) === null;
+  }
+  // What kind of object a refused one is: 'a Date', 'a Map', 'an object with a prototype of its own'.
+  function kindOf(v) {
+    const tag = Object.prototype.toString.call(v).slice(8, -1);
+    if (tag !== 'Object') return (/^[AEIOU]/.test(tag) ? 'an ' : 'a ') + tag;
+    return 'an object with a prototype of its own (not a plain {...})';
   }
   function messageOf(e) { return String((e && e.message) || e); }
 
@@ -50,10 +74,13 @@
     if (obj === null || typeof obj !== 'object' || Array.isArray(obj)) {
       throw new TypeError(what + ': expected an object, got ' + describe(obj));
     }
+    if (!isPlainObject(obj)) throw new TypeError(what + ': expected a plain object {...}, got ' + kindOf(obj));
     const out = {};
     for (const key of Object.keys(obj)) {
+      // NOTE: out['__proto__'] = v would set out's prototype, not a key: refused by name.
+      if (key === '__proto__') throw new RangeError(what + ": '__proto__' is not a key it takes");
       let v;
-      try { v = obj[key]; } catch (e) { throw new RangeError(key + ': reading the value threw: ' + messageOf(e)); }
+      try { v = obj[key]; } catch (e) { throw new RangeError(quote(key) + ': reading the value threw: ' + quote(messageOf(e))); }
       out[key] = v;
     }
     return out;
@@ -80,7 +107,7 @@
     if (obj === undefined || obj === null) return null;
     const values = readObject(obj, what);
     for (const [key, v] of Object.entries(values)) {
-      if (typeof v !== 'number') throw new RangeError(key + ': ' + describe(v) + ' is not a number');
+      if (typeof v !== 'number') throw new RangeError(quote(key) + ': ' + describe(v) + ' is not a number');
     }
     return values;
   }
@@ -103,7 +130,7 @@
   function exaggerationOf(v) {
     const x = typeof v === 'number' ? v : typeof v === 'string' && v.trim() !== '' ? Number(v) : NaN;
     if (!(x >= EXAGGERATION_MIN && x <= EXAGGERATION_MAX)) {
-      const shown = typeof v === 'number' || typeof v === 'string' ? "'" + String(v) + "'" : describe(v);
+      const shown = typeof v === 'number' || typeof v === 'string' ? "'" + quote(v) + "'" : describe(v);
       throw new RangeError('exaggeration: ' + shown +
         ' is out of range [' + EXAGGERATION_MIN + ', ' + EXAGGERATION_MAX + '] (1: the true heights)');
     }
@@ -113,7 +140,7 @@
     if (view === undefined) return {};
     const values = readObject(view, 'view');
     for (const key of Object.keys(values)) {
-      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + key + "' is not spheres, trajectory or exaggeration");
+      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + quote(key) + "' is not spheres, trajectory or exaggeration");
       values[key] = key === 'exaggeration' ? exaggerationOf(values[key]) : Boolean(values[key]);
     }
     return values;
@@ -154,7 +181,7 @@
     for (const key of names) {
       if (!error) break;
       if (!(key in query)) continue;
-      messages.push('URL: ' + key + "='" + query[key] + "' is left out: " + error);
+      messages.push('URL: ' + quote(key) + "='" + quote(query[key]) + "' is left out: " + error);
       delete query[key];
       error = module.checkValues(Object.assign({}, query, explicit));
     }
@@ -167,10 +194,53 @@
     if (text === null) return null;
     const v = text.split(',').map(Number);
     if (v.length !== 3 || !v.every(Number.isFinite)) {
-      messages.push("URL: cam '" + text + "' is not yaw,pitch,distance (three numbers); the default view is used");
+      messages.push("URL: cam '" + quote(text) + "' is not yaw,pitch,distance (three numbers); the default view is used");
       return null;
     }
     return { yaw: v[0], pitch: v[1], distance: v[2] };
+  }
+
+  // A mesh file's triangles as the core will count them (core/mesh_formats.cpp, before
+  // welding): a binary STL's header count; an OBJ's faces, k - 2 for a face of k corners; an
+  // ASCII STL's facets; 0 for anything else (glTF: the core counts). Read in slices of
+  // MESH_SCAN_BYTES, each its own task, so a 32 MiB file never holds the page for long.
+  const MESH_MAX_BYTES = 32 * 1024 * 1024, MESH_MAX_TRIANGLES = 500000, MESH_SCAN_BYTES = 2 * 1024 * 1024;
+  async function countTriangles(bytes) {
+    const n = bytes.length;
+    if (n >= 84) {
+      const count = new DataView(bytes.buffer, bytes.byteOffset + 80, 4).getUint32(0, true);
+      if (84 + 50 * count === n) return count;
+    }
+    if (n >= 4 && bytes[0] === 0x67 && bytes[1] === 0x6c && bytes[2] === 0x54 && bytes[3] === 0x46) return 0;  // GLB
+    let triangles = 0, facets = 0, lineStart = true, face = false, corners = 0, inToken = false;
+    for (let from = 0; from < n; from += MESH_SCAN_BYTES) {
+      if (from > 0) await new Promise((resolve) => setTimeout(resolve, 0));
+      const end = Math.min(n, from + MESH_SCAN_BYTES);
+      for (let i = from; i < end; i++) {
+        const c = bytes[i];
+        if (c === 10 || c === 13) {
+          if (face && corners > 2) triangles += corners - 2;
+          lineStart = true; face = false; corners = 0; inToken = false;
+          continue;
+        }
+        const space = c === 32 || c === 9;
+        if (lineStart) {
+          if (space) continue;
+          lineStart = false;
+          // 'f ' starts an OBJ face; 'facet' an ASCII STL triangle
+          const next = i + 1 < n ? bytes[i + 1] : 10;
+          if (c === 0x66 && (next === 32 || next === 9)) { face = true; corners = 0; inToken = false; i++; continue; }
+          if (c === 0x66 && next === 0x61 && bytes[i + 2] === 0x63 && bytes[i + 3] === 0x65 && bytes[i + 4] === 0x74) facets++;
+          continue;
+        }
+        if (face) {
+          if (space) inToken = false;
+          else if (!inToken) { inToken = true; corners++; }
+        }
+      }
+    }
+    if (face && corners > 2) triangles += corners - 2;
+    return triangles + facets;
   }
 
   function toArray(list) {

@@ -103,7 +103,10 @@ void App::newScene(const Params& params, std::unique_ptr<WaterBackend> water) {
 }
 
 void App::setCustomObject(Mesh mesh, std::vector<BoundingSphere> spheres, float mass) {
-  customMesh_ = mesh;
+  // NOTE: a copy moved in, not copy-assigned: a vector's copy-assignment keeps the old buffer
+  // when the new mesh fits in it, so a large mesh replaced by a small one was never given back.
+  Mesh copy = mesh;
+  customMesh_ = std::move(copy);
   customSpheres_ = spheres;
   customMass_ = mass;
   scene_->setCustomObject(std::move(mesh), std::move(spheres), mass);

@@ -8,6 +8,7 @@
 #include <emscripten/heap.h>
 #include <emscripten/html5.h>
 #include <emscripten/val.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cmath>
@@ -159,6 +160,9 @@ class WebPlayground {
     o.set("snapshotSource", m.snapshotSource);
     o.set("seconds", m.seconds);
     o.set("wasmBytes", static_cast<double>(emscripten_get_heap_size()));
+    // The bytes the core's allocator holds for live objects now (dlmalloc's uordblks): what a
+    // refused or replaced mesh gives back shows here; the WebAssembly memory itself never shrinks.
+    o.set("heapUsedBytes", static_cast<double>(mallinfo().uordblks));
     return o;
   }
   val stats() const { return statsOf(app_->stats()); }

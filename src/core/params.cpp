@@ -147,9 +147,20 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+// At most this many bytes of an input are quoted in a message (issue 24).
+constexpr size_t kQuoteMax = 80;
+
 std::string printable(std::string_view text) {
   std::string out;
-  for (unsigned char c : text) {
+  // At most kQuoteMax bytes of the input are quoted (a 20 MB value gives a short message),
+  // cut back to the start of a UTF-8 character, then how long the whole text was.
+  std::string_view shown = text;
+  if (text.size() > kQuoteMax) {
+    size_t end = kQuoteMax;
+    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) end--;
+    shown = text.substr(0, end);
+  }
+  for (unsigned char c : shown) {
     if (c == '\\') out += "\\\\";
     else if (c == '\n') out += "\\n";
     else if (c == '\t') out += "\\t";
@@ -159,6 +170,7 @@ std::string printable(std::string_view text) {
       out += buf;
     } else out.push_back(static_cast<char>(c));
   }
+  if (shown.size() < text.size()) out += "... (" + std::to_string(text.size()) + " bytes in all)";
   return out;
 }
 
@@ -225,7 +237,8 @@ std::string valueError(std::string_view who, std::string_view valueText, const P
                        Problem problem) {
   std::string unit = spec.unit[0] && !spec.choices ? std::string(" ") + spec.unit : "";
   std::string integer = spec.integer && !spec.choices ? " (an integer)" : "";
-  std::string quoted = problem == Problem::Type ? printable(valueText)
+  // NOTE: a Type problem's text is describeApiValue's, already printable (and cut to kQuoteMax).
+  std::string quoted = problem == Problem::Type ? std::string(valueText)
                                                 : "'" + printable(valueText) + "'";
   std::string what = spec.choices               ? " is not one of "
                      : problem == Problem::Range ? " is out of range "
@@ -262,7 +275,7 @@ std::string setFromApi(Params& params, std::string_view key, const ApiValue& val
 
 std::string describeApiValue(const ApiValue& value) {
   bool vowel = !value.type.empty() && std::strchr("aeiou", value.type[0]);
-  std::string shown = value.type == "bigint" ? "(" + value.text + "n)" : "('" + value.text + "')";
+  std::string shown = value.type == "bigint" ? "(" + printable(value.text) + "n)" : "('" + printable(value.text) + "')";
   return (vowel ? "an " : "a ") + value.type + " " + shown;
 }
 

@@ -102,11 +102,12 @@ export function serve(options = {}) {
   }));
 }
 
-// Opens a URL in a new context; `console` collects every message and page error. init: a
+// Opens a URL in a new context (options: viewport, hasTouch, isMobile, deviceScaleFactor,
+// reducedMotion, init); `console` collects every message and page error. init: a
 // function run before the page's scripts, or [function, argument].
 export async function openUrl(browser, url, options = {}) {
   const context = await browser.newContext(Object.assign({ viewport: options.viewport || { width: 1000, height: 640 } },
-    ...['hasTouch', 'isMobile', 'deviceScaleFactor'].filter((k) => k in options).map((k) => ({ [k]: options[k] }))));
+    ...['hasTouch', 'isMobile', 'deviceScaleFactor', 'reducedMotion'].filter((k) => k in options).map((k) => ({ [k]: options[k] }))));
   openContexts.add(context);
   context.on('close', () => openContexts.delete(context));
   const page = await context.newPage();

@@ -1,0 +1,126 @@
+// What happens in the water, in words, for a screen reader (issue 24 item 7): a polite live
+// region (role=status) beside the playground's canvas that says, in the page's language
+// (web/panel_text.js), "Shell landed 6.2 m from the cannon; crater 0.4 m deep.", "The fish
+// leaps.", "The fish dives back in.", "The waves reach the far wall.", at most one sentence
+// every MIN_GAP_MS (2 s): a sentence that comes sooner waits its turn (at most QUEUE_MAX wait;
+// the oldest waiting is dropped). Read through the playground's API only (stats, bodies,
+// lineAsync), after drawn frames.
+// window.SumyeonNarrator.attach(playground, {lang, container}) -> {element, said, detach()}:
+//   element the live region (visually hidden, in `container` or after the canvas), said the
+//   sentences said so far [{text, at}], detach() removes it and stops listening.
+(function (global) {
+  'use strict';
+
+  const MIN_GAP_MS = 2000;       // one sentence every two seconds at most
+  const QUEUE_MAX = 3;
+  const CRATER_STEPS = 30;       // the crater's depth: the lowest water near the impact over these steps
+  const CRATER_RADIUS = 0.4;     // metres around the impact
+  const WALL_STEPS = 1800;       // a shot's waves are watched for the far wall this long (steps)
+  const WALL_RISE = 0.003;       // metres: the far wall's water moved by the shot's waves
+
+  // Visually hidden, still read: set through the CSSOM, so a strict style-src allows it.
+  function hide(element) {
+    Object.assign(element.style, { position: 'absolute', width: '1px', height: '1px', margin: '-1px', padding: '0',
+      border: '0', overflow: 'hidden', clipPath: 'inset(50%)', whiteSpace: 'nowrap' });
+  }
+
+  function attach(playground, options) {
+    const o = options || {};
+    const t = global.SumyeonPanelText.for(o.lang);
+    const canvas = playground.canvas, doc = canvas.ownerDocument;
+    const region = doc.createElement('div');
+    region.className = 'sumyeon-live';
+    region.setAttribute('role', 'status');
+    region.setAttribute('aria-live', 'polite');
+    region.setAttribute('aria-atomic', 'true');
+    region.setAttribute('aria-label', t.liveRegion);
+    region.lang = t.lang;
+    hide(region);
+    if (o.container) o.container.appendChild(region); else canvas.insertAdjacentElement('afterend', region);
+
+    const said = [], queue = [];
+    let lastAt = -Infinity, timer = null;
+    function flush() {
+      timer = null;
+      if (!queue.length) return;
+      const now = global.performance.now();
+      if (now - lastAt < MIN_GAP_MS) { timer = setTimeout(flush, MIN_GAP_MS - (now - lastAt)); return; }
+      const text = queue.shift();
+      lastAt = now;
+      region.textContent = text;
+      said.push({ text, at: now });
+      if (queue.length) timer = setTimeout(flush, MIN_GAP_MS);
+    }
+    function say(text) {
+      queue.push(text);
+      while (queue.length > QUEUE_MAX) queue.shift();
+      if (!timer) flush();
+    }
+
+    const one = (v) => (Math.round(v * 10) / 10).toFixed(1);
+    let impacts = playground.stats().impacts;
+    let fishSeen = new Set(playground.bodies().filter((b) => b.kind === 'fish').map((b) => b.id));
+    let crater = null;   // {x, z, step, distance, lowest, reading}: a shell's crater being measured
+    let wall = null;     // {until, base, reading}: a shot's waves on their way to the far wall
+
+    function lowestNear(c) {
+      c.reading = true;
+      playground.lineAsync({ x0: c.x - CRATER_RADIUS, z0: c.z, x1: c.x + CRATER_RADIUS, z1: c.z, samples: 9 })
+        .then((ys) => { for (const y of ys) if (Number.isFinite(y)) c.lowest = Math.min(c.lowest, y); })
+        .catch(() => {}).then(() => { c.reading = false; });
+    }
+    function farWall(w) {
+      const p = playground.get(), cell = p.size / p.grid;
+      const margin = (p.boundary === 'absorb' ? p.sponge + 2 : 2) * cell;
+      const z = p.size / 2 - margin;
+      w.reading = true;
+      playground.lineAsync({ x0: -p.size / 2 + margin, z0: z, x1: p.size / 2 - margin, z1: z, samples: 33 })
+        .then((ys) => {
+          let peak = 0;
+          for (const y of ys) if (Number.isFinite(y)) peak = Math.max(peak, Math.abs(y));
+          if (w.base === null) w.base = peak;
+          else if (wall === w && peak > Math.max(WALL_RISE, 3 * w.base)) { wall = null; say(t.liveFarWall); }
+        }).catch(() => {}).then(() => { w.reading = false; });
+    }
+
+    function onFrame(p) {
+      const s = p.stats();
+      const bodies = p.bodies();
+      for (const b of bodies) {
+        if (b.kind === 'fish' && !fishSeen.has(b.id)) { fishSeen.add(b.id); say(t.liveFishLeaps); }
+      }
+      fishSeen = new Set([...fishSeen].filter((id) => bodies.some((b) => b.id === id)));
+      if (s.impacts > impacts && s.lastImpact) {
+        impacts = s.impacts;
+        const at = s.lastImpact, start = p.shotLine().start;
+        let nearest = null, best = Infinity;
+        for (const b of bodies) {
+          const d = Math.hypot(b.x - at.x, b.z - at.z);
+          if (d < best) { best = d; nearest = b; }
+        }
+        const distance = Math.hypot(at.x - start[0], at.z - start[2]);
+        const kind = nearest ? nearest.kind : 'shell';
+        if (kind === 'fish') say(t.liveFishDives);
+        else if (kind === 'shell') { crater = { x: at.x, z: at.z, step: at.step, distance, lowest: 0, reading: false }; }
+        else say(t.liveLanded(one(distance)));
+        wall = { until: s.steps + WALL_STEPS, base: null, reading: false };
+      }
+      if (crater && !crater.reading) {
+        if (s.steps - crater.step >= CRATER_STEPS) {
+          say(t.liveShell(one(crater.distance), one(Math.max(0, -crater.lowest))));
+          crater = null;
+        } else lowestNear(crater);
+      }
+      if (wall && !wall.reading) {
+        if (s.steps > wall.until) wall = null; else farWall(wall);
+      }
+    }
+    const off = playground.onFrame(onFrame);
+    return {
+      element: region, said,
+      detach() { off(); if (timer) clearTimeout(timer); region.remove(); },
+    };
+  }
+
+  global.SumyeonNarrator = { attach, MIN_GAP_MS };
+})(typeof window !== 'undefined' ? window : globalThis);
