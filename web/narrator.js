@@ -12,11 +12,13 @@
   'use strict';
 
   const MIN_GAP_MS = 2000;       // one sentence every two seconds at most
-  const QUEUE_MAX = 3;
+  const QUEUE_MAX = 4;
   const CRATER_STEPS = 30;       // the crater's depth: the lowest water near the impact over these steps
   const CRATER_RADIUS = 0.4;     // metres around the impact
   const WALL_STEPS = 1800;       // a shot's waves are watched for the far wall this long (steps)
-  const WALL_RISE = 0.003;       // metres: the far wall's water moved by the shot's waves
+  // metres: the far wall's water no longer level along the wall (a wave front; the whole
+  // water's rise when a body displaces it is level and does not count)
+  const WALL_RISE = 0.003;
 
   // Visually hidden, still read: set through the CSSOM, so a strict style-src allows it.
   function hide(element) {
@@ -60,7 +62,7 @@
     const one = (v) => (Math.round(v * 10) / 10).toFixed(1);
     let impacts = playground.stats().impacts;
     let fishSeen = new Set(playground.bodies().filter((b) => b.kind === 'fish').map((b) => b.id));
-    let crater = null;   // {x, z, step, distance, lowest, reading}: a shell's crater being measured
+    const craters = [];  // {x, z, step, distance, lowest, reading}: shells' craters being measured
     let wall = null;     // {until, base, reading}: a shot's waves on their way to the far wall
 
     function lowestNear(c) {
@@ -76,8 +78,9 @@
       w.reading = true;
       playground.lineAsync({ x0: -p.size / 2 + margin, z0: z, x1: p.size / 2 - margin, z1: z, samples: 33 })
         .then((ys) => {
-          let peak = 0;
-          for (const y of ys) if (Number.isFinite(y)) peak = Math.max(peak, Math.abs(y));
+          let lo = Infinity, hi = -Infinity;
+          for (const y of ys) if (Number.isFinite(y)) { lo = Math.min(lo, y); hi = Math.max(hi, y); }
+          const peak = hi > lo ? hi - lo : 0;
           if (w.base === null) w.base = peak;
           else if (wall === w && peak > Math.max(WALL_RISE, 3 * w.base)) { wall = null; say(t.liveFarWall); }
         }).catch(() => {}).then(() => { w.reading = false; });
@@ -101,15 +104,18 @@
         const distance = Math.hypot(at.x - start[0], at.z - start[2]);
         const kind = nearest ? nearest.kind : 'shell';
         if (kind === 'fish') say(t.liveFishDives);
-        else if (kind === 'shell') { crater = { x: at.x, z: at.z, step: at.step, distance, lowest: 0, reading: false }; }
-        else say(t.liveLanded(one(distance)));
-        wall = { until: s.steps + WALL_STEPS, base: null, reading: false };
+        else {
+          if (kind === 'shell') craters.push({ x: at.x, z: at.z, step: at.step, distance, lowest: 0, reading: false });
+          else say(t.liveLanded(one(distance)));
+          wall = { until: s.steps + WALL_STEPS, base: null, reading: false };
+        }
       }
-      if (crater && !crater.reading) {
-        if (s.steps - crater.step >= CRATER_STEPS) {
-          say(t.liveShell(one(crater.distance), one(Math.max(0, -crater.lowest))));
-          crater = null;
-        } else lowestNear(crater);
+      for (const c of craters.slice()) {
+        if (c.reading) continue;
+        if (s.steps - c.step >= CRATER_STEPS) {
+          say(t.liveShell(one(c.distance), one(Math.max(0, -c.lowest))));
+          craters.splice(craters.indexOf(c), 1);
+        } else lowestNear(c);
       }
       if (wall && !wall.reading) {
         if (s.steps > wall.until) wall = null; else farWall(wall);

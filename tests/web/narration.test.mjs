@@ -31,14 +31,25 @@ function recordSaid() {
 }
 const heard = (page) => page.evaluate(() => window.heard.map(({ text, at, step }) => ({ text, at, step })));
 
-// Steps the paused water one step a drawn frame (the narrator reads after frames), `n` times,
-// keeping the lowest water within 0.4 m of the impact over the 30 steps after it.
-async function stepFrames(page, n) {
-  return page.evaluate(async (n) => {
-    const p = window.playground, { grid, size } = p.get(), cell = size / grid;
-    for (let k = 0; k < n; k++) {
-      p.step(1);
+// Steps the paused water a drawn frame at a time (the narrator reads after frames): one step
+// a frame in the 30 steps after an impact, keeping the lowest water within 0.4 m of it (the
+// test's own reading of heights()), `fast` steps a frame otherwise; until `until` (a function's
+// source, of the stats) holds or `max` frames.
+async function stepFrames(page, until, max, fast = 3) {
+  return page.evaluate(async ({ until, max, fast }) => {
+    const p = window.playground, { grid, size } = p.get(), cell = size / grid, done = (0, eval)(until);
+    for (let k = 0; k < max && !done(p.stats()); k++) {
+      const s0 = p.stats();
+      const near = s0.lastImpact && s0.steps - s0.lastImpact.step < 30;
+      p.step(near || s0.impacts === 0 ? 1 : fast);
       const s = p.stats();
+      // The far wall's row just inside the sponge, between the side walls' sponges: how far
+      // from level its water is, each step.
+      const inset = p.get().sponge + 2, farRow = grid - 1 - inset;
+      const field = p.heights();
+      let lo = Infinity, hi = -Infinity;
+      for (let c = inset; c < grid - inset; c++) { const y = field[farRow * grid + c]; lo = Math.min(lo, y); hi = Math.max(hi, y); }
+      (window.farSpread || (window.farSpread = [])).push([s.steps, hi - lo]);
       if (s.lastImpact && s.steps - s.lastImpact.step < 30) {
         const h = p.heights();
         for (let r = 0; r < grid; r++) {
@@ -50,7 +61,7 @@ async function stepFrames(page, n) {
       }
       await new Promise((r) => requestAnimationFrame(() => r()));
     }
-  }, n);
+  }, { until: until.toString(), max, fast });
 }
 
 test('the live region says where the shell landed, how deep the crater is, the fish, and the waves at the far wall', async () => {
@@ -62,7 +73,8 @@ test('the live region says where the shell landed, how deep the crater is, the f
   });
   assert.deepEqual(region, { role: 'status', live: 'polite', atomic: 'true', lang: 'en', w: 1, h: 1, text: '' });
   await page.evaluate(() => { window.playground.pause(); window.playground.fire(); });
-  await stepFrames(page, 45);
+  // NOTE: in flight one step a frame too: the shell's first touch is then seen the frame it happens.
+  await stepFrames(page, (s) => s.impacts > 0 && s.steps - s.lastImpact.step >= 40, 1000);
   await page.waitForFunction(() => window.heard.some((h) => /^Shell landed/.test(h.text)), null, { timeout: 20000 });
   const facts = await page.evaluate(() => ({ impact: window.playground.stats().lastImpact, size: window.playground.get().size,
     grid: window.playground.get().grid, sponge: window.playground.get().sponge, lowest: window.lowest }));
@@ -72,14 +84,19 @@ test('the live region says where the shell landed, how deep the crater is, the f
   const fromCannon = Math.hypot(facts.impact.x, facts.impact.z + facts.size / 2);
   assert.ok(Math.abs(Number(m[1]) - fromCannon) <= 0.35, `said ${m[1]} m; the impact is ${fromCannon.toFixed(2)} m from the cannon's wall point`);
   assert.ok(Number(m[2]) > 0 && Math.abs(Number(m[2]) + facts.lowest) <= 0.1, `said ${m[2]} m deep; the water went down to ${facts.lowest.toFixed(3)} m`);
-  // The waves reach the far wall: not before one cell a step could carry them there.
-  await stepFrames(page, 80);
+  // The waves reach the far wall: not before the test's own reading of that row (heights())
+  // sees its water leave level by 3 mm, and within the two seconds a sentence may wait.
+  await page.evaluate(() => { window.stopAt = () => window.heard.some((h) => /far wall/.test(h.text)); });
+  await stepFrames(page, () => window.stopAt(), 400);
   await page.waitForFunction(() => window.heard.some((h) => /far wall/.test(h.text)), null, { timeout: 20000 });
   const wall = (await heard(page)).find((h) => /far wall/.test(h.text));
   assert.equal(wall.text, 'The waves reach the far wall.');
-  const cell = facts.size / facts.grid;
-  const cells = (facts.size / 2 - (facts.sponge + 2) * cell - facts.impact.z) / cell;
-  assert.ok(wall.step - facts.impact.step >= cells - 1, `said ${wall.step - facts.impact.step} steps after the impact; ${cells.toFixed(1)} cells away`);
+  const spread = await page.evaluate(() => window.farSpread);
+  const arrived = spread.find(([step, d]) => step > facts.impact.step && d > 0.003);
+  assert.ok(arrived, 'the test saw the waves reach the far row');
+  assert.ok(wall.step >= arrived[0], `said at step ${wall.step}; the far row moved at step ${arrived[0]}`);
+  assert.ok(wall.step <= arrived[0] + 30, `said at step ${wall.step}, ${wall.step - arrived[0]} steps after the far row moved`);
+  assert.ok(spread.filter(([step]) => step > facts.impact.step && step < arrived[0]).every(([, d]) => d <= 0.003));
   // The fish leaps, then dives back in.
   await page.evaluate(() => { window.playground.resume(); window.playground.jumpFish(); });
   await page.waitForFunction(() => window.heard.some((h) => h.text === 'The fish dives back in.'), null, { timeout: 60000 });
@@ -93,10 +110,13 @@ test('at most one sentence every two seconds, however much happens; Korean on a 
   assert.equal(await page.evaluate(() => document.querySelector('.sumyeon-live').lang), 'ko');
   await page.evaluate(() => {
     const p = window.playground;
+    p.pause();
     p.fire({ elevation: 40 }); p.fire({ elevation: 50, azimuth: 10 }); p.fire({ elevation: 60, azimuth: -10 });
     p.drop({ x: 2, z: 2 }); p.jumpFish();
   });
-  await page.waitForFunction(() => window.heard.length >= 4, null, { timeout: 90000 });
+  await page.evaluate(() => { window.stopAt = () => window.heard.length >= 4 && window.heard.some((h) => /^포탄/.test(h.text)); });
+  await stepFrames(page, () => window.stopAt(), 3000, 2);
+  await page.waitForFunction(() => window.stopAt(), null, { timeout: 30000 });
   const said = await heard(page);
   for (let i = 1; i < said.length; i++) {
     assert.ok(said[i].at - said[i - 1].at >= 1990, `sentences ${i - 1} and ${i} came ${(said[i].at - said[i - 1].at).toFixed(0)} ms apart: ${JSON.stringify(said)}`);
