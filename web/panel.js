@@ -282,20 +282,26 @@
       if (global.SumyeonSection && global.SumyeonSection.table) controls.push(this.sectionTable());
       return controls;
     }
-    // The cross-section as a data table, on request: read when the button is pressed (again: read anew).
+    // The cross-section as a data table, on request: one button that shows it (read when
+    // pressed) and hides it again (aria-expanded says which).
     sectionTable() {
       const p = this.playground, t = this.t;
       const holder = this.e('div', { class: 'section-table-holder', id: this.id('section-table') });
-      const hide = this.button('stripTableHide', () => { holder.replaceChildren(); hide.hidden = true; }, { id: this.id('section-table-hide') });
-      hide.hidden = true;
-      const show = this.button('stripTable', () => {
+      const toggle = this.button('stripTable', () => {
+        if (holder.firstChild) {
+          holder.replaceChildren();
+          toggle.textContent = t.stripTable;
+          toggle.setAttribute('aria-expanded', 'false');
+          return;
+        }
         global.SumyeonSection.table(this.doc, p, { caption: t.stripTableCaption, distance: t.stripTableDistance,
           height: t.stripTableHeight, landing: t.stripLanding }).then((table) => {
           holder.replaceChildren(table);
-          hide.hidden = false;
+          toggle.textContent = t.stripTableHide;
+          toggle.setAttribute('aria-expanded', 'true');
         }, () => {});
-      }, { id: this.id('section-table-show') });
-      return this.e('div', { class: 'section-table-block' }, [this.e('div', { class: 'buttons' }, [show, hide]), holder]);
+      }, { id: this.id('section-table-show'), 'aria-expanded': 'false', 'aria-controls': this.id('section-table') });
+      return this.e('div', { class: 'section-table-block' }, [this.e('div', { class: 'buttons' }, [toggle]), holder]);
     }
 
     // Over the view: the cross-section strip along the shot and, on phones and tablets, the

@@ -155,8 +155,11 @@ test('the cross-section as a data table on request: a caption, column headers, t
     assert.equal(height, expected[k], `row ${k} at ${distance}`);
   });
   assert.ok(got.rows.some((r) => r[3] !== '0.0' && r[3] !== '-0.0'), 'the dent shows in the table');
-  await page.click('#section-table-hide');
+  assert.deepEqual(await page.evaluate(() => [document.querySelector('#section-table-show').getAttribute('aria-expanded'),
+    document.querySelector('#section-table-show').textContent]), ['true', 'Hide the table']);
+  await page.click('#section-table-show');
   assert.equal(await page.locator('#section-table table').count(), 0, 'hidden again');
+  assert.equal(await page.getAttribute('#section-table-show', 'aria-expanded'), 'false');
   assert.deepEqual(problems(console), []);
 });
 
