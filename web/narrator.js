@@ -26,11 +26,9 @@
       border: '0', overflow: 'hidden', clipPath: 'inset(50%)', whiteSpace: 'nowrap' });
   }
 
-  function attach(playground, options) {
-    const o = options || {};
-    const t = global.SumyeonPanelText.for(o.lang);
-    const canvas = playground.canvas, doc = canvas.ownerDocument;
-    const region = doc.createElement('div');
+  // The region itself: beside the canvas (or in `container`), in the page's language.
+  function makeRegion(canvas, t, container) {
+    const region = canvas.ownerDocument.createElement('div');
     region.className = 'sumyeon-live';
     region.setAttribute('role', 'status');
     region.setAttribute('aria-live', 'polite');
@@ -38,8 +36,12 @@
     region.setAttribute('aria-label', t.liveRegion);
     region.lang = t.lang;
     hide(region);
-    if (o.container) o.container.appendChild(region); else canvas.insertAdjacentElement('afterend', region);
+    if (container) container.appendChild(region); else canvas.insertAdjacentElement('afterend', region);
+    return region;
+  }
 
+  // say(text): now, or once MIN_GAP_MS have passed since the last sentence.
+  function makeSpeaker(region) {
     const said = [], queue = [];
     let lastAt = -Infinity, timer = null;
     function flush() {
@@ -58,12 +60,17 @@
       while (queue.length > QUEUE_MAX) queue.shift();
       if (!timer) flush();
     }
+    return { say, said, stop: () => { if (timer) clearTimeout(timer); } };
+  }
 
+  // Watches the playground after each drawn frame: new fish, first touches of the water
+  // (stats().impacts), the craters of shells and the waves on their way to the far wall.
+  function watcher(playground, t, say) {
     const one = (v) => (Math.round(v * 10) / 10).toFixed(1);
     let impacts = playground.stats().impacts;
     let fishSeen = new Set(playground.bodies().filter((b) => b.kind === 'fish').map((b) => b.id));
     const craters = [];  // {x, z, step, distance, lowest, reading}: shells' craters being measured
-    let wall = null;     // {until, base, reading}: a shot's waves on their way to the far wall
+    const state = { wall: null };  // {until, base, reading}: a shot's waves on their way to the far wall
 
     function lowestNear(c) {
       c.reading = true;
@@ -82,49 +89,49 @@
           for (const y of ys) if (Number.isFinite(y)) { lo = Math.min(lo, y); hi = Math.max(hi, y); }
           const peak = hi > lo ? hi - lo : 0;
           if (w.base === null) w.base = peak;
-          else if (wall === w && peak > Math.max(WALL_RISE, 3 * w.base)) { wall = null; say(t.liveFarWall); }
+          else if (state.wall === w && peak > Math.max(WALL_RISE, 3 * w.base)) { state.wall = null; say(t.liveFarWall); }
         }).catch(() => {}).then(() => { w.reading = false; });
     }
-
-    function onFrame(p) {
-      const s = p.stats();
-      const bodies = p.bodies();
+    // A first touch: what touched (the nearest body), where, from the cannon.
+    function impact(p, s, bodies) {
+      const at = s.lastImpact, start = p.shotLine().start;
+      let nearest = null, best = Infinity;
       for (const b of bodies) {
-        if (b.kind === 'fish' && !fishSeen.has(b.id)) { fishSeen.add(b.id); say(t.liveFishLeaps); }
+        const d = Math.hypot(b.x - at.x, b.z - at.z);
+        if (d < best) { best = d; nearest = b; }
       }
+      const distance = Math.hypot(at.x - start[0], at.z - start[2]);
+      const kind = nearest ? nearest.kind : 'shell';
+      if (kind === 'fish') { say(t.liveFishDives); return; }
+      if (kind === 'shell') craters.push({ x: at.x, z: at.z, step: at.step, distance, lowest: 0, reading: false });
+      else say(t.liveLanded(one(distance)));
+      state.wall = { until: s.steps + WALL_STEPS, base: null, reading: false };
+    }
+    return function onFrame(p) {
+      const s = p.stats(), bodies = p.bodies();
+      for (const b of bodies) if (b.kind === 'fish' && !fishSeen.has(b.id)) { fishSeen.add(b.id); say(t.liveFishLeaps); }
       fishSeen = new Set([...fishSeen].filter((id) => bodies.some((b) => b.id === id)));
-      if (s.impacts > impacts && s.lastImpact) {
-        impacts = s.impacts;
-        const at = s.lastImpact, start = p.shotLine().start;
-        let nearest = null, best = Infinity;
-        for (const b of bodies) {
-          const d = Math.hypot(b.x - at.x, b.z - at.z);
-          if (d < best) { best = d; nearest = b; }
-        }
-        const distance = Math.hypot(at.x - start[0], at.z - start[2]);
-        const kind = nearest ? nearest.kind : 'shell';
-        if (kind === 'fish') say(t.liveFishDives);
-        else {
-          if (kind === 'shell') craters.push({ x: at.x, z: at.z, step: at.step, distance, lowest: 0, reading: false });
-          else say(t.liveLanded(one(distance)));
-          wall = { until: s.steps + WALL_STEPS, base: null, reading: false };
-        }
-      }
+      if (s.impacts > impacts && s.lastImpact) { impacts = s.impacts; impact(p, s, bodies); }
       for (const c of craters.slice()) {
         if (c.reading) continue;
-        if (s.steps - c.step >= CRATER_STEPS) {
-          say(t.liveShell(one(c.distance), one(Math.max(0, -c.lowest))));
-          craters.splice(craters.indexOf(c), 1);
-        } else lowestNear(c);
+        if (s.steps - c.step < CRATER_STEPS) { lowestNear(c); continue; }
+        say(t.liveShell(one(c.distance), one(Math.max(0, -c.lowest))));
+        craters.splice(craters.indexOf(c), 1);
       }
-      if (wall && !wall.reading) {
-        if (s.steps > wall.until) wall = null; else farWall(wall);
-      }
-    }
-    const off = playground.onFrame(onFrame);
+      const w = state.wall;
+      if (w && !w.reading) { if (s.steps > w.until) state.wall = null; else farWall(w); }
+    };
+  }
+
+  function attach(playground, options) {
+    const o = options || {};
+    const t = global.SumyeonPanelText.for(o.lang);
+    const region = makeRegion(playground.canvas, t, o.container);
+    const speaker = makeSpeaker(region);
+    const off = playground.onFrame(watcher(playground, t, speaker.say));
     return {
-      element: region, said,
-      detach() { off(); if (timer) clearTimeout(timer); region.remove(); },
+      element: region, said: speaker.said,
+      detach() { off(); speaker.stop(); region.remove(); },
     };
   }
 

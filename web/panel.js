@@ -279,29 +279,9 @@
         controls.push(this.choiceList('stripScale', STRIP_SCALES, this.strip.scale, (v) => '±' + v + ' m',
           (v) => { this.strip.scale = v; }));
       }
-      if (global.SumyeonSection && global.SumyeonSection.table) controls.push(this.sectionTable());
+      const S = global.SumyeonSection;  // the cross-section as a data table, on request (section_plot.js)
+      if (S && S.tableToggle) controls.push(S.tableToggle(this.doc, p, t, { button: this.id('section-table-show'), holder: this.id('section-table') }));
       return controls;
-    }
-    // The cross-section as a data table, on request: one button that shows it (read when
-    // pressed) and hides it again (aria-expanded says which).
-    sectionTable() {
-      const p = this.playground, t = this.t;
-      const holder = this.e('div', { class: 'section-table-holder', id: this.id('section-table') });
-      const toggle = this.button('stripTable', () => {
-        if (holder.firstChild) {
-          holder.replaceChildren();
-          toggle.textContent = t.stripTable;
-          toggle.setAttribute('aria-expanded', 'false');
-          return;
-        }
-        global.SumyeonSection.table(this.doc, p, { caption: t.stripTableCaption, distance: t.stripTableDistance,
-          height: t.stripTableHeight, landing: t.stripLanding }).then((table) => {
-          holder.replaceChildren(table);
-          toggle.textContent = t.stripTableHide;
-          toggle.setAttribute('aria-expanded', 'true');
-        }, () => {});
-      }, { id: this.id('section-table-show'), 'aria-expanded': 'false', 'aria-controls': this.id('section-table') });
-      return this.e('div', { class: 'section-table-block' }, [this.e('div', { class: 'buttons' }, [toggle]), holder]);
     }
 
     // Over the view: the cross-section strip along the shot and, on phones and tablets, the

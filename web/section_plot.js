@@ -152,5 +152,32 @@
       });
   }
 
-  global.SumyeonSection = { draw, table };
+  // The panel's block for the table: one button that shows it (read when pressed) and hides
+  // it again (aria-expanded says which). t: the panel's words; ids: {button, holder}.
+  function tableToggle(doc, playground, t, ids) {
+    const holder = doc.createElement('div');
+    holder.className = 'section-table-holder';
+    holder.id = ids.holder;
+    const toggle = doc.createElement('button');
+    toggle.type = 'button';
+    toggle.id = ids.button;
+    toggle.textContent = t.stripTable;
+    toggle.setAttribute('aria-expanded', 'false');
+    toggle.setAttribute('aria-controls', ids.holder);
+    const shown = (on) => { toggle.textContent = on ? t.stripTableHide : t.stripTable; toggle.setAttribute('aria-expanded', String(on)); };
+    toggle.addEventListener('click', () => {
+      if (holder.firstChild) { holder.replaceChildren(); shown(false); return; }
+      table(doc, playground, { caption: t.stripTableCaption, distance: t.stripTableDistance, height: t.stripTableHeight,
+        landing: t.stripLanding }).then((element) => { holder.replaceChildren(element); shown(true); }, () => {});
+    });
+    const buttons = doc.createElement('div');
+    buttons.className = 'buttons';
+    buttons.append(toggle);
+    const block = doc.createElement('div');
+    block.className = 'section-table-block';
+    block.append(buttons, holder);
+    return block;
+  }
+
+  global.SumyeonSection = { draw, table, tableToggle };
 })(window);
