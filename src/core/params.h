@@ -190,7 +190,8 @@ std::string checkRange(std::string_view who, double v, const ParamSpec& spec);
 // The number as the messages and text() print it: the shortest %g text (10 to 17 digits)
 // that reads back as the same double.
 std::string formatNumber(double v);
-// Text as a message quotes it: control characters as \n, \t or \xNN, so a message is one line.
+// Text as a message quotes it: control characters as \n, \t or \xNN, so a message is one line;
+// at most 80 bytes of it (cut at a whole UTF-8 character), then "... (N bytes in all)".
 std::string printable(std::string_view text);
 // Sets the parameter named `key` (its API name, not its flag) from an API value: a number; a
 // string in the strict decimal syntax or a choice's label. Any other type (a bigint, an array,
