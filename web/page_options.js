@@ -2,15 +2,17 @@
 // embed.html (embed.js), the auto-mount script (sumyeon-auto.js) and the ES module
 // (sumyeon.mjs). window.SumyeonPageOptions:
 //   fromQuery(search, defaults), fromDataset(dataset, defaults): the options {lang, theme,
-//     panel, autoplay, reducedMotion, preset, messages, given(key)} from a URL query (lang=,
-//     theme=, panel=, autoplay=, preset=) or an element's data-* attributes (data-lang, ...);
-//     autoplay is false where the reader prefers reduced motion. A bad value is
+//     panel, autoplay, reducedMotion, readouts, preset, messages, given(key)} from a URL query
+//     (lang=, theme=, panel=, autoplay=, readouts=none|line|full, preset=) or an element's
+//     data-* attributes (data-lang, ...); autoplay is false where the reader prefers reduced
+//     motion. A bad value is
 //     left out with a message naming the option and its valid values, in the core's words
 //     ("URL: lang: 'fr' is not one of en|ko; en is used"); the page goes on with the default.
 //   applyPreset(playground, options): sets one of the core's presets (playground.presets()),
 //     the page's own values winning over the preset's, then fires (or jumps the fish); returns
 //     null, or the message naming the preset option and the core's preset names.
-//   playButton(stage, lang, attrs): a "Play" button over the view; resolves when pressed.
+//   playButton(stage, lang, attrs): a "Play" button over the view and its poster; resolves when pressed.
+//   hiddenHeading(root, text): a visually hidden <h1> (for a page with no panel yet).
 //   loadScripts(base, needed): loads each [globalName, file] not yet present, in order.
 // NOTE: a classic script, not a module (browsers refuse module scripts from file://); the
 // build puts it in front of sumyeon-auto.js and sumyeon.mjs (web/CMakeLists.txt), so those
@@ -18,7 +20,8 @@
 (function (global) {
   'use strict';
 
-  const CHOICES = { lang: ['en', 'ko'], theme: ['projector'], panel: ['none', 'compact', 'full'], autoplay: ['1', '0'] };
+  const CHOICES = { lang: ['en', 'ko'], theme: ['projector'], panel: ['none', 'compact', 'full'], autoplay: ['1', '0'],
+    readouts: ['none', 'line', 'full'] };
   const WORDS = {
     en: { play: '▶ Play', playLabel: 'Start the water simulation' },
     ko: { play: '▶ 시작', playLabel: '물 시뮬레이션 시작' },
@@ -48,8 +51,9 @@
     // autoplay says (the water, a preset's shot or leap; the camera never moves by itself).
     const reducedMotion = prefersReducedMotion();
     const autoplay = choice('autoplay', '1') !== '0' && !reducedMotion;
+    const readouts = choice('readouts', d.readouts || 'full');
     const preset = get('preset');
-    return { lang, theme, panel, autoplay, reducedMotion, preset: preset === null || preset === undefined || preset === '' ? null : preset,
+    return { lang, theme, panel, autoplay, reducedMotion, readouts, preset: preset === null || preset === undefined || preset === '' ? null : preset,
       messages, given, label };
   }
 
@@ -90,13 +94,30 @@
     const play = doc.createElement('button');
     play.type = 'button';
     play.className = 'play-button';
-    play.textContent = words.play;
-    play.setAttribute('aria-label', words.playLabel);
+    // NOTE: the name is the visible word (axe: label-content-name-mismatch); the triangle is
+    // decoration, what it does is the tooltip.
+    const mark = doc.createElement('span');
+    mark.setAttribute('aria-hidden', 'true');
+    mark.textContent = words.play.slice(0, 1);
+    play.append(mark, doc.createTextNode(words.play.slice(1)));
+    play.title = words.playLabel;
     for (const [key, value] of Object.entries(attrs || {})) play.setAttribute(key, value);
+    // The poster (sumyeon.css, .sumyeon-waiting: a still of the scene) instead of a black stage.
+    stage.classList.add('sumyeon-waiting');
     stage.appendChild(play);
     return new Promise((resolve) => {
-      play.addEventListener('click', () => { play.remove(); resolve(); }, { once: true });
+      play.addEventListener('click', () => { play.remove(); stage.classList.remove('sumyeon-waiting'); resolve(); }, { once: true });
     });
+  }
+
+  // A visually hidden <h1> (sumyeon.css) at the start of `root`, for a page whose heading is not
+  // shown yet (no panel, or the panel not built before Play).
+  function hiddenHeading(root, text) {
+    const heading = root.ownerDocument.createElement('h1');
+    heading.className = 'sumyeon-visually-hidden';
+    heading.textContent = text;
+    root.prepend(heading);
+    return heading;
   }
 
   function loadScript(url) {
@@ -113,5 +134,5 @@
       chain.then(() => (global[name] ? null : loadScript(new URL(file, base).href))), Promise.resolve());
   }
 
-  global.SumyeonPageOptions = { fromQuery, fromDataset, applyPreset, playButton, loadScripts, CHOICES };
+  global.SumyeonPageOptions = { fromQuery, fromDataset, applyPreset, playButton, hiddenHeading, loadScripts, CHOICES };
 })(typeof window !== 'undefined' ? window : globalThis);

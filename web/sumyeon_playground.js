@@ -27,9 +27,11 @@
       this._syncResolution();
       const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
       this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
-        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {}, parts.view));
+        exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {},
+        toggleViewFromQuery(parts.options.query, this.messages), parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
       if (cam) this.setCamera(cam);
+      this._labFromQuery(parts.options.query);
       if (parts.options.paused) this.pause();
       // Out of view from the start: the first frame is drawn (for the still), then it pauses.
       if (!this._visible && this._loseExt) this._pendingSuspend = 'out of view';
@@ -37,6 +39,25 @@
       this._raf = requestAnimationFrame(this._loop);
     }
 
+    // ?setup=NAME opens a gallery setup (the URL's own parameters then win over its); ?lab=
+    // runs a setup's "do" list on the scene (what shareLink() writes). A bad one is a message.
+    _labFromQuery(search) {
+      const query = new URLSearchParams(search || '');
+      try {
+        if (query.has('setup')) {
+          const given = {}, values = this.get();
+          for (const spec of this._parts.specs) if (query.has(spec.name)) given[spec.name] = values[spec.name];
+          this.setup(query.get('setup'));
+          if (Object.keys(given).length) this.set(given);
+        }
+        if (query.has('lab')) {
+          const e = this._live().setup(query.get('lab'), true);
+          if (e) throw new RangeError(e);
+        }
+      } catch (e) {
+        this.messages.push('URL: ' + e.message);
+      }
+    }
     /** The parameter table: [{name, unit, min, max, default, integer, choices, help, range}]. */
     specs() { return this._parts.specs.map((s) => Object.assign({}, s)); }
     /** Every parameter's current value, by its name. */
@@ -135,6 +156,56 @@
     energy() { return this._live().energy(); }
     /** The paper's presets from the core: [{name: 'cannon' | 'fish', values: {af, dp, afMode}}]. */
     presets() { return toArray(this._parts.module.presets()).map((p) => ({ name: p.name, values: Object.assign({}, p.values) })); }
+    // ---- the wave lab (src/core/wave_lab.h): each placing call returns the item's id ----
+    /** A wall from (x0, z0) to (x1, z1), thickness t (m; 0: the thinnest that blocks): it holds the water at rest. */
+    wall(opts) { return this._act('wall', actionValues(opts, 'wall')).id; }
+    /** A barrier from (x0, z0) to (x1, z1) with n slits of width w, centres d apart (m). */
+    slits(opts) { return this._act('slits', actionValues(opts, 'slits')).id; }
+    /** A solid box from corner (x0, z0) to corner (x1, z1). */
+    block(opts) { return this._act('block', actionValues(opts, 'block')).id; }
+    /** A solid disc {x, z, r}. */
+    disc(opts) { return this._act('disc', actionValues(opts, 'disc')).id; }
+    /**
+     * A region of slower waves (shallow water): {shape: 'box' | 'disc' | 'lens' | 'prism' | 'ramp',
+     * its points (box, ramp: x0, z0, x1, z1; disc: x, z, r; lens: x, z, r, w; prism: x0..z2),
+     * s: the speed factor in (0, 1]}.
+     */
+    medium(opts) { return this._act('medium', actionValues(opts, 'medium')).id; }
+    /** A point source {x, z, f (Hz), a (m), phase (degrees), wave: 'sine' | 'pulse' | 'packet', vx, vz (m/s), start, stop (s)}. */
+    source(opts) { return this._act('source', actionValues(opts, 'source')).id; }
+    /** A line source (a plane wave) {x0, z0, x1, z1, f, a, phase, wave, start, stop}. */
+    lineSource(opts) { return this._act('lineSource', actionValues(opts, 'lineSource')).id; }
+    /** Moves a lab item by {id, dx, dz} metres. */
+    moveLab(opts) { this._act('moveLab', actionValues(opts, 'moveLab')); }
+    /** Removes the lab item with this id. */
+    removeLab(id) { this._act('removeLab', id !== null && typeof id === 'object' ? actionValues(id, 'removeLab') : { id }); }
+    /** Removes every wall, medium and source. */
+    clearLab() { this._act('clearLab', {}); }
+    /** The lab's items: [{id, kind, shape | wave, and the keys of their kind}]. */
+    lab() { return toArray(this._live().lab()).map((it) => Object.assign({}, it)); }
+    /** The gallery of setups: [{name, title, titleKo, about, text (its JSON)}]. */
+    setups() { return toArray(this._parts.module.setups()).map((g) => Object.assign({}, g)); }
+    /**
+     * Opens a setup (src/core/setup.h): a gallery name ('double-slit'), a setup's JSON text or
+     * the object itself. The whole scene is replaced; a bad setup throws a RangeError naming
+     * the field and changes nothing. Its camera ({yaw, pitch, distance}) is applied too.
+     */
+    setup(what) {
+      let text = what;
+      if (what !== null && typeof what === 'object') text = JSON.stringify(what);
+      else if (typeof what !== 'string') throw new TypeError('setup: expected a gallery name, a JSON text or an object, got ' + describe(what));
+      const named = this.setups().find((g) => g.name === text);
+      if (named) text = named.text;
+      else if (!/^\s*[{[]/.test(text)) throw new RangeError("setup: '" + String(text).slice(0, 80) + "' is not a setup of the gallery (" + this.setups().map((g) => g.name).join(', ') + ')');
+      const e = this._live().setup(text, false);
+      if (e) throw new RangeError(e);
+      const camera = JSON.parse(text).camera;
+      if (camera) this.setCamera(camera);
+      this._setupProbes = JSON.parse(text).probes || [];
+      this._changed();
+    }
+    /** The scene as a setup's JSON text: the parameters that differ from their defaults and the lab's items. */
+    setupText() { return this._live().setupText(); }
     /**
      * Runs n fixed steps, paused or not (default 1; an integer in [0, 100000]) and returns a
      * Promise of n once they are done. Up to STEP_NOW_MAX (400) steps run now, done when it
@@ -347,7 +418,8 @@
     /**
      * A link that restores this setup: `base` (default: this page's address without its
      * query) with every parameter that differs from its default, the camera (`cam=yaw,
-     * pitch,distance`) and an exaggeration other than 1 as query values.
+     * pitch,distance`), an exaggeration other than 1 and the view's toggles that differ from
+     * their defaults (`spheres=1`, `trajectory=0`) as query values.
      */
     shareLink(base) {
       if (base !== undefined && base !== null && base !== '' && typeof base !== 'string' && !(base instanceof URL)) {
@@ -368,28 +440,68 @@
       }
       query.delete('exaggeration');
       if (this._view.exaggeration !== 1) query.set('exaggeration', String(this._view.exaggeration));
+      // The view's toggles where they differ from the default (spheres off, trajectory on).
+      query.delete('spheres');
+      query.delete('trajectory');
+      if (this._view.spheres) query.set('spheres', '1');
+      if (!this._view.trajectory) query.set('trajectory', '0');
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
+      // The wave lab's items as a setup's "do" list (the parameters are already in the query).
+      query.delete('setup');
+      query.delete('lab');
+      const lab = JSON.parse(this.setupText()).do;
+      if (lab.length) query.set('lab', JSON.stringify({ do: lab }));
       url.search = query.toString();
+      if (url.href.length > 2000) {
+        const warning = 'shareLink: the link is ' + url.href.length + ' characters; some sites cut links past 2000 (save the setup as a file instead: setupText())';
+        if (!this.messages.includes(warning)) this.messages.push(warning);
+        if (typeof console !== 'undefined') console.warn(warning);
+      }
       return url.href;
     }
-    /** An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup. */
+    /**
+     * An <iframe> snippet of the embed player (`embedUrl`: where embed.html is) with this setup:
+     * its size in width/height attributes, no inline style (a strict style-src refuses one);
+     * class "sumyeon-frame" for the host's stylesheet (`iframe.sumyeon-frame { border: 0 }`).
+     */
     embedSnippet(embedUrl, title) {
       const base = embedUrl || new URL('embed.html', typeof location !== 'undefined' ? location.href : 'file:///').href;
       const src = this.shareLink(base);
       const esc = (t) => String(t).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
       return '<iframe src="' + esc(src) + '" title="' + esc(title || 'Sumyeon water surface playground') +
-        '" width="800" height="500" loading="lazy" allow="fullscreen" style="border:0"></iframe>';
+        '" width="800" height="500" class="sumyeon-frame" loading="lazy" allow="fullscreen"></iframe>';
     }
-    /** The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. */
-    savePNG() {
+    /**
+     * The view as a PNG: a Promise of a Blob, taken right after the next frame is drawn. That
+     * frame is drawn at the view's full resolution (its CSS size times devicePixelRatio), not
+     * the adaptive scale, times `scale` (0.25 to 4, default 1: 2 for a slide twice as sharp),
+     * at most the GPU's largest viewport a side, with the full water mesh; the view goes back
+     * to its scale and mesh after it.
+     */
+    savePNG(options) {
       this._live();
+      let scale;
+      try {
+        const o = plainNumbers(options, 'savePNG') || {};
+        for (const key of Object.keys(o)) if (key !== 'scale') throw new RangeError("savePNG: '" + key + "' is not an option (scale)");
+        scale = o.scale === undefined ? 1 : o.scale;
+        if (!(scale >= 0.25 && scale <= 4)) throw new RangeError("savePNG: scale '" + scale + "' is out of range [0.25, 4] (1: the view's full resolution)");
+      } catch (error) {
+        return Promise.reject(error);
+      }
       return new Promise((resolve, reject) => {
+        if (this._state !== 'running') { reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); return; }
+        const c = this._canvas, gl = c.getContext('webgl2');
+        const most = gl ? Math.min(8192, ...gl.getParameter(gl.MAX_VIEWPORT_DIMS)) : 4096;
+        const side = Math.max(c.clientWidth || 300, c.clientHeight || 150) * (global.devicePixelRatio || 1);
+        this._shot = { scale: Math.min(scale, most / side) };
         const off = this.onFrame(() => {
           off();
-          this._canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
+          this._shot = null;
+          if (this._meshLevel && this._core) this._core.setMeshLevel(this._meshLevel);
+          c.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('savePNG: the canvas gave no image'))), 'image/png');
         });
-        if (this._state !== 'running') { off(); reject(new Error('savePNG: the view is not drawn (' + this._state + ')')); }
       });
     }
     /**
@@ -406,14 +518,17 @@
       // NOTE: the clip records a 2D copy of each drawn frame, made right after it is drawn:
       // Chromium 156 records nothing from a WebGL canvas's own stream on SwiftShader (0 bytes),
       // and a copy taken in the frame never depends on preserveDrawingBuffer.
+      // NOTE: the copy keeps the view's size at the start (its page size times devicePixelRatio
+      // times the scale, not a savePNG frame's) and each frame is drawn into it at that size: a
+      // stream whose size changes mid-clip gave an empty clip.
       const source = this._canvas, copy = source.ownerDocument.createElement('canvas');
-      copy.width = source.width;
-      copy.height = source.height;
+      const dpr = (global.devicePixelRatio || 1) * this._scale;
+      copy.width = Math.max(1, Math.round((source.clientWidth || source.width) * dpr));
+      copy.height = Math.max(1, Math.round((source.clientHeight || source.height) * dpr));
       const g = copy.getContext('2d');
-      g.drawImage(source, 0, 0);
+      g.drawImage(source, 0, 0, copy.width, copy.height);
       const offFrame = this.onFrame(() => {
-        if (copy.width !== source.width || copy.height !== source.height) { copy.width = source.width; copy.height = source.height; }
-        g.drawImage(source, 0, 0);
+        if (!this._shot) g.drawImage(source, 0, 0, copy.width, copy.height);
       });
       const stream = copy.captureStream(30);
       const recorder = new MediaRecorder(stream, { mimeType: type });
@@ -448,7 +563,10 @@
       if (this._still) this._still.remove();
       if (this._parts.note) this._parts.note.remove();
       if (this._parts.created) this._canvas.remove();
-      else this._canvas.style.display = '';
+      else {
+        this._canvas.style.display = '';
+        if (this._keptSize) Object.assign(this._canvas.style, this._keptSize);
+      }
       this._listeners.clear();
       this._frameHooks.clear();
       registry.instances.delete(this);
@@ -465,6 +583,7 @@
       if (this._state === 'suspended' || this._state === 'waiting') return;
       this._adapt(seconds);
       const [w, h] = this._fitCanvas();
+      if (this._shot && this._meshLevel) this._core.setMeshLevel(0);  // savePNG's frame: the full water mesh too
       this._core.frame(Math.min(seconds, 0.25), w, h);
       if (this._lineWait) this._pollLine();
       if (this._pendingSuspend) { const why = this._pendingSuspend; this._pendingSuspend = null; this._doSuspend(why); }
