@@ -115,7 +115,7 @@ test('an error quotes at most 80 characters of its input (the core and the JS AP
       { type: 'sumyeon:shareLink', id: 7, args: ['https://course.example/water.html'] },
       { type: 'sumyeon:shareLink', id: 8, args: ['file:///home/lecturer/water.html'] },
       { type: 'sumyeon:shareLink', id: 9, args: ['http://course.example/w.html?week=3'] },
-      { type: 'sumyeon:shareLink', id: 10, args: [big] },              // relative to the player: http, taken
+      { type: 'sumyeon:shareLink', id: 10, args: ['course/water.html'] },  // relative to the player: http, taken
     ];
   }, [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]);
   const byId = new Map(replies.map((r) => [r.id, r]));
