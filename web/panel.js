@@ -282,6 +282,8 @@
         controls.push(this.choiceList('stripScale', STRIP_SCALES, this.strip.scale, (v) => '±' + v + ' m',
           (v) => { this.strip.scale = v; }));
       }
+      const S = global.SumyeonSection;  // the cross-section as a data table, on request (section_plot.js)
+      if (S && S.tableToggle) controls.push(S.tableToggle(this.doc, p, t, { button: this.id('section-table-show'), holder: this.id('section-table') }));
       return controls;
     }
 
