@@ -1,4 +1,4 @@
-// Sumyeon's JavaScript API, part 1 of 5: value conversion. The API is one classic script,
+// Sumyeon's JavaScript API, part 1 of 6: value conversion. The API is one classic script,
 // build/web/sumyeon.js, concatenated from web/sumyeon_values.js, sumyeon_registry.js,
 // sumyeon_adaptive.js, sumyeon_input.js and sumyeon_playground.js (web/CMakeLists.txt,
 // concat.cmake) so the page still opens from file://; the parts share one function scope.

@@ -13,6 +13,7 @@ namespace sumyeon {
 #define SUMYEON_PLANE_WAVE(z, f) R"({"action": "lineSource", "x0": -10, "z0": )" #z R"(, "x1": 10, "z1": )" #z R"(, "f": )" #f R"(, "a": 0.03})"
 #define SUMYEON_WEST_WAVE(f) R"({"action": "lineSource", "x0": -9.6, "z0": -10, "x1": -9.6, "z1": 10, "f": )" #f R"(, "a": 0.03})"
 
+// room-check: table
 const std::vector<GallerySetup>& setupGallery() {
   static const std::vector<GallerySetup> gallery = {
       {"one-source", R"({"name": "one-source", "title": "One source", "titleKo": "파원 하나",

@@ -302,23 +302,24 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   // which a software rasteriser (SwiftShader, llvmpipe) feels most.
   drawSky(view);
 
+  drawOverlays(view, scene, shot, options);
+}
+
+void SceneRenderer::drawOverlays(const FrameView& view, const Scene& scene, const Trajectory& shot,
+                                 const DrawOptions& options) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);
   splash_.draw(view);
   glDepthMask(GL_TRUE);
   if (options.showTrajectory)
-    lines_.drawTrajectory(view, shot, static_cast<float>(params.value(ParamId::Radius)));
-  // The media's outlines through the water: where the waves slow down.
+    lines_.drawTrajectory(view, shot, static_cast<float>(scene.params().value(ParamId::Radius)));
+  // NOTE: drawn through the water: the media's outlines (where the waves slow down), and the
+  // spheres, which matter most where they cut the surface.
   glDisable(GL_DEPTH_TEST);
   lines_.drawLines(view, labLines_, {0.95f, 0.85f, 0.45f, 0.9f});
+  if (options.showSpheres) lines_.drawSpheres(view, scene.bodies());
   glEnable(GL_DEPTH_TEST);
-  if (options.showSpheres) {
-    // NOTE: drawn through the water: the spheres matter most where they cut the surface.
-    glDisable(GL_DEPTH_TEST);
-    lines_.drawSpheres(view, scene.bodies());
-    glEnable(GL_DEPTH_TEST);
-  }
   glDisable(GL_BLEND);
 }
 

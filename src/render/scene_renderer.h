@@ -65,6 +65,8 @@ class SceneRenderer {
   void drawBodies(const Scene& scene);
   // The wave lab (render/lab_shapes.h): its obstacles, and each source's rod where it is.
   void drawLab(const Scene& scene);
+  // After the water and the sky: the splash, the shot's path, the lines drawn through the water.
+  void drawOverlays(const FrameView& view, const Scene& scene, const Trajectory& shot, const DrawOptions& options);
   void drawPoolInterior(const FrameView& view, float size, const WaterLook& look) const;
   // Each kind's parts (body_kinds.h) in GL buffers, built on first use; the imported
   // object's when its version changes.
