@@ -336,6 +336,8 @@ declare namespace Sumyeon {
   }
   interface Memory {
     wasmBytes: number;
+    /** the allocator's live bytes in the WASM heap (what a replaced or refused mesh gives back) */
+    heapUsedBytes: number;
     snapshotBytes: number;
     gpuBytes: number;
     snapshotSeconds: number;
@@ -441,7 +443,9 @@ declare namespace Sumyeon {
     energy(): number;
     presets(): Preset[];
     /** runs n fixed steps now, paused or not (default 1) */
-    step(n?: number): void;
+    /** runs n fixed steps (default 1); up to 400 now, more across frames: resolves to n once done.
+     * {now: true} asks for them now (refused above 400). */
+    step(n?: number, options?: { now?: boolean }): Promise<number>;
     pause(): void;
     resume(): void;
     reset(): void;
@@ -616,6 +620,18 @@ declare namespace SumyeonSection {
   /** scale: metres above and below rest (default: follows the field); axis, landing: the words for the axis and the landing line */
   function draw(canvas: HTMLCanvasElement, playground: Sumyeon.Playground,
     options?: { scale?: number; axis?: string; landing?: string }): void;
+  /** the cross-section as a data table, read when asked: a Promise of a <table> */
+  function table(doc: Document, playground: Sumyeon.Playground,
+    words: { caption: string; distance: string; height: string }, spacing?: number): Promise<HTMLTableElement>;
+  /** @internal the panel's button that shows and hides the table */
+  function tableToggle(doc: Document, playground: Sumyeon.Playground, t: object, ids: { button: string; holder: string }): HTMLElement;
+}
+
+/** narrator.js: a polite live region that says what happens in the scene (at most a sentence every MIN_GAP_MS). */
+declare namespace SumyeonNarrator {
+  function attach(playground: Sumyeon.Playground, options?: { lang?: 'en' | 'ko'; container?: HTMLElement }):
+    { element: HTMLElement; said: string[]; detach(): void };
+  const MIN_GAP_MS: number;
 }
 
 /** sumyeon-auto.js: one script tag turns every <div data-sumyeon> into a playground. */
@@ -638,6 +654,7 @@ interface Window {
   SumyeonPanel: typeof SumyeonPanel;
   SumyeonAuto: typeof SumyeonAuto;
   SumyeonDispersion: typeof SumyeonDispersion;
+  SumyeonNarrator: typeof SumyeonNarrator;
   SumyeonSection: typeof SumyeonSection;
   /** set before sumyeon-auto.js loads: it adds no stylesheet of its own */
   __sumyeonNoStyle?: boolean;
