@@ -215,6 +215,29 @@
       return this.e('fieldset', { class: 'group' }, [this.e('legend', { text: title }), ...children]);
     }
     line(text, attrs) { return this.e('p', Object.assign({ class: 'explain', text }, attrs || {})); }
+    // The wave lab (src/core/wave_lab.h): the gallery's setups by title in the page's language,
+    // what each shows, clearing the lab, and a setup saved as a file or opened from one.
+    waveLabGroup() {
+      const p = this.playground, t = this.t, doc = this.panel.ownerDocument;
+      if (typeof p.setups !== 'function') return this.e('div', {});
+      const setups = p.setups(), id = this.id('lab-setup'), title = (g) => (this.lang === 'ko' ? g.titleKo : g.title) || g.name;
+      const select = this.e('select', { id }, setups.map((g) => this.e('option', { value: g.name, text: title(g) })));
+      const about = this.line('', { id: this.id('lab-about'), 'aria-live': 'polite' });
+      const say = (text) => { about.textContent = text; };
+      const showAbout = () => { const g = setups.find((s) => s.name === select.value); say(g ? g.about : ''); };
+      select.addEventListener('change', showAbout);
+      showAbout();
+      const open = (what) => { try { p.setup(what); this.refreshAll(); showAbout(); } catch (err) { say(err.message); } };
+      const fileId = this.id('lab-file'), file = this.e('input', { type: 'file', id: fileId, accept: '.json,application/json' });
+      file.addEventListener('change', async () => { if (file.files[0]) open(await file.files[0].text()); file.value = ''; });
+      const buttons = this.e('div', { class: 'buttons' }, [
+        this.button('labOpen', () => open(select.value), { id: this.id('lab-open') }),
+        this.button('labClear', () => { p.clearLab(); say(''); }, { id: this.id('lab-clear') }),
+        this.button('labSave', () => download(doc, new Blob([p.setupText()], { type: 'application/json' }), 'sumyeon-setup.json'),
+          { id: this.id('lab-save') })]);
+      return this.group('waveLab', [this.e('div', { class: 'control' }, [this.e('label', { for: id, text: t.labSetup }), select]),
+        about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file])], true);
+    }
 
     resetView() {
       const p = this.playground;
@@ -259,6 +282,7 @@
             this.checkbox('spheres', p.view({}).spheres, (on) => p.view({ spheres: on })),
             this.checkbox('trajectory', p.view({}).trajectory, (on) => p.view({ trajectory: on }))], true),
           this.objectsGroup(),
+          this.waveLabGroup(),
           this.group('look', [...GROUPS.look.map(make), ...this.lookControls()], true),
           this.shareGroup(),
           ...(lab ? [lab(p, make, register, () => this.refreshAll(), (x) => this.id(x), this.lang)] : []),
