@@ -423,7 +423,7 @@ TEST(Setups, EveryGallerySetupReadsRunsAndRoundTrips) {
     sumyeon::Setup s;
     ASSERT_EQ(parseSetup(g.text, s), "") << g.name;
     EXPECT_EQ(s.name, g.name);
-    EXPECT_FALSE(s.title.empty() || s.titleKo.empty() || s.about.empty()) << g.name;
+    EXPECT_FALSE(s.title.empty() || s.titleKo.empty() || s.about.empty() || s.aboutKo.empty()) << g.name;
     Params p;
     ASSERT_EQ(setupParams(s, p), "") << g.name;
     ASSERT_EQ(p.set(ParamId::Grid, 96), "");  // small, for the test: the setup's metres still fit

@@ -224,7 +224,7 @@
       const select = this.e('select', { id }, setups.map((g) => this.e('option', { value: g.name, text: title(g) })));
       const about = this.line('', { id: this.id('lab-about'), 'aria-live': 'polite' });
       const say = (text) => { about.textContent = text; };
-      const showAbout = () => { const g = setups.find((s) => s.name === select.value); say(g ? g.about : ''); };
+      const showAbout = () => { const g = setups.find((s) => s.name === select.value); say(g ? (this.lang === 'ko' ? g.aboutKo : g.about) || g.about : ''); };
       select.addEventListener('change', showAbout);
       showAbout();
       const open = (what) => { try { p.setup(what); this.refreshAll(); showAbout(); } catch (err) { say(err.message); } };

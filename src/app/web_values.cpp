@@ -301,6 +301,7 @@ val setupsValue() {
     o.set("title", s.title);
     o.set("titleKo", s.titleKo);
     o.set("about", s.about);
+    o.set("aboutKo", s.aboutKo);
     o.set("text", std::string(g.text));
     list.call<void>("push", o);
   }

@@ -126,7 +126,7 @@ const char* typeName(const Json& j) {
 }
 
 // The members of setup objects, for the messages.
-constexpr const char* kSetupKeys = "name, title, titleKo, about, params, do, probes, camera";
+constexpr const char* kSetupKeys = "name, title, titleKo, about, aboutKo, params, do, probes, camera";
 
 std::string readParams(const Json& j, Setup& out) {
   if (j.type != Json::Object) return std::string("params: expected an object, got ") + typeName(j);
@@ -169,7 +169,7 @@ std::string readAction(const Json& j, const std::string& where, SetupAction& out
 std::string readMembers(const Json& root, Setup& out) {
   for (const auto& [key, v] : root.members) {
     std::string* text = key == "name" ? &out.name : key == "title" ? &out.title : key == "titleKo" ? &out.titleKo
-                      : key == "about" ? &out.about : nullptr;
+                      : key == "about" ? &out.about : key == "aboutKo" ? &out.aboutKo : nullptr;
     if (text) {
       if (v.type != Json::String) return key + ": expected a string, got " + typeName(v);
       *text = v.text;
@@ -313,6 +313,7 @@ std::string setupText(const Setup& s) {
   field("title", s.title);
   field("titleKo", s.titleKo);
   field("about", s.about);
+  field("aboutKo", s.aboutKo);
   out += std::string(out.size() > 1 ? ",\n " : "\n ") + "\"params\": {";
   for (size_t k = 0; k < s.params.size(); ++k) {
     const ParamSpec& spec = paramSpec(s.params[k].first);

@@ -6,7 +6,7 @@
 //   {
 //     "name": "double-slit",                       (optional; a gallery setup's key)
 //     "title": "Double slit", "titleKo": "...",     (optional)
-//     "about": "one line on what it shows",        (optional)
+//     "about": "one line on what it shows",        (optional; "aboutKo" in Korean)
 //     "params": {"grid": 256, "size": 20, "dp": 1, "kernel": "8", ...},
 //     "do": [ {"action": "slits", "x0": -10, "z0": 0, ...}, {"action": "fire"}, ... ],
 //     "probes": [[0, 6], [2.5, 6]],                 (optional; x, z in metres)
@@ -34,7 +34,7 @@ struct SetupAction {
 };
 
 struct Setup {
-  std::string name, title, titleKo, about;
+  std::string name, title, titleKo, about, aboutKo;
   std::vector<std::pair<ParamId, std::string>> params;  // as Params::setText takes them
   std::vector<SetupAction> actions;
   std::vector<std::pair<double, double>> probes;

@@ -89,3 +89,26 @@ test('the share link carries the lab to a fresh page, and setupText() reads back
   assert.equal(again.grid, 96);
   assert.equal(again.size, 12);
 });
+
+test('the panel\'s Wave lab group opens a gallery setup by its title, in Korean too, and clears it', async () => {
+  for (const lang of ['en', 'ko']) {
+    const { page, console } = await openPage(browser, `?backend=cpu&grid=96&caustics=off&lang=${lang}`);
+    await page.click('#group-waveLab summary');
+    const titles = await page.$$eval('#lab-setup option', (os) => os.map((o) => o.textContent));
+    await page.selectOption('#lab-setup', 'lens');
+    const about = await page.textContent('#lab-about');
+    await page.click('#lab-open');
+    const opened = await page.evaluate(() => ({ lab: window.playground.lab().map((i) => i.kind + (i.shape ? ':' + i.shape : '')), dp: window.playground.get().dp }));
+    await page.click('#lab-clear');
+    const cleared = await page.evaluate(() => window.playground.lab().length);
+    const gallery = await page.evaluate(() => window.playground.setups());
+    const lens = gallery.find((g) => g.name === 'lens');
+    assert.equal(titles.length, gallery.length);
+    assert.ok(titles.includes(lang === 'ko' ? lens.titleKo : lens.title), titles.join(', '));
+    assert.equal(about, lang === 'ko' ? lens.aboutKo : lens.about);
+    assert.deepEqual(opened.lab, ['lineSource', 'medium:lens']);
+    assert.equal(opened.dp, 1);
+    assert.equal(cleared, 0);
+    assert.deepEqual(problems(console), []);
+  }
+});

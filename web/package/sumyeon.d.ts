@@ -225,7 +225,7 @@ declare namespace Sumyeon {
     wave?: string;
     [key: string]: number | string | undefined;
   }
-  interface GallerySetup { name: string; title: string; titleKo: string; about: string; text: string }
+  interface GallerySetup { name: string; title: string; titleKo: string; about: string; aboutKo: string; text: string }
   interface Dent {
     /** metres */
     x?: number;
