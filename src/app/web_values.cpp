@@ -278,14 +278,7 @@ val labItemsOf(const std::vector<LabItem>& items) {
     o.set("kind", std::string(labKindName(it.kind)));
     if (it.kind == LabKind::Medium) o.set("shape", std::string(mediumShapeName(it.shape)));
     if (it.kind == LabKind::Source || it.kind == LabKind::LineSource) o.set("wave", std::string(waveformName(it.wave)));
-    const std::pair<const char*, double> fields[] = {
-        {"x0", it.x0}, {"z0", it.z0}, {"x1", it.x1}, {"z1", it.z1}, {"x2", it.x2}, {"z2", it.z2}, {"x", it.x0},
-        {"z", it.z0}, {"r", it.r}, {"t", it.t}, {"n", static_cast<double>(it.n)}, {"w", it.w}, {"d", it.d},
-        {"s", it.s}, {"f", it.f}, {"a", it.a}, {"phase", it.phase}, {"vx", it.vx}, {"vz", it.vz},
-        {"start", it.start}, {"stop", it.stop}};
-    std::string keys = "," + labKeys(it.kind, it.shape) + ",";
-    for (auto [key, v] : fields)
-      if (keys.find(std::string(",") + key + ",") != std::string::npos) o.set(key, v);
+    for (const auto& [key, v] : labItemValues(it)) o.set(key, v);
     list.call<void>("push", o);
   }
   return list;

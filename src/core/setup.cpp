@@ -291,14 +291,7 @@ Setup setupOf(const Params& params, const std::vector<LabItem>& lab) {
     a.action = labKindName(it.kind);
     if (it.kind == LabKind::Medium) a.input.text = mediumShapeName(it.shape);
     if (it.kind == LabKind::Source || it.kind == LabKind::LineSource) a.input.text = waveformName(it.wave);
-    const std::pair<const char*, double> fields[] = {
-        {"x0", it.x0}, {"z0", it.z0}, {"x1", it.x1}, {"z1", it.z1}, {"x2", it.x2}, {"z2", it.z2}, {"x", it.x0},
-        {"z", it.z0}, {"r", it.r}, {"t", it.t}, {"n", static_cast<double>(it.n)}, {"w", it.w}, {"d", it.d},
-        {"s", it.s}, {"f", it.f}, {"a", it.a}, {"phase", it.phase}, {"vx", it.vx}, {"vz", it.vz},
-        {"start", it.start}, {"stop", it.stop}};
-    std::string keys = "," + labKeys(it.kind, it.shape) + ",";
-    for (auto [key, v] : fields)
-      if (keys.find(std::string(",") + key + ",") != std::string::npos) a.input.values.emplace_back(key, v);
+    a.input.values = labItemValues(it);
     s.actions.push_back(std::move(a));
   }
   return s;

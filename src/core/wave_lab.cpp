@@ -139,6 +139,19 @@ std::string labKeys(LabKind kind, MediumShape shape) {
   return "";
 }
 
+std::vector<std::pair<std::string, double>> labItemValues(const LabItem& it) {
+  const std::pair<const char*, double> fields[] = {
+      {"x0", it.x0}, {"z0", it.z0}, {"x1", it.x1}, {"z1", it.z1}, {"x2", it.x2}, {"z2", it.z2}, {"x", it.x0},
+      {"z", it.z0}, {"r", it.r}, {"t", it.t}, {"n", static_cast<double>(it.n)}, {"w", it.w}, {"d", it.d},
+      {"s", it.s}, {"f", it.f}, {"a", it.a}, {"phase", it.phase}, {"vx", it.vx}, {"vz", it.vz},
+      {"start", it.start}, {"stop", it.stop}};
+  std::vector<std::pair<std::string, double>> out;
+  std::string keys = "," + labKeys(it.kind, it.shape) + ",";
+  for (auto [key, v] : fields)
+    if (keys.find(std::string(",") + key + ",") != std::string::npos) out.emplace_back(key, v);
+  return out;
+}
+
 bool sourceValue(const LabItem& src, double t, double& value) {
   double tau = t - src.start;
   if (tau < 0 || t >= src.stop) return false;

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/params.h"
@@ -66,6 +67,10 @@ const char* mediumShapeName(MediumShape shape);
 const char* waveformName(Waveform wave);
 // The keys each kind reads, in order ("x0,z0,x1,z1,t"); for a medium, those of its shape.
 std::string labKeys(LabKind kind, MediumShape shape = MediumShape::Box);
+
+// The item's values by the keys its kind reads (labKeys), in that order: what placing it
+// again takes (the setup's text, the page's lab()).
+std::vector<std::pair<std::string, double>> labItemValues(const LabItem& item);
 
 // The value of a source at time t (seconds), or false where it is off (before start, after
 // stop, a pulse after its one period): then it leaves the water alone.
