@@ -97,12 +97,18 @@ std::string gatherInto(GpuWater::Impl& im, GLuint vertexArray, const std::vector
                        GpuPrecision precision) {
   int width = std::min(static_cast<int>(cells.size()), kGatherWidth);
   int height = static_cast<int>((cells.size() + kGatherWidth - 1) / kGatherWidth);
-  std::vector<GLint> packed(static_cast<size_t>(width) * height * 2, 0);
-  for (size_t k = 0; k < cells.size(); ++k) { packed[2 * k] = cells[k].col; packed[2 * k + 1] = cells[k].row; }
-  if (im.gather.width != width || im.gather.height != height) {
-    std::string e = createTarget(im.gather, width, height, auxFormat(precision), GL_RGBA, nullptr);
+  // NOTE: grown, never shrunk: a new target is an allocation whose check (glGetError) waits
+  // for the GPU, and reads of several lengths (the cross-section, the narrator's) come
+  // every frame. Cell k sits at texel (k % W, k / W) of the target's row length W.
+  if (im.gather.width < width || im.gather.height < height) {
+    int w = height > 1 ? kGatherWidth : std::max(width, im.gather.width), h = std::max(height, im.gather.height);
+    std::string e = createTarget(im.gather, w, h, auxFormat(precision), GL_RGBA, nullptr);
     if (!e.empty()) { destroyTarget(im.gather); return e; }  // asked again next time
   }
+  width = im.gather.width;
+  height = static_cast<int>((cells.size() + width - 1) / width);
+  std::vector<GLint> packed(static_cast<size_t>(width) * height * 2, 0);
+  for (size_t k = 0; k < cells.size(); ++k) { packed[2 * k] = cells[k].col; packed[2 * k + 1] = cells[k].row; }
   GLint previous = 0;
   glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
   if (!im.cellsTexture) glGenTextures(1, &im.cellsTexture);
@@ -202,8 +208,10 @@ bool GpuWater::requestCorners(const std::vector<GridCell>& cells) {
   if (!gatherInto(im, im.vertexArray, cells, n_, precision_).empty()) return false;
   if (!im.lineBuffer) glGenBuffers(1, &im.lineBuffer);
   // Fenced by endFrame(), like a snapshot band: read once a frame has ended with the GPU idle.
-  readRowsAsync(im.gather, 0, im.gather.height, im.lineBuffer);
+  int rows = static_cast<int>((cells.size() + im.gather.width - 1) / im.gather.width);
+  readRowsAsync(im.gather, 0, rows, im.lineBuffer);
   im.lineCount = cells.size();
+  im.lineTexels = static_cast<size_t>(im.gather.width) * rows;
   im.lineRead.ask();
   return true;
 }
@@ -213,7 +221,7 @@ int GpuWater::pollCorners(std::vector<float>& out) {
   if (!im.lineRead.pending) return -1;
   if (!im.lineRead.ready(kLinePatience)) return 0;
   im.lineRead.drop();
-  std::vector<float> rgba(static_cast<size_t>(im.gather.width) * im.gather.height * 4);
+  std::vector<float> rgba(im.lineTexels * 4);  // the rows asked for, at their row length
   readPackBuffer(im.lineBuffer, rgba.size() * sizeof(float), rgba.data());
   out.assign(rgba.begin(), rgba.begin() + static_cast<std::ptrdiff_t>(im.lineCount * 4));
   return 1;

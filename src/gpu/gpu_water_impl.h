@@ -60,6 +60,7 @@ struct GpuWater::Impl {
   GLuint lineBuffer = 0, snapBuffer = 0;  // pixel-pack buffers of the async reads
   IdleRead lineRead, snapRead;  // the line's texels, the snapshot's band in flight
   size_t lineCount = 0;
+  size_t lineTexels = 0;  // the pack buffer's texels: the rows the request read
   int snapRow = -1, snapRows = 0, snapNext = 0;  // band in flight (snapRow, snapRows), next to ask
   unsigned imprints = 0, packedAt = 0;           // aux generation: an imprint overwrites the pack
   int cur = 0, fixCur = 0;
@@ -89,6 +90,7 @@ struct GpuWater::Impl {
     snapRead.forget();
     lineBuffer = snapBuffer = cellsTexture = 0;
     lineCount = 0;
+    lineTexels = 0;
     snapRow = -1;
     snapNext = 0;
   }
