@@ -53,11 +53,9 @@ ActionResult runClearLab(ActionHost& host, const Params& params, const ActionInp
 std::string labItemWith(const ActionDef& def, const Params& params, const ActionInput& in, LabItem& out) {
   out = LabItem{};
   std::string name = def.name;
-  static const std::pair<const char*, LabKind> kKinds[] = {
-      {"wall", LabKind::Wall}, {"slits", LabKind::Slits}, {"block", LabKind::Block}, {"disc", LabKind::Disc},
-      {"medium", LabKind::Medium}, {"source", LabKind::Source}, {"lineSource", LabKind::LineSource}};
-  for (auto [n, k] : kKinds)
-    if (name == n) out.kind = k;
+  for (LabKind k : {LabKind::Wall, LabKind::Slits, LabKind::Block, LabKind::Disc, LabKind::Medium, LabKind::Source,
+                    LabKind::LineSource})
+    if (name == labKindName(k)) out.kind = k;  // the row's name is the kind's
   if (out.kind == LabKind::Medium) {
     std::string shape = in.text.empty() ? "box" : in.text;
     bool found = false;
@@ -75,7 +73,7 @@ std::string labItemWith(const ActionDef& def, const Params& params, const Action
   if (std::string e = checkActionValues(def, params, in.values); !e.empty()) return e;
   std::string keys = labKeys(out.kind, out.shape);
   std::string who = out.kind == LabKind::Medium ? std::string("a medium ") + mediumShapeName(out.shape) : name;
-  auto reads = [&](std::string_view key) { return ("," + keys + ",").find("," + std::string(key) + ",") != std::string::npos; };
+  auto reads = [&](std::string_view key) { return labReads(out.kind, out.shape, key); };
   for (const auto& kv : in.values)
     if (!reads(kv.first)) return "'" + printable(kv.first) + "' is not a key of " + who + "; its keys: " + keys;
   // The geometry has no default: every point of the shape, and a round shape's radius, is given.

@@ -146,10 +146,13 @@ std::vector<std::pair<std::string, double>> labItemValues(const LabItem& it) {
       {"s", it.s}, {"f", it.f}, {"a", it.a}, {"phase", it.phase}, {"vx", it.vx}, {"vz", it.vz},
       {"start", it.start}, {"stop", it.stop}};
   std::vector<std::pair<std::string, double>> out;
-  std::string keys = "," + labKeys(it.kind, it.shape) + ",";
   for (auto [key, v] : fields)
-    if (keys.find(std::string(",") + key + ",") != std::string::npos) out.emplace_back(key, v);
+    if (labReads(it.kind, it.shape, key)) out.emplace_back(key, v);
   return out;
+}
+
+bool labReads(LabKind kind, MediumShape shape, std::string_view key) {
+  return ("," + labKeys(kind, shape) + ",").find("," + std::string(key) + ",") != std::string::npos;
 }
 
 bool sourceValue(const LabItem& src, double t, double& value) {
@@ -316,8 +319,7 @@ std::string inRange(const char* key, double v, double lo, double hi, const char*
 // The points and sizes of an item's shape.
 std::string checkShape(const LabItem& it, const Params& p) {
   double L = p.size(), half = 0.5 * L, sp = spacingOf(p);
-  std::string keys = "," + labKeys(it.kind, it.shape) + ",";
-  auto reads = [&](const char* key) { return keys.find(std::string(",") + key + ",") != std::string::npos; };
+  auto reads = [&](const char* key) { return labReads(it.kind, it.shape, key); };
   const std::pair<const char*, double> coords[] = {{"x0", it.x0}, {"z0", it.z0}, {"x1", it.x1}, {"z1", it.z1},
                                                    {"x2", it.x2}, {"z2", it.z2}, {"x", it.x0}, {"z", it.z0}};
   for (auto [key, v] : coords)

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -67,6 +68,8 @@ const char* mediumShapeName(MediumShape shape);
 const char* waveformName(Waveform wave);
 // The keys each kind reads, in order ("x0,z0,x1,z1,t"); for a medium, those of its shape.
 std::string labKeys(LabKind kind, MediumShape shape = MediumShape::Box);
+// Whether that kind (and shape) reads `key`: one of labKeys' entries.
+bool labReads(LabKind kind, MediumShape shape, std::string_view key);
 
 // The item's values by the keys its kind reads (labKeys), in that order: what placing it
 // again takes (the setup's text, the page's lab()).
