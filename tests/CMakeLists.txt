@@ -5,6 +5,7 @@ add_executable(core_tests
   test_height_field.cpp
   test_bodies.cpp
   test_floating.cpp
+  test_float_pressure.cpp
   test_af.cpp
   test_filter.cpp
   test_reference.cpp

@@ -30,6 +30,7 @@ class WholeFieldOnly final : public WaterBackend {
   void reset(int n, float size) override { w_.reset(n, size); }
   void capture(const std::vector<CaptureDisk>& d) override { w_.capture(d); }
   void imprint(const std::vector<Imprint>& i, const ImprintOptions& o) override { w_.imprint(i, o); }
+  void displace(const std::vector<Displacement>& d, float sign, float soft) override { w_.displace(d, sign, soft); }
   void convolve(const StepOptions& o) override { w_.convolve(o); }
   void readHeights(std::vector<float>& out) override { w_.readHeights(out); }
   FieldState readState() override { return w_.readState(); }

@@ -331,7 +331,7 @@ TEST(RigidBody, SlopePushFadesWithTheSamplesAge) {
     Body b = makeFloater(f);
     std::vector<float> h(kRingSamples);
     for (int k = 0; k < kRingSamples; ++k) h[k] = 0.01f * static_cast<float>(std::cos(2.0 * 3.14159265358979 * k / kRingSamples));
-    setWaterSamples(b, h.data(), spacing, p.dt(), 0);
+    setWaterSamples(b, h.data(), p, 0);
     b.sampleAge = age;  // as if the samples had waited `age` steps (the GPU's fence)
     StepPlan plan;
     advanceBody(b, p.dt(), p, spacing, 1, plan);

@@ -130,6 +130,7 @@
     caustics: ['Caustics on the floor', '바닥의 빛무늬 (커스틱)', '파동이 굴절시킨 햇빛이 수영장 바닥에 모이는 무늬 (그리기만)'],
     underwater: ['Underwater view', '수중 시점', '켬: 카메라가 수면 아래로 내려가 수영장 안을 봄 (그리기만)'],
     snapshot: ['Context-loss snapshot', '컨텍스트 손실 대비 스냅샷', 'GPU 수면의 스냅샷: GPU에서 읽기, 또는 매 스텝 따라가는 CPU 복사본'],
+    floatCoupling: ['How floaters press', '뜨는 물체가 누르는 방식', '압력: 물체 아래 물이 선체 모양에서 쉬어 가만히 뜬 물체는 주변을 흔들지 않음; 자국: 포탄처럼 표 1의 자국과 둘레'],
   };
   for (const w of ['w00', 'w01', 'w02', 'w10', 'w11', 'w12', 'w20', 'w21', 'w22']) {
     const i = Number(w[2]) - 1, j = Number(w[1]) - 1;
@@ -152,6 +153,7 @@
     fit16: ['16 fitted', '맞춘 16개'],
     auto: ['auto', '자동'], gpu: ['GPU', 'GPU'], cpu: ['CPU', 'CPU'], read: ['read from the GPU', 'GPU에서 읽기'],
     mirror: ['a CPU copy', 'CPU 복사본'],
+    pressure: ['pressure (the hull)', '압력 (선체)'], imprint: ['imprint (Table 1)', '자국 (표 1)'],
   };
 
   // Units as a physics student writes them.

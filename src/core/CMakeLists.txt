@@ -23,6 +23,7 @@ add_library(sumyeon_core STATIC
   setup_gallery.cpp
   sphere_fit.cpp
   sphere_contact.cpp
+  float_pressure.cpp
   water_backend.cpp
   wave_lab.cpp)
 target_include_directories(sumyeon_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

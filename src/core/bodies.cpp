@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/det_math.h"
+#include "core/float_pressure.h"
 #include "core/sphere_fit.h"
 
 namespace sumyeon {
@@ -28,7 +29,8 @@ float waterAt(const Body& b, float x, float z) {
   return b.waterLevel + b.waterSlope.x * (x - b.position.x) + b.waterSlope.y * (z - b.position.z);
 }
 
-// Farthest horizontal reach of a sphere surface from the centre of mass, at the current attitude.
+}  // namespace
+
 float horizontalExtent(const Body& b) {
   glm::mat3 r = b.orientation();
   float e = 0.0f;
@@ -39,11 +41,7 @@ float horizontalExtent(const Body& b) {
   return e;
 }
 
-float maxRadius(const Body& b) {
-  float r = 0.0f;
-  for (const BoundingSphere& s : b.spheres) r = std::max(r, s.radius);
-  return r;
-}
+namespace {
 
 // One semi-implicit Euler sub-step of a floating body: gravity; for each sphere, buoyancy
 // rho g V (V: the cap under the local water plane; a sphere's pressure force passes through
@@ -73,7 +71,7 @@ void integrateFloat(Body& b, float h, float size) {
     // rings, but their pull on the body through the ring samples comes a few steps late and
     // would pump a light, wide hull (the boat) instead of damping it.
     float rr = s.radius - std::min(d, 2.0f * s.radius);
-    f.y -= b.heaveDamping * kSpherePi * (s.radius * s.radius - rr * rr) * rel.y;
+    f.y -= b.dampingScale * b.heaveDamping * kSpherePi * (s.radius * s.radius - rr * rr) * rel.y;
     force += f;
     torque += glm::cross(arm, f);
   }
@@ -167,20 +165,24 @@ void emitContacts(Body& b, const Params& params, float spacing, double dt, int s
     } else if (!crossesWater(c, r, params.size())) {
       continue;
     }
-    if (floats && !touchingNow) {
+    if (floats && !touchingNow && params.floatCoupling() == FloatCoupling::Imprint) {
       // A floater stays in the water for good: fixHeight is saved around it every step
       // (the surface it presses down moves with the waves), so its dent holds the water
       // only where it would be inside the hull.
       plan.captures.push_back({b.position.x, b.position.z, horizontalExtent(b) + 2.0f * spacing});
     }
+    const bool presses = floats && params.floatCoupling() == FloatCoupling::Pressure;
     if (!b.touching && !touchingNow) {
       // Table 1, steps 1 and 5: first contact saves fixHeight and fixes AF for the contact.
-      plan.captures.push_back(captureFor(b, spacing));
+      if (!presses) plan.captures.push_back(captureFor(b, spacing));
       b.accelFactor = contactAccelFactor(params, b);
       ++b.contacts;
       if (!b.firstImpact) b.firstImpact = Impact{b.position.x, b.position.z, step};
     }
     touchingNow = true;
+    // With floatCoupling pressure a floater presses through its displacement instead
+    // (advanceBody, float_pressure.h): no capture, no imprint.
+    if (presses) continue;
     // Down: the lower part; up: the upper part. A floater always presses with its lower part
     // (rising, it lets the water follow; lifting water onto its deck is not modelled).
     float mode = floats || b.velocity.y < 0.0f ? -1.0f : 1.0f;
@@ -361,12 +363,14 @@ void advanceBody(Body& b, double dt, const Params& params, float spacing, int st
   // ends the step (20 boats must not take the step's whole imprint budget); a fast one, and
   // every other body, is swept through its sub-steps.
   bool sweep = b.motion != Motion::Float || n > 1;
+  b.dampingScale = params.floatCoupling() == FloatCoupling::Pressure ? kPressureDamping : 1.0f;
   if (sweep) emitContacts(b, params, spacing, dt, step, plan, touchingNow);
   for (int k = 0; k < n; ++k) {
     integrate(b, h, size);  // Table 1, step 7, swept in sub-steps
     if (sweep || k == n - 1) emitContacts(b, params, spacing, dt, step, plan, touchingNow);
   }
   if (b.motion == Motion::Float) ++b.sampleAge;
+  if (b.motion == Motion::Float && params.floatCoupling() == FloatCoupling::Pressure) appendDisplacements(b, plan.displacements);
   b.touching = touchingNow;
   retireIfDone(b, static_cast<float>(params.size()));
 }
@@ -445,40 +449,6 @@ std::string checkFloat(const FloatSpec& f, const Params& p) {
 Body makeFloater(const FloatSpec& f) {
   const BodyKindDef& d = kindDef(f.kind);
   return makeFloater(f, d.spheres, d.mass);
-}
-
-float ringRadius(const Body& b, float spacing) {
-  // Outside every footprint (soft edge of up to 4 cells) and rim (max(r, 2 spacing)).
-  return horizontalExtent(b) + std::max(maxRadius(b), 2.0f * spacing) + 4.0f * spacing;
-}
-
-void ringPoints(const Body& b, float spacing, std::vector<glm::vec2>& out) {
-  float r = ringRadius(b, spacing);
-  for (int k = 0; k < kRingSamples; ++k) {
-    double a = 2.0 * det::kPi * k / kRingSamples;
-    out.push_back({b.position.x + r * static_cast<float>(det::cos(a)),
-                   b.position.z + r * static_cast<float>(det::sin(a))});
-  }
-}
-
-void setWaterSamples(Body& b, const float* h, float spacing, double dt, int age) {
-  // A least-squares plane through the ring: its mean is the level at the centre, and for
-  // points evenly spaced on a circle of radius R the slope is (2 / (N R)) sum h_k (cos, sin).
-  float r = ringRadius(b, spacing);
-  double mean = 0.0, gx = 0.0, gz = 0.0;
-  for (int k = 0; k < kRingSamples; ++k) {
-    double a = 2.0 * det::kPi * k / kRingSamples;
-    mean += h[k];
-    gx += h[k] * det::cos(a);
-    gz += h[k] * det::sin(a);
-  }
-  float level = static_cast<float>(mean / kRingSamples);
-  int since = b.sampleAge - age;  // steps between the last samples and these
-  b.waterRate = b.sampled && since > 0 ? static_cast<float>((level - b.waterLevel) / (dt * since)) : 0.0f;
-  b.waterLevel = level;
-  b.waterSlope = {static_cast<float>(2.0 * gx / (kRingSamples * r)), static_cast<float>(2.0 * gz / (kRingSamples * r))};
-  b.sampled = true;
-  b.sampleAge = age;
 }
 
 void limitImprints(std::vector<Imprint>& imprints) {

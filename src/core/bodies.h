@@ -12,6 +12,7 @@
 
 #include "core/body_kinds.h"
 #include "core/params.h"
+#include "core/float_pressure.h"
 #include "core/sphere_contact.h"
 
 namespace sumyeon {
@@ -60,6 +61,7 @@ struct Body {
   bool sampled = false;       // waterLevel holds samples (else flat water at rest is assumed)
   int sampleAge = 0;          // steps since the water of the samples was read
   float heaveDamping = 0.0f;  // N s/m per m^2 of waterplane (makeFloater)
+  float dampingScale = 1.0f;  // kPressureDamping with floatCoupling pressure (advanceBody)
 
   glm::mat3 orientation() const;             // body frame -> world
   glm::vec3 sphereCentre(size_t i) const;    // world centre of sphere i
@@ -70,6 +72,7 @@ struct Body {
 struct StepPlan {
   std::vector<CaptureDisk> captures;
   std::vector<Imprint> imprints;
+  std::vector<Displacement> displacements;  // the floaters' pressure (floatCoupling pressure)
 };
 
 struct ShotSpec {
@@ -110,18 +113,23 @@ Body makeFloater(const FloatSpec& spec, const std::vector<BoundingSphere>& spher
 // height and each velocity component in the action table's ranges.
 std::string checkFloat(const FloatSpec& spec, const Params& params);
 Body makeFloater(const FloatSpec& spec);
+// The farthest horizontal reach of a sphere surface from the centre of mass, as turned now.
+float horizontalExtent(const Body& body);
 // The height of the centre of mass at which a floater of these spheres and mass rests
 // upright on flat water (bisection on the buoyancy of bodies.cpp); the sphere set's lowest
 // point minus a little if it cannot float (it sinks).
 float restHeight(const std::vector<BoundingSphere>& spheres, float mass);
 
-// The water a floater feels comes from kRingSamples heights on a ring around it, just outside
-// its footprint and the imprint's rim (its own dent would otherwise read as the water level):
-// the ring's points for the body's current position, and the plane fitted to their heights.
+// The water a floater feels comes from kRingSamples heights on a ring around it, outside
+// everything its own contact changes (its own dent would otherwise read as the water level):
+// with floatCoupling pressure two cells past its footprint's soft edge (float_pressure.h),
+// with imprint max(r, 2 cells) + 4 cells past its spheres (inside the rim, bodies.cpp). The
+// ring's radius, its points for the body's current position, and the plane fitted to them.
 constexpr int kRingSamples = 16;
-void ringPoints(const Body& body, float spacing, std::vector<glm::vec2>& out);
+float ringRadius(const Body& body, const Params& params);  // float_pressure.cpp, as the next two
+void ringPoints(const Body& body, const Params& params, std::vector<glm::vec2>& out);
 // `age`: steps since the water was sampled (0: it is this step's water).
-void setWaterSamples(Body& body, const float* heights, float spacing, double dt, int age);
+void setWaterSamples(Body& body, const float* heights, const Params& params, int age);
 // Samples up to kFreshSteps old push with their full slope; older ones less, none at twice that.
 constexpr int kFreshSteps = 8;
 

@@ -25,6 +25,11 @@ void MirroredWater::capture(const std::vector<CaptureDisk>& disks) {
   onMirror([&] { mirror_.capture(disks); });
 }
 
+void MirroredWater::displace(const std::vector<Displacement>& list, float sign, float softness) {
+  primary_->displace(list, sign, softness);
+  onMirror([&] { mirror_.displace(list, sign, softness); });
+}
+
 void MirroredWater::imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options) {
   primary_->imprint(imprints, options);
   onMirror([&] { mirror_.imprint(imprints, options); });

@@ -27,6 +27,7 @@ class MirroredWater final : public WaterBackend {
   void reset(int n, float size) override;
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
+  void displace(const std::vector<Displacement>& list, float sign, float softness) override;
   void convolve(const StepOptions& options) override;
   bool supportsLab() const override { return primary_->supportsLab(); }
   void readHeights(std::vector<float>& out) override { primary_->readHeights(out); }

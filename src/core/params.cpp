@@ -88,6 +88,9 @@ const std::array<ParamSpec, kParamCount> kSpecs = {{
     {P::Snapshot, "snapshot", "snapshot", "", 0, 0, 2, true, "auto|read|mirror",
      "the GPU water's context-loss snapshot: read back from the GPU, or a CPU copy that follows "
      "every step (auto: the copy on a software rasteriser up to grid 1024; the page and the window)"},
+    {P::FloatCoupling, "floatCoupling", "float-coupling", "", 1, 0, 1, true, "pressure|imprint",
+     "how a floater presses on the water: pressure (the water under it rests at its hull, so a "
+     "floater at rest disturbs nothing) or imprint (Table 1's dent and rim, as a shell does)"},
 }};
 
 // The actions' values (ActionValue order). The id is unused (ParamId::Count).

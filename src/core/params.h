@@ -47,6 +47,7 @@ enum class ParamId {
   Caustics,        // off | on: the sun's light focused by the waves on the pool floor (drawing only)
   Underwater,      // off | on: the camera may dip below the surface and sees the pool from inside
   Snapshot,        // auto | read | mirror: where the GPU water's context-loss snapshot comes from (front ends only)
+  FloatCoupling,   // pressure | imprint: how a floater presses on the water (float_pressure.h)
   Count
 };
 
@@ -97,6 +98,9 @@ enum class Backend { Auto, Gpu, Cpu };
 // The GPU water's context-loss snapshot: read back from the GPU, or a CPU copy of the water
 // that follows every step (core/mirrored_water.h); auto picks (app/backend_choice.h).
 enum class SnapshotSource { Auto, Read, Mirror };
+// How a floating body presses on the water: its hull as the water's rest shape under it
+// (pressure, float_pressure.h), or Table 1's imprint with its rim, as shells do (imprint).
+enum class FloatCoupling { Pressure, Imprint };
 enum class AfForm;  // sphere_contact.h
 // Shell materials (the `material` choice); kMaterialDensity[i] in kg/m^3, 0 for custom.
 enum class Material { Custom, Brick, Stone, Iron, Steel, Lead };
@@ -159,6 +163,7 @@ class Params {
   int stepsPerFrame() const { return static_cast<int>(value(ParamId::StepsPerFrame)); }
   Backend backend() const { return static_cast<Backend>(choice(ParamId::Backend)); }
   SnapshotSource snapshotSource() const { return static_cast<SnapshotSource>(choice(ParamId::Snapshot)); }
+  FloatCoupling floatCoupling() const { return static_cast<FloatCoupling>(choice(ParamId::FloatCoupling)); }
 
  private:
   int choice(ParamId id) const { return static_cast<int>(value(id)); }

@@ -109,11 +109,10 @@ void Scene::stopRunaway(float peak, bool finite) {
 void Scene::requestFloaterSamples() {
   sampleIds_.clear();
   samplePoints_.clear();
-  float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
   for (const Body& b : bodies_)
     if (b.motion == Motion::Float) {
       sampleIds_.push_back(b.id);
-      ringPoints(b, spacing, samplePoints_);
+      ringPoints(b, params_, samplePoints_);
     }
   if (!sampleIds_.empty()) water_->requestSamples(samplePoints_);
   sampleStep_ = steps_;
@@ -132,12 +131,11 @@ void Scene::takeFloaterSamples() {
     if (!water_->samplesInFlight()) sampleIds_.clear();
     return;
   }
-  float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
   size_t k = 0;
   for (Body& b : bodies_) {
     while (k < sampleIds_.size() && sampleIds_[k] < b.id) ++k;
     if (k < sampleIds_.size() && sampleIds_[k] == b.id)
-      setWaterSamples(b, &sampleValues_[k * kRingSamples], spacing, params_.dt(), steps_ - sampleStep_);
+      setWaterSamples(b, &sampleValues_[k * kRingSamples], params_, steps_ - sampleStep_);
   }
   sampleIds_.clear();
 }
@@ -163,7 +161,11 @@ void Scene::step() {
     options.lab = &labField_;
     options.drives = &drives_;
   }
+  // The floaters' pressure (float_pressure.h): equation (2) runs on the departure h - D.
+  const float softness = params_.softness();
+  if (!plan.displacements.empty()) water_->displace(plan.displacements, -1.0f, softness);
   water_->convolve(options);  // step 8
+  if (!plan.displacements.empty()) water_->displace(plan.displacements, 1.0f, softness);
   for (const Body& b : bodies_) history_[static_cast<size_t>(b.id)] = b;
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());

@@ -12,10 +12,8 @@
 #include "core/height_field.h"
 
 namespace sumyeon {
-namespace {
 
-// Vertices whose world position may lie within `radius` of (x, z): a box of rows and cols.
-CellBox boxNear(int n, float size, float x, float z, float radius) {
+CellBox cellsNear(int n, float size, float x, float z, float radius) {
   float h = size / static_cast<float>(n - 1), half = 0.5f * size;
   auto lo = [&](float v) { return std::max(0, static_cast<int>(std::floor((v - radius + half) / h))); };
   auto hi = [&](float v) { return std::min(n - 1, static_cast<int>(std::ceil((v + radius + half) / h))); };
@@ -24,12 +22,14 @@ CellBox boxNear(int n, float size, float x, float z, float radius) {
   return b;
 }
 
-void grow(CellBox& into, const CellBox& b) {
+void growBox(CellBox& into, const CellBox& b) {
   if (b.empty()) return;
   if (into.empty()) { into = b; return; }
   into.c0 = std::min(into.c0, b.c0); into.c1 = std::max(into.c1, b.c1);
   into.r0 = std::min(into.r0, b.r0); into.r1 = std::max(into.r1, b.r1);
 }
+
+namespace {
 
 // Squared horizontal distance from vertex (col, row) to (x, z), computed the way the shaders
 // compute it (world position = -L/2 + index * spacing).
@@ -69,7 +69,7 @@ void applyCaptures(const HeightField& field, std::vector<float>& fix,
                    const std::vector<CaptureDisk>& disks) {
   const int n = field.n();
   for (const CaptureDisk& d : disks) {
-    CellBox cb = boxNear(n, field.size(), d.x, d.z, d.radius);
+    CellBox cb = cellsNear(n, field.size(), d.x, d.z, d.radius);
     for (int row = cb.r0; row <= cb.r1; ++row)
       for (int col = cb.c0; col <= cb.c1; ++col)
         if (dist2(field.worldX(col), field.worldZ(row), d.x, d.z) <= d.radius * d.radius)
@@ -79,8 +79,8 @@ void applyCaptures(const HeightField& field, std::vector<float>& fix,
 
 ImprintGeometry imprintGeometry(const Imprint& m, float spacing, float halfSoft) {
   ImprintGeometry g;
-  g.rIn = m.radius + halfSoft;
-  float rOut = g.rIn + std::max(2.0f * m.radius, 8.0f * spacing);
+  g.rIn = footprintRadius(m.radius, halfSoft);
+  float rOut = rimOuterRadius(m.radius, spacing, halfSoft);
   g.rIn2 = g.rIn * g.rIn;
   g.rOut2 = rOut * rOut;
   g.invBand = 1.0f / (g.rOut2 - g.rIn2);
@@ -96,8 +96,8 @@ ImprintPlan planImprints(const std::vector<Imprint>& imprints, int n, float size
   for (const Imprint& m : imprints) {
     ImprintGeometry g = imprintGeometry(m, plan.spacing, plan.halfSoft);
     plan.geometry.push_back(g);
-    grow(plan.footprints, boxNear(n, size, m.x, m.z, g.rIn));
-    if (o.keepVolume) grow(plan.rims, boxNear(n, size, m.x, m.z, std::sqrt(g.rOut2)));
+    growBox(plan.footprints, cellsNear(n, size, m.x, m.z, g.rIn));
+    if (o.keepVolume) growBox(plan.rims, cellsNear(n, size, m.x, m.z, std::sqrt(g.rOut2)));
   }
   if (!o.keepVolume) return plan;
   // W in double: the rim pass scales by dC / W, so the rim's total is -dC to float rounding.
@@ -156,7 +156,7 @@ void imprintWinners(const ImprintWork& work) {
   for (size_t k = 0; k < work.imprints.size(); ++k) {
     const Imprint& im = work.imprints[k];
     const ImprintGeometry& g = work.plan.geometry[k];
-    CellBox cb = boxNear(n, work.field.size(), im.x, im.z, g.rIn);
+    CellBox cb = cellsNear(n, work.field.size(), im.x, im.z, g.rIn);
     float r2 = im.radius * im.radius;
     for (int row = cb.r0; row <= cb.r1; ++row)
       for (int col = cb.c0; col <= cb.c1; ++col) {

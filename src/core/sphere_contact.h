@@ -71,6 +71,13 @@ void applyCaptures(const HeightField& field, std::vector<float>& fixHeight,
 struct ImprintGeometry {
   float rIn, rIn2, rOut2, invBand;
 };
+// The two radii of that rule, the one statement of each (the floaters' water ring and their
+// pressure, bodies.cpp and float_pressure.h, use them too): rIn and rOut.
+inline float footprintRadius(float r, float halfSoft) { return r + halfSoft; }
+inline float rimOuterRadius(float r, float spacing, float halfSoft) {
+  float a = 2.0f * r, b = 8.0f * spacing;
+  return footprintRadius(r, halfSoft) + (a > b ? a : b);
+}
 ImprintGeometry imprintGeometry(const Imprint& imprint, float spacing, float halfSoft);
 
 // The cells a step's imprints can change: the bounding box of their footprints (rows r0..r1,
@@ -80,6 +87,9 @@ struct CellBox {
   bool empty() const { return c0 > c1 || r0 > r1; }
   long long cells() const { return empty() ? 0 : static_cast<long long>(c1 - c0 + 1) * (r1 - r0 + 1); }
 };
+// The vertices whose world position may lie within `radius` of (x, z); a box grown by another.
+CellBox cellsNear(int n, float size, float x, float z, float radius);
+void growBox(CellBox& into, const CellBox& b);
 struct ImprintPlan {
   float spacing = 0.0f, halfSoft = 0.0f, invSoft = 0.0f;
   std::vector<ImprintGeometry> geometry;  // one per imprint

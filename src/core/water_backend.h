@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/float_pressure.h"
 #include "core/height_field.h"
 #include "core/line_read.h"
 #include "core/sphere_contact.h"
@@ -36,6 +37,8 @@ class WaterBackend {
   virtual void capture(const std::vector<CaptureDisk>& disks) = 0;    // Table 1, step 1
   virtual void imprint(const std::vector<Imprint>& imprints,
                        const ImprintOptions& options = {}) = 0;         // steps 4 and 6
+  // The floaters' pressure (float_pressure.h): h[t] and h[t-1] += sign D, around convolve().
+  virtual void displace(const std::vector<Displacement>& list, float sign, float softness) = 0;
   virtual void convolve(const StepOptions& options) = 0;              // step 8, eqs (1)-(2)
   virtual void readHeights(std::vector<float>& out) = 0;              // h[t]
   // The line read: h[t] at the four corners of each cell (line_read.h), 4 floats a cell.
@@ -86,6 +89,9 @@ class CpuWater final : public WaterBackend {
   void reset(int n, float size) override;
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
+  void displace(const std::vector<Displacement>& list, float sign, float softness) override {
+    applyDisplacements(field_, list, sign, softness);
+  }
   void convolve(const StepOptions& options) override { field_.step(options); }
   void readHeights(std::vector<float>& out) override { out = field_.current(); }
   void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) override {

@@ -54,6 +54,7 @@ const std::string& glslPrelude() {
     s += "#define SUMYEON_DISKS " + std::to_string(kDisksPerPass) + "\n";
     s += "#define SUMYEON_IMPRINT_VEC4S " + std::to_string(kImprintVec4s * kMaxImprints) + "\n";
     s += "#define SUMYEON_IMPRINT_STRIDE " + std::to_string(kImprintVec4s) + "\n";
+    s += "#define SUMYEON_DISPLACE_VEC4S " + std::to_string(kDisplaceVec4s * kDisplaceBatch) + "\n";
     s += "#define SUMYEON_SPONGE_VEC4S " + std::to_string(kSpongeSlots / 4) + "\n";
     s += "#define SUMYEON_MAX_SOURCES " + std::to_string(kMaxSources) + "\n";
     // NOTE: as their bits, so the shader has exactly the core's floats (no decimal to parse).

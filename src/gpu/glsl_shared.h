@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "core/float_pressure.h"
 #include "core/height_field.h"
 #include "core/sphere_contact.h"
 
@@ -13,6 +14,7 @@ namespace sumyeon {
 
 constexpr int kDisksPerPass = 16;   // capture.glsl: u_disks[SUMYEON_DISKS], one capture pass
 constexpr int kImprintVec4s = 3;    // vec4s per imprint in u_imprints: SUMYEON_IMPRINT_STRIDE
+constexpr int kDisplaceVec4s = 2;   // vec4s per sphere in displace.glsl's u_spheres[SUMYEON_DISPLACE_VEC4S]
 constexpr int kSpongeSlots = kMaxSponge;  // friction values in u_sponge[SUMYEON_SPONGE_VEC4S] (vec4s)
 static_assert(kSpongeSlots % 4 == 0, "the sponge profile travels as vec4s");
 // convolve.glsl: SUMYEON_FLUSH_HEIGHT is the core's kFlushHeight (height_field.h, equation

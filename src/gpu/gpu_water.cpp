@@ -21,7 +21,7 @@ GLint kernelCode(Kernel k) { return k == Kernel::Eight ? 8 : k == Kernel::Four ?
 constexpr const char* kPrograms[kProgramCount] = {"convolve", "capture", "imprint", "copy",
                                                   "imprint_prev", "imprint_rows",
                                                   "imprint_total", "imprint_rim", "gather",
-                                                  "snapshot_pack", "convolve"};
+                                                  "snapshot_pack", "convolve", "displace"};
 // A variant's #defines: the last program is convolve.glsl with the wave lab.
 const char* programDefines(int i) { return i == 10 ? "#define SUMYEON_LAB 1\n" : ""; }
 constexpr int kImprintSlots = kImprintVec4s;  // glsl_shared.h
@@ -199,6 +199,38 @@ void imprintRimPass(GpuWater::Impl& im, RenderTarget& before, float size, const 
 }
 
 }  // namespace
+
+void GpuWater::displace(const std::vector<Displacement>& list, float sign, float softness) {
+  if (!ok() || list.empty()) return;
+  PassScope scope;
+  GlProgram& p = impl_->displace;
+  p.use();
+  const float spacing = size_ / static_cast<float>(n_ - 1);
+  const float halfSoft = 0.5f * softness * spacing;  // float_pressure.cpp's, from the same floats
+  glUniform1f(p.uniform("u_size"), size_);
+  glUniform1f(p.uniform("u_spacing"), spacing);
+  glUniform1f(p.uniform("u_invSoft"), halfSoft > 0.0f ? 1.0f / (2.0f * halfSoft) : 0.0f);
+  glUniform1f(p.uniform("u_sign"), sign);
+  glUniform1ui(p.uniform("u_zeroBits"), 0u);
+  for (Batch batch : displacementBatches(list)) {
+    const Displacement* at = list.data() + batch.begin;
+    const size_t count = batch.end - batch.begin;
+    CellBox box = displacementBox(at, count, n_, size_, halfSoft);
+    std::vector<float> packed(count * 4 * kDisplaceVec4s);
+    for (size_t k = 0; k < count; ++k) {
+      const Displacement& m = at[k];
+      float* v = &packed[k * 4 * kDisplaceVec4s];
+      v[0] = m.x; v[1] = m.z; v[2] = m.radius; v[3] = m.depth;
+      v[4] = m.gx; v[5] = m.gz; v[6] = footprintRadius(m.radius, halfSoft); v[7] = static_cast<float>(m.body);
+    }
+    bindTexture(p.uniform("u_state"), 0, impl_->curState().texture);
+    glUniform4i(p.uniform("u_box"), box.c0, box.c1, box.r0, box.r1);
+    glUniform1i(p.uniform("u_count"), static_cast<GLint>(count));
+    glUniform4fv(p.uniform("u_spheres"), static_cast<GLsizei>(count * kDisplaceVec4s), packed.data());
+    drawInto(impl_->nextState(), impl_->vertexArray);
+    impl_->cur = 1 - impl_->cur;
+  }
+}
 
 void GpuWater::imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options) {
   if (!ok() || imprints.empty()) return;

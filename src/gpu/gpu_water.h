@@ -44,6 +44,7 @@ class GpuWater final : public WaterBackend {
   size_t targetBytes() const;
   void capture(const std::vector<CaptureDisk>& disks) override;
   void imprint(const std::vector<Imprint>& imprints, const ImprintOptions& options = {}) override;
+  void displace(const std::vector<Displacement>& list, float sign, float softness) override;
   // With a wave lab (options.lab, options.drives) a second build of convolve.glsl runs it,
   // to the CPU's bits; the lab's field is uploaded when its version changes.
   void convolve(const StepOptions& options) override;

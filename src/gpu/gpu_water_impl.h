@@ -15,7 +15,7 @@
 
 namespace sumyeon {
 
-constexpr int kProgramCount = 11;  // GpuWater::Impl::programs, named in gpu_water.cpp
+constexpr int kProgramCount = 12;  // GpuWater::Impl::programs, named in gpu_water.cpp
 
 // A read-back that waits for a frame to end with the GPU idle: fenced anew after every frame
 // (frameEnded(), from GpuWater::endFrame()), so once the newest fence has passed, the GPU has
@@ -68,7 +68,7 @@ struct GpuWater::Impl {
   GlProgram &convolve = programs[0], &capture = programs[1], &imprint = programs[2],
             &copy = programs[3], &imprintPrev = programs[4], &imprintRows = programs[5],
             &imprintTotal = programs[6], &imprintRim = programs[7], &gatherProgram = programs[8],
-            &snapshotPack = programs[9], &convolveLab = programs[10];
+            &snapshotPack = programs[9], &convolveLab = programs[10], &displace = programs[11];
   GLuint vertexArray = 0;
   GpuGather floatSamples;  // the floaters' water samples (gpu_gather.h)
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);

@@ -25,6 +25,7 @@ class HeadlessGpuWater final : public WaterBackend {
   void reset(int n, float size) override { water_->reset(n, size); }
   void capture(const std::vector<CaptureDisk>& d) override { water_->capture(d); }
   void imprint(const std::vector<Imprint>& i, const ImprintOptions& o) override { water_->imprint(i, o); }
+  void displace(const std::vector<Displacement>& d, float sign, float soft) override { water_->displace(d, sign, soft); }
   void convolve(const StepOptions& o) override { water_->convolve(o); }
   bool supportsLab() const override { return water_->supportsLab(); }
   void readHeights(std::vector<float>& out) override { water_->readHeights(out); }

@@ -88,4 +88,45 @@ TEST(GpuFloating, WithoutWaitingTheWavesStillCarryTheFloaters) {
 }
 
 }  // namespace
+// floatCoupling pressure (core/float_pressure.h): the displace pass (shaders/displace.glsl)
+// gives the CPU's bits, with a thrown duck and a drop, and with more pressing spheres than one
+// pass takes (14 boats: 84 spheres, two batches), on an odd and an even grid.
+TEST(GpuFloating, ThePressurePassGivesTheCpusBits) {
+  SUMYEON_REQUIRE_GL();
+  for (int grid : {96, 129})
+    for (bool crowd : {false, true}) {
+      Params p = floatParams(grid);
+      ASSERT_EQ(p.setText(ParamId::FloatCoupling, "pressure"), "");
+      auto water = std::make_unique<GpuWater>(p.grid(), p.size(), GpuPrecision::Float32);
+      ASSERT_TRUE(water->ok()) << water->error();
+      Scene cpu(p, std::make_unique<CpuWater>(p.grid(), p.size()));
+      Scene gpu(p, std::move(water));
+      for (Scene* s : {&cpu, &gpu}) {
+        if (!crowd) {
+          populate(*s);
+          continue;
+        }
+        for (int k = 0; k < 14; ++k)
+          ASSERT_GE(s->addFloater({BodyKind::Boat, -4.5f + 1.3f * (k % 7), k < 7 ? -2.0f : 2.0f, 20.0f * k, std::nullopt, glm::vec3(0.0f)}), 0);
+      }
+      std::vector<float> a, b;
+      size_t differing = 0;
+      for (int k = 1; k <= 240; ++k) {
+        cpu.step();
+        gpu.step();
+        if (k % 40) continue;
+        cpu.heights(a);
+        gpu.heights(b);
+        ASSERT_EQ(a.size(), b.size());
+        for (size_t i = 0; i < a.size(); ++i) differing += a[i] != b[i];
+      }
+      EXPECT_EQ(differing, 0u) << "grid " << grid << (crowd ? ", 14 boats" : "");
+      float deepest = 0.0f;
+      for (float v : a) deepest = std::min(deepest, v);
+      EXPECT_LT(deepest, -0.05f) << "the hulls press the water";
+      std::printf("pressure, grid %d%s: %zu differing heights in 6 checks; deepest %.3f m\n", grid, crowd ? ", 14 boats" : "",
+                  differing, deepest);
+    }
+}
+
 }  // namespace sumyeon::test
