@@ -236,7 +236,8 @@
         this.button('labSave', () => download(doc, new Blob([p.setupText()], { type: 'application/json' }), 'sumyeon-setup.json'),
           { id: this.id('lab-save') })]);
       return this.group('waveLab', [this.e('div', { class: 'control' }, [this.e('label', { for: id, text: t.labSetup }), select]),
-        about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file])], true);
+        about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file]),
+        ...(global.SumyeonLabView ? [(this.labView = global.SumyeonLabView.attach(p, { t, id: (x) => this.id(x), doc })).element] : [])], true);
     }
 
     resetView() {
@@ -441,6 +442,7 @@
       this.readouts.destroy();
       if (this.offFrame) this.offFrame();
       if (this.stopRecording) this.stopRecording();
+      if (this.labView) this.labView.destroy();  // the wave lab's top view (lab_view.js)
       this.offChange();
       for (const node of this.added) node.remove();
       this.added = [];

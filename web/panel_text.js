@@ -50,6 +50,19 @@
     range: (label, lo, hi, unit) => label + ' must be from ' + lo + ' to ' + hi + (unit ? ' ' + unit : '') + '.',
     refused: (label, why) => label + ': ' + why,
     notNumber: (label) => label + ' needs a number.',
+    // The wave lab's top view (web/lab_view.js).
+    topView: 'The water seen from above, the lab drawn on it; the cannon\'s wall at the top',
+    topTools: 'Drawing tools', topWall: 'Wall', topSlits: 'Slits', topBlock: 'Block', topDisc: 'Disc', topSource: 'Source',
+    topLineSource: 'Line source', topMediumBox: 'Shallow box', topMediumDisc: 'Shallow disc', topMove: 'Move',
+    topDelete: 'Delete', topTape: 'Tape measure', topSection: 'Cross-section', topProbe: 'Probe',
+    topHint: 'Pick a tool, then drag on the water (click for a source or a probe, or to delete). x runs right, z down: the cannon\'s wall at the top, as the 3D view first shows it.',
+    topCannon: 'cannon', topPlaced: 'Placed', topMoved: 'Moved', topDeleted: 'Deleted', topNothing: 'Nothing there to pick.',
+    topTapeRead: (m, n, lambda) => m + ' m = ' + n + ' wavelengths (λ = ' + lambda + ' m, the first sine source)',
+    topTapeMetres: (m) => m + ' m (no sine source: no wavelength)',
+    topSectionLabel: 'Height of the water along the drawn line, from A to B', topSectionAxis: 'distance from A',
+    topSectionNone: 'Draw a line with the cross-section tool first.', topSaveCsv: 'Save CSV',
+    topTable: 'Drawn cross-section as a table', topTableCaption: 'Height of the water along the drawn line',
+    topTableDistance: 'Distance from A (m)',
   };
 
   const ko = {
@@ -93,6 +106,18 @@
     range: (label, lo, hi, unit) => label + ': ' + lo + '에서 ' + hi + (unit ? ' ' + unit : '') + ' 사이의 값이어야 합니다.',
     refused: (label) => label + ': 지금의 다른 설정과 함께 쓸 수 없는 값입니다.',
     notNumber: (label) => label + ': 숫자를 넣어 주세요.',
+    topView: '위에서 본 수면과 그 위에 그린 실험; 대포가 있는 벽이 위쪽',
+    topTools: '그리기 도구', topWall: '벽', topSlits: '슬릿', topBlock: '상자', topDisc: '원판', topSource: '파원',
+    topLineSource: '선 파원', topMediumBox: '얕은 상자', topMediumDisc: '얕은 원', topMove: '옮기기',
+    topDelete: '지우기', topTape: '줄자', topSection: '단면', topProbe: '측정점',
+    topHint: '도구를 고르고 수면 위를 드래그하세요 (파원, 측정점, 지우기는 클릭). x는 오른쪽, z는 아래쪽: 처음 3D 화면처럼 대포가 있는 벽이 위쪽입니다.',
+    topCannon: '대포', topPlaced: '놓음', topMoved: '옮김', topDeleted: '지움', topNothing: '거기에는 고를 것이 없습니다.',
+    topTapeRead: (m, n, lambda) => m + ' m = 파장 ' + n + '개 (λ = ' + lambda + ' m, 첫 사인 파원)',
+    topTapeMetres: (m) => m + ' m (사인 파원이 없어 파장 없음)',
+    topSectionLabel: 'A에서 B까지 그린 선을 따라 잰 수면의 높이', topSectionAxis: 'A에서의 거리',
+    topSectionNone: '먼저 단면 도구로 선을 그으세요.', topSaveCsv: 'CSV 저장',
+    topTable: '그린 단면을 표로 보기', topTableCaption: '그린 선을 따라 잰 수면의 높이',
+    topTableDistance: 'A에서의 거리 (m)',
   };
 
   // The core's parameters: [English label, Korean label, Korean tooltip]. The English

@@ -2,7 +2,8 @@
 // across the square, so the crater, the column and the outgoing wave read as a curve.
 // draw(canvas, playground, options): options.scale (metres above and below rest; fixed, so
 // one shot compares with the next; default: follows the field, never below 5 cm),
-// options.axis (the distance axis' words, e.g. 'distance from the cannon'), options.landing.
+// options.axis (the distance axis' words, e.g. 'distance from the cannon'), options.landing,
+// options.segment ({x0, z0, x1, z1} in metres: that line instead of the shot's; the top view's).
 (function (global) {
   'use strict';
 
@@ -21,10 +22,15 @@
     const landingT = line.landing ? Math.hypot(line.landing.x - start[0], line.landing.z - start[1]) : null;
     return { start, dir, reach, landingT };
   }
+  // A line drawn on the top view (web/lab_view.js): from (x0, z0) to (x1, z1), no landing.
+  function segmentLine(g) {
+    const reach = Math.hypot(g.x1 - g.x0, g.z1 - g.z0) || 1e-9;
+    return { start: [g.x0, g.z0], dir: [(g.x1 - g.x0) / reach, (g.z1 - g.z0) / reach], reach, landingT: null };
+  }
   function draw(canvas, playground, options) {
     const o = options || {};
     if (pending.get(canvas)) return;
-    const { start, dir, reach, landingT } = shotSegment(playground);
+    const { start, dir, reach, landingT } = o.segment ? segmentLine(o.segment) : shotSegment(playground);
     const samples = 241;
     pending.set(canvas, true);
     playground.lineAsync({ x0: start[0], z0: start[1], x1: start[0] + dir[0] * reach, z1: start[1] + dir[1] * reach, samples })
@@ -118,9 +124,10 @@
   // of the water's height (cm) every `spacing` metres (default 0.5) along the shot's line,
   // read when asked (not live). words: {caption, distance, height} (panel_text.js's
   // stripTableCaption, stripTableDistance, stripTableHeight); a row at the predicted landing is marked.
-  function table(doc, playground, words, spacing) {
+  // segment: {x0, z0, x1, z1}: along that line instead of the shot's (the top view's).
+  function table(doc, playground, words, spacing, segment) {
     const step = spacing > 0 ? spacing : 0.5;
-    const { start, dir, reach, landingT } = shotSegment(playground);
+    const { start, dir, reach, landingT } = segment ? segmentLine(segment) : shotSegment(playground);
     const n = Math.floor(reach / step + 1e-9);
     const end = n * step;
     return playground.lineAsync({ x0: start[0], z0: start[1], x1: start[0] + dir[0] * end, z1: start[1] + dir[1] * end, samples: n + 1 })
@@ -154,21 +161,27 @@
 
   // The panel's block for the table: one button that shows it (read when pressed) and hides
   // it again (aria-expanded says which). t: the panel's words; ids: {button, holder}.
-  function tableToggle(doc, playground, t, ids) {
+  // line (the top view's drawn section): {segment() ({x0, z0, x1, z1} or null), spacing(),
+  // words: {button, hide, caption, distance, height}} in place of the shot's line and words.
+  function tableToggle(doc, playground, t, ids, line) {
+    const w = line ? line.words : { button: t.stripTable, hide: t.stripTableHide, caption: t.stripTableCaption,
+      distance: t.stripTableDistance, height: t.stripTableHeight, landing: t.stripLanding };
     const holder = doc.createElement('div');
     holder.className = 'section-table-holder';
     holder.id = ids.holder;
     const toggle = doc.createElement('button');
     toggle.type = 'button';
     toggle.id = ids.button;
-    toggle.textContent = t.stripTable;
+    toggle.textContent = w.button;
     toggle.setAttribute('aria-expanded', 'false');
     toggle.setAttribute('aria-controls', ids.holder);
-    const shown = (on) => { toggle.textContent = on ? t.stripTableHide : t.stripTable; toggle.setAttribute('aria-expanded', String(on)); };
+    const shown = (on) => { toggle.textContent = on ? w.hide : w.button; toggle.setAttribute('aria-expanded', String(on)); };
     toggle.addEventListener('click', () => {
       if (holder.firstChild) { holder.replaceChildren(); shown(false); return; }
-      table(doc, playground, { caption: t.stripTableCaption, distance: t.stripTableDistance, height: t.stripTableHeight,
-        landing: t.stripLanding }).then((element) => { holder.replaceChildren(element); shown(true); }, () => {});
+      const segment = line ? line.segment() : null;
+      if (line && !segment) return;
+      table(doc, playground, w, line ? line.spacing() : undefined, segment)
+        .then((element) => { holder.replaceChildren(element); shown(true); }, () => {});
     });
     const buttons = doc.createElement('div');
     buttons.className = 'buttons';

@@ -120,7 +120,7 @@ class WebPlayground {
   val kinds() const { return kindsValue(); }
   double energy() { current(); return app_->energy(); }
   val bodies() const { return bodiesOf(app_->bodies()); }
-  val lab() { return labItemsOf(app_->scene().lab()); }
+  val lab() { return labItemsOf(app_->scene().lab(), app_->params()); }
   // A setup (core/setup.h) as JSON text: the whole scene replaced, or with actionsOnly its
   // "do" list run on the scene as it is (the share link's lab=). "" or the message; a bad
   // setup changes nothing.

@@ -270,7 +270,7 @@ val shotLineOf(const Trajectory& shot, const Params& params) {
   return out;
 }
 
-val labItemsOf(const std::vector<LabItem>& items) {
+val labItemsOf(const std::vector<LabItem>& items, const Params& params) {
   val list = val::array();
   for (const LabItem& it : items) {
     val o = val::object();
@@ -279,6 +279,7 @@ val labItemsOf(const std::vector<LabItem>& items) {
     if (it.kind == LabKind::Medium) o.set("shape", std::string(mediumShapeName(it.shape)));
     if (it.kind == LabKind::Source || it.kind == LabKind::LineSource) o.set("wave", std::string(waveformName(it.wave)));
     for (const auto& [key, v] : labItemValues(it)) o.set(key, v);
+    if (it.kind == LabKind::Source || it.kind == LabKind::LineSource) o.set("wavelength", sourceWavelength(it.f, params));
     list.call<void>("push", o);
   }
   return list;

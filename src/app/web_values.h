@@ -46,8 +46,9 @@ emscripten::val cameraOf(const OrbitCamera& camera);
 // waterSlopeX, waterSlopeZ}.
 emscripten::val bodiesOf(const std::vector<Body>& bodies);
 // The wave lab's items: [{id, kind, shape (a medium), wave (a source), and the keys the kind
-// reads (core/wave_lab.h labKeys)}], in metres, Hz, seconds and degrees.
-emscripten::val labItemsOf(const std::vector<LabItem>& items);
+// reads (core/wave_lab.h labKeys)}], in metres, Hz, seconds and degrees; a source's entry also
+// has wavelength: what the core predicts at `params` (sourceWavelength, m; 0 past the filter).
+emscripten::val labItemsOf(const std::vector<LabItem>& items, const Params& params);
 // The gallery (core/setup.h): [{name, title, titleKo, about, text}].
 emscripten::val setupsValue();
 // The body kinds' table (body_kinds.h) for menus and docs: [{name, label, labelKo, motion,
