@@ -180,27 +180,29 @@
       }
       if (this.section && now - this.lastSection >= 100 && global.SumyeonSection) {
         this.lastSection = now;
-        global.SumyeonSection.draw(this.sectionCanvas, this.p, { segment: this.section, axis: this.t.topSectionAxis });
+        global.SumyeonSection.draw(this.sectionCanvas, this.p, { segment: this.section, axis: this.t.topSectionAxis, minScale: 0.005 });
       }
     }
 
-    // The heights into a small image: rest mid blue, crests pale, troughs dark; the colour's
-    // full height follows the field (up at once, down slowly).
+    // The heights into a small image: rest mid blue, crests pale, troughs dark, on a square-root
+    // scale whose full height follows the field's 97th percentile of |h| (up at once, down
+    // slowly), so a source's own cells do not hide the waves it makes.
     readField() {
       const h = this.p.heights(), n = Math.round(Math.sqrt(h.length));
       const step = Math.max(1, Math.ceil(n / MAX_TEXELS)), m = Math.ceil(n / step);
       if (this.fieldCanvas.width !== m) { this.fieldCanvas.width = m; this.fieldCanvas.height = m; this.image = null; }
       const ctx = this.fieldCanvas.getContext('2d');
       if (!this.image) this.image = ctx.createImageData(m, m);
-      let peak = 0;
-      for (let i = 0; i < h.length; i += 7) peak = Math.max(peak, Math.abs(h[i]) || 0);
-      const target = Math.max(0.002, peak);
+      const stride = Math.max(1, Math.floor(h.length / 4096)), seen = [];
+      for (let i = 0; i < h.length; i += stride) seen.push(Math.abs(h[i]) || 0);
+      seen.sort((a, b) => a - b);
+      const target = Math.max(0.002, 1.2 * seen[Math.floor(0.97 * (seen.length - 1))]);
       this.scale = target > this.scale ? target : 0.9 * this.scale + 0.1 * target;
       const data = this.image.data, inv = 1 / this.scale;
       for (let r = 0; r < m; r++) {
         for (let c = 0; c < m; c++) {
-          const u = Math.max(-1, Math.min(1, (h[r * step * n + c * step] || 0) * inv)), o = 4 * (r * m + c);
-          const lo = u < 0 ? -u : 0, hi = u > 0 ? u : 0;
+          const v = Math.max(-1, Math.min(1, (h[r * step * n + c * step] || 0) * inv)), o = 4 * (r * m + c);
+          const lo = v < 0 ? Math.sqrt(-v) : 0, hi = v > 0 ? Math.sqrt(v) : 0;
           data[o] = 40 + 190 * hi - 35 * lo; data[o + 1] = 100 + 145 * hi - 80 * lo; data[o + 2] = 165 + 90 * hi - 110 * lo;
           data[o + 3] = 255;
         }

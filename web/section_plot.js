@@ -3,7 +3,8 @@
 // draw(canvas, playground, options): options.scale (metres above and below rest; fixed, so
 // one shot compares with the next; default: follows the field, never below 5 cm),
 // options.axis (the distance axis' words, e.g. 'distance from the cannon'), options.landing,
-// options.segment ({x0, z0, x1, z1} in metres: that line instead of the shot's; the top view's).
+// options.segment ({x0, z0, x1, z1} in metres: that line instead of the shot's; the top view's),
+// options.minScale (the least scale that follows the field, m; default 0.05).
 (function (global) {
   'use strict';
 
@@ -46,7 +47,8 @@
         }
         let scale = o.scale;
         if (!(scale > 0)) {
-          scale = Math.max(0.05, 0.8 * (followed.get(canvas) || 0.05) + 0.2 * peak * 1.2);
+          const floor = o.minScale > 0 ? o.minScale : 0.05;  // the top view's sections: 5 mm
+          scale = Math.max(floor, 0.8 * (followed.get(canvas) || floor) + 0.2 * peak * 1.2);
           followed.set(canvas, scale);
         }
         render(canvas, points, reach, landingT, scale, o);
@@ -99,7 +101,7 @@
       ctx.lineWidth = 1;
     }
     ctx.fillStyle = ink;
-    ctx.fillText('±' + (Math.round(scale * 100) / 100) + ' m', 4, 12);
+    ctx.fillText('±' + Number(scale.toPrecision(2)) + ' m', 4, 12);
     if (!o.axis) {
       const label = reach.toFixed(0) + ' m →';
       ctx.fillText(label, w - ctx.measureText(label).width - 4, hgt - 4);

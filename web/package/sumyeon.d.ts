@@ -223,6 +223,8 @@ declare namespace Sumyeon {
     kind: 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource';
     shape?: string;
     wave?: string;
+    /** a source's: the wavelength (m) the core predicts for its f on open water (0 past the filter) */
+    wavelength?: number;
     [key: string]: number | string | undefined;
   }
   interface GallerySetup { name: string; title: string; titleKo: string; about: string; aboutKo: string; text: string }
