@@ -1,18 +1,13 @@
-// The wave lab's top view (issue 22): the water seen from above, its heights colour-mapped
-// (p.heights(), every ~100 ms on the cpu backend, every ~500 ms on the gpu one, where it is a
-// readback of the whole field; at most 256 x 256 texels drawn), the lab's items drawn over it
-// (p.lab(): walls, slits, blocks and discs solid, media dashed, sources as dots and lines),
-// the cannon's wall marked. x runs to the right and z down, so the cannon's wall (z = -size/2)
-// is at the top, as the 3D view's first camera, across the pool from the cannon, sees it.
-// A tool bar draws with the pointer (pointer events: mouse, pen and touch): each placement is
-// a call of the public API, so the core checks it, and a refused one shows the core's message.
-// The tape measure reads metres and wavelengths of the lab's first sine source (the core's
-// predicted wavelength, p.lab()'s `wavelength`); the section tool plots the heights along a
-// drawn line (p.lineAsync, section_plot.js's plot) with a CSV and a data table; the probe
-// tool (where p.probe exists) places probes and draws them numbered.
-//
-// `SumyeonLabView.attach(playground, {t, id})` (t: the panel's words, id: its id prefixer)
-// returns {element, destroy()}; the panel's Wave lab group holds the element.
+// The wave lab's top view (issue 22): the water from above, its heights colour-mapped
+// (p.heights() every ~100 ms on the cpu backend, ~500 ms on the gpu one, where it is a
+// readback of the whole field), the lab's items over it (p.lab()), the cannon's wall marked:
+// x right, z down, so the cannon's wall (z = -size/2) is at the top, as the 3D view's first
+// camera, across the pool from the cannon, sees it. A tool bar draws with the pointer
+// (pointer events): each placement is a call of the public API, so the core checks it and a
+// refusal shows its message. Also a tape (metres and wavelengths of the first sine source,
+// p.lab()'s `wavelength`), a cross-section along a drawn line (p.lineAsync, section_plot.js)
+// with CSV and table, and probes where p.probe exists. `SumyeonLabView.attach(playground,
+// {t, id, doc})` (the panel's words and id prefixer) returns {element, view, destroy()}.
 (function (global) {
   'use strict';
 
@@ -455,11 +450,7 @@
       }, (err) => this.say(err.message));
     }
 
-    destroy() {
-      this.offFrame();
-      this.offChange();
-      this.element.remove();
-    }
+    destroy() { this.offFrame(); this.offChange(); this.element.remove(); }
   }
 
   // A slit barrier's solid pieces [x0, z0, x1, z1] (metres): n gaps of width w, centres d
@@ -503,6 +494,5 @@
     const view = new TopView(playground, options || {});
     return { element: view.element, view, destroy: () => view.destroy() };
   }
-
   global.SumyeonLabView = { attach, slitPieces, itemDistance };
 })(typeof window !== 'undefined' ? window : globalThis);

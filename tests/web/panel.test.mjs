@@ -113,7 +113,9 @@ test('the buttons, the toggles and the Space key act through the API', async () 
 });
 
 test('every control has a label and is reached with the Tab key', async () => {
-  const controls = await page.$$eval('#panel input, #panel select, #panel button', (els) => els.map((e) => {
+  // Not those hidden for now (the top view's fields of the tools not chosen, its probe tool
+  // without p.probe, its section's buttons before a section is drawn): no one reaches those.
+  const controls = await page.$$eval('#panel input, #panel select, #panel button', (els) => els.filter((e) => !e.closest('[hidden]')).map((e) => {
     const label = e.id && document.querySelector(`label[for="${e.id}"]`);
     return { id: e.id, name: (label && label.textContent) || e.getAttribute('aria-label') || e.textContent };
   }));
