@@ -207,6 +207,7 @@
     }
 
     draw() {
+      if (this.canvas.offsetParent === null) return;  // the group is closed
       const g = this.frame(), ctx = this.canvas.getContext('2d');
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.fillStyle = '#285aa5';

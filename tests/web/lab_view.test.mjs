@@ -167,6 +167,7 @@ test('the drawn cross-section: its CSV has distance, x, z, h and h is p.line() a
   assert.equal(await v.page.getAttribute('#top-table-show', 'aria-expanded'), 'true');
   assert.match(await v.page.textContent('#top-table caption'), /drawn line/);
   assert.ok(await v.page.locator('#top-table tbody tr').count() >= 10);
+  await v.page.screenshot({ path: path.join(artifacts, 'lab_view_section.png') });
   assert.deepEqual(problems(v.console), []);
 });
 
@@ -192,6 +193,16 @@ test('with p.probe, the probe tool places one by a click and draws it numbered',
     const d = c.getContext('2d').getImageData(Math.round((x - r.left) * s), Math.round((y - r.top) * s), 1, 1).data;
     return d[0] > 200 && d[1] < 130 && d[2] > 120 && d[2] < 210;
   }, [cx, cy]);
+});
+
+test('a touch screen: a tap places a source where the finger meant', async () => {
+  const v = await openTopView('?backend=cpu&grid=64&caustics=off', { hasTouch: true, isMobile: true });
+  await v.tool('source');
+  const [x, y] = v.at(3, -4);
+  await v.page.touchscreen.tap(x, y);
+  const lab = await v.lab();
+  assert.equal(lab.length, 1, await v.status());
+  near(lab[0].x, 3, v.pixel + 0.01, 'x'); near(lab[0].z, -4, v.pixel + 0.01, 'z');
 });
 
 test('gpu backend: the view reads the whole field at most every ~500 ms, and draws a wall', async () => {
