@@ -70,7 +70,6 @@
       this.offFrame = playground.onFrame(() => this.tick());
       this.offChange = playground.onChange(() => this.draw());
     }
-
     build() {
       const t = this.t;
       this.canvas = el(this.doc, 'canvas', { class: 'top-view', id: this.id('top-view'), role: 'img', 'aria-label': t.topView });
@@ -85,7 +84,6 @@
       this.selectTool('wall');
       return block;
     }
-
     toolBar() {
       this.toolButtons = new Map();
       const bar = el(this.doc, 'div', { class: 'buttons top-tools', role: 'toolbar', 'aria-label': this.t.topTools });
@@ -99,7 +97,6 @@
       }
       return bar;
     }
-
     // One number field per key, with the core's default, range and help (p.actions()).
     fieldRow() {
       this.fields = new Map();
@@ -119,7 +116,6 @@
       }
       return row;
     }
-
     sectionBlock() {
       const t = this.t, S = global.SumyeonSection;
       this.sectionCanvas = el(this.doc, 'canvas', { class: 'top-section', id: this.id('top-section'), role: 'img',
@@ -137,14 +133,12 @@
       this.sectionHolder.hidden = true;
       return this.sectionHolder;
     }
-
     selectTool(name) {
       this.tool = name;
       for (const [n, b] of this.toolButtons) b.setAttribute('aria-pressed', String(n === name));
       const used = new Set(TOOLS.find((x) => x.name === name).fields);
       for (const [key, f] of this.fields) f.wrap.hidden = !used.has(key);
     }
-
     say(text) { this.status.textContent = text; }
 
     // ---- geometry: the canvas is the water's square, edge to edge, x right, z down ----
@@ -178,7 +172,6 @@
         global.SumyeonSection.draw(this.sectionCanvas, this.p, { segment: this.section, axis: this.t.topSectionAxis, minScale: 0.005 });
       }
     }
-
     // The heights into a small image: rest mid blue, crests pale, troughs dark, on a square-root
     // scale whose full height follows the field's 97th percentile of |h| (up at once, down
     // slowly), so a source's own cells do not hide the waves it makes.
@@ -205,7 +198,6 @@
       ctx.putImageData(this.image, 0, 0);
       this.fieldInfo = { n, step, m };
     }
-
     draw() {
       if (this.canvas.offsetParent === null) return;  // the group is closed
       const g = this.frame(), ctx = this.canvas.getContext('2d');
@@ -225,7 +217,6 @@
       }
       this.drawMarks(ctx, g);
     }
-
     // One item of p.lab() (shifted by off while it is being moved).
     drawItem(ctx, g, it, off) {
       const dx = off ? off.x : 0, dz = off ? off.z : 0, X = (x) => g.px(x + dx), Z = (z) => g.pz(z + dz);
@@ -252,7 +243,6 @@
       }
       ctx.restore();
     }
-
     solidLine(ctx, pieces, width) {
       ctx.lineCap = 'butt';
       for (const [colour, w] of [[INK.rim, width + 2], [INK.solid, width]]) for (const q of pieces) this.line(ctx, q, colour, w);
@@ -262,13 +252,15 @@
       ctx.beginPath(); ctx.moveTo(q[0], q[1]); ctx.lineTo(q[2], q[3]); ctx.stroke();
       ctx.setLineDash([]);
     }
-
     // A medium: its outline dashed, its speed factor written inside.
     mediumOutline(ctx, g, it, X, Z) {
       ctx.strokeStyle = INK.medium; ctx.lineWidth = 2 * g.dpr; ctx.setLineDash([6 * g.dpr, 4 * g.dpr]);
       ctx.beginPath();
       let at;
-      if (it.shape === 'box' || it.shape === 'ramp') {
+      if (it.shape === 'ramp') {  // s from 1 at (x0, z0) to s at (x1, z1): the segment, arrowed
+        ctx.moveTo(X(it.x0), Z(it.z0)); ctx.lineTo(X(it.x1), Z(it.z1)); ctx.arc(X(it.x1), Z(it.z1), 3 * g.dpr, 0, 2 * Math.PI);
+        at = [X(it.x1), Z(it.z1) - 6 * g.dpr];
+      } else if (it.shape === 'box') {
         ctx.rect(X(Math.min(it.x0, it.x1)), Z(Math.min(it.z0, it.z1)), Math.abs(it.x1 - it.x0) * g.k, Math.abs(it.z1 - it.z0) * g.k);
         at = [X((it.x0 + it.x1) / 2), Z((it.z0 + it.z1) / 2)];
       } else if (it.shape === 'prism') {
@@ -289,7 +281,6 @@
       ctx.fillStyle = colour; ctx.fillText(text, x, y);
       ctx.textAlign = 'left';
     }
-
     // The cannon's wall, the axes, the probes, the tape, the section and the gesture under way.
     drawMarks(ctx, g) {
       const d = g.dpr, t = this.t;
@@ -315,7 +306,6 @@
       if (tape) seg({ x0: tape.from.x, z0: tape.from.z, x1: tape.to.x, z1: tape.to.z }, INK.tape);
       if (this.drag) this.drawPreview(ctx, g, this.drag);
     }
-
     drawPreview(ctx, g, drag) {
       const tool = TOOLS.find((x) => x.name === drag.tool), a = drag.from, b = drag.to, d = g.dpr;
       ctx.strokeStyle = INK.preview; ctx.lineWidth = 2 * d; ctx.setLineDash([4 * d, 3 * d]);
@@ -350,7 +340,6 @@
       this.draw();
     }
     cancel() { this.drag = null; this.draw(); }
-
     // What a finished gesture does: the API call of its tool; a refusal is the core's message.
     commit(drag) {
       const tool = TOOLS.find((x) => x.name === drag.tool), t = this.t, a = drag.from, b = drag.to;
@@ -390,12 +379,17 @@
         if (dx || dz) { this.p.moveLab({ id: drag.id, dx, dz }); this.say(t.topMoved); }
         return;
       }
-      const id = this.pick(drag.to);
-      if (id === null) { this.say(t.topNothing); return; }
-      this.p.removeLab(id);
+      const id = this.pick(drag.to), probe = id === null ? this.pickProbe(drag.to) : null;
+      if (id === null && probe === null) { this.say(t.topNothing); return; }
+      if (id !== null) this.p.removeLab(id); else this.p.removeProbe(probe);
       this.say(t.topDeleted);
     }
-
+    // A probe under a point (where the page has p.removeProbe), or null.
+    pickProbe(q) {
+      if (typeof this.p.removeProbe !== 'function' || typeof this.p.probes !== 'function') return null;
+      const g = this.frame(), hit = this.p.probes().find((o) => dist(o, q) <= 10 * g.dpr / g.k);
+      return hit ? hit.id : null;
+    }
     // The item under a point: the nearest within a few pixels (inside a solid shape: 0), the
     // latest placed first where they tie; null when none.
     pick(q) {
@@ -495,5 +489,5 @@
     const view = new TopView(playground, options || {});
     return { element: view.element, view, destroy: () => view.destroy() };
   }
-  global.SumyeonLabView = { attach, slitPieces, itemDistance };
+  global.SumyeonLabView = { attach };
 })(typeof window !== 'undefined' ? window : globalThis);

@@ -179,6 +179,7 @@ test('with p.probe, the probe tool places one by a click and draws it numbered',
     window.probeCalls = list;
     p.probe = ({ x, z }) => { list.push({ id: list.length, x, z }); return list.length - 1; };
     p.probes = () => list.slice();
+    p.removeProbe = (id) => { list.splice(list.findIndex((q) => q.id === id), 1); };
   });
   await v.page.waitForSelector('#top-tool-probe:not([hidden])');
   await v.tool('probe');
@@ -193,6 +194,10 @@ test('with p.probe, the probe tool places one by a click and draws it numbered',
     const d = c.getContext('2d').getImageData(Math.round((x - r.left) * s), Math.round((y - r.top) * s), 1, 1).data;
     return d[0] > 200 && d[1] < 130 && d[2] > 120 && d[2] < 210;
   }, [cx, cy]);
+  // The delete tool removes a probe under the pointer (p.removeProbe) when no lab item is there.
+  await v.tool('delete');
+  await v.click([2, 3]);
+  assert.equal(await v.page.evaluate(() => window.probeCalls.length), 0);
 });
 
 test('a touch screen: a tap places a source where the finger meant', async () => {
