@@ -101,6 +101,13 @@ test('the pointer places a wall, slits, a disc and a source where it meant; move
   assert.equal(await v.status(), expected);
   assert.equal((await v.lab()).length, 3);
   assert.equal(await v.page.getAttribute('#top-status', 'aria-live'), 'polite');
+  // A shallow box of speed factor 0.6, dragged corner to corner the other way round.
+  await v.tool('mediumBox');
+  await v.page.fill('#top-field-s', '0.6');
+  await v.drag([7, 8], [4, 5]);
+  const box = (await v.lab())[3];
+  assert.deepEqual([box.kind, box.shape, box.s], ['medium', 'box', 0.6]);
+  for (const [k, e] of [['x0', 4], ['z0', 5], ['x1', 7], ['z1', 8]]) near(box[k], e, tol, 'medium ' + k);
   assert.deepEqual(problems(v.console), []);
 });
 
