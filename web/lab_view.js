@@ -78,7 +78,7 @@
       for (const [type, fn] of [['pointerdown', 'down'], ['pointermove', 'move'], ['pointerup', 'up'], ['pointercancel', 'cancel']]) {
         this.canvas.addEventListener(type, (e) => this[fn](e));
       }
-      const hint = el(this.doc, 'p', { class: 'explain', text: t.topHint });
+      const hint = el(this.doc, 'p', { class: 'explain', text: t.topHint + ' ' + t.topLegend });
       const block = el(this.doc, 'div', { class: 'top-block', id: this.id('top-block') },
         [this.toolBar(), this.canvas, this.fieldRow(), this.status, hint, this.sectionBlock()]);
       this.selectTool('wall');

@@ -63,6 +63,7 @@
     topSectionNone: 'Draw a line with the cross-section tool first.', topSaveCsv: 'Save CSV',
     topTable: 'Drawn cross-section as a table', topTableCaption: 'Height of the water along the drawn line',
     topTableDistance: 'Distance from A (m)',
+    topLegend: 'Pale: crests, dark: troughs; black: walls; orange: sources; yellow dashes: shallow water.',
   };
 
   const ko = {
@@ -118,6 +119,7 @@
     topSectionNone: '먼저 단면 도구로 선을 그으세요.', topSaveCsv: 'CSV 저장',
     topTable: '그린 단면을 표로 보기', topTableCaption: '그린 선을 따라 잰 수면의 높이',
     topTableDistance: 'A에서의 거리 (m)',
+    topLegend: '밝은 곳: 마루, 어두운 곳: 골; 검정: 벽; 주황: 파원; 노란 점선: 얕은 물.',
   };
 
   // The core's parameters: [English label, Korean label, Korean tooltip]. The English
