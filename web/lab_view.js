@@ -303,7 +303,10 @@
         this.label(ctx, g, 'B', g.px(this.section.x1), g.pz(this.section.z1) - 5 * d, INK.section, 'center');
       }
       const tape = this.drag && this.drag.tool === 'tape' ? this.drag : this.tape;
-      if (tape) seg({ x0: tape.from.x, z0: tape.from.z, x1: tape.to.x, z1: tape.to.z }, INK.tape);
+      if (tape) {  // its length on the view as it is drawn; the live region says it once, on release
+        seg({ x0: tape.from.x, z0: tape.from.z, x1: tape.to.x, z1: tape.to.z }, INK.tape);
+        this.label(ctx, g, dist(tape.from, tape.to).toFixed(2) + ' m', g.px(tape.to.x), g.pz(tape.to.z) - 8 * d, INK.tape, 'center');
+      }
       if (this.drag) this.drawPreview(ctx, g, this.drag);
     }
     drawPreview(ctx, g, drag) {
@@ -328,7 +331,6 @@
     move(e) {
       if (!this.drag) return;
       this.drag.to = this.metresAt(e);
-      if (this.drag.tool === 'tape') this.sayTape(this.drag.from, this.drag.to);
       this.draw();
     }
     up(e) {
