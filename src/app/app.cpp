@@ -95,7 +95,9 @@ void App::makeScene(const Params& params) {
 }
 
 void App::newScene(const Params& params, std::unique_ptr<WaterBackend> water) {
+  std::unique_ptr<Scene> old = std::move(scene_);
   scene_ = std::make_unique<Scene>(params, std::move(water));
+  if (old) scene_->copyLabFrom(*old);  // the lab is the scene's setting, as its parameters are
   // NOTE: a frame loop never stalls on the floaters' samples: on the GPU they come a frame late.
   scene_->setSampleWait(false);
   snap_.bind(*scene_, gpu_, mirror_);

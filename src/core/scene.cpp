@@ -214,6 +214,12 @@ void Scene::rasterize() {
   ++labVersion_;
 }
 
+void Scene::copyLabFrom(const Scene& other) {
+  lab_ = other.lab_;
+  nextLabId_ = other.nextLabId_;
+  rasterize();
+}
+
 int Scene::addLabItem(LabItem item, std::string* error) {
   std::string e = checkLabItem(item, params_);
   // NOTE: the cpu and gpu backends (and the mirror of the gpu) run the lab, to the same bits;

@@ -84,6 +84,8 @@ class Scene {
   bool removeLabItem(int id);
   std::string moveLabItem(int id, double dx, double dz);
   void clearLab();
+  // Another scene's lab, ids and all (a new backend keeps the lab: App::newScene).
+  void copyLabFrom(const Scene& other);
   const std::vector<LabItem>& lab() const { return lab_; }
   const LabField& labField() const { return labField_; }
   // Changes whenever an item is added, moved or removed (for renderers' caches).

@@ -290,6 +290,45 @@ TEST_P(LabThroughTheApp, ContextLossKeepsTheCpusBits) {
   EXPECT_GT(maxAbs(hc), 5e-3);
 }
 
+// A change of backend makes the water anew (at rest) but keeps the lab, ids and all: after
+// it the water is a fresh cpu scene's with the same lab, to the bit, on each backend.
+TEST(LabThroughTheApp, AChangeOfBackendKeepsTheLab) {
+  SUMYEON_REQUIRE_GL();
+  Params p = paramsFor({64, "8", "absorb"});
+  ASSERT_EQ(p.setText(ParamId::Backend, "gpu"), "");
+  GlCaps caps;
+  caps.floatTargets = caps.halfFloatTargets = true;
+  caps.renderer = "llvmpipe";
+  App app(p, caps);
+  ASSERT_EQ(app.stats().backend, "gpu");
+  std::vector<LabItem> items = labFor(p);
+  std::vector<int> ids;
+  addAll(app.scene(), items, ids);
+  app.scene().removeLabItem(ids.front());  // ids need not start at 0 nor be dense
+  app.step(30);
+  for (const char* backend : {"cpu", "gpu"}) {
+    std::vector<LabItem> before = app.scene().lab();
+    Params next = app.scene().params();
+    ASSERT_EQ(next.setText(ParamId::Backend, backend), "");
+    app.setParams(next);
+    ASSERT_EQ(app.stats().backend, backend);
+    ASSERT_EQ(app.scene().lab().size(), before.size()) << backend;
+    for (size_t i = 0; i < before.size(); ++i) {
+      EXPECT_EQ(app.scene().lab()[i].id, before[i].id) << backend;
+      EXPECT_EQ(app.scene().lab()[i].kind, before[i].kind) << backend;
+    }
+    Scene fresh(next);
+    for (const LabItem& it : before) ASSERT_GE(fresh.addLabItem(it), 0);
+    app.step(60);
+    for (int k = 0; k < 60; ++k) fresh.step();
+    std::vector<float> ha, hf;
+    app.heights(ha);
+    fresh.heights(hf);
+    EXPECT_EQ(differingCells(ha, hf), 0) << backend;
+    EXPECT_GT(maxAbs(hf), 5e-3) << "the lab's sources run";
+  }
+}
+
 std::string sourceName(const ::testing::TestParamInfo<const char*>& info) { return info.param; }
 INSTANTIATE_TEST_SUITE_P(SnapshotSources, LabThroughTheApp, ::testing::Values("read", "mirror"), sourceName);
 #endif
