@@ -1,7 +1,8 @@
 // The native glue: a GLFW window with an OpenGL ES 3.0 context (EGL) and a while loop, keys
 // and mouse fed to the App. Mirrors web_main.cpp: both only create a context and call
 // App::frame(). Usage: sumyeon-app [--name value ...] [--fire] [--fish] [--frames N]
-// [--float] [--mesh FILE] [--screenshot FILE.png], parameters by their API names. Keys: Space fires, F the
+// [--float] [--mesh FILE] [--setup NAME|FILE] [--screenshot FILE.png], parameters by their API
+// names (a setup's parameters first; the ones given win). Keys: Space fires, F the
 // fish, O places a floater (the kinds in turn), B the bounding spheres, P pause, N step, R reset,
 // Home the default view.
 #include <GLFW/glfw3.h>
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <iterator>
 #include <vector>
 #include <set>
@@ -21,6 +23,7 @@
 #include "app/app.h"
 #include "core/custom_object.h"
 #include "core/png_image.h"
+#include "core/setup.h"
 #include "gpu/gpu_targets.h"
 
 using namespace sumyeon;
@@ -39,6 +42,7 @@ struct Script {
   bool fire = false, fish = false, floaters = false;
   std::string screenshot;
   std::string mesh;  // --mesh FILE: your own object (the O key places it in turn)
+  std::optional<Setup> setup;  // --setup NAME|FILE: a setup of the gallery or a file (core/setup.h)
 };
 State state;
 
@@ -106,6 +110,42 @@ void onMove(GLFWwindow*, double, double) {
 
 void onScroll(GLFWwindow*, double, double dy) { state.app->wheel(static_cast<float>(-dy * 100.0)); }
 
+// --setup NAME|FILE: the gallery's setup or a file's, read and checked whole; its parameters
+// go into `params` (the flags parsed after it win: main() parses them again on top).
+std::string readSetup(const std::string& value, Params& params, Script& script) {
+  if (script.setup) return "";  // main()'s second pass: read already
+  std::string text;
+  if (const char* g = findGallerySetup(value)) {
+    text = g;
+  } else {
+    std::ifstream f(value, std::ios::binary);
+    if (!f) return "--setup: '" + printable(value) + "' is neither a setup of the gallery nor a file that can be read";
+    text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  Setup s;
+  if (std::string e = parseSetup(text, s); !e.empty()) return "--" + e;
+  Params given;
+  if (std::string e = setupParams(s, given); !e.empty()) return "--setup: " + e;
+  params = given;
+  script.setup = std::move(s);
+  return "";
+}
+
+// A setup's actions and camera (degrees, as the page's) on the window's app.
+std::string applySetup(App& app, const Setup& s) {
+  AppActionHost host(app);
+  if (std::string e = runSetupActions(s, host, app.params()); !e.empty()) return "--setup: " + e;
+  const OrbitCamera& c = app.camera();
+  double yaw = c.yaw, pitch = c.pitch, distance = c.distance;
+  for (const auto& [key, v] : s.camera) {
+    if (key == "yaw") yaw = v * (3.14159265358979323846 / 180.0);
+    if (key == "pitch") pitch = v * (3.14159265358979323846 / 180.0);
+    if (key == "distance") distance = v;
+  }
+  app.setCamera(yaw, pitch, distance);
+  return "";
+}
+
 // --name value pairs through the one parameter set, and the script flags; "" or the message.
 std::string parseArgs(int argc, char** argv, Params& params, Script& script) {
   std::set<std::string> seen;
@@ -128,6 +168,10 @@ std::string parseArgs(int argc, char** argv, Params& params, Script& script) {
     }
     if (key == "screenshot") { script.screenshot = value; continue; }
     if (key == "mesh") { script.mesh = value; continue; }
+    if (key == "setup") {
+      if (std::string e = readSetup(value, params, script); !e.empty()) return e;
+      continue;
+    }
     auto id = findParam(key);
     if (!id) return "--" + key + ": not a parameter";
     if (std::string e = params.setText(*id, value); !e.empty()) return withFlagNames(e);
@@ -200,7 +244,13 @@ void runFrames(App& app, const Script& script) {
 int main(int argc, char** argv) {
   Params params;
   Script script;
-  if (std::string e = parseArgs(argc, argv, params, script); !e.empty()) {
+  std::string e = parseArgs(argc, argv, params, script);
+  if (e.empty() && script.setup) {  // the flags given win over the setup's parameters
+    Script again;
+    again.setup = script.setup;
+    e = parseArgs(argc, argv, params, again);
+  }
+  if (!e.empty()) {
     std::fprintf(stderr, "sumyeon-app: %s\n", e.c_str());
     return 2;
   }
@@ -216,6 +266,11 @@ int main(int argc, char** argv) {
     if (!app.error().empty()) { std::fprintf(stderr, "sumyeon-app: %s\n", app.error().c_str()); return 1; }
     state.app = &app;
     if (!script.mesh.empty() && !loadMesh(app, script.mesh)) return 2;
+    if (script.setup) {
+      if (std::string se = applySetup(app, *script.setup); !se.empty()) { std::fprintf(stderr, "sumyeon-app: %s\n", se.c_str()); return 2; }
+      std::printf("sumyeon-app: setup %s: %zu lab items, grid %d\n", script.setup->name.empty() ? "(file)" : script.setup->name.c_str(),
+                  app.scene().lab().size(), app.params().grid());
+    }
     glfwSetKeyCallback(state.window, onKey);
     glfwSetMouseButtonCallback(state.window, onButton);
     glfwSetCursorPosCallback(state.window, onMove);

@@ -25,3 +25,9 @@ gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu)
 add_test(NAME water_sim_backend_gpu COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_backend_test.sh
   $<TARGET_FILE:water-sim> ${SUMYEON_WEB_BUILD}/water-sim.js)
 set_tests_properties(water_sim_backend_gpu PROPERTIES LABELS gpu)
+
+# The native window's --setup (issue 22): a gallery setup and a file, flags winning, bad input.
+if(TARGET sumyeon-app)
+  add_test(NAME app_setup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app_setup_test.sh $<TARGET_FILE:sumyeon-app>)
+  set_tests_properties(app_setup PROPERTIES LABELS gpu)
+endif()
