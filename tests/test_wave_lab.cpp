@@ -506,3 +506,57 @@ TEST(Setups, WaterSimOpensAGallerySetupAndItsFile) {
   EXPECT_EQ(a, b);
   EXPECT_GT(*std::max_element(a.begin(), a.end()), 1e-4f);
 }
+
+// Bodies meet the lab's stone (Scene::meetWalls): a boat thrown at a wall at 1.5 m/s never
+// has a sphere reach it and ends on its own side; a sphere dropped on a block rests on its top
+// (kWallTop) and leaves the water untouched, while the same drop beside the block makes waves.
+TEST(WaveLab, BodiesMeetTheStone) {
+  for (int grid : {96, 128}) {
+    Params p;
+    ASSERT_EQ(p.set(ParamId::Grid, grid), "");
+    ASSERT_EQ(p.set(ParamId::Size, 12.0), "");
+    Scene s(p);
+    LabItem wall;
+    wall.kind = LabKind::Wall;
+    wall.x0 = 1.0; wall.z0 = -5.0; wall.x1 = 1.0; wall.z1 = 5.0; wall.t = 0.2;
+    ASSERT_GE(s.addLabItem(wall), 0);
+    FloatSpec f;
+    f.kind = BodyKind::Boat;
+    f.x = -1.5f;
+    f.headingDeg = 90.0f;  // its 2 m length along x, toward the wall
+    f.velocity = glm::vec3(1.5f, 0.0f, 0.0f);
+    int id = s.addFloater(f);
+    float deepest = -1e9f;  // the farthest a sphere's surface got toward the wall
+    for (int k = 0; k < 600; ++k) {
+      s.step();
+      const Body* b = s.body(id);
+      ASSERT_NE(b, nullptr);
+      for (size_t i = 0; i < b->spheres.size(); ++i) deepest = std::max(deepest, b->sphereCentre(i).x + b->spheres[i].radius);
+    }
+    EXPECT_LT(deepest, 0.9f + 12.0f / (grid - 1)) << "grid " << grid << ": no sphere enters the wall (its face at x = 0.9)";
+    EXPECT_GT(deepest, 0.5f) << "grid " << grid << ": the boat did reach the wall";
+    EXPECT_LT(s.body(id)->position.x, 0.0f) << "grid " << grid;
+
+    for (bool onStone : {true, false}) {
+      Scene d(p);
+      LabItem block;
+      block.kind = LabKind::Block;
+      block.x0 = -1.0; block.z0 = -1.0; block.x1 = 1.0; block.z1 = 1.0;
+      ASSERT_GE(d.addLabItem(block), 0);
+      float x = onStone ? 0.0f : 3.0f;
+      d.dropSphere({x, 0.0f, 0.3f, 2.0f, 1500.0f});
+      for (int k = 0; k < 120; ++k) d.step();
+      std::vector<float> h;
+      d.heights(h);
+      double e = 0.0;
+      for (float v : h) e += double(v) * v;
+      if (onStone) {
+        ASSERT_EQ(d.bodies().size(), 1u);
+        EXPECT_NEAR(d.bodies()[0].position.y - 0.3f, kWallTop, 1e-4) << "it rests on the block's top";
+        EXPECT_EQ(e, 0.0) << "grid " << grid << ": the water is untouched";
+      } else {
+        EXPECT_GT(e, 1e-3) << "grid " << grid << ": beside the block the drop makes waves";
+      }
+    }
+  }
+}

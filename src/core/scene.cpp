@@ -148,9 +148,12 @@ void Scene::step() {
   // Bodies record impacts by the number this step will have once done (CSV rows, --png-step).
   for (Body& b : bodies_) {
     bool before = b.firstImpact.has_value();
+    glm::vec3 was = b.position;
     advanceBody(b, params_.dt(), params_, spacing, steps_ + 1, plan);
+    if (!labField_.wall.empty()) meetWalls(b, was);
     if (!before && b.firstImpact) { ++impacts_; lastImpact_ = *b.firstImpact; }
   }
+  if (!labField_.wall.empty()) dropImprintsOnWalls(plan);
   limitImprints(plan.imprints);
   if (plan.captures.size() > static_cast<size_t>(kMaxCaptures)) plan.captures.resize(kMaxCaptures);
   water_->capture(plan.captures);   // Table 1, step 1
@@ -212,6 +215,39 @@ void Scene::reset() {
 void Scene::rasterize() {
   labField_ = rasterizeLab(lab_, params_.grid(), params_.size());
   ++labVersion_;
+}
+
+void Scene::meetWalls(Body& b, const glm::vec3& before) {
+  const float size = params_.size();
+  bool floats = b.motion == Motion::Float;
+  for (size_t i = 0; i < b.spheres.size() && b.alive; ++i) {
+    glm::vec3 c = b.sphereCentre(i);
+    float r = b.spheres[i].radius;
+    if (!floats && c.y - r > kWallTop) continue;  // still above the stone
+    bool hit = wallAt(labField_, size, c.x, c.z);
+    for (int k = 0; k < 8 && !hit; ++k) {
+      double a = det::kPi * k / 4.0;
+      hit = wallAt(labField_, size, c.x + r * static_cast<float>(det::cos(a)), c.z + r * static_cast<float>(det::sin(a)));
+    }
+    if (!hit) continue;
+    if (floats) {
+      b.position.x = before.x;
+      b.position.z = before.z;
+      b.velocity.x *= -0.5f;
+      b.velocity.z *= -0.5f;
+      return;
+    }
+    // It lands on the stone and stays there, resting on its top.
+    b.position.y += kWallTop - (c.y - r);
+    b.velocity = glm::vec3(0.0f);
+    b.spin = glm::vec3(0.0f);
+    return;
+  }
+}
+
+void Scene::dropImprintsOnWalls(StepPlan& plan) const {
+  auto onWall = [&](const Imprint& m) { return wallAt(labField_, params_.size(), m.x, m.z); };
+  plan.imprints.erase(std::remove_if(plan.imprints.begin(), plan.imprints.end(), onWall), plan.imprints.end());
 }
 
 void Scene::copyLabFrom(const Scene& other) {

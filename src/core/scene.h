@@ -154,6 +154,11 @@ class Scene {
   int nextLabId_ = 0;
   int labVersion_ = 0;
   void rasterize();
+  // The lab's stone (wave_lab.h kWallTop): a floater that would enter it is put back where
+  // it was, its horizontal velocity reversed at half speed; any other body that comes down on
+  // it stops there, resting on its top; and no imprint is made over a wall (no crater on stone).
+  void meetWalls(Body& body, const glm::vec3& before);
+  void dropImprintsOnWalls(StepPlan& plan) const;
   Mesh customMesh_;
   std::vector<BoundingSphere> customSpheres_;
   float customMass_ = 0.0f;

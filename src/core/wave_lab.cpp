@@ -381,4 +381,12 @@ std::string checkLabItem(const LabItem& it, const Params& p) {
   return "";
 }
 
+bool wallAt(const LabField& f, float size, float x, float z) {
+  if (f.wall.empty() || f.n < 2) return false;
+  float cell = size / static_cast<float>(f.n - 1);
+  long col = std::lround((x + 0.5f * size) / cell), row = std::lround((z + 0.5f * size) / cell);
+  if (col < 0 || row < 0 || col >= f.n || row >= f.n) return false;
+  return f.wall[static_cast<size_t>(row) * f.n + col] != 0;
+}
+
 }  // namespace sumyeon

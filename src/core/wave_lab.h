@@ -97,6 +97,11 @@ struct LabField {
   bool empty() const { return speed2.empty() && wall.empty(); }
 };
 LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size);
+// Walls, slits, blocks and discs are stone from the pool's floor to this height above the
+// rest level (drawn so, render/lab_shapes.h; bodies meet them there: Scene::meetWalls).
+constexpr float kWallTop = 0.25f;
+// Whether the vertex nearest world (x, z) is a wall cell (false off the square or with no wall).
+bool wallAt(const LabField& field, float size, float x, float z);
 
 // A source's footprint this step, in cells: a point (cx, cz), or a segment from (cx, cz) to
 // (ex, ez); the value v blended in with g = (1 - d^2/R^2)^2 (see above).

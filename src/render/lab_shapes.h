@@ -11,7 +11,7 @@
 namespace sumyeon {
 
 // How far the obstacles stand above the rest level, metres.
-constexpr float kLabTop = 0.25f;
+constexpr float kLabTop = kWallTop;  // wave_lab.h
 
 // Every wall, slit barrier, block and disc (spacing: the grid's, the thinnest wall's width).
 MeshData makeLabSolids(const std::vector<LabItem>& items, float spacing);
