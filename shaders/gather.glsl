@@ -7,10 +7,11 @@ uniform highp isampler2D u_cells;  // RG32I: (col, row) of each cell
 uniform int u_n;
 uniform int u_width;
 uniform int u_count;
+uniform int u_row0;  // the target's row where this gather starts (the probes' ring); else 0
 out vec4 o_corners;
 
 void main() {
-  ivec2 t = ivec2(gl_FragCoord.xy);
+  ivec2 t = ivec2(gl_FragCoord.xy) - ivec2(0, u_row0);
   if (t.y * u_width + t.x >= u_count) { o_corners = vec4(0.0); return; }
   ivec2 c = clamp(texelFetch(u_cells, t, 0).rg, ivec2(0), ivec2(u_n - 1));
   ivec2 c1 = min(c + 1, ivec2(u_n - 1));

@@ -21,7 +21,7 @@
   // The playground's own calls; every action of the core's table (fire, jumpFish, drop, dent,
   // add, loadMesh, step, line: playground.actions(), core/action_table.h) is a call too.
   const OWN_CALLS = ['set', 'get', 'filter', 'pause', 'resume', 'reset', 'stats',
-    'camera', 'setCamera', 'resetView', 'shareLink', 'energy'];
+    'camera', 'setCamera', 'resetView', 'shareLink', 'energy', 'probes', 'probeSeries', 'probeCSV'];
   let CALLS = OWN_CALLS;
   const query = new URLSearchParams(location.search);
   // lang, theme, panel, autoplay and preset: read as every entry page reads them (page_options.js).

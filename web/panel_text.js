@@ -50,6 +50,15 @@
     range: (label, lo, hi, unit) => label + ' must be from ' + lo + ' to ' + hi + (unit ? ' ' + unit : '') + '.',
     refused: (label, why) => label + ': ' + why,
     notNumber: (label) => label + ' needs a number.',
+    // The wave meter and the stopwatch (web/wave_meter.js).
+    meter: 'Wave meter', meterPlot: (a, b) => 'Height against simulated time at probe 1' + (b ? ' and probe 2' : '') + (a ? '' : ' (no probe yet)'),
+    meterNone: 'No probe yet: give x and z and press Add probe.', meterAdd: 'Add probe', meterX: 'x (m)', meterZ: 'z (m)',
+    meterProbe: (k) => 'Probe ' + k, meterRemove: (k) => 'Remove probe ' + k, meterCsv: 'Save CSV',
+    meterTable: 'Show as a table', meterTableHide: 'Hide the table',
+    meterTableCaption: 'Recent heights at the probes (mm) against simulated time (s)', meterTime: 'Time (s)',
+    meterHeight: (k) => 'Probe ' + k + ' (mm)', meterAxisT: 'simulated time (s)', meterAxisH: 'height (mm)',
+    watch: 'Stopwatch (simulated time)', watchStart: 'Start', watchStop: 'Stop', watchReset: 'Reset', watchLap: 'Lap',
+    watchLapN: (k, s) => 'Lap ' + k + ': ' + s + ' s',
   };
 
   const ko = {
@@ -93,6 +102,14 @@
     range: (label, lo, hi, unit) => label + ': ' + lo + '에서 ' + hi + (unit ? ' ' + unit : '') + ' 사이의 값이어야 합니다.',
     refused: (label) => label + ': 지금의 다른 설정과 함께 쓸 수 없는 값입니다.',
     notNumber: (label) => label + ': 숫자를 넣어 주세요.',
+    meter: '파고계', meterPlot: (a, b) => '탐침 1' + (b ? '과 탐침 2' : '') + '의 높이를 시뮬레이션 시간에 따라 그린 그래프' + (a ? '' : ' (탐침 없음)'),
+    meterNone: '아직 탐침이 없습니다: x와 z를 넣고 탐침 추가를 누르세요.', meterAdd: '탐침 추가', meterX: 'x (m)', meterZ: 'z (m)',
+    meterProbe: (k) => '탐침 ' + k, meterRemove: (k) => '탐침 ' + k + ' 지우기', meterCsv: 'CSV로 저장',
+    meterTable: '표로 보기', meterTableHide: '표 숨기기',
+    meterTableCaption: '탐침의 최근 높이 (mm), 시뮬레이션 시간 (s)에 따라', meterTime: '시간 (s)',
+    meterHeight: (k) => '탐침 ' + k + ' (mm)', meterAxisT: '시뮬레이션 시간 (s)', meterAxisH: '높이 (mm)',
+    watch: '초시계 (시뮬레이션 시간)', watchStart: '시작', watchStop: '멈춤', watchReset: '초기화', watchLap: '구간',
+    watchLapN: (k, s) => '구간 ' + k + ': ' + s + '초',
   };
 
   // The core's parameters: [English label, Korean label, Korean tooltip]. The English

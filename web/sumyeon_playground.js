@@ -480,6 +480,7 @@
   mixIn(Playground, ContextMethods);
   mixIn(Playground, LabMethods);
   mixIn(Playground, StepMethods);
+  mixIn(Playground, ProbeMethods);
 
 
   global.Sumyeon = { create, version: VERSION, registry };

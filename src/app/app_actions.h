@@ -34,6 +34,9 @@ class AppActionHost : public ActionHost {
   std::string moveLabItem(int id, double dx, double dz) override { return app_.scene().moveLabItem(id, dx, dz); }
   bool removeLabItem(int id) override { return app_.scene().removeLabItem(id); }
   void clearLab() override { app_.scene().clearLab(); }
+  int addProbe(double x, double z, std::string& error) override { return app_.scene().addProbe(x, z, &error); }
+  bool removeProbe(int id) override { return app_.scene().removeProbe(id); }
+  void clearProbes() override { app_.scene().clearProbes(); }
   const CustomObject& lastMesh() const { return lastMesh_; }
 
  private:

@@ -133,11 +133,42 @@ class WebPlayground {
       if (std::string e = setupParams(s, next); !e.empty()) return "setup: " + e;
       app_->setParams(next);
       app_->scene().clearLab();
+      app_->scene().clearProbes();
       app_->reset();
     }
     return runSetupActions(s, *host_, app_->params());
   }
-  std::string setupText() const { return sumyeon::setupText(setupOf(app_->params(), app_->scene().lab())); }
+  // The probes now: [{id, x, z, h}], h the latest recorded height (NaN before the first step;
+  // on the gpu backend the step a frame or two back, whose read-back has come).
+  val probes() {
+    current();
+    const ProbeRecorder& log = app_->scene().probeLog(false);
+    val out = val::array();
+    for (size_t k = 0; k < log.probes().size(); ++k) {
+      val o = probeOf(log.probes()[k]);
+      o.set("h", log.latest(k));
+      out.call<void>("push", o);
+    }
+    return out;
+  }
+  // The recording: {t: Float64Array (s, step x dt), series: [{id, x, z, h: Float32Array}]}.
+  val probeSeries() {
+    current();
+    const ProbeRecorder& log = app_->scene().probeLog(false);
+    std::vector<double> t;
+    for (int s : log.steps()) t.push_back(s * app_->params().dt());
+    val out = val::object(), series = val::array();
+    out.set("t", samplesOf(t));
+    for (size_t k = 0; k < log.probes().size(); ++k) {
+      val o = probeOf(log.probes()[k]);
+      std::vector<float> h = log.heights(k);
+      o.set("h", val::global("Float32Array").new_(val(emscripten::typed_memory_view(h.size(), h.data()))));
+      series.call<void>("push", o);
+    }
+    out.set("series", series);
+    return out;
+  }
+  std::string setupText() const { return sumyeon::setupText(setupOf(app_->params(), app_->scene().lab(), app_->scene().probes())); }
   void pause(bool paused) { app_->setPaused(paused); }
   void reset() { current(); app_->reset(); }
   val heights() {
@@ -245,6 +276,13 @@ class WebPlayground {
     val view(emscripten::typed_memory_view(v.size(), v.data()));
     return val::global("Float64Array").new_(view);
   }
+  static val probeOf(const ProbePoint& p) {
+    val o = val::object();
+    o.set("id", p.id);
+    o.set("x", p.x);
+    o.set("z", p.z);
+    return o;
+  }
   void current() { if (ctx_ > 0) emscripten_webgl_make_context_current(ctx_); }
 
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE ctx_ = 0;
@@ -301,6 +339,8 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("lab", &WebPlayground::lab)
       .function("setup", &WebPlayground::setup)
       .function("setupText", &WebPlayground::setupText)
+      .function("probes", &WebPlayground::probes)
+      .function("probeSeries", &WebPlayground::probeSeries)
       .function("camera", &WebPlayground::camera)
       .function("setCamera", &WebPlayground::setCamera)
       .function("resetView", &WebPlayground::resetView)

@@ -16,6 +16,7 @@ add_library(sumyeon_core STATIC
   mirrored_water.cpp
   params.cpp
   png_image.cpp
+  probes.cpp
   row_pool.cpp
   step_isa.cpp
   scene.cpp

@@ -269,6 +269,15 @@ const std::vector<ActionDef>& allActions() {
        nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runRemoveLab},
       {"clearLab", "removes every wall, medium and source", "모든 벽, 매질, 파원을 지웁니다",
        {}, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runClearLab},
+      {"probe", "a probe at (x, z): its height is recorded every step (at most 8 probes)",
+       "(x, z)의 탐침: 매 스텝 높이를 기록합니다 (최대 8개)",
+       {coordArg("x", kXHelp0, kXHelpKo0), coordArg("z", kZHelp0, kZHelpKo0)},
+       nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runProbe},
+      {"removeProbe", "removes a probe", "탐침을 지웁니다",
+       {{"id", [](const Params&) { return integerSpec("id", 0, 0, 1e9); }, "the probe's id", "탐침 번호"}},
+       nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runRemoveProbe},
+      {"clearProbes", "removes every probe", "모든 탐침을 지웁니다",
+       {}, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runClearProbes},
   };
   return table;
 }

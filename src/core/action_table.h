@@ -60,6 +60,10 @@ class ActionHost {
   virtual std::string moveLabItem(int id, double dx, double dz) = 0;
   virtual bool removeLabItem(int id) = 0;
   virtual void clearLab() = 0;
+  // Probes (Scene::addProbe and the others, core/probes.h): the id, or -1 with `error` set.
+  virtual int addProbe(double x, double z, std::string& error) = 0;
+  virtual bool removeProbe(int id) = 0;
+  virtual void clearProbes() = 0;
 };
 
 // What an action gave back: "" or the message (naming the argument and its valid range), the

@@ -49,6 +49,27 @@ ActionResult runClearLab(ActionHost& host, const Params& params, const ActionInp
   return r;
 }
 
+ActionResult runProbe(ActionHost& host, const Params& params, const ActionInput& in) {
+  const ActionDef& def = *findAction("probe");
+  ActionResult r{checkActionValues(def, params, in.values)};
+  for (const char* key : {"x", "z"})
+    if (r.error.empty() && !given(in.values, key)) r.error = std::string(key) + ": missing (probe takes x, z)";
+  if (r.error.empty())
+    r.id = host.addProbe(actionValue(def, params, in.values, "x"), actionValue(def, params, in.values, "z"), r.error);
+  return r;
+}
+ActionResult runRemoveProbe(ActionHost& host, const Params& params, const ActionInput& in) {
+  const ActionDef& def = *findAction("removeProbe");
+  ActionResult r{checkActionValues(def, params, in.values)};
+  int id = static_cast<int>(actionValue(def, params, in.values, "id"));
+  if (r.error.empty() && !host.removeProbe(id)) r.error = "id: " + std::to_string(id) + " is not a probe";
+  return r;
+}
+ActionResult runClearProbes(ActionHost& host, const Params& params, const ActionInput& in) {
+  ActionResult r{checkActionValues(*findAction("clearProbes"), params, in.values)};
+  if (r.error.empty()) host.clearProbes();
+  return r;
+}
 
 std::string labItemWith(const ActionDef& def, const Params& params, const ActionInput& in, LabItem& out) {
   out = LabItem{};

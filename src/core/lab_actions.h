@@ -16,5 +16,8 @@ ActionResult runLineSource(ActionHost& host, const Params& params, const ActionI
 ActionResult runMoveLab(ActionHost& host, const Params& params, const ActionInput& in);
 ActionResult runRemoveLab(ActionHost& host, const Params& params, const ActionInput& in);
 ActionResult runClearLab(ActionHost& host, const Params& params, const ActionInput& in);
+ActionResult runProbe(ActionHost& host, const Params& params, const ActionInput& in);
+ActionResult runRemoveProbe(ActionHost& host, const Params& params, const ActionInput& in);
+ActionResult runClearProbes(ActionHost& host, const Params& params, const ActionInput& in);
 
 }  // namespace sumyeon

@@ -33,6 +33,8 @@ class MirroredWater final : public WaterBackend {
   void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out) override {
     primary_->readCorners(cells, out);
   }
+  void recordCorners(const std::vector<GridCell>& cells, long long tag) override { primary_->recordCorners(cells, tag); }
+  void takeCorners(std::vector<CornerRow>& out, bool wait) override { primary_->takeCorners(out, wait); }
   float peakAbs() override { return primary_->peakAbs(); }
   void requestSamples(const std::vector<glm::vec2>& points) override { primary_->requestSamples(points); }
   bool takeSamples(std::vector<float>& out, bool wait) override { return primary_->takeSamples(out, wait); }

@@ -56,6 +56,7 @@ Scene::Scene(const Params& params, std::unique_ptr<WaterBackend> backend)
       water_(backend ? std::move(backend) : std::make_unique<CpuWater>(params.grid(), params.size())),
       clock_(params.dt(), params.stepsPerFrame()) {
   water_->reset(params_.grid(), params_.size());
+  probes_.replan(params_.grid(), params_.size());
   watchFilter();
 }
 
@@ -168,6 +169,7 @@ void Scene::step() {
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());
   ++steps_;
+  probes_.record(*water_, steps_);
   if (sampleIds_.empty()) requestFloaterSamples();  // for the next step, of this step's water
   if (watch_) checkBlowUp();
   else if (!plan.imprints.empty() || steps_ % kGuardSteps == 0) {
@@ -205,6 +207,22 @@ void Scene::reset() {
   stopped_.clear();
   sampleIds_.clear();
   lateSamples_ = 0;
+  probes_.replan(params_.grid(), params_.size());
+  probes_.forget();
+}
+
+int Scene::addProbe(double x, double z, std::string* error) {
+  std::string e;
+  int id = probes_.add(x, z, e);
+  if (error) *error = e;
+  return id;
+}
+
+bool Scene::removeProbe(int id) { return probes_.remove(id); }
+
+const ProbeRecorder& Scene::probeLog(bool wait) {
+  probes_.collect(*water_, wait);
+  return probes_;
 }
 
 void Scene::rasterize() {

@@ -10,6 +10,7 @@
 #include "core/bodies.h"
 #include "core/fixed_clock.h"
 #include "core/params.h"
+#include "core/probes.h"
 #include "core/water_backend.h"
 #include "core/wave_lab.h"
 
@@ -89,6 +90,16 @@ class Scene {
   // Changes whenever an item is added, moved or removed (for renderers' caches).
   int labVersion() const { return labVersion_; }
 
+  // Probes (probes.h): points whose height every step records, the last kProbeWindow steps.
+  // Kept through reset() (its recording emptied: time starts again) and clearLab(); a new
+  // grid or size plans them again. addProbe() returns the id, or -1 with *error set.
+  int addProbe(double x, double z, std::string* error = nullptr);
+  bool removeProbe(int id);
+  void clearProbes() { probes_.clear(); }
+  const std::vector<ProbePoint>& probes() const { return probes_.probes(); }
+  // The recording as it is now (wait: the GPU's rows still in flight read first, blocking).
+  const ProbeRecorder& probeLog(bool wait = false);
+
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
   const Body* body(int id) const;
@@ -146,6 +157,7 @@ class Scene {
   bool sampleWait_ = true;
   int lateSamples_ = 0;
   int sampleStep_ = 0;  // steps_ when the request in flight read the water
+  ProbeRecorder probes_;
   std::vector<LabItem> lab_;
   LabField labField_;
   std::vector<SourceDrive> drives_;

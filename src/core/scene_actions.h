@@ -32,6 +32,9 @@ class SceneActionHost : public ActionHost {
   std::string moveLabItem(int id, double dx, double dz) override { return scene_.moveLabItem(id, dx, dz); }
   bool removeLabItem(int id) override { return scene_.removeLabItem(id); }
   void clearLab() override { scene_.clearLab(); }
+  int addProbe(double x, double z, std::string& error) override { return scene_.addProbe(x, z, &error); }
+  bool removeProbe(int id) override { return scene_.removeProbe(id); }
+  void clearProbes() override { scene_.clearProbes(); }
 
  private:
   Scene& scene_;

@@ -217,6 +217,8 @@ std::string checkActions(const Setup& setup, const Params& params) {
       if (std::string e = labItemWith(def, params, a.input, item); !e.empty()) return who + e;
   }
   double half = 0.5 * params.size();
+  if (setup.probes.size() > static_cast<size_t>(kMaxProbes))
+    return "probes: " + std::to_string(setup.probes.size()) + " given; at most " + std::to_string(kMaxProbes);
   for (size_t k = 0; k < setup.probes.size(); ++k)
     for (double v : {setup.probes[k].first, setup.probes[k].second})
       if (!(std::fabs(v) <= half))
@@ -275,11 +277,18 @@ std::string runSetupActions(const Setup& setup, ActionHost& host, const Params& 
     ActionResult r = runAction(a.action, host, params, a.input);
     if (!r.error.empty()) return "setup: do[" + std::to_string(k) + "] (" + a.action + "): " + r.error;
   }
+  if (!setup.probes.empty()) host.clearProbes();  // the setup's probes replace the scene's
+  for (size_t k = 0; k < setup.probes.size(); ++k) {
+    std::string e;
+    if (host.addProbe(setup.probes[k].first, setup.probes[k].second, e) < 0)
+      return "setup: probes[" + std::to_string(k) + "]: " + e;
+  }
   return "";
 }
 
-Setup setupOf(const Params& params, const std::vector<LabItem>& lab) {
+Setup setupOf(const Params& params, const std::vector<LabItem>& lab, const std::vector<ProbePoint>& probes) {
   Setup s;
+  for (const ProbePoint& p : probes) s.probes.emplace_back(p.x, p.z);
   Params defaults;
   for (const ParamSpec& spec : allParamSpecs()) {
     bool device = spec.id == ParamId::Backend || spec.id == ParamId::Resolution || spec.id == ParamId::Caustics ||

@@ -25,6 +25,7 @@
 
 #include "core/action_table.h"
 #include "core/params.h"
+#include "core/probes.h"
 
 namespace sumyeon {
 
@@ -51,8 +52,10 @@ std::string setupParams(const Setup& setup, Params& out);
 // them): "" or the first action's message.
 std::string runSetupActions(const Setup& setup, ActionHost& host, const Params& params);
 // The scene's setup now: every parameter that differs from its default (not the device's
-// and the view's: backend, resolution, caustics, underwater) and the lab's items in order.
-Setup setupOf(const Params& params, const std::vector<LabItem>& lab);
+// and the view's: backend, resolution, caustics, underwater), the lab's items in order and
+// the probes. runSetupActions() places a setup's probes after its actions, in place of the
+// scene's (a setup without probes leaves the scene's as they are).
+Setup setupOf(const Params& params, const std::vector<LabItem>& lab, const std::vector<ProbePoint>& probes = {});
 // The setup as JSON text (the form parseSetup reads).
 std::string setupText(const Setup& setup);
 

@@ -70,6 +70,16 @@ void WaterBackend::readCorners(const std::vector<GridCell>& cells, std::vector<f
   cornersFromField(field.data(), n, cells, out);
 }
 
+void WaterBackend::recordCorners(const std::vector<GridCell>& cells, long long tag) {
+  recorded_.push_back(CornerRow{tag, {}});
+  readCorners(cells, recorded_.back().corners);
+}
+
+void WaterBackend::takeCorners(std::vector<CornerRow>& out, bool) {
+  for (CornerRow& row : recorded_) out.push_back(std::move(row));
+  recorded_.clear();
+}
+
 std::vector<double> readLine(WaterBackend& water, const LineSpec& spec, int n, float size) {
   LinePlan plan = planLine(spec, n, size);
   std::vector<float> corners;

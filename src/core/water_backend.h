@@ -41,6 +41,17 @@ class WaterBackend {
   // The line read: h[t] at the four corners of each cell (line_read.h), 4 floats a cell.
   // This fallback reads the whole field; the backends read only those vertices.
   virtual void readCorners(const std::vector<GridCell>& cells, std::vector<float>& out);
+  // Probe recording (core/probes.h): recordCorners() asks for the corners of `cells` (the
+  // layout of readCorners) as h[t] is now, under `tag`; takeCorners() appends every recorded
+  // row that is ready, oldest first (wait: all of them, blocking where the backend must).
+  // This default reads them at once (the CPU: a strided read in place); the GPU gathers them
+  // into a ring target every step and reads it back behind a fence once a frame.
+  struct CornerRow {
+    long long tag = 0;
+    std::vector<float> corners;
+  };
+  virtual void recordCorners(const std::vector<GridCell>& cells, long long tag);
+  virtual void takeCorners(std::vector<CornerRow>& out, bool wait);
   // The largest |h[t]| (infinity if a value is not finite) where that is cheap to know (the
   // CPU field, scanned in place); -1 where it would cost a readback (the GPU).
   virtual float peakAbs() { return -1.0f; }
@@ -66,6 +77,9 @@ class WaterBackend {
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
   // working, and the message says why; "" on success.
   virtual std::string writeState(const FieldState& state) = 0;
+
+ private:
+  std::vector<CornerRow> recorded_;  // the default recordCorners()'s rows, until taken
 };
 
 // The bilinear height of an n x n field over a square of side `size` at world (x, z),

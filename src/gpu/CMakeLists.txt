@@ -18,6 +18,7 @@ add_library(sumyeon_gpu STATIC
   gpu_gather.cpp
   gl_program.cpp
   gpu_pass.cpp
+  gpu_probes.cpp
   gpu_targets.cpp
   gpu_readback.cpp
   gpu_water.cpp

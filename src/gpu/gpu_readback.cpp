@@ -17,8 +17,8 @@ extern "C" void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr si
 
 namespace sumyeon {
 namespace {
-
 constexpr int kGatherWidth = 1024;  // the gather target wraps at this width
+}  // namespace
 
 // A pixel-pack buffer's bytes into `out`: getBufferSubData in WebGL2, a mapped range in ES 3.0.
 void readPackBuffer(GLuint buffer, size_t bytes, void* out) {
@@ -55,6 +55,7 @@ bool fencePassed(GLsync fence) {
   GLenum r = glClientWaitSync(fence, 0, 0);
   return r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED || r == GL_WAIT_FAILED;
 }
+namespace {
 constexpr int kSnapPatience = 120;  // frames a snapshot band waits for an idle GPU (pumpSnapshot)
 // and a line read (pollCorners), which a plot waits for. NOTE: SwiftShader runs a frame
 // behind even at grid 128, so its GPU is rarely idle at a frame's start; a line is read by the
@@ -144,9 +145,19 @@ bool IdleRead::ready(int patience, bool now) {
 
 void GpuWater::endFrame() {
   Impl& im = *impl_;
+  im.probeRing.endFrame();  // this frame's probe rows, copied behind a fence
   im.snapRead.frameEnded();
   im.lineRead.frameEnded();
   if (im.snapRead.pending || im.lineRead.pending) glFlush();
+}
+
+void GpuWater::recordCorners(const std::vector<GridCell>& cells, long long tag) {
+  if (ok()) impl_->probeRing.record(impl_->gatherProgram, impl_->curState().texture, n_, cells, tag, precision_,
+                                    impl_->vertexArray);
+}
+
+void GpuWater::takeCorners(std::vector<CornerRow>& out, bool wait) {
+  if (ok()) impl_->probeRing.take(out, wait);
 }
 
 FieldState GpuWater::readState() {

@@ -62,6 +62,7 @@ void GpuWater::abandonGlObjects() {
   for (int i = 0; i < kProgramCount; ++i) impl_->program(i).abandon();
   for (RenderTarget* t : impl_->targets) abandonTarget(*t);
   impl_->floatSamples.abandon();
+  impl_->probeRing.abandon();
   impl_->dropAsync(false);
   impl_->dropLab(false);  // re-uploaded at the next step with a lab
   impl_->vertexArray = 0;

@@ -55,6 +55,10 @@ class GpuWater final : public WaterBackend {
   void requestSamples(const std::vector<glm::vec2>& points) override;
   bool takeSamples(std::vector<float>& out, bool wait) override;
   bool samplesInFlight() const override;
+  // The probes (core/probes.h): gathered every step into a ring target, read back behind a
+  // fence once a frame (gpu_probes.h); takeCorners() gives the rows whose copy is done.
+  void recordCorners(const std::vector<GridCell>& cells, long long tag) override;
+  void takeCorners(std::vector<CornerRow>& out, bool wait) override;
   void newFrame();  // the frame loop's tick (GpuGather::newFrame)
   void endFrame();  // after the frame's last draw: fences a snapshot band asked for this frame
   FieldState readState() override;

@@ -10,10 +10,18 @@
 #include "gpu/gl_program.h"
 #include "gpu/glsl_shared.h"
 #include "gpu/gpu_gather.h"
+#include "gpu/gpu_probes.h"
 #include "gpu/gpu_targets.h"
 #include "gpu/gpu_water.h"
 
 namespace sumyeon {
+
+// The async read's pieces (gpu_readback.cpp), shared with the probes' ring (gpu_probes.cpp):
+// a pixel-pack buffer's bytes into `out`; rows [row, row + rows) of `t` into `buffer` (RGBA
+// floats) without waiting; whether `fence` has passed (never waits).
+void readPackBuffer(GLuint buffer, size_t bytes, void* out);
+void readRowsAsync(const RenderTarget& t, int row, int rows, GLuint buffer);
+bool fencePassed(GLsync fence);
 
 constexpr int kProgramCount = 11;  // GpuWater::Impl::programs, named in gpu_water.cpp
 
@@ -71,6 +79,7 @@ struct GpuWater::Impl {
             &snapshotPack = programs[9], &convolveLab = programs[10];
   GLuint vertexArray = 0;
   GpuGather floatSamples;  // the floaters' water samples (gpu_gather.h)
+  GpuProbeRing probeRing;  // the probes' corners, every step (gpu_probes.h)
   std::vector<float> sponge = std::vector<float>(kSpongeSlots, 1.0f);
   int spongeWidth = 0;
   StepOptions spongeFor{};

@@ -116,7 +116,9 @@ test('the embed protocol offers every action of the table with the API\'s ranges
       block: [{ x0: 1, z0: 1, x1: 2, z1: 2 }], disc: [{ x: -3, z: -3, r: 0.5 }],
       medium: [{ shape: 'disc', x: 3, z: -3, r: 1, s: 0.5 }], source: [{ x: 0, z: -4, f: 1 }],
       lineSource: [{ x0: -5, z0: -5, x1: 5, z1: -5, f: 1, wave: 'pulse' }], moveLab: [{ id: 0, dx: 0.5 }],
-      removeLab: [1], clearLab: [] }[action.name];
+      removeLab: [1], clearLab: [],
+      // The probes (ids from 0): one placed, removed, then none.
+      probe: [{ x: 1, z: 2 }], removeProbe: [0], clearProbes: [] }[action.name];
     assert.ok(good, 'a good call for ' + action.name);
     calls.push({ id: ++id, action: action.name, type: 'sumyeon:' + action.name, args: good, good: true });
     if (action.name === 'line' || action.name === 'loadMesh') continue;

@@ -157,7 +157,8 @@ declare namespace Sumyeon {
   }
   /** The rows of the core's action table (core/action_table.h); a later minor version may add rows. */
   type ActionName = 'fire' | 'jumpFish' | 'drop' | 'dent' | 'add' | 'loadMesh' | 'step' | 'line'
-    | 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource' | 'moveLab' | 'removeLab' | 'clearLab';
+    | 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource' | 'moveLab' | 'removeLab' | 'clearLab'
+    | 'probe' | 'removeProbe' | 'clearProbes';
 
   interface Shot {
     /** degrees */
@@ -225,6 +226,10 @@ declare namespace Sumyeon {
     wave?: string;
     [key: string]: number | string | undefined;
   }
+  /** a probe (metres on the water) and its newest recorded height h (m; NaN before the first step) */
+  interface Probe { id: number; x: number; z: number; h: number }
+  /** the last steps' recording (at most 4096): t in simulated seconds, each probe's heights (NaN before it was placed) */
+  interface ProbeSeries { t: Float64Array; series: Array<{ id: number; x: number; z: number; h: Float32Array }> }
   interface GallerySetup { name: string; title: string; titleKo: string; about: string; aboutKo: string; text: string }
   interface Dent {
     /** metres */
@@ -439,6 +444,14 @@ declare namespace Sumyeon {
     setup(setup: string | object): void;
     /** the scene as a setup's JSON text */
     setupText(): string;
+    /** a probe at {x, z} (m): its id; at most 8 at once */
+    probe(options: { x: number; z: number }): number;
+    removeProbe(id: number | { id: number }): void;
+    clearProbes(): void;
+    probes(): Probe[];
+    probeSeries(): ProbeSeries;
+    /** probeSeries() as CSV: t,probe_<id>_x<x>_z<z>,... and a row a step */
+    probeCSV(): string;
     bodies(): Body[];
     energy(): number;
     presets(): Preset[];
@@ -499,7 +512,7 @@ declare namespace Sumyeon {
     /** the player's own calls and the core's actions; a later minor version may add calls */
     type Call =
       | 'set' | 'get' | 'filter' | 'pause' | 'resume' | 'reset' | 'stats'
-      | 'camera' | 'setCamera' | 'resetView' | 'shareLink' | 'energy'
+      | 'camera' | 'setCamera' | 'resetView' | 'shareLink' | 'energy' | 'probes' | 'probeSeries' | 'probeCSV'
       | ActionName;
     /** a value as JSON carries it: typed arrays as lists */
     type Json<T> = T extends ArrayBufferView ? number[] : T;
@@ -634,6 +647,25 @@ declare namespace SumyeonNarrator {
   const MIN_GAP_MS: number;
 }
 
+/** wave_meter.js (in panel.js): the panel's wave meter and stopwatch on simulated time. */
+declare namespace SumyeonWaveMeter {
+  interface Stopwatch {
+    tick(): void; start(): void; stop(): void; reset(): void;
+    /** the reading now, s of simulated time; lap() keeps it in laps */
+    lap(): number; seconds(): number;
+    readonly running: boolean; laps: number[]; destroy(): void;
+  }
+  /** a stopwatch counting the playground's simulated time (steps x dt) */
+  function stopwatch(playground: Sumyeon.Playground): Stopwatch;
+  /** plots the first two probes over the last WINDOW_S seconds */
+  function draw(canvas: HTMLCanvasElement, series: Sumyeon.ProbeSeries, words: object): void;
+  /** the recent samples as a data table */
+  function table(doc: Document, playground: Sumyeon.Playground, words: object): HTMLTableElement;
+  /** @internal the panel's part */
+  function part(panel: object): HTMLElement;
+  const WINDOW_S: number;
+}
+
 /** sumyeon-auto.js: one script tag turns every <div data-sumyeon> into a playground. */
 declare namespace SumyeonAuto {
   /** mounts one element added later; resolves to its playground */
@@ -656,6 +688,7 @@ interface Window {
   SumyeonDispersion: typeof SumyeonDispersion;
   SumyeonNarrator: typeof SumyeonNarrator;
   SumyeonSection: typeof SumyeonSection;
+  SumyeonWaveMeter: typeof SumyeonWaveMeter;
   /** set before sumyeon-auto.js loads: it adds no stylesheet of its own */
   __sumyeonNoStyle?: boolean;
 }
