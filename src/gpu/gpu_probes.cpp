@@ -78,7 +78,11 @@ void GpuProbeRing::take(std::vector<WaterBackend::CornerRow>& out, bool wait) {
   size_t done = 0;
   for (; done < inFlight_.size(); ++done) {
     Copy& c = inFlight_[done];
-    if (!wait && !fencePassed(c.fence)) break;  // later copies are later still
+    GLenum status = glClientWaitSync(c.fence, 0, 0);
+    // NOTE: a lost context fails every wait: what is in flight is gone (no zeros read as heights).
+    if (status == GL_WAIT_FAILED) { abandon(); return; }
+    bool passed = status == GL_ALREADY_SIGNALED || status == GL_CONDITION_SATISFIED;
+    if (!wait && !passed) break;  // later copies are later still
     std::vector<float> rgba(static_cast<size_t>(c.width) * c.tags.size() * 4);
     readPackBuffer(c.buffer, rgba.size() * sizeof(float), rgba.data());
     for (size_t r = 0; r < c.tags.size(); ++r) {
