@@ -44,23 +44,18 @@
     return 10 * p;
   }
 
-  // The first two probes' heights against time, the last WINDOW_S seconds; axes in s and mm.
-  function draw(canvas, series, t) {
-    const ctx = canvas.getContext('2d');
-    const dpr = global.devicePixelRatio || 1, w = canvas.clientWidth || 300, h = canvas.clientHeight || 140;
-    if (canvas.width !== Math.round(w * dpr)) { canvas.width = Math.round(w * dpr); canvas.height = Math.round(h * dpr); }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, w, h);
-    const left = 44, right = 8, top = 8, bottom = 26, pw = w - left - right, ph = h - top - bottom;
-    const times = series.t, end = times.length ? times[times.length - 1] : 0, start = Math.max(0, end - WINDOW_S);
-    const from = times.findIndex((v) => v >= start);
-    const shown = series.series.slice(0, 2);
-    let peak = 0;
-    for (const s of shown) for (let i = Math.max(from, 0); i < times.length; ++i) if (Math.abs(s.h[i]) > peak) peak = Math.abs(s.h[i]);
-    const maxMm = niceCeil(Math.max(peak * 1000, 0.1));
-    const x = (tv) => left + ((tv - start) / WINDOW_S) * pw, y = (mm) => top + ph / 2 - (mm / maxMm) * (ph / 2);
-    ctx.strokeStyle = '#868e96';
+  // The frame, a light line each whole second, the dashed rest level, the labels in s and mm.
+  function axes(ctx, canvas, t, g) {
+    const { left, top, pw, ph, start, maxMm, x, y } = g;
+    ctx.strokeStyle = 'rgba(134, 142, 150, 0.35)';
     ctx.lineWidth = 1;
+    for (let sec = Math.ceil(start); sec <= start + WINDOW_S; ++sec) {  // a light line each whole second
+      ctx.beginPath();
+      ctx.moveTo(x(sec), top);
+      ctx.lineTo(x(sec), top + ph);
+      ctx.stroke();
+    }
+    ctx.strokeStyle = '#868e96';
     ctx.strokeRect(left, top, pw, ph);
     ctx.beginPath();
     ctx.moveTo(left, y(0));
@@ -86,6 +81,24 @@
     ctx.textBaseline = 'middle';
     ctx.fillText(t.meterAxisH, 0, 0);
     ctx.restore();
+  }
+
+  // The first two probes' heights against time, the last WINDOW_S seconds; axes in s and mm.
+  function draw(canvas, series, t) {
+    const ctx = canvas.getContext('2d');
+    const dpr = global.devicePixelRatio || 1, w = canvas.clientWidth || 300, h = canvas.clientHeight || 140;
+    if (canvas.width !== Math.round(w * dpr)) { canvas.width = Math.round(w * dpr); canvas.height = Math.round(h * dpr); }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, w, h);
+    const left = 44, right = 8, top = 8, bottom = 26, pw = w - left - right, ph = h - top - bottom;
+    const times = series.t, end = times.length ? times[times.length - 1] : 0, start = Math.max(0, end - WINDOW_S);
+    const from = times.findIndex((v) => v >= start);
+    const shown = series.series.slice(0, 2);
+    let peak = 0;
+    for (const s of shown) for (let i = Math.max(from, 0); i < times.length; ++i) if (Math.abs(s.h[i]) > peak) peak = Math.abs(s.h[i]);
+    const maxMm = niceCeil(Math.max(peak * 1000, 0.1));
+    const x = (tv) => left + ((tv - start) / WINDOW_S) * pw, y = (mm) => top + ph / 2 - (mm / maxMm) * (ph / 2);
+    axes(ctx, canvas, t, { left, top, pw, ph, start, maxMm, x, y });
     shown.forEach((s, k) => {
       ctx.strokeStyle = COLOURS[k];
       ctx.lineWidth = 1.6;

@@ -14,7 +14,8 @@ after(async () => { await browser.close(); });
 // Proper names, symbols and units that stay as they are in Korean text.
 const KEPT = ['Sumyeon', 'Space', 'WebGL2', 'WebGL', 'WebM', 'PNG', 'OBJ', 'STL', 'glTF', 'GPU', 'CPU', 'iWave', 'iso',
   'offset', 'push', 'body', 'share', 'backend', 'AF', 'Dp', 'ln', 'kg', 'N·s', 'm/s', 'kg·m/s', 'kg/m³', 'fps', 'ms',
-  'Hz', 'sin', 'asin'];  // units and the formulas' functions (the wave lab's setups)
+  'Hz', 'sin', 'asin',  // units and the formulas' functions (the wave lab's setups)
+  'CSV', 'mm'];  // the wave meter's file and height unit
 
 // The English left in a string: runs of two or more Latin letters that are not kept names.
 function english(text) {

@@ -113,6 +113,7 @@ test('the cpu and gpu backends record the same series, every step', async () => 
     worst = Math.max(worst, Math.abs(gpu.h[k][i] - cpu.h[k][i]));
     peak = Math.max(peak, Math.abs(cpu.h[k][i]));
   }
+  globalThis.console.log(`[measured] gpu vs cpu over 500 steps: worst ${worst} m, peak ${peak.toFixed(5)} m`);
   assert.ok(peak > 1e-3, `the wave reached the probes: ${peak}`);
   assert.ok(worst <= 1e-6 * peak, `gpu vs cpu: worst ${worst} m of ${peak} m`);
 });
