@@ -227,9 +227,17 @@ declare namespace Sumyeon {
     [key: string]: number | string | undefined;
   }
   /** a probe (metres on the water) and its newest recorded height h (m; NaN before the first step) */
-  interface Probe { id: number; x: number; z: number; h: number }
+  interface Probe {
+    id: number;
+    x: number;
+    z: number;
+    h: number;
+  }
   /** the last steps' recording (at most 4096): t in simulated seconds, each probe's heights (NaN before it was placed) */
-  interface ProbeSeries { t: Float64Array; series: Array<{ id: number; x: number; z: number; h: Float32Array }> }
+  interface ProbeSeries {
+    t: Float64Array;
+    series: Array<{ id: number; x: number; z: number; h: Float32Array }>;
+  }
   interface GallerySetup { name: string; title: string; titleKo: string; about: string; aboutKo: string; text: string }
   interface Dent {
     /** metres */
