@@ -153,6 +153,7 @@
       if (watch.running) watch.stop(); else watch.start();
       startStop.textContent = watch.running ? t.watchStop : t.watchStart;
       startStop.setAttribute('aria-pressed', String(watch.running));
+      show();
     }, { id: panel.id('watch-start'), 'aria-pressed': 'false' });
     const show = () => { readout.textContent = watch.seconds().toFixed(2) + ' s'; };
     const reset = panel.button('watchReset', () => { watch.reset(); laps.replaceChildren(); show(); }, { id: panel.id('watch-reset') });
@@ -227,11 +228,11 @@
     const off = p.onFrame(() => {
       if (root.isConnected) seen = true;
       else if (seen) { off(); watch.watch.destroy(); return; }  // the panel took it away
-      watch.watch.tick();
+      if (watch.watch.running) watch.watch.tick();  // stopped: start() reads the steps afresh
       const now = global.performance.now();
       if (now - last < 50) return;
       last = now;
-      watch.show();
+      if (watch.watch.running) watch.show();
       const group = root.closest('details');
       if (!group || group.open) refresh(false);
     });
