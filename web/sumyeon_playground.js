@@ -328,8 +328,8 @@
       // The wave lab's items as a setup's "do" list (the parameters are already in the query).
       query.delete('setup');
       query.delete('lab');
-      const lab = JSON.parse(this.setupText()).do;
-      if (lab.length) query.set('lab', JSON.stringify({ do: lab }));
+      const written = JSON.parse(this.setupText()), lab = written.do, probes = written.probes;  // and the probes
+      if (lab.length || probes) query.set('lab', JSON.stringify(probes ? { do: lab, probes } : { do: lab }));
       url.search = query.toString();
       if (url.href.length > 2000) {
         const warning = 'shareLink: the link is ' + url.href.length + ' characters; some sites cut links past 2000 (save the setup as a file instead: setupText())';

@@ -246,6 +246,10 @@ test('a setup\'s probes open with it and setupText() writes them back; the meter
   assert.ok(r.gallery && r.gallery.length > 0);
   assert.deepEqual(r.probes, r.gallery);
   assert.deepEqual(r.written, r.gallery);
+  // The share link carries them to a fresh page.
+  const link = await page.evaluate(() => window.playground.shareLink());
+  const fresh = await openPage(browser, '?' + new URL(link).searchParams.toString());
+  assert.deepEqual(await fresh.page.evaluate(() => window.playground.probes().map((q) => [q.x, q.z])), r.gallery);
   await page.click('#group-waveLab summary');
   const words = await page.evaluate(() => [...document.querySelectorAll('#meter h3, #meter button, #meter label')].map((e) => e.textContent || e.getAttribute('aria-label')));
   for (const w of ['파고계', '탐침 추가', 'CSV로 저장', '표로 보기', '초시계 (시뮬레이션 시간)', '시작', '초기화', '구간']) assert.ok(words.includes(w), w + ' in ' + words.join(' | '));
