@@ -272,6 +272,9 @@ void Scene::copyLabFrom(const Scene& other) {
   lab_ = other.lab_;
   nextLabId_ = other.nextLabId_;
   rasterize();
+  probes_ = other.probes_;
+  probes_.forget();  // a new water starts again at step 0
+  probes_.replan(params_.grid(), params_.size());
 }
 
 int Scene::addLabItem(LabItem item, std::string* error) {

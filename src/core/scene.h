@@ -85,7 +85,8 @@ class Scene {
   bool removeLabItem(int id);
   std::string moveLabItem(int id, double dx, double dz);
   void clearLab();
-  // Another scene's lab, ids and all (a new backend keeps the lab: App::newScene).
+  // Another scene's lab and probes, ids and all, the probes' recording emptied (a new backend
+  // keeps them: App::newScene).
   void copyLabFrom(const Scene& other);
   const std::vector<LabItem>& lab() const { return lab_; }
   const LabField& labField() const { return labField_; }

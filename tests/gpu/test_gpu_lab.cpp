@@ -305,6 +305,7 @@ TEST(LabThroughTheApp, AChangeOfBackendKeepsTheLab) {
   std::vector<int> ids;
   addAll(app.scene(), items, ids);
   app.scene().removeLabItem(ids.front());  // ids need not start at 0 nor be dense
+  ASSERT_GE(app.scene().addProbe(1.5, -2.0), 0);
   app.step(30);
   for (const char* backend : {"cpu", "gpu"}) {
     std::vector<LabItem> before = app.scene().lab();
@@ -313,6 +314,8 @@ TEST(LabThroughTheApp, AChangeOfBackendKeepsTheLab) {
     app.setParams(next);
     ASSERT_EQ(app.stats().backend, backend);
     ASSERT_EQ(app.scene().lab().size(), before.size()) << backend;
+    ASSERT_EQ(app.scene().probes().size(), 1u) << backend << ": the probe is kept too";
+    EXPECT_EQ(app.scene().probes()[0].x, 1.5);
     for (size_t i = 0; i < before.size(); ++i) {
       EXPECT_EQ(app.scene().lab()[i].id, before[i].id) << backend;
       EXPECT_EQ(app.scene().lab()[i].kind, before[i].kind) << backend;

@@ -71,6 +71,7 @@ declare namespace Sumyeon {
     caustics: 'off' | 'on';
     underwater: 'off' | 'on';
     snapshot: 'auto' | 'read' | 'mirror';
+    floatCoupling: 'pressure' | 'imprint';
   }
   /** What get() returns: every parameter, and the custom filter's nine weights as one list. */
   interface ParamValues extends Params {
