@@ -20,6 +20,30 @@ uniform int u_causticsOn;      // 0: the floor lit evenly (brightness 1)
 uniform float u_causticDecode; // the caustics texture's scale (1 float, 4 RGBA8)
 uniform vec2 u_causticShift;   // where flat water sends the sunlight (Caustics::flatShift)
 uniform int u_underwater;      // 1: the eye is below the surface
+#ifdef SUMYEON_INTENSITY
+// The intensity view (core/intensity.h): r = the sum of h^2 a texel; times u_intensityScale
+// the mean over the lab's reference a^2 / 2. Drawn on a log scale of 3 decades.
+uniform sampler2D u_intensity;
+uniform float u_intensityScale;
+
+// The mean at world (x, z), bilinear between the four texels around it.
+float intensityAt(vec2 xz) {
+  ivec2 size = textureSize(u_intensity, 0);
+  vec2 c = clamp((xz / u_size + 0.5) * vec2(size - 1), vec2(0.0), vec2(size - 1));
+  ivec2 i = min(ivec2(floor(c)), size - 2);
+  vec2 f = c - vec2(i);
+  float a = texelFetch(u_intensity, i, 0).r, b = texelFetch(u_intensity, i + ivec2(1, 0), 0).r;
+  float d = texelFetch(u_intensity, i + ivec2(0, 1), 0).r, e = texelFetch(u_intensity, i + ivec2(1, 1), 0).r;
+  return mix(mix(a, b, f.x), mix(d, e, f.x), f.y) * u_intensityScale;
+}
+// Dark (weak) to bright (strong): navy, blue, teal, yellow, white.
+vec3 intensityRamp(float t) {
+  vec3 c = mix(vec3(0.02, 0.03, 0.10), vec3(0.10, 0.25, 0.75), smoothstep(0.0, 0.35, t));
+  c = mix(c, vec3(0.10, 0.70, 0.65), smoothstep(0.30, 0.60, t));
+  c = mix(c, vec3(1.00, 0.85, 0.20), smoothstep(0.55, 0.85, t));
+  return mix(c, vec3(1.0), smoothstep(0.85, 1.0, t));
+}
+#endif
 
 out vec4 o_color;
 
@@ -93,4 +117,9 @@ void main() {
                      : mix(pool, air, fresnel) + sunlit * (0.25 + fresnel);
   color = toneMap(color);   // soft tone map
   o_color = vec4(pow(color, vec3(1.0 / 1.5)), 1.0);
+#ifdef SUMYEON_INTENSITY
+  // The mean of h^2 as a colour (bright = strong), the waves' light kept on it a little.
+  float t = clamp(1.0 + log(max(intensityAt(v_world.xz), 1e-12)) / (3.0 * log(10.0)), 0.0, 1.0);
+  o_color.rgb = mix(o_color.rgb, intensityRamp(t), 0.82);
+#endif
 }

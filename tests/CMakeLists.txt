@@ -20,6 +20,7 @@ add_executable(core_tests
   test_param_ranges.cpp
   test_actions.cpp
   test_wave_lab.cpp
+  test_intensity.cpp
   # NOTE: the backend decision alone: plain logic over core/params.h, no GL (src/app around it).
   ${PROJECT_SOURCE_DIR}/src/app/backend_choice.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -188,8 +188,13 @@ TEST(WaveLab, TwoSourcesInterfereWhereThePathsDiffer) {
     double omega = filter.omega(2 * kPi / c.lambda), f = frequencyHz(omega, p);
     act(scene, "source", {{"x", -c.d / 2}, {"z", 0}, {"f", f}});
     act(scene, "source", {{"x", c.d / 2}, {"z", 0}, {"f", f}, {"phase", c.antiphase ? 180.0 : 0.0}});
-    int warm = static_cast<int>((R + 40) / 0.6);
-    std::vector<double> I = meanSquare(scene, warm, warm + 10 * static_cast<int>(std::round(2 * kPi / omega)));
+    int warm = static_cast<int>((R + 40) / 0.6), to = warm + 10 * static_cast<int>(std::round(2 * kPi / omega));
+    // Through the scene's accumulator (core/intensity.h), started as water-sim starts it.
+    act(scene, "startIntensity", {{"from", warm}});
+    while (scene.steps() < to) scene.step();
+    std::vector<float> mean;
+    ASSERT_EQ(scene.intensity(mean), to - warm);
+    std::vector<double> I(mean.begin(), mean.end());
     std::vector<double> minima = arcMinima(I, grid, 0, 0, R, 1, 70);
     std::vector<double> expected;
     for (int m = 0; m < 8; ++m) {

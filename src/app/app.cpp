@@ -201,6 +201,7 @@ void App::frame(double seconds, int width, int height) {
   view.height = height_;
   draw_.caustics = params().value(ParamId::Caustics) == 1;
   draw_.underwater = params().value(ParamId::Underwater) == 1;
+  draw_.intensityTexture = draw_.intensity ? intensityTexture() : 0;
   renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) gpu_->endFrame();
@@ -226,6 +227,20 @@ GLuint App::heightTexture() {
     renderer_.water().uploadHeights(upload_, params().grid());
   }
   return renderer_.water().uploadedTexture();
+}
+
+// The intensity view's sums (core/intensity.h): the GPU's own target, or the CPU's sums
+// uploaded; and the scale that makes them the mean over the lab's reference.
+GLuint App::intensityTexture() {
+  int steps = scene_->intensitySteps();
+  draw_.intensityScale = steps > 0 ? static_cast<float>(1.0 / (steps * intensityReference(scene_->lab()))) : 0.0f;
+  if (steps <= 0) return 0;
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) return lost_ ? 0 : gpu_->squaresTexture();
+#endif
+  scene_->water().readSquares(squares_);
+  squareFloats_.assign(squares_.begin(), squares_.end());
+  return renderer_.water().uploadIntensity(squareFloats_, params().grid());
 }
 
 void App::step(int n) {

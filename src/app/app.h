@@ -135,6 +135,9 @@ class App {
   // and there is one, else from the water: no wait.
   std::vector<double> lineNow(const LinePlan& plan, bool fromCopy);
   GLuint heightTexture();
+  GLuint intensityTexture();  // the intensity view's sums (0: none yet), and its scale in draw_
+  std::vector<double> squares_;
+  std::vector<float> squareFloats_;
 
   GlCaps caps_;
   BackendChoice choice_;

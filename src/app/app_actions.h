@@ -7,6 +7,7 @@
 #include "app/app.h"
 #include "core/action_table.h"
 #include "core/custom_object.h"
+#include "core/intensity.h"
 
 namespace sumyeon {
 
@@ -34,6 +35,10 @@ class AppActionHost : public ActionHost {
   std::string moveLabItem(int id, double dx, double dz) override { return app_.scene().moveLabItem(id, dx, dz); }
   bool removeLabItem(int id) override { return app_.scene().removeLabItem(id); }
   void clearLab() override { app_.scene().clearLab(); }
+  std::string startIntensity(int from) override { return app_.scene().startIntensity(from); }
+  std::string intensityLine(const LineSpec& spec, std::vector<double>& out) override {
+    return sceneIntensityLine(app_.scene(), spec, out);
+  }
   const CustomObject& lastMesh() const { return lastMesh_; }
 
  private:

@@ -111,7 +111,7 @@ class WebPlayground {
     ActionResult r = e.empty() ? runAction(name, *host_, app_->params(), input) : ActionResult{e};
     out.set("error", r.error);
     out.set("id", r.id);
-    if (r.error.empty() && name == "line") out.set("samples", samplesOf(r.samples));
+    if (r.error.empty() && (name == "line" || name == "intensityLine")) out.set("samples", samplesOf(r.samples));
     if (r.error.empty() && name == "loadMesh") lastMesh_ = meshReport(host_->lastMesh());
     return out;
   }
@@ -121,6 +121,28 @@ class WebPlayground {
   double energy() { current(); return app_->energy(); }
   val bodies() const { return bodiesOf(app_->bodies()); }
   val lab() { return labItemsOf(app_->scene().lab()); }
+  // The time-averaged intensity (core/intensity.h): {on, from, steps, field: grid * grid
+  // means of h^2 as a Float32Array (empty before startIntensity), lines: the view's
+  // d sin(theta) = m lambda lines [{m, x0, z0, x1, z1}], reference: its a^2 / 2 (m^2)}.
+  val intensity() {
+    current();
+    std::vector<float> mean;
+    int steps = app_->scene().intensity(mean);
+    val out = val::object();
+    out.set("on", app_->scene().intensityOn());
+    out.set("from", app_->scene().intensityFrom());
+    out.set("steps", steps);
+    out.set("field", val::global("Float32Array").new_(val(emscripten::typed_memory_view(mean.size(), mean.data()))));
+    val lines = val::array();
+    for (const TheoryLine& l : theoryLines(app_->scene().lab(), app_->params())) {
+      val o = val::object();
+      o.set("m", l.m), o.set("x0", l.x0), o.set("z0", l.z0), o.set("x1", l.x1), o.set("z1", l.z1);
+      lines.call<void>("push", o);
+    }
+    out.set("lines", lines);
+    out.set("reference", intensityReference(app_->scene().lab()));
+    return out;
+  }
   // A setup (core/setup.h) as JSON text: the whole scene replaced, or with actionsOnly its
   // "do" list run on the scene as it is (the share link's lab=). "" or the message; a bad
   // setup changes nothing.
@@ -199,6 +221,11 @@ class WebPlayground {
   void setDrawOption(std::string name, bool on) {
     if (name == "spheres") app_->drawOptions().showSpheres = on;
     if (name == "trajectory") app_->drawOptions().showTrajectory = on;
+    if (name == "intensity") {  // the intensity view: the mean starts now if it had not started
+      current();
+      app_->drawOptions().intensity = on;
+      if (on && !app_->scene().intensityOn()) app_->scene().startIntensity();
+    }
   }
   // The drawn water's heights times x (the JS API checks [1, 10]; render/scene_renderer.h).
   void setExaggeration(double x) { app_->drawOptions().exaggeration = static_cast<float>(x); }
@@ -307,5 +334,6 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("snapshotNow", &WebPlayground::snapshotNow)
       .function("contextLost", &WebPlayground::contextLost)
       .function("contextRestored", &WebPlayground::contextRestored)
-      .function("destroy", &WebPlayground::destroy);
+      .function("destroy", &WebPlayground::destroy)
+      .function("intensity", &WebPlayground::intensity);
 }

@@ -9,6 +9,7 @@ add_library(sumyeon_core STATIC
   lab_actions.cpp
   fish_mesh.cpp
   height_field.cpp
+  intensity.cpp
   line_read.cpp
   mesh_formats.cpp
   mesh_import.cpp

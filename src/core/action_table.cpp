@@ -150,6 +150,18 @@ std::vector<ActionArg> sourceArgs(bool line) {
   return args;
 }
 
+// line's arguments, and intensityLine's: {row}, {column} or {x0, z0, x1, z1, samples}.
+std::vector<ActionArg> lineArgs() {
+  return {{"row", [](const Params& p) { return lineIndex("row", p); }, "a row (z index)", "행 (z 번호)"},
+          {"column", [](const Params& p) { return lineIndex("column", p); }, "a column (x index)", "열 (x 번호)"},
+          {"x0", [](const Params& p) { return lineEnd("x0", p); }, "segment start x", "선분 시작 x"},
+          {"z0", [](const Params& p) { return lineEnd("z0", p); }, "segment start z", "선분 시작 z"},
+          {"x1", [](const Params& p) { return lineEnd("x1", p); }, "segment end x", "선분 끝 x"},
+          {"z1", [](const Params& p) { return lineEnd("z1", p); }, "segment end z", "선분 끝 z"},
+          {"samples", [](const Params&) { return integerSpec("samples", 2, 1, kMaxLineSamples); },
+           "points on the segment, both ends included", "선분 위 점의 수 (양 끝 포함)"}};
+}
+
 const char* const kXHelp = "metres east of the centre, on the water";
 const char* const kXHelpKo = "수면 위, 중심에서 동쪽으로 (m)";
 const char* const kZHelp = "metres south of the centre, on the water";
@@ -213,14 +225,7 @@ const std::vector<ActionDef>& allActions() {
        nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 'N', "step", runStep},
       {"line", "one line of the water's heights: {row}, {column} or {x0, z0, x1, z1, samples}",
        "수면 높이의 한 줄: {row}, {column} 또는 {x0, z0, x1, z1, samples}",
-       {{"row", [](const Params& p) { return lineIndex("row", p); }, "a row (z index)", "행 (z 번호)"},
-        {"column", [](const Params& p) { return lineIndex("column", p); }, "a column (x index)", "열 (x 번호)"},
-        {"x0", [](const Params& p) { return lineEnd("x0", p); }, "segment start x", "선분 시작 x"},
-        {"z0", [](const Params& p) { return lineEnd("z0", p); }, "segment start z", "선분 시작 z"},
-        {"x1", [](const Params& p) { return lineEnd("x1", p); }, "segment end x", "선분 끝 x"},
-        {"z1", [](const Params& p) { return lineEnd("z1", p); }, "segment end z", "선분 끝 z"},
-        {"samples", [](const Params&) { return integerSpec("samples", 2, 1, kMaxLineSamples); },
-         "points on the segment, both ends included", "선분 위 점의 수 (양 끝 포함)"}},
+       lineArgs(),
        nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runLine},
       // The wave lab (wave_lab.h): each returns the item's id.
       {"wall", "a wall in the water from (x0, z0) to (x1, z1): it holds the water at rest and reflects waves",
@@ -269,6 +274,15 @@ const std::vector<ActionDef>& allActions() {
        nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runRemoveLab},
       {"clearLab", "removes every wall, medium and source", "모든 벽, 매질, 파원을 지웁니다",
        {}, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runClearLab},
+      // The time-averaged intensity (intensity.h); water-sim's --intensity-from runs it.
+      {"startIntensity", "starts (again) the time-averaged intensity, the mean of h^2, over the steps after `from`",
+       "시간 평균 세기(h^2의 평균)를 from 스텝 다음부터 (다시) 잽니다",
+       {{"from", [](const Params&) { return integerSpec("from", -1, -1, 1e9); },
+         "the step after which steps count (-1: now)", "이 스텝 다음부터 셈 (-1: 지금)"}},
+       nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runStartIntensity},
+      {"intensityLine", "the mean of h^2 along a line: {row}, {column} or {x0, z0, x1, z1, samples}",
+       "한 줄을 따라 h^2의 평균: {row}, {column} 또는 {x0, z0, x1, z1, samples}",
+       lineArgs(), nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, 0, nullptr, runIntensityLine},
   };
   return table;
 }
@@ -396,14 +410,19 @@ std::string floatWith(const Params& params, const std::string& kind, const Actio
 }
 
 std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out) {
-  const ActionDef& def = *findAction("line");
+  return lineWith(params, values, out, "line");
+}
+
+std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out, const char* who) {
+  const ActionDef& def = *findAction(who);
+  const std::string w = who;
   for (const auto& kv : values)
     if (!findArg(def, kv.first)) return unknownKey(def, kv.first);
   bool row = given(values, "row"), column = given(values, "column");
   auto integer = [&](const char* key, int& to) {
     double d = actionValue(def, params, values, key);
     if (d != std::floor(d) || !(std::fabs(d) < 1e9))
-      return std::string("line: ") + key + " " + formatNumber(d) + " is not an integer";
+      return w + ": " + key + " " + formatNumber(d) + " is not an integer";
     to = static_cast<int>(d);
     return std::string();
   };
@@ -411,11 +430,11 @@ std::string lineWith(const Params& params, const ActionValues& values, LineSpec&
   if ((row || column) && values.size() == 1) {
     out.kind = row ? LineSpec::Kind::Row : LineSpec::Kind::Column;
     if (std::string e = integer(row ? "row" : "column", out.index); !e.empty()) return e;
-    return checkLine(out, params.grid(), "line");
+    return checkLine(out, params.grid(), who);
   }
   for (const char* key : {"x0", "z0", "x1", "z1", "samples"})
     if (!given(values, key))
-      return std::string("line: ") + key + " is missing (give {row}, {column} or {x0, z0, x1, z1, samples})";
+      return w + ": " + key + " is missing (give {row}, {column} or {x0, z0, x1, z1, samples})";
   out.kind = LineSpec::Kind::Segment;
   out.x0 = actionValue(def, params, values, "x0");
   out.z0 = actionValue(def, params, values, "z0");
@@ -423,10 +442,10 @@ std::string lineWith(const Params& params, const ActionValues& values, LineSpec&
   out.z1 = actionValue(def, params, values, "z1");
   for (const char* key : {"x0", "z0", "x1", "z1"})
     if (double d = actionValue(def, params, values, key); !std::isfinite(d))
-      return std::string("line: ") + key + (std::isnan(d) ? " NaN" : d > 0 ? " Infinity" : " -Infinity") +
+      return w + ": " + key + (std::isnan(d) ? " NaN" : d > 0 ? " Infinity" : " -Infinity") +
              " is not a finite number (metres on the water)";
   if (std::string e = integer("samples", out.samples); !e.empty()) return e;
-  return checkLine(out, params.grid(), "line");
+  return checkLine(out, params.grid(), who);
 }
 
 }  // namespace sumyeon

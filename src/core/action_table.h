@@ -60,6 +60,10 @@ class ActionHost {
   virtual std::string moveLabItem(int id, double dx, double dz) = 0;
   virtual bool removeLabItem(int id) = 0;
   virtual void clearLab() = 0;
+  // The time-averaged intensity (Scene::startIntensity, core/intensity.h): "" or the message;
+  // the mean of h^2 along a line into `out` ("" or why not: not started).
+  virtual std::string startIntensity(int from) = 0;
+  virtual std::string intensityLine(const LineSpec& spec, std::vector<double>& out) = 0;
 };
 
 // What an action gave back: "" or the message (naming the argument and its valid range), the
@@ -128,6 +132,8 @@ std::string dentWith(const Params& params, const ActionValues& values, DentSpec&
 // `kind`: a placeable kind's name (buoy|boat|duck|mesh).
 std::string floatWith(const Params& params, const std::string& kind, const ActionValues& values, FloatSpec& out);
 std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out);
+// The same for another row with line's arguments (intensityLine), its messages naming `who`.
+std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out, const char* who);
 // A wave-lab action's item (wall, slits, block, disc, medium, source, lineSource): the keys
 // its kind (and a medium's shape, a source's wave: `text`) reads, the geometry's keys all
 // given, then checkLabItem.

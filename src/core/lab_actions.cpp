@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/intensity.h"
+
 namespace sumyeon {
 namespace {
 
@@ -49,6 +51,18 @@ ActionResult runClearLab(ActionHost& host, const Params& params, const ActionInp
   return r;
 }
 
+ActionResult runStartIntensity(ActionHost& host, const Params& params, const ActionInput& in) {
+  const ActionDef& def = *findAction("startIntensity");
+  ActionResult r{checkActionValues(def, params, in.values)};
+  if (r.error.empty()) r.error = host.startIntensity(static_cast<int>(actionValue(def, params, in.values, "from")));
+  return r;
+}
+ActionResult runIntensityLine(ActionHost& host, const Params& params, const ActionInput& in) {
+  LineSpec spec;
+  ActionResult r{lineWith(params, in.values, spec, "intensityLine")};
+  if (r.error.empty()) r.error = host.intensityLine(spec, r.samples);
+  return r;
+}
 
 std::string labItemWith(const ActionDef& def, const Params& params, const ActionInput& in, LabItem& out) {
   out = LabItem{};

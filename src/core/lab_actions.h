@@ -16,5 +16,8 @@ ActionResult runLineSource(ActionHost& host, const Params& params, const ActionI
 ActionResult runMoveLab(ActionHost& host, const Params& params, const ActionInput& in);
 ActionResult runRemoveLab(ActionHost& host, const Params& params, const ActionInput& in);
 ActionResult runClearLab(ActionHost& host, const Params& params, const ActionInput& in);
+// The time-averaged intensity (core/intensity.h): start it, read it along a line.
+ActionResult runStartIntensity(ActionHost& host, const Params& params, const ActionInput& in);
+ActionResult runIntensityLine(ActionHost& host, const Params& params, const ActionInput& in);
 
 }  // namespace sumyeon

@@ -39,6 +39,11 @@ class MirroredWater final : public WaterBackend {
   bool samplesInFlight() const override { return primary_->samplesInFlight(); }
   const float* currentData() const override { return primary_->currentData(); }
   FieldState readState() override { return primary_->readState(); }
+  // The intensity's sums are the primary's (the copy keeps none).
+  void clearSquares() override { primary_->clearSquares(); }
+  void addSquares() override { primary_->addSquares(); }
+  void readSquares(std::vector<double>& out) override { primary_->readSquares(out); }
+  int squareSteps() const override { return primary_->squareSteps(); }
   // The primary's answer; the copy takes the state only where the primary did.
   std::string writeState(const FieldState& state) override;
 

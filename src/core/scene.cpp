@@ -164,6 +164,7 @@ void Scene::step() {
     options.drives = &drives_;
   }
   water_->convolve(options);  // step 8
+  if (intensityOn_ && steps_ + 1 > intensityFrom_) water_->addSquares();  // the intensity's h^2
   for (const Body& b : bodies_) history_[static_cast<size_t>(b.id)] = b;
   bodies_.erase(std::remove_if(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.alive; }),
                 bodies_.end());
@@ -205,6 +206,30 @@ void Scene::reset() {
   stopped_.clear();
   sampleIds_.clear();
   lateSamples_ = 0;
+  water_->clearSquares();
+  intensityFrom_ = 0;
+}
+
+std::string Scene::startIntensity(int from) {
+  if (from >= 0 && from < steps_)
+    return "from: step " + std::to_string(from) + " has passed (the water is at step " + std::to_string(steps_) +
+           "); give -1 (now) or a step from " + std::to_string(steps_);
+  intensityOn_ = true;
+  intensityFrom_ = from < 0 ? steps_ : from;
+  water_->clearSquares();
+  return "";
+}
+
+int Scene::intensity(std::vector<float>& mean) {
+  mean.clear();
+  if (!intensityOn_) return 0;
+  int count = water_->squareSteps();
+  size_t cells = static_cast<size_t>(params_.grid()) * params_.grid();
+  mean.assign(cells, 0.0f);
+  if (count <= 0) return 0;
+  water_->readSquares(squares_);
+  for (size_t i = 0; i < cells && i < squares_.size(); ++i) mean[i] = static_cast<float>(squares_[i] / count);
+  return count;
 }
 
 void Scene::rasterize() {

@@ -89,6 +89,17 @@ class Scene {
   // Changes whenever an item is added, moved or removed (for renderers' caches).
   int labVersion() const { return labVersion_; }
 
+  // The time-averaged intensity (core/intensity.h): the mean of h[t]^2 per cell over the
+  // steps after step `from` (-1: now; else now or a later step; an earlier one is refused:
+  // "" or the message). Starting again restarts the mean; reset() and a new grid start it
+  // again from step 0. intensity() gives the n * n mean (zeros before a step was counted,
+  // empty when not started) and how many steps it holds.
+  std::string startIntensity(int from = -1);
+  bool intensityOn() const { return intensityOn_; }
+  int intensityFrom() const { return intensityFrom_; }
+  int intensitySteps() const { return intensityOn_ ? water_->squareSteps() : 0; }
+  int intensity(std::vector<float>& mean);
+
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
   const Body* body(int id) const;
@@ -152,6 +163,9 @@ class Scene {
   int nextLabId_ = 0;
   int labVersion_ = 0;
   void rasterize();
+  bool intensityOn_ = false;
+  int intensityFrom_ = 0;
+  std::vector<double> squares_;
   Mesh customMesh_;
   std::vector<BoundingSphere> customSpheres_;
   float customMass_ = 0.0f;

@@ -5,6 +5,7 @@
 
 #include "core/action_table.h"
 #include "core/custom_object.h"
+#include "core/intensity.h"
 #include "core/scene.h"
 
 namespace sumyeon {
@@ -32,6 +33,10 @@ class SceneActionHost : public ActionHost {
   std::string moveLabItem(int id, double dx, double dz) override { return scene_.moveLabItem(id, dx, dz); }
   bool removeLabItem(int id) override { return scene_.removeLabItem(id); }
   void clearLab() override { scene_.clearLab(); }
+  std::string startIntensity(int from) override { return scene_.startIntensity(from); }
+  std::string intensityLine(const LineSpec& spec, std::vector<double>& out) override {
+    return sceneIntensityLine(scene_, spec, out);
+  }
 
  private:
   Scene& scene_;

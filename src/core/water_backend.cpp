@@ -70,6 +70,24 @@ void WaterBackend::readCorners(const std::vector<GridCell>& cells, std::vector<f
   cornersFromField(field.data(), n, cells, out);
 }
 
+void WaterBackend::clearSquares() {
+  squares_.clear();
+  squareSteps_ = 0;
+}
+
+void WaterBackend::addSquaresOf(const float* h, size_t cells) {
+  if (squares_.size() != cells) squares_.assign(cells, 0.0), squareSteps_ = 0;
+  for (size_t i = 0; i < cells; ++i) squares_[i] += static_cast<double>(h[i]) * h[i];
+  ++squareSteps_;
+}
+
+void WaterBackend::addSquares() {
+  readHeights(squareFrame_);
+  addSquaresOf(squareFrame_.data(), squareFrame_.size());
+}
+
+void WaterBackend::readSquares(std::vector<double>& out) { out = squares_; }
+
 std::vector<double> readLine(WaterBackend& water, const LineSpec& spec, int n, float size) {
   LinePlan plan = planLine(spec, n, size);
   std::vector<float> corners;

@@ -66,6 +66,21 @@ class WaterBackend {
   // not each hold n * n values (or with n < 2) is refused, the backend is left as it was and
   // working, and the message says why; "" on success.
   virtual std::string writeState(const FieldState& state) = 0;
+  // The time-averaged intensity (core/intensity.h, Scene::startIntensity): a sum of h[t]^2
+  // per cell kept beside the water. addSquares() adds this step's h[t]^2 to it (the GPU: a
+  // small pass into a float target, nothing read back), clearSquares() zeroes it,
+  // readSquares() gives the n * n sums, squareSteps() how many steps they hold. This one sums
+  // in double from currentData() (or readHeights()): the CPU's, and a stand-in's.
+  virtual void clearSquares();
+  virtual void addSquares();
+  virtual void readSquares(std::vector<double>& out);
+  virtual int squareSteps() const { return squareSteps_; }
+
+ protected:
+  void addSquaresOf(const float* h, size_t cells);  // h[i]^2 into squares_, in double
+  std::vector<double> squares_;
+  std::vector<float> squareFrame_;
+  int squareSteps_ = 0;
 };
 
 // The bilinear height of an n x n field over a square of side `size` at world (x, z),
@@ -96,6 +111,7 @@ class CpuWater final : public WaterBackend {
   bool takeSamples(std::vector<float>& out, bool wait) override;
   const float* currentData() const override { return field_.current().data(); }
   bool supportsLab() const override { return true; }
+  void addSquares() override { addSquaresOf(field_.current().data(), field_.current().size()); }  // in place
   FieldState readState() override;
   std::string writeState(const FieldState& state) override;
 

@@ -21,6 +21,7 @@ add_library(sumyeon_gpu STATIC
   gpu_targets.cpp
   gpu_readback.cpp
   gpu_water.cpp
+  gpu_intensity.cpp
   ${SUMYEON_SHADER_CPP})
 target_link_libraries(sumyeon_gpu PUBLIC sumyeon_core)
 

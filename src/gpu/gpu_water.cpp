@@ -38,6 +38,7 @@ GpuWater::~GpuWater() {
   for (RenderTarget* t : impl_->targets) destroyTarget(*t);
   impl_->dropAsync(true);
   impl_->dropLab(true);
+  impl_->dropSquares(true);
   if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
 }
 
@@ -64,6 +65,7 @@ void GpuWater::abandonGlObjects() {
   impl_->floatSamples.abandon();
   impl_->dropAsync(false);
   impl_->dropLab(false);  // re-uploaded at the next step with a lab
+  impl_->dropSquares(false);  // the intensity's sums are lost: its mean starts again
   impl_->vertexArray = 0;
 }
 
@@ -75,6 +77,7 @@ void GpuWater::reset(int n, float size) {
   impl_->snapRow = -1;
   impl_->snapRead.drop();
   impl_->labVersion = 0;  // the lab's field is uploaded anew (at the new grid)
+  impl_->dropSquares(true);
   const char* what = precision_ == GpuPrecision::Float32 ? "32-bit" : "16-bit";
   for (int i = 0; i < 2; ++i) {
     std::string e = createTarget(impl_->state[i], n, n, stateFormat(precision_), GL_RG, nullptr);

@@ -96,6 +96,13 @@ class GpuWater final : public WaterBackend {
   // one-pixel readback; returns milliseconds per pass. Leaves the field changed.
   double benchmarkPass(bool copy, int iterations);
   GpuPrecision precision() const { return precision_; }
+  // The intensity's sums (gpu_intensity.cpp): a pass a step, read back only by readSquares().
+  void clearSquares() override;
+  void addSquares() override;
+  void readSquares(std::vector<double>& out) override;
+  int squareSteps() const override;
+  // For the renderer's intensity view: r = the sum of h^2 over squareSteps() (0: none yet).
+  GLuint squaresTexture() const;
 
   int n() const { return n_; }
   float size() const { return size_; }

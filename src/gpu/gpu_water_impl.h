@@ -102,6 +102,11 @@ struct GpuWater::Impl {
     labVersion = 0;
     labN = 0;
   }
+  // The intensity's sums of h^2 (gpu_intensity.cpp), made at the first add: ping-ponged.
+  RenderTarget squares[2];
+  int squaresCur = 0, squareSteps = 0;
+  GlProgram squaresProgram;
+  void dropSquares(bool deleteObjects);  // deleteObjects false: a lost context took them
   RenderTarget& curState() { return state[cur]; }
   RenderTarget& nextState() { return state[1 - cur]; }
 };

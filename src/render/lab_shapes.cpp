@@ -155,4 +155,22 @@ MeshData makeLabOutlines(const std::vector<LabItem>& items, float size, float y)
   return m;
 }
 
+MeshData makeTheoryLines(const std::vector<TheoryLine>& lines, float y) {
+  MeshData m;
+  m.mode = GL_LINES;
+  const double on = 0.4, period = 0.65;
+  for (const TheoryLine& l : lines) {
+    double len = std::hypot(l.x1 - l.x0, l.z1 - l.z0);
+    for (double t = 0; t < len; t += period) {
+      for (double u : {t, std::min(t + on, len)}) {
+        double k = len > 0 ? u / len : 0;
+        m.indices.push_back(static_cast<uint32_t>(m.positions.size()));
+        m.positions.push_back({static_cast<float>(l.x0 + k * (l.x1 - l.x0)), y, static_cast<float>(l.z0 + k * (l.z1 - l.z0))});
+        m.normals.push_back({0, 1, 0});
+      }
+    }
+  }
+  return m;
+}
+
 }  // namespace sumyeon

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/intensity.h"
 #include "core/wave_lab.h"
 #include "render/gpu_mesh.h"
 
@@ -17,6 +18,9 @@ constexpr float kLabTop = 0.25f;
 MeshData makeLabSolids(const std::vector<LabItem>& items, float spacing);
 // Every medium's outline (a ramp: its two ends), as GL_LINES at height y.
 MeshData makeLabOutlines(const std::vector<LabItem>& items, float size, float y);
+// The intensity view's d sin(theta) = m lambda lines (core/intensity.h) as GL_LINES dashes
+// at height y: 0.4 m drawn, 0.25 m left out, so the fringe under each shows.
+MeshData makeTheoryLines(const std::vector<TheoryLine>& lines, float y);
 // A convex polygon (x, z) extruded from y0 to y1, with its top and bottom.
 MeshData makeExtrusion(const std::vector<glm::vec2>& polygon, float y0, float y1);
 

@@ -272,6 +272,8 @@ void SceneRenderer::draw(const FrameView& view, const Scene& scene, GLuint heigh
   WaterLook look;
   look.underwater = options.underwater && eyeUnderwater(view.eye, params.size());
   look.exaggeration = options.exaggeration;
+  look.intensity = options.intensity ? options.intensityTexture : 0;
+  look.intensityScale = options.intensityScale;
   shadowDiscs(scene.bodies(), view.sun, kPoolDepth, look);
   if (options.caustics && heightTexture) {
     caustics_.update(view, heightTexture, params.grid(), params.size(), kPoolDepth, options.meshLevel);
@@ -318,6 +320,14 @@ void SceneRenderer::drawOverlays(const FrameView& view, const Scene& scene, cons
   // spheres, which matter most where they cut the surface.
   glDisable(GL_DEPTH_TEST);
   lines_.drawLines(view, labLines_, {0.95f, 0.85f, 0.45f, 0.9f});
+  if (options.intensity) {  // d sin(theta) = m lambda, dashed, made anew when they change
+    std::vector<TheoryLine> lines = theoryLines(scene.lab(), scene.params());
+    bool same = lines.size() == theory_.size();
+    for (size_t i = 0; same && i < lines.size(); ++i)
+      same = lines[i].x1 == theory_[i].x1 && lines[i].z1 == theory_[i].z1 && lines[i].x0 == theory_[i].x0 && lines[i].z0 == theory_[i].z0;
+    if (!same || (theoryLines_.empty() && !lines.empty())) theoryLines_.upload(makeTheoryLines(lines, 0.04f)), theory_ = lines;
+    if (!lines.empty()) lines_.drawLines(view, theoryLines_, {1.0f, 0.25f, 0.85f, 0.95f});
+  }
   if (options.showSpheres) lines_.drawSpheres(view, scene.bodies());
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -330,7 +340,7 @@ void SceneRenderer::release() {
   solid_.release();
   poolInside_.release();
   caustics_.release();
-  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_}) m->release();
+  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_, &theoryLines_}) m->release();
   kindMeshes_.clear();
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
   emptyVao_ = 0;
@@ -346,7 +356,7 @@ void SceneRenderer::abandon() {
   solid_.abandon();
   poolInside_.abandon();
   caustics_.abandon();
-  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_}) m->abandon();
+  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_, &theoryLines_}) m->abandon();
   labVersion_ = -1;
   for (KindMeshes& k : kindMeshes_)
     for (auto& g : k.gpu) g->abandon();

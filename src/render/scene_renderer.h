@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "core/intensity.h"
 #include "core/scene.h"
 #include "gpu/gpu_targets.h"
 #include "render/caustics.h"
@@ -27,6 +28,11 @@ struct DrawOptions {
   // the crater and the rings made visible. The bodies are drawn where they are, and the
   // caustics keep the true heights: the light on the floor is the real water's.
   float exaggeration = 1.0f;
+  // The intensity view (core/intensity.h): the water's colour by the mean of h^2 (the sums'
+  // texture and the scale of WaterLook) and the d sin(theta) = m lambda lines.
+  bool intensity = false;
+  GLuint intensityTexture = 0;
+  float intensityScale = 0.0f;
 };
 
 // The bodies' shadows on the pool floor into `look` (WaterLook::shadows, floorShadow() in
@@ -81,7 +87,8 @@ class SceneRenderer {
   GlProgram sky_, skyMapper_, solid_, poolInside_;
   RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
   GpuMesh pool_, poolInterior_, barrel_, base_, cheek_;
-  GpuMesh labSolids_, labLines_, labRod_;
+  GpuMesh labSolids_, labLines_, labRod_, theoryLines_;
+  std::vector<TheoryLine> theory_;  // what theoryLines_ holds
   int labVersion_ = -1;
   Caustics caustics_;
   GLuint emptyVao_ = 0;

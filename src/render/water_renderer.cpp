@@ -63,25 +63,36 @@ void WaterRenderer::setField(int n, float size, int level) {
 void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint skyMap,
                          const WaterLook& look) const {
   if (!program_.id() || !heightTexture) return;
-  program_.use();
+  if (look.intensity && !intensityProgram_.id())
+    intensityProgram_.build("render_water_vs", "render_water_fs", "#define SUMYEON_INTENSITY 1\n");
+  const GlProgram& program = look.intensity && intensityProgram_.id() ? intensityProgram_ : program_;
+  program.use();
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, heightTexture);
-  glUniform1i(program_.uniform("u_height"), 0);
+  glUniform1i(program.uniform("u_height"), 0);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, skyMap);
-  glUniform1i(program_.uniform("u_skyMap"), 1);
-  glUniformMatrix4fv(program_.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
-  glUniform1f(program_.uniform("u_size"), size_);
-  glUniform1f(program_.uniform("u_normalDu"), normalDu_);
-  glUniform1f(program_.uniform("u_depth"), kPoolDepth);
-  glUniform1f(program_.uniform("u_deck"), kDeckHeight);
-  glUniform1f(program_.uniform("u_exaggeration"), look.exaggeration);
-  glUniform3fv(program_.uniform("u_eye"), 1, glm::value_ptr(view.eye));
-  glUniform3fv(program_.uniform("u_sun"), 1, glm::value_ptr(view.sun));
-  bindCaustics(program_, look, 2);
-  bindShadows(program_, look);
-  glUniform1i(program_.uniform("u_underwater"), look.underwater ? 1 : 0);
+  glUniform1i(program.uniform("u_skyMap"), 1);
+  glUniformMatrix4fv(program.uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(view.viewProj));
+  glUniform1f(program.uniform("u_size"), size_);
+  glUniform1f(program.uniform("u_normalDu"), normalDu_);
+  glUniform1f(program.uniform("u_depth"), kPoolDepth);
+  glUniform1f(program.uniform("u_deck"), kDeckHeight);
+  glUniform1f(program.uniform("u_exaggeration"), look.exaggeration);
+  glUniform3fv(program.uniform("u_eye"), 1, glm::value_ptr(view.eye));
+  glUniform3fv(program.uniform("u_sun"), 1, glm::value_ptr(view.sun));
+  bindCaustics(program, look, 2);
+  bindShadows(program, look);
+  glUniform1i(program.uniform("u_underwater"), look.underwater ? 1 : 0);
+  if (&program == &intensityProgram_) {
+    glActiveTexture(GL_TEXTURE3);
+    glBindTexture(GL_TEXTURE_2D, look.intensity);
+    glUniform1i(program.uniform("u_intensity"), 3);
+    glUniform1f(program.uniform("u_intensityScale"), look.intensityScale);
+  }
   grid_.draw();
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE3);
   glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -91,6 +102,8 @@ void WaterRenderer::draw(const FrameView& view, GLuint heightTexture, GLuint sky
 
 void WaterRenderer::release() {
   uploader_.release();
+  intensityUploader_.release();
+  intensityProgram_.release();
   program_.release();
   grid_.release();
   meshCells_ = 0;
@@ -98,6 +111,8 @@ void WaterRenderer::release() {
 
 void WaterRenderer::abandon() {
   uploader_.abandonGlObjects();
+  intensityUploader_.abandonGlObjects();
+  intensityProgram_.abandon();
   program_.abandon();
   grid_.abandon();
   meshCells_ = 0;

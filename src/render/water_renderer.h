@@ -26,6 +26,10 @@ struct WaterLook {
   std::vector<glm::vec4> shadows;
   std::vector<float> shadowLong;
   glm::vec2 shadowAxis{1.0f, 0.0f};
+  // The intensity view (DrawOptions::intensity): r = the sum of h^2 a texel, times
+  // intensityScale the mean over the reference (intensityReference); 0: the plain water.
+  GLuint intensity = 0;
+  float intensityScale = 0.0f;
 };
 // As shaders/prelude.glsl SHADOW_MAX.
 constexpr int kShadowSpheres = 16;
@@ -59,6 +63,11 @@ class WaterRenderer {
   void uploadHeights(const std::vector<float>& heights, int n) { uploader_.upload(heights, n); }
   void uploadHeights(const float* heights, size_t count, int n) { uploader_.upload(heights, count, n); }
   GLuint uploadedTexture() const { return uploader_.texture(); }
+  // The CPU backend's intensity sums (n * n) into a texture of their own (the view's colour).
+  GLuint uploadIntensity(const std::vector<float>& sums, int n) {
+    intensityUploader_.upload(sums, n);
+    return intensityUploader_.texture();
+  }
   void draw(const FrameView& view, GLuint heightTexture, GLuint skyMap, const WaterLook& look) const;
 
   void release();
@@ -68,8 +77,9 @@ class WaterRenderer {
   static constexpr int kMaxMeshCells = 511;
   static constexpr int kMinMeshCells = 32;
   GlProgram program_;
+  mutable GlProgram intensityProgram_;  // render_water_fs with SUMYEON_INTENSITY, built at first use
   GpuMesh grid_;
-  FieldUploader uploader_;
+  FieldUploader uploader_, intensityUploader_;
   int meshCells_ = 0;
   float normalDu_ = 1.0f;  // the normals' central differences span 2 normalDu_ of uv
   float size_ = 1.0f;

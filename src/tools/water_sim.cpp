@@ -228,36 +228,24 @@ bool addLab(Scene& scene, const SimOptions& o) {
   return true;
 }
 
-// --intensity FILE: the mean of h^2 over the steps after --intensity-from (sums in double).
-class IntensityLog {
- public:
-  explicit IntensityLog(const SimOptions& o) : path_(o.intensity), from_(o.intensityFrom) {
-    if (!path_.empty()) sum_.assign(static_cast<size_t>(o.params.grid()) * o.params.grid(), 0.0);
-  }
-  void add(Scene& scene) {
-    if (sum_.empty() || scene.steps() <= from_) return;
-    const float* h = scene.water().currentData();
-    if (!h) { scene.heights(frame_); h = frame_.data(); }
-    for (size_t i = 0; i < sum_.size(); ++i) sum_[i] += static_cast<double>(h[i]) * h[i];
-    ++count_;
-  }
-  bool write() const {
-    if (path_.empty()) return true;
-    std::vector<float> mean(sum_.size(), 0.0f);
-    for (size_t i = 0; i < mean.size() && count_ > 0; ++i) mean[i] = static_cast<float>(sum_[i] / count_);
-    std::ofstream f(path_, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(mean.data()), static_cast<std::streamsize>(mean.size() * 4));
-    if (!f) std::fprintf(stderr, "water-sim: cannot write %s\n", path_.c_str());
-    return static_cast<bool>(f);
-  }
-
- private:
-  std::string path_;
-  int from_;
-  std::vector<double> sum_;
-  std::vector<float> frame_;
-  int count_ = 0;
-};
+// --intensity FILE: the scene's mean of h^2 (Scene::startIntensity, through the action table's
+// startIntensity at --intensity-from) over the steps after it, raw float32 like --out.
+bool startIntensity(Scene& scene, const SimOptions& o) {
+  if (o.intensity.empty()) return true;
+  SceneActionHost host(scene);
+  ActionResult r = runAction("startIntensity", host, scene.params(), ActionInput{{{"from", o.intensityFrom}}, "", ""});
+  if (!r.error.empty()) std::fprintf(stderr, "water-sim: --intensity-from: %s\n", r.error.c_str());
+  return r.error.empty();
+}
+bool writeIntensity(Scene& scene, const SimOptions& o) {
+  if (o.intensity.empty()) return true;
+  std::vector<float> mean;
+  scene.intensity(mean);
+  std::ofstream f(o.intensity, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(mean.data()), static_cast<std::streamsize>(mean.size() * 4));
+  if (!f) std::fprintf(stderr, "water-sim: cannot write %s\n", o.intensity.c_str());
+  return static_cast<bool>(f);
+}
 
 int main(int argc, char** argv) {
   SimOptions o;
@@ -284,10 +272,9 @@ int main(int argc, char** argv) {
   }
   bool perStep = !o.pngSteps.empty();
   if (perStep && isPngStep(o, 0) && !writeFigure(scene, o, true)) return 1;
-  IntensityLog intensity(o);
+  if (!startIntensity(scene, o)) return 2;
   for (int k = 0; k < o.steps && scene.stopped().empty(); ++k) {
     scene.step();
-    intensity.add(scene);
     if (csv) csv->row(scene);
     if (perStep && isPngStep(o, scene.steps()) && !writeFigure(scene, o, true)) return 1;
   }
@@ -301,7 +288,7 @@ int main(int argc, char** argv) {
     f.write(reinterpret_cast<const char*>(h), static_cast<std::streamsize>(cells * 4));
     if (!f) { std::fprintf(stderr, "water-sim: cannot write %s\n", o.out.c_str()); return 1; }
   }
-  if (!intensity.write()) return 1;
+  if (!writeIntensity(scene, o)) return 1;
   if (!o.png.empty() && !perStep && !writeFigure(scene, o, false)) return 1;
   std::string hash = hex16(fnv1a64(h, cells * sizeof(float)));
   if (o.hash) std::cout << hash << "\n";

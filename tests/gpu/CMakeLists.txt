@@ -10,6 +10,7 @@ add_executable(gpu_tests
   test_gpu_contact.cpp
   test_gpu_floating.cpp
   test_gpu_lab.cpp
+  test_gpu_intensity.cpp
   test_gpu_scene.cpp
   test_gpu_state.cpp
   test_mesh_budget.cpp
