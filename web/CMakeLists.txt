@@ -10,13 +10,13 @@ foreach(file ${page_files})
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file} VERBATIM)
   list(APPEND copied ${out})
 endforeach()
-# build/web/panel.js: the panel's words (panel_text.js), the panel (panel.js, panel_readouts.js), then the live region
+# build/web/panel.js: the panel's words (panel_text.js), the panel (panel.js, panel_intensity.js, panel_readouts.js), then the live region
 # (narrator.js), one script, so a page loads the panel with one tag as it always has.
 set(panel_out ${CMAKE_BINARY_DIR}/panel.js)
 add_custom_command(OUTPUT ${panel_out}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js|${CMAKE_CURRENT_SOURCE_DIR}/narrator.js
+  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_intensity.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js|${CMAKE_CURRENT_SOURCE_DIR}/narrator.js
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js ${CMAKE_CURRENT_SOURCE_DIR}/narrator.js
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_intensity.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js ${CMAKE_CURRENT_SOURCE_DIR}/narrator.js
           ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${panel_out})
 # build/web/sumyeon-auto.js and sumyeon.mjs: the entry pages' options (page_options.js, which
@@ -32,7 +32,7 @@ endforeach()
 # build/web/sumyeon.js, the JS API as one classic script (file:// loads no modules), from its
 # parts in order (web/sumyeon_values.js opens the one function scope, sumyeon_playground.js
 # closes it), with the project's version in place of @SUMYEON_VERSION@.
-set(api_parts values registry adaptive input lab playground)
+set(api_parts values registry adaptive input lab intensity playground)
 set(api_files "")
 foreach(part ${api_parts})
   list(APPEND api_files ${CMAKE_CURRENT_SOURCE_DIR}/sumyeon_${part}.js)

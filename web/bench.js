@@ -60,11 +60,51 @@
     p.destroy();
   }
 
+  // The wave lab's varying speed (issue 22, item 2), as water-bench's "medium" row: the step
+  // with a medium of s = 0.5 over half the square against the uniform step (no lab), on the
+  // gpu backend's pass and the WASM step, ms a step over `steps` steps (the GPU waited for
+  // after them by a line read), the median of 3 alternating runs each.
+  async function mediumCost(results) {
+    print('Wave lab medium (s = 0.5 over half the square) against the uniform step (ms per step)');
+    for (const backend of ['gpu', 'cpu']) {
+      for (const grid of [256, 512]) {
+        const p = await Sumyeon.create(freshCanvas(), { backend, grid, paused: true });
+        const size = p.get().size, steps = backend === 'gpu' ? 40 : 100;
+        const time = () => {
+          p.step(2);
+          p.line({ row: 0 });
+          const t0 = performance.now();
+          p.step(steps);
+          p.line({ row: 0 });  // waits for the GPU's passes
+          return (performance.now() - t0) / steps;
+        };
+        const uniform = [], medium = [];
+        for (let k = 0; k < 3; ++k) {
+          p.clearLab();
+          uniform.push(time());
+          p.medium({ shape: 'box', x0: -size / 2, z0: -size / 2, x1: 0, z1: size / 2, s: 0.5 });
+          medium.push(time());
+          await sleep(0);
+        }
+        const median = (a) => a.slice().sort((x, y) => x - y)[1];
+        const row = { backend: p.stats().backend, grid, uniformMs: median(uniform), mediumMs: median(medium) };
+        row.ratio = row.mediumMs / row.uniformMs;
+        results.medium.push(row);
+        print(`  ${row.backend} ${grid}: uniform ${row.uniformMs.toFixed(3)}  medium ${row.mediumMs.toFixed(3)}  medium/uniform ${row.ratio.toFixed(2)} (target at most 1.5)`);
+        p.destroy();
+      }
+    }
+  }
+
   async function main() {
-    const results = { renderer: '', userAgent: navigator.userAgent, gpuStep: [], frame: [],
+    const results = { renderer: '', userAgent: navigator.userAgent, gpuStep: [], frame: [], medium: [],
       canvas: { width: stage.clientWidth, height: stage.clientHeight, dpr: devicePixelRatio } };
     try {
-      await gpuStep(results);
+      // bench.html?only=medium: the medium's cost alone (npm run bench -- medium).
+      const onlyMedium = new URLSearchParams(location.search).get('only') === 'medium';
+      if (!onlyMedium) await gpuStep(results);
+      await mediumCost(results);
+      if (onlyMedium) { window.benchResult = results; return; }
       print('Frame time, simulation and drawing (ms per frame, GPU waited for)');
       for (const grid of [256, 512]) for (const backend of ['gpu', 'cpu']) await frameBudget(results, backend, grid);
     } catch (error) {

@@ -236,7 +236,8 @@
         this.button('labSave', () => download(doc, new Blob([p.setupText()], { type: 'application/json' }), 'sumyeon-setup.json'),
           { id: this.id('lab-save') })]);
       return this.group('waveLab', [this.e('div', { class: 'control' }, [this.e('label', { for: id, text: t.labSetup }), select]),
-        about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file])], true);
+        about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file]),
+        ...intensityControls(this)], true);
     }
 
     resetView() {

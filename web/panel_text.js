@@ -50,6 +50,8 @@
     range: (label, lo, hi, unit) => label + ' must be from ' + lo + ' to ' + hi + (unit ? ' ' + unit : '') + '.',
     refused: (label, why) => label + ': ' + why,
     notNumber: (label) => label + ' needs a number.',
+    // The wave lab's intensity view (web/panel_intensity.js).
+    intensityView: 'Intensity (mean of height², d sin θ = mλ lines)', intensityRestart: 'Restart averaging',
   };
 
   const ko = {
@@ -93,6 +95,7 @@
     range: (label, lo, hi, unit) => label + ': ' + lo + '에서 ' + hi + (unit ? ' ' + unit : '') + ' 사이의 값이어야 합니다.',
     refused: (label) => label + ': 지금의 다른 설정과 함께 쓸 수 없는 값입니다.',
     notNumber: (label) => label + ': 숫자를 넣어 주세요.',
+    intensityView: '세기 (높이² 평균, d sin θ = mλ 선)', intensityRestart: '평균 다시 시작',
   };
 
   // The core's parameters: [English label, Korean label, Korean tooltip]. The English

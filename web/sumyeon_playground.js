@@ -26,7 +26,7 @@
       registry.instances.add(this);
       this._syncResolution();
       const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
-      this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
+      this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1, intensity: false },
         exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {},
         toggleViewFromQuery(parts.options.query, this.messages), parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
@@ -323,6 +323,8 @@
       query.delete('trajectory');
       if (this._view.spheres) query.set('spheres', '1');
       if (!this._view.trajectory) query.set('trajectory', '0');
+      query.delete('intensity');
+      if (this._view.intensity) query.set('intensity', '1');
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
       // The wave lab's items as a setup's "do" list (the parameters are already in the query).
@@ -480,6 +482,7 @@
   mixIn(Playground, ContextMethods);
   mixIn(Playground, LabMethods);
   mixIn(Playground, StepMethods);
+  mixIn(Playground, IntensityMethods);
 
 
   global.Sumyeon = { create, version: VERSION, registry };

@@ -123,7 +123,7 @@
     return 'row' in values || 'column' in values ? Float32Array.from(samples) : samples;
   }
 
-  const VIEW_KEYS = ['spheres', 'trajectory', 'exaggeration'];
+  const VIEW_KEYS = ['spheres', 'trajectory', 'exaggeration', 'intensity'];
   // The drawn water's heights (and slopes) times this; the bodies and the caustics keep the
   // true heights (web/README.md, The look).
   const EXAGGERATION_MIN = 1, EXAGGERATION_MAX = 10;
@@ -140,7 +140,7 @@
     if (view === undefined) return {};
     const values = readObject(view, 'view');
     for (const key of Object.keys(values)) {
-      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + quote(key) + "' is not spheres, trajectory or exaggeration");
+      if (!VIEW_KEYS.includes(key)) throw new RangeError("view: '" + quote(key) + "' is not spheres, trajectory, exaggeration or intensity");
       values[key] = key === 'exaggeration' ? exaggerationOf(values[key]) : Boolean(values[key]);
     }
     return values;
@@ -156,7 +156,7 @@
   // lenient: a bad value is reported and the default kept).
   function toggleViewFromQuery(query, messages) {
     const out = {}, search = new URLSearchParams(query || '');
-    for (const key of ['spheres', 'trajectory']) {
+    for (const key of ['spheres', 'trajectory', 'intensity']) {
       const text = search.get(key);
       if (text === null) continue;
       if (text === '1' || text === '0') out[key] = text === '1';

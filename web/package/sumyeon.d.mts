@@ -9,6 +9,7 @@ export type Params = Sumyeon.Params;
 export type ParamInput = Sumyeon.ParamInput;
 export type Target = Sumyeon.Target;
 export type PanelOptions = SumyeonPanel.Options;
+export type Intensity = Sumyeon.Intensity;
 export type Panel = SumyeonPanel.Panel;
 /** the iframe player's postMessage protocol, version 1 */
 export import Embed = Sumyeon.Embed;

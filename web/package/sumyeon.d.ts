@@ -86,6 +86,8 @@ declare namespace Sumyeon {
     trajectory?: boolean;
     /** the drawn water heights and slopes times 1..10 (default 1) */
     exaggeration?: number;
+    /** the water coloured by the mean of h^2 (bright = strong) and the d sin(theta) = m lambda lines; starts the mean if it had not */
+    intensity?: boolean;
   }
   interface CameraInput {
     /** degrees */
@@ -157,7 +159,8 @@ declare namespace Sumyeon {
   }
   /** The rows of the core's action table (core/action_table.h); a later minor version may add rows. */
   type ActionName = 'fire' | 'jumpFish' | 'drop' | 'dent' | 'add' | 'loadMesh' | 'step' | 'line'
-    | 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource' | 'moveLab' | 'removeLab' | 'clearLab';
+    | 'wall' | 'slits' | 'block' | 'disc' | 'medium' | 'source' | 'lineSource' | 'moveLab' | 'removeLab' | 'clearLab'
+    | 'startIntensity' | 'intensityLine';
 
   interface Shot {
     /** degrees */
@@ -224,6 +227,18 @@ declare namespace Sumyeon {
     shape?: string;
     wave?: string;
     [key: string]: number | string | undefined;
+  }
+  /** The time-averaged intensity (intensity()): the mean of h^2 over the steps after `from`. */
+  interface Intensity {
+    on: boolean;
+    from: number;
+    steps: number;
+    /** grid x grid means of h^2 (m^2), row-major (row = z); empty before startIntensity */
+    field: Float32Array;
+    /** the d sin(theta) = m lambda lines the view draws, metres */
+    lines: { m: number; x0: number; z0: number; x1: number; z1: number }[];
+    /** the mean the view calls strong: a^2 / 2 of the strongest sine source (m^2) */
+    reference: number;
   }
   interface GallerySetup { name: string; title: string; titleKo: string; about: string; aboutKo: string; text: string }
   interface Dent {
@@ -480,6 +495,13 @@ declare namespace Sumyeon {
     record(options?: { seconds?: number }): Recording;
     /** gives everything back: loop, listeners, GL objects, core memory, the canvas it made */
     destroy(): void;
+    /** starts (again) the mean of h^2 over the steps after `from` (default now) */
+    startIntensity(options?: { from?: number } | number): void;
+    intensity(): Intensity;
+    /** the mean of h^2 along a line, as line(spec) gives h[t] */
+    intensityLine<S extends LineSpec>(spec: S): LineResult<S>;
+    /** intensityLine(spec) as CSV: distance_m, x_m, z_m, mean_h2_m2 */
+    intensityCSV(spec: LineSpec): string;
   }
 
   /** A canvas, an element to fill with a new canvas, or a selector. */

@@ -62,6 +62,19 @@ if (only === 'peers') {
   writeFileSync(path.join(artifacts, 'bench-peers.json'), JSON.stringify(peers, null, 2) + '\n');
   process.exit(0);
 }
+if (only === 'medium') {  // the wave lab's medium against the uniform step (bench.html?only=medium)
+  const browser = await launch();
+  try {
+    const page = await browser.newPage({ viewport: { width: 640, height: 480 } });
+    await page.goto(pathToFileURL(path.join(webDir, 'bench.html')).href + '?only=medium');
+    await page.waitForFunction(() => window.benchResult, null, { timeout: 300000 });
+    process.stdout.write(await page.textContent('#out') + '\n');
+    writeFileSync(path.join(artifacts, 'bench-medium.json'), JSON.stringify(await page.evaluate(() => window.benchResult), null, 2) + '\n');
+  } finally {
+    await browser.close();
+  }
+  process.exit(0);
+}
 if (only === 'adaptive') {
   const browser = await launch();
   try {
