@@ -92,7 +92,7 @@ TEST(ActionTable, RangesAtTheDefaults) {
 // with "<name>: '<value>' is out of range <range>", and changes nothing.
 TEST(ActionTable, EveryArgumentRefusesOutOfRange) {
   for (const ActionDef& d : allActions()) {
-    if (std::string(d.name) == "line") continue;
+    if (std::string(d.name) == "line" || std::string(d.name) == "intensityLine") continue;  // the line read's own words
     for (const ActionArg& a : d.args) {
       SCOPED_TRACE(std::string(d.name) + " " + a.name);
       Params p;

@@ -33,7 +33,7 @@ test('the JS API offers every action of the table, each argument refused past it
     const outside = (a) => a.max + Math.max(1, Math.abs(a.max));
     for (const action of table) {
       if (typeof p[action.name] !== 'function') { out.missing.push(action.name); continue; }
-      if (action.name === 'loadMesh' || action.name === 'line') continue;  // their own forms below
+      if (action.name === 'loadMesh' || action.name === 'line' || action.name === 'intensityLine') continue;  // their own forms below
       for (const a of action.args) {
         const v = outside(a);
         const arg = action.name === 'step' ? v : { [a.key]: v };
@@ -116,10 +116,12 @@ test('the embed protocol offers every action of the table with the API\'s ranges
       block: [{ x0: 1, z0: 1, x1: 2, z1: 2 }], disc: [{ x: -3, z: -3, r: 0.5 }],
       medium: [{ shape: 'disc', x: 3, z: -3, r: 1, s: 0.5 }], source: [{ x: 0, z: -4, f: 1 }],
       lineSource: [{ x0: -5, z0: -5, x1: 5, z1: -5, f: 1, wave: 'pulse' }], moveLab: [{ id: 0, dx: 0.5 }],
-      removeLab: [1], clearLab: [] }[action.name];
+      removeLab: [1], clearLab: [],
+      // The intensity (startIntensity comes first in the table): line's specs on the mean.
+      startIntensity: [{}], intensityLine: [{ row: 3 }] }[action.name];
     assert.ok(good, 'a good call for ' + action.name);
     calls.push({ id: ++id, action: action.name, type: 'sumyeon:' + action.name, args: good, good: true });
-    if (action.name === 'line' || action.name === 'loadMesh') continue;
+    if (action.name === 'line' || action.name === 'loadMesh' || action.name === 'intensityLine') continue;
     for (const a of action.args) {
       const v = outside(a);
       calls.push({ id: ++id, action: action.name, arg: a, v, type: 'sumyeon:' + action.name, args: [action.name === 'step' ? v : { [a.key]: v }] });
