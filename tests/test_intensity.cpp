@@ -138,12 +138,14 @@ TEST(Intensity, TheoryLinesOfTheDoubleSlit) {
   slits.x0 = -48, slits.z0 = -10, slits.x1 = 48, slits.z1 = -10, slits.n = 2, slits.w = 3, slits.d = 20;
   LabItem source;
   source.kind = LabKind::LineSource;
-  source.x0 = -48, source.z0 = -40, source.x1 = 48, source.z1 = -40, source.f = 0.3;
+  double f = phaseSpeedAt(8.0, p) / 8.0;  // waves about 8 m long: m = 0, +-1, +-2 through slits 20 m apart
+  source.x0 = -48, source.z0 = -40, source.x1 = 48, source.z1 = -40, source.f = f;
   lab = {source, slits};
-  double lambda = sourceWavelength(0.3, p);
-  ASSERT_GT(lambda, 4.0);
+  double lambda = sourceWavelength(f, p);
+  ASSERT_NEAR(lambda, 8.0, 0.1);
   std::vector<TheoryLine> lines = theoryLines(lab, p);
   int most = static_cast<int>(std::floor(20 / lambda));
+  ASSERT_EQ(most, 2);
   ASSERT_EQ(lines.size(), static_cast<size_t>(2 * most + 1)) << "lambda " << lambda;
   for (const TheoryLine& l : lines) {
     EXPECT_DOUBLE_EQ(l.x0, 0.0);
@@ -156,18 +158,19 @@ TEST(Intensity, TheoryLinesOfTheDoubleSlit) {
   }
   // One source: none; two in antiphase: none; two in phase: both sides of their axis.
   LabItem a;
-  a.kind = LabKind::Source, a.x0 = -8, a.f = 0.3;
+  a.kind = LabKind::Source, a.x0 = -9, a.f = f;
   EXPECT_TRUE(theoryLines({a}, p).empty());
   LabItem b = a;
-  b.x0 = 8, b.phase = 180;
+  b.x0 = 9, b.phase = 180;
   EXPECT_TRUE(theoryLines({a, b}, p).empty());
   b.phase = 0;
   std::vector<TheoryLine> two = theoryLines({a, b}, p);
-  int m2 = static_cast<int>(std::floor(16 / lambda));
+  int m2 = static_cast<int>(std::floor(18 / lambda));
+  EXPECT_EQ(m2, 2);
   EXPECT_EQ(two.size(), static_cast<size_t>(2 * (2 * m2 + 1)));
   for (const TheoryLine& l : two) {
     double s = (l.x1 - l.x0) / std::hypot(l.x1 - l.x0, l.z1 - l.z0);
-    EXPECT_NEAR(s, l.m * lambda / 16, 1e-9);
+    EXPECT_NEAR(s, l.m * lambda / 18, 1e-9);
   }
   EXPECT_NEAR(intensityReference({a}), 0.5 * a.a * a.a, 1e-15);
   (void)kPi;
