@@ -48,3 +48,34 @@ for (let m = -3; m <= 3; m++) {
 const out = path.join(repo, 'web/figures/double-slit.png');
 writeFileSync(out, PNG.sync.write(png));
 console.log(`${out}: lambda ${lambda.toFixed(4)} m, d ${d} m, bright lines at sin(theta) = m ${(lambda / d).toFixed(4)}`);
+
+// The page's own intensity view of the same run (web/figures/intensity-view.png): the player
+// (embed.html, no panel) on the cpu backend, seen from above, p.startIntensity({from: 400}),
+// 900 steps, p.view({intensity: true}): the water coloured by the core's mean, the core's
+// d sin(theta) = m lambda lines dashed (magenta). With --page only; needs the web build.
+if (process.argv.includes('--page')) {
+  const { launch } = await import('../tests/web/page_helpers.mjs');
+  const { pathToFileURL } = await import('node:url');
+  const browser = await launch();
+  const page = await browser.newPage({ viewport: { width: 720, height: 720 } });
+  await page.goto(pathToFileURL(path.join(repo, 'build/web/embed.html')).href +
+    '?setup=double-slit&backend=cpu&caustics=off&panel=none&readouts=none&trajectory=0');
+  await page.waitForFunction(() => window.playground);
+  const shot = await page.evaluate(async () => {
+    const p = window.playground;
+    p.pause();
+    p.reset();
+    p.setCamera({ yaw: 0, pitch: 89, distance: 25 });
+    p.startIntensity({ from: 400 });
+    await p.step(900);
+    p.view({ intensity: true });
+    const bytes = new Uint8Array(await (await p.savePNG()).arrayBuffer());
+    let s = '';
+    for (const b of bytes) s += String.fromCharCode(b);
+    return { png: btoa(s), lines: p.intensity().lines.length };
+  });
+  await browser.close();
+  const file = path.join(repo, 'web/figures/intensity-view.png');
+  writeFileSync(file, Buffer.from(shot.png, 'base64'));
+  console.log(`${file}: the page's intensity view, ${shot.lines} theory lines`);
+}

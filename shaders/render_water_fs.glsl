@@ -38,10 +38,10 @@ float intensityAt(vec2 xz) {
 }
 // Dark (weak) to bright (strong): navy, blue, teal, yellow, white.
 vec3 intensityRamp(float t) {
-  vec3 c = mix(vec3(0.02, 0.03, 0.10), vec3(0.10, 0.25, 0.75), smoothstep(0.0, 0.35, t));
-  c = mix(c, vec3(0.10, 0.70, 0.65), smoothstep(0.30, 0.60, t));
-  c = mix(c, vec3(1.00, 0.85, 0.20), smoothstep(0.55, 0.85, t));
-  return mix(c, vec3(1.0), smoothstep(0.85, 1.0, t));
+  vec3 c = mix(vec3(0.02, 0.03, 0.10), vec3(0.10, 0.25, 0.75), smoothstep(0.0, 0.25, t));
+  c = mix(c, vec3(0.10, 0.70, 0.65), smoothstep(0.20, 0.42, t));
+  c = mix(c, vec3(1.00, 0.85, 0.20), smoothstep(0.42, 0.68, t));
+  return mix(c, vec3(1.0), smoothstep(0.80, 1.0, t));
 }
 #endif
 
