@@ -61,33 +61,37 @@
   }
 
   // The wave lab's varying speed (issue 22, item 2), as water-bench's "medium" row: the step
-  // with a medium of s = 0.5 over half the square against the uniform step (no lab), on the
-  // gpu backend's pass and the WASM step, ms a step over `steps` steps (the GPU waited for
-  // after them by a line read), the median of 3 alternating runs each.
+  // with a medium of s = 0.5 over half the square against the uniform step (no lab). The gpu
+  // backend's pass: p.benchmark()'s mediumMs against its convolveMs (the passes alone, no
+  // snapshot); the WASM step: p.step() on the cpu backend, ms a step over 300 steps; each the
+  // fastest of 7 alternating runs (the least disturbed by the machine's other load).
   async function mediumCost(results) {
     print('Wave lab medium (s = 0.5 over half the square) against the uniform step (ms per step)');
+    const fastest = (a) => Math.min(...a);
     for (const backend of ['gpu', 'cpu']) {
       for (const grid of [256, 512]) {
         const p = await Sumyeon.create(freshCanvas(), { backend, grid, paused: true });
-        const size = p.get().size, steps = backend === 'gpu' ? 40 : 100;
+        const size = p.get().size, uniform = [], medium = [];
         const time = () => {
           p.step(2);
-          p.line({ row: 0 });
           const t0 = performance.now();
-          p.step(steps);
-          p.line({ row: 0 });  // waits for the GPU's passes
-          return (performance.now() - t0) / steps;
+          p.step(300);
+          return (performance.now() - t0) / 300;
         };
-        const uniform = [], medium = [];
-        for (let k = 0; k < 3; ++k) {
-          p.clearLab();
-          uniform.push(time());
-          p.medium({ shape: 'box', x0: -size / 2, z0: -size / 2, x1: 0, z1: size / 2, s: 0.5 });
-          medium.push(time());
+        for (let k = 0; k < 7; ++k) {
+          if (backend === 'gpu') {
+            const r = p.benchmark(grid >= 512 ? 20 : 40);
+            uniform.push(r.convolveMs);
+            medium.push(r.mediumMs);
+          } else {
+            p.clearLab();
+            uniform.push(time());
+            p.medium({ shape: 'box', x0: -size / 2, z0: -size / 2, x1: 0, z1: size / 2, s: 0.5 });
+            medium.push(time());
+          }
           await sleep(0);
         }
-        const median = (a) => a.slice().sort((x, y) => x - y)[1];
-        const row = { backend: p.stats().backend, grid, uniformMs: median(uniform), mediumMs: median(medium) };
+        const row = { backend: p.stats().backend, grid, uniformMs: fastest(uniform), mediumMs: fastest(medium) };
         row.ratio = row.mediumMs / row.uniformMs;
         results.medium.push(row);
         print(`  ${row.backend} ${grid}: uniform ${row.uniformMs.toFixed(3)}  medium ${row.mediumMs.toFixed(3)}  medium/uniform ${row.ratio.toFixed(2)} (target at most 1.5)`);

@@ -278,7 +278,8 @@
     syncTiming(on) { this._live().setSyncTiming(Boolean(on)); }
     /**
      * Times the GPU backend's convolution pass against a pass-through copy over the same
-     * targets at the current grid: {convolveMs, copyMs, ratio} per pass. Changes the water
+     * targets at the current grid: {convolveMs, copyMs, ratio, mediumMs (the wave lab's pass
+     * with s = 0.5 over half the square), mediumRatio (mediumMs / convolveMs)} per pass. Changes the water
      * (it is reset after); throws on the cpu backend.
      */
     benchmark(iterations) {
@@ -289,9 +290,10 @@
       const core = this._live();
       const copyMs = core.benchmarkPass(true, iterations);
       const convolveMs = core.benchmarkPass(false, iterations);
+      const mediumMs = core.benchmarkMediumPass(iterations);  // the wave lab's pass, s = 0.5 over half
       core.reset();
       if (copyMs < 0 || convolveMs < 0) throw new Error('benchmark: the GPU backend is not in use (' + this.stats().reason + ')');
-      return { convolveMs, copyMs, ratio: convolveMs / copyMs };
+      return { convolveMs, copyMs, ratio: convolveMs / copyMs, mediumMs, mediumRatio: mediumMs / convolveMs };
     }
     /**
      * A link that restores this setup: `base` (default: this page's address without its

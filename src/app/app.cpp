@@ -386,6 +386,14 @@ double App::benchmarkPass(bool copy, int iterations) {
   return -1.0;
 }
 
+double App::benchmarkMediumPass(int iterations) {
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_ && !lost_) return gpu_->benchmarkMediumPass(iterations);
+#endif
+  (void)iterations;
+  return -1.0;
+}
+
 void App::contextLost() { noteLost(); }
 
 std::string App::contextRestored() {

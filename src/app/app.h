@@ -109,6 +109,7 @@ class App {
   // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
   // -1 on the CPU backend. Leaves the field changed: reset() after.
   double benchmarkPass(bool copy, int iterations);
+  double benchmarkMediumPass(int iterations);  // the wave lab's pass, s = 0.5 over half (GpuWater)
 
   // Pointers in viewport fractions (0..1 from the top-left). A press and release that barely
   // moved is a click: it drops a sphere where it meets the water (returns true).

@@ -238,6 +238,7 @@ class WebPlayground {
   void setMeshLevel(int level) { app_->drawOptions().meshLevel = std::clamp(level, 0, sumyeon::WaterRenderer::kMaxMeshLevel); }
   void setSnapshotBand(int cells) { app_->setSnapshotBand(cells); }
   double benchmarkPass(bool copy, int iterations) { current(); return app_->benchmarkPass(copy, iterations); }
+  double benchmarkMediumPass(int iterations) { current(); return app_->benchmarkMediumPass(iterations); }
   void pointerDown(int id, float u, float v) { app_->pointerDown(id, u, v); }
   void pointerMove(int id, float u, float v) { app_->pointerMove(id, u, v); }
   bool pointerUp(int id, float u, float v) { current(); return app_->pointerUp(id, u, v); }
@@ -335,5 +336,6 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("contextLost", &WebPlayground::contextLost)
       .function("contextRestored", &WebPlayground::contextRestored)
       .function("destroy", &WebPlayground::destroy)
-      .function("intensity", &WebPlayground::intensity);
+      .function("intensity", &WebPlayground::intensity)
+      .function("benchmarkMediumPass", &WebPlayground::benchmarkMediumPass);
 }

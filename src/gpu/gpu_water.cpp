@@ -387,4 +387,25 @@ double GpuWater::benchmarkPass(bool copy, int iterations) {
   return std::chrono::duration<double, std::milli>(t1 - t0).count() / iterations;
 }
 
+// The wave lab's medium (issue 22, item 2), as water-bench's row: the lab pass with s = 0.5
+// over the square's west half (every row half slowed), ms a pass, timed as benchmarkPass.
+double GpuWater::benchmarkMediumPass(int iterations) {
+  if (!ok() || iterations < 1) return 0.0;
+  LabItem half;
+  half.kind = LabKind::Medium;
+  half.shape = MediumShape::Box;
+  half.x0 = -0.5 * size_, half.z0 = -0.5 * size_, half.x1 = 0, half.z1 = 0.5 * size_, half.s = 0.5;
+  LabField field = rasterizeLab({half}, n_, size_);
+  StepOptions options;  // as benchmarkPass's, with the field
+  options.lab = &field;
+  float pixel[4];
+  convolve(options);  // uploads the field
+  readPixel(impl_->curState(), pixel);
+  auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < iterations; ++i) convolve(options);
+  readPixel(impl_->curState(), pixel);
+  auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::milli>(t1 - t0).count() / iterations;
+}
+
 }  // namespace sumyeon

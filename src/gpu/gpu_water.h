@@ -95,6 +95,8 @@ class GpuWater final : public WaterBackend {
   // or pass-through copy passes (copy = true) over the state targets, synchronised by a
   // one-pixel readback; returns milliseconds per pass. Leaves the field changed.
   double benchmarkPass(bool copy, int iterations);
+  // The same for the wave lab's pass with a medium of s = 0.5 over half the square.
+  double benchmarkMediumPass(int iterations);
   GpuPrecision precision() const { return precision_; }
   // The intensity's sums (gpu_intensity.cpp): a pass a step, read back only by readSquares().
   void clearSquares() override;

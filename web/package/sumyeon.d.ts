@@ -402,6 +402,10 @@ declare namespace Sumyeon {
     convolveMs: number;
     copyMs: number;
     ratio: number;
+    /** the wave lab's pass with a medium of s = 0.5 over half the square */
+    mediumMs: number;
+    /** mediumMs / convolveMs */
+    mediumRatio: number;
   }
   interface Recording {
     /** stops it; resolves with the clip */
