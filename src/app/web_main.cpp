@@ -120,7 +120,7 @@ class WebPlayground {
   val kinds() const { return kindsValue(); }
   double energy() { current(); return app_->energy(); }
   val bodies() const { return bodiesOf(app_->bodies()); }
-  val lab() { return labItemsOf(app_->scene().lab()); }
+  val lab() { return labItemsOf(app_->scene().lab(), app_->params()); }
   // The time-averaged intensity (core/intensity.h): {on, from, steps, field: grid * grid
   // means of h^2 as a Float32Array (empty before startIntensity), lines: the view's
   // d sin(theta) = m lambda lines [{m, x0, z0, x1, z1}], reference: its a^2 / 2 (m^2)}.
