@@ -203,6 +203,8 @@ void App::frame(double seconds, int width, int height) {
   view.height = height_;
   draw_.caustics = params().value(ParamId::Caustics) == 1;
   draw_.underwater = params().value(ParamId::Underwater) == 1;
+  // NOTE: a new scene (another backend, a lost GPU) starts without the mean: the view starts it.
+  if (draw_.intensity && !scene_->intensityOn()) scene_->startIntensity();
   draw_.intensityTexture = draw_.intensity ? intensityTexture() : 0;
   renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
 #ifdef SUMYEON_HAVE_GPU
