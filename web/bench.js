@@ -60,11 +60,55 @@
     p.destroy();
   }
 
+  // The wave lab's varying speed (issue 22, item 2), as water-bench's "medium" row: the step
+  // with a medium of s = 0.5 over half the square against the uniform step (no lab). The gpu
+  // backend's pass: p.benchmark()'s mediumMs against its convolveMs (the passes alone, no
+  // snapshot); the WASM step: p.step() on the cpu backend, ms a step over 300 steps; each the
+  // fastest of 7 alternating runs (the least disturbed by the machine's other load).
+  async function mediumCost(results) {
+    print('Wave lab medium (s = 0.5 over half the square) against the uniform step (ms per step)');
+    const fastest = (a) => Math.min(...a);
+    for (const backend of ['gpu', 'cpu']) {
+      for (const grid of [256, 512]) {
+        const p = await Sumyeon.create(freshCanvas(), { backend, grid, paused: true });
+        const size = p.get().size, uniform = [], medium = [];
+        const time = () => {
+          p.step(2);
+          const t0 = performance.now();
+          p.step(300);
+          return (performance.now() - t0) / 300;
+        };
+        for (let k = 0; k < 7; ++k) {
+          if (backend === 'gpu') {
+            const r = p.benchmark(grid >= 512 ? 20 : 40);
+            uniform.push(r.convolveMs);
+            medium.push(r.mediumMs);
+          } else {
+            p.clearLab();
+            uniform.push(time());
+            p.medium({ shape: 'box', x0: -size / 2, z0: -size / 2, x1: 0, z1: size / 2, s: 0.5 });
+            medium.push(time());
+          }
+          await sleep(0);
+        }
+        const row = { backend: p.stats().backend, grid, uniformMs: fastest(uniform), mediumMs: fastest(medium) };
+        row.ratio = row.mediumMs / row.uniformMs;
+        results.medium.push(row);
+        print(`  ${row.backend} ${grid}: uniform ${row.uniformMs.toFixed(3)}  medium ${row.mediumMs.toFixed(3)}  medium/uniform ${row.ratio.toFixed(2)} (target at most 1.5)`);
+        p.destroy();
+      }
+    }
+  }
+
   async function main() {
-    const results = { renderer: '', userAgent: navigator.userAgent, gpuStep: [], frame: [],
+    const results = { renderer: '', userAgent: navigator.userAgent, gpuStep: [], frame: [], medium: [],
       canvas: { width: stage.clientWidth, height: stage.clientHeight, dpr: devicePixelRatio } };
     try {
-      await gpuStep(results);
+      // bench.html?only=medium: the medium's cost alone (npm run bench -- medium).
+      const onlyMedium = new URLSearchParams(location.search).get('only') === 'medium';
+      if (!onlyMedium) await gpuStep(results);
+      await mediumCost(results);
+      if (onlyMedium) { window.benchResult = results; return; }
       print('Frame time, simulation and drawing (ms per frame, GPU waited for)');
       for (const grid of [256, 512]) for (const backend of ['gpu', 'cpu']) await frameBudget(results, backend, grid);
     } catch (error) {

@@ -238,7 +238,8 @@
       return this.group('waveLab', [this.e('div', { class: 'control' }, [this.e('label', { for: id, text: t.labSetup }), select]),
         about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file]),
         ...(global.SumyeonLabView ? [(this.labView = global.SumyeonLabView.attach(p, { t, id: (x) => this.id(x), doc })).element] : []),
-        ...(global.SumyeonWaveMeter ? [global.SumyeonWaveMeter.part(this)] : [])], true);  // web/wave_meter.js
+        ...(global.SumyeonWaveMeter ? [global.SumyeonWaveMeter.part(this)] : []),  // web/wave_meter.js
+        ...intensityControls(this)], true);
     }
 
     resetView() {

@@ -73,6 +73,8 @@
     meterHeight: (k) => 'Probe ' + k + ' (mm)', meterAxisT: 'simulated time (s)', meterAxisH: 'height (mm)',
     watch: 'Stopwatch (simulated time)', watchStart: 'Start', watchStop: 'Stop', watchReset: 'Reset', watchLap: 'Lap',
     watchLapN: (k, s) => 'Lap ' + k + ': ' + s + ' s',
+    // The wave lab's intensity view (web/panel_intensity.js).
+    intensityView: 'Intensity (mean of height², d sin θ = mλ lines)', intensityRestart: 'Restart averaging',
   };
 
   const ko = {
@@ -137,6 +139,7 @@
     meterHeight: (k) => '탐침 ' + k + ' (mm)', meterAxisT: '시뮬레이션 시간 (s)', meterAxisH: '높이 (mm)',
     watch: '초시계 (시뮬레이션 시간)', watchStart: '시작', watchStop: '멈춤', watchReset: '초기화', watchLap: '구간',
     watchLapN: (k, s) => '구간 ' + k + ': ' + s + '초',
+    intensityView: '세기 (높이² 평균, d sin θ = mλ 선)', intensityRestart: '평균 다시 시작',
   };
 
   // The core's parameters: [English label, Korean label, Korean tooltip]. The English

@@ -26,7 +26,7 @@
       registry.instances.add(this);
       this._syncResolution();
       const exaggeration = exaggerationFromQuery(parts.options.query, this.messages);
-      this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1 },
+      this.view(Object.assign({ spheres: false, trajectory: true, exaggeration: 1, intensity: false },
         exaggeration !== undefined && !(parts.view && 'exaggeration' in parts.view) ? { exaggeration } : {},
         toggleViewFromQuery(parts.options.query, this.messages), parts.view));
       const cam = parts.options.camera !== undefined ? parts.options.camera : cameraFromQuery(parts.options.query, this.messages);
@@ -278,7 +278,8 @@
     syncTiming(on) { this._live().setSyncTiming(Boolean(on)); }
     /**
      * Times the GPU backend's convolution pass against a pass-through copy over the same
-     * targets at the current grid: {convolveMs, copyMs, ratio} per pass. Changes the water
+     * targets at the current grid: {convolveMs, copyMs, ratio, mediumMs (the wave lab's pass
+     * with s = 0.5 over half the square), mediumRatio (mediumMs / convolveMs)} per pass. Changes the water
      * (it is reset after); throws on the cpu backend.
      */
     benchmark(iterations) {
@@ -289,9 +290,10 @@
       const core = this._live();
       const copyMs = core.benchmarkPass(true, iterations);
       const convolveMs = core.benchmarkPass(false, iterations);
+      const mediumMs = core.benchmarkMediumPass(iterations);  // the wave lab's pass, s = 0.5 over half
       core.reset();
       if (copyMs < 0 || convolveMs < 0) throw new Error('benchmark: the GPU backend is not in use (' + this.stats().reason + ')');
-      return { convolveMs, copyMs, ratio: convolveMs / copyMs };
+      return { convolveMs, copyMs, ratio: convolveMs / copyMs, mediumMs, mediumRatio: mediumMs / convolveMs };
     }
     /**
      * A link that restores this setup: `base` (default: this page's address without its
@@ -323,6 +325,8 @@
       query.delete('trajectory');
       if (this._view.spheres) query.set('spheres', '1');
       if (!this._view.trajectory) query.set('trajectory', '0');
+      query.delete('intensity');
+      if (this._view.intensity) query.set('intensity', '1');
       const c = this.camera();
       query.set('cam', [c.yaw, c.pitch, c.distance].map((v) => Number(v.toFixed(3))).join(','));
       // The wave lab's items as a setup's "do" list (the parameters are already in the query).
@@ -481,6 +485,7 @@
   mixIn(Playground, LabMethods);
   mixIn(Playground, StepMethods);
   mixIn(Playground, ProbeMethods);
+  mixIn(Playground, IntensityMethods);
 
 
   global.Sumyeon = { create, version: VERSION, registry };

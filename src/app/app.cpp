@@ -203,6 +203,9 @@ void App::frame(double seconds, int width, int height) {
   view.height = height_;
   draw_.caustics = params().value(ParamId::Caustics) == 1;
   draw_.underwater = params().value(ParamId::Underwater) == 1;
+  // NOTE: a new scene (another backend, a lost GPU) starts without the mean: the view starts it.
+  if (draw_.intensity && !scene_->intensityOn()) scene_->startIntensity();
+  draw_.intensityTexture = draw_.intensity ? intensityTexture() : 0;
   renderer_.draw(view, *scene_, heightTexture(), predictedShot(), draw_);
 #ifdef SUMYEON_HAVE_GPU
   if (gpu_) gpu_->endFrame();
@@ -228,6 +231,20 @@ GLuint App::heightTexture() {
     renderer_.water().uploadHeights(upload_, params().grid());
   }
   return renderer_.water().uploadedTexture();
+}
+
+// The intensity view's sums (core/intensity.h): the GPU's own target, or the CPU's sums
+// uploaded; and the scale that makes them the mean over the lab's reference.
+GLuint App::intensityTexture() {
+  int steps = scene_->intensitySteps();
+  draw_.intensityScale = steps > 0 ? static_cast<float>(1.0 / (steps * intensityReference(scene_->lab()))) : 0.0f;
+  if (steps <= 0) return 0;
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_) return lost_ ? 0 : gpu_->squaresTexture();
+#endif
+  scene_->water().readSquares(squares_);
+  squareFloats_.assign(squares_.begin(), squares_.end());
+  return renderer_.water().uploadIntensity(squareFloats_, params().grid());
 }
 
 void App::step(int n) {
@@ -369,6 +386,14 @@ double App::benchmarkPass(bool copy, int iterations) {
   if (gpu_ && !lost_) return gpu_->benchmarkPass(copy, iterations);
 #endif
   (void)copy;
+  (void)iterations;
+  return -1.0;
+}
+
+double App::benchmarkMediumPass(int iterations) {
+#ifdef SUMYEON_HAVE_GPU
+  if (gpu_ && !lost_) return gpu_->benchmarkMediumPass(iterations);
+#endif
   (void)iterations;
   return -1.0;
 }

@@ -109,6 +109,7 @@ class App {
   // The GPU backend's convolution (copy = false) or pass-through copy pass, in ms per pass;
   // -1 on the CPU backend. Leaves the field changed: reset() after.
   double benchmarkPass(bool copy, int iterations);
+  double benchmarkMediumPass(int iterations);  // the wave lab's pass, s = 0.5 over half (GpuWater)
 
   // Pointers in viewport fractions (0..1 from the top-left). A press and release that barely
   // moved is a click: it drops a sphere where it meets the water (returns true).
@@ -135,6 +136,9 @@ class App {
   // and there is one, else from the water: no wait.
   std::vector<double> lineNow(const LinePlan& plan, bool fromCopy);
   GLuint heightTexture();
+  GLuint intensityTexture();  // the intensity view's sums (0: none yet), and its scale in draw_
+  std::vector<double> squares_;
+  std::vector<float> squareFloats_;
 
   GlCaps caps_;
   BackendChoice choice_;

@@ -7,6 +7,7 @@
 #include "app/app.h"
 #include "core/action_table.h"
 #include "core/custom_object.h"
+#include "core/intensity.h"
 
 namespace sumyeon {
 
@@ -37,6 +38,10 @@ class AppActionHost : public ActionHost {
   int addProbe(double x, double z, std::string& error) override { return app_.scene().addProbe(x, z, &error); }
   bool removeProbe(int id) override { return app_.scene().removeProbe(id); }
   void clearProbes() override { app_.scene().clearProbes(); }
+  std::string startIntensity(int from) override { return app_.scene().startIntensity(from); }
+  std::string intensityLine(const LineSpec& spec, std::vector<double>& out) override {
+    return sceneIntensityLine(app_.scene(), spec, out);
+  }
   const CustomObject& lastMesh() const { return lastMesh_; }
 
  private:

@@ -19,5 +19,8 @@ ActionResult runClearLab(ActionHost& host, const Params& params, const ActionInp
 ActionResult runProbe(ActionHost& host, const Params& params, const ActionInput& in);
 ActionResult runRemoveProbe(ActionHost& host, const Params& params, const ActionInput& in);
 ActionResult runClearProbes(ActionHost& host, const Params& params, const ActionInput& in);
+// The time-averaged intensity (core/intensity.h): start it, read it along a line.
+ActionResult runStartIntensity(ActionHost& host, const Params& params, const ActionInput& in);
+ActionResult runIntensityLine(ActionHost& host, const Params& params, const ActionInput& in);
 
 }  // namespace sumyeon

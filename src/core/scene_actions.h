@@ -5,6 +5,7 @@
 
 #include "core/action_table.h"
 #include "core/custom_object.h"
+#include "core/intensity.h"
 #include "core/scene.h"
 
 namespace sumyeon {
@@ -35,6 +36,10 @@ class SceneActionHost : public ActionHost {
   int addProbe(double x, double z, std::string& error) override { return scene_.addProbe(x, z, &error); }
   bool removeProbe(int id) override { return scene_.removeProbe(id); }
   void clearProbes() override { scene_.clearProbes(); }
+  std::string startIntensity(int from) override { return scene_.startIntensity(from); }
+  std::string intensityLine(const LineSpec& spec, std::vector<double>& out) override {
+    return sceneIntensityLine(scene_, spec, out);
+  }
 
  private:
   Scene& scene_;

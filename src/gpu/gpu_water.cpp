@@ -38,6 +38,7 @@ GpuWater::~GpuWater() {
   for (RenderTarget* t : impl_->targets) destroyTarget(*t);
   impl_->dropAsync(true);
   impl_->dropLab(true);
+  impl_->dropSquares(true);
   if (impl_->vertexArray) glDeleteVertexArrays(1, &impl_->vertexArray);
 }
 
@@ -65,6 +66,7 @@ void GpuWater::abandonGlObjects() {
   impl_->probeRing.abandon();
   impl_->dropAsync(false);
   impl_->dropLab(false);  // re-uploaded at the next step with a lab
+  impl_->dropSquares(false);  // the intensity's sums are lost: its mean starts again
   impl_->vertexArray = 0;
 }
 
@@ -76,6 +78,7 @@ void GpuWater::reset(int n, float size) {
   impl_->snapRow = -1;
   impl_->snapRead.drop();
   impl_->labVersion = 0;  // the lab's field is uploaded anew (at the new grid)
+  impl_->dropSquares(true);
   const char* what = precision_ == GpuPrecision::Float32 ? "32-bit" : "16-bit";
   for (int i = 0; i < 2; ++i) {
     std::string e = createTarget(impl_->state[i], n, n, stateFormat(precision_), GL_RG, nullptr);
@@ -413,6 +416,27 @@ double GpuWater::benchmarkPass(bool copy, int iterations) {
     impl_->cur = 1 - impl_->cur;
   }
   sync();
+  auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::milli>(t1 - t0).count() / iterations;
+}
+
+// The wave lab's medium (issue 22, item 2), as water-bench's row: the lab pass with s = 0.5
+// over the square's west half (every row half slowed), ms a pass, timed as benchmarkPass.
+double GpuWater::benchmarkMediumPass(int iterations) {
+  if (!ok() || iterations < 1) return 0.0;
+  LabItem half;
+  half.kind = LabKind::Medium;
+  half.shape = MediumShape::Box;
+  half.x0 = -0.5 * size_, half.z0 = -0.5 * size_, half.x1 = 0, half.z1 = 0.5 * size_, half.s = 0.5;
+  LabField field = rasterizeLab({half}, n_, size_);
+  StepOptions options;  // as benchmarkPass's, with the field
+  options.lab = &field;
+  float pixel[4];
+  convolve(options);  // uploads the field
+  readPixel(impl_->curState(), pixel);
+  auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < iterations; ++i) convolve(options);
+  readPixel(impl_->curState(), pixel);
   auto t1 = std::chrono::steady_clock::now();
   return std::chrono::duration<double, std::milli>(t1 - t0).count() / iterations;
 }

@@ -33,7 +33,7 @@ test('the JS API offers every action of the table, each argument refused past it
     const outside = (a) => a.max + Math.max(1, Math.abs(a.max));
     for (const action of table) {
       if (typeof p[action.name] !== 'function') { out.missing.push(action.name); continue; }
-      if (action.name === 'loadMesh' || action.name === 'line') continue;  // their own forms below
+      if (action.name === 'loadMesh' || action.name === 'line' || action.name === 'intensityLine') continue;  // their own forms below
       for (const a of action.args) {
         const v = outside(a);
         const arg = action.name === 'step' ? v : { [a.key]: v };
@@ -118,10 +118,12 @@ test('the embed protocol offers every action of the table with the API\'s ranges
       lineSource: [{ x0: -5, z0: -5, x1: 5, z1: -5, f: 1, wave: 'pulse' }], moveLab: [{ id: 0, dx: 0.5 }],
       removeLab: [1], clearLab: [],
       // The probes (ids from 0): one placed, removed, then none.
-      probe: [{ x: 1, z: 2 }], removeProbe: [0], clearProbes: [] }[action.name];
+      probe: [{ x: 1, z: 2 }], removeProbe: [0], clearProbes: [],
+      // The intensity (startIntensity comes first in the table): line's specs on the mean.
+      startIntensity: [{}], intensityLine: [{ row: 3 }] }[action.name];
     assert.ok(good, 'a good call for ' + action.name);
     calls.push({ id: ++id, action: action.name, type: 'sumyeon:' + action.name, args: good, good: true });
-    if (action.name === 'line' || action.name === 'loadMesh') continue;
+    if (action.name === 'line' || action.name === 'loadMesh' || action.name === 'intensityLine') continue;
     for (const a of action.args) {
       const v = outside(a);
       calls.push({ id: ++id, action: action.name, arg: a, v, type: 'sumyeon:' + action.name, args: [action.name === 'step' ? v : { [a.key]: v }] });
