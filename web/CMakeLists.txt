@@ -1,7 +1,7 @@
 # The playground page: build/web/index.html with its scripts and styles beside
 # sumyeon-wasm.js (src/app), copied at build time so an edit needs no reconfigure.
 set(page_files index.html main.js favicon.svg section_plot.js dispersion.js style.css sumyeon.css poster.jpg bench.html bench.js
-  embed.html embed.js page_options.js lecture.html lecture.js lecture.css)
+  embed.html embed.js page_options.js lecture.html lecture.js lecture.css lecture_waves.js)
 set(copied "")
 foreach(file ${page_files})
   set(out ${CMAKE_BINARY_DIR}/${file})

@@ -103,7 +103,7 @@
   }
 
   // Pause/Play, Step and Again for the figure's playgrounds, and its first run (or still).
-  function figureButtons(spec, ps, buttons) {
+  function figureButtons(spec, ps, buttons, rerun) {
     const again = () => { for (const p of ps) p.reset(); spec.animate(ps); for (const p of ps) p.resume(); };
     const add = (text, fn) => {
       const b = document.createElement('button');
@@ -120,7 +120,11 @@
     });
     add('Step', () => { for (const p of ps) { p.pause(); p.step(1); } play.textContent = 'Play'; });
     add('Again', again);
+    if (rerun) {
+      const b = add(spec.rerun, async () => { b.disabled = true; await rerun(); for (const p of ps) p.resume(); play.textContent = 'Pause'; b.disabled = false; });
+    }
     if (spec.still) { spec.still(ps); play.textContent = 'Play'; }
+    else if (rerun) for (const p of ps) p.resume();  // the measured water goes on
     else {
       again();
       if (spec.every) setInterval(() => { if (!ps[0].stats().paused) again(); }, spec.every * 1000);
@@ -134,15 +138,18 @@
     try {
       for (const v of spec.views) entry.playgrounds.push(await addView(spec, v, views));
       const ps = entry.playgrounds;
-      entry.numbers = spec.measure(ps, chart);
-      if (spec.lab && window.SumyeonDispersion) labPlots(spec, views, ps);
-      numbers.replaceChildren(...entry.numbers.map((n) => {
+      const show = () => numbers.replaceChildren(...entry.numbers.map((n) => {
         const line = document.createElement('div');
         line.className = n.ok ? 'ok' : 'bad';
         line.textContent = (n.ok ? '✓ ' : '✗ ') + n.text;
         return line;
       }));
-      figureButtons(spec, ps, buttons);
+      entry.numbers = await spec.measure(ps, chart);
+      if (spec.lab && window.SumyeonDispersion) labPlots(spec, views, ps);
+      show();
+      // The waves chapter (lecture_waves.js): its button runs the measurement again.
+      entry.rerun = spec.rerun ? async () => { numbers.textContent = 'Measuring…'; entry.numbers = await spec.measure(ps, chart); show(); } : null;
+      figureButtons(spec, ps, buttons, entry.rerun);
     } catch (error) {
       entry.error = String(error.message || error);
       numbers.textContent = 'This figure could not start: ' + entry.error;
@@ -167,6 +174,8 @@
       g.stroke();
     });
   }
+
+  lecture.drawChart = drawChart;  // for lecture_waves.js
 
   // ---- the figures ----
   const RING = { grid: 161, size: 20, dp: 1, boundary: 'reflect', camera: { yaw: 200, pitch: 62, distance: 17 } };  // 0.125 m cells
@@ -356,6 +365,8 @@
       every: 6,
     },
   ];
+
+  if (window.LectureWaves) specs.push(...window.LectureWaves.specs);
 
   lecture.ready = (async () => {
     for (const spec of specs) await figure(spec);

@@ -405,7 +405,7 @@ test('lecture.html from file://: every figure runs and each live number meets it
   await page.waitForFunction(() => window.lecture && window.lecture.readyMs !== undefined, null, { timeout: 120000 });
   const figs = await page.evaluate(() => window.lecture.figures.map((f) => ({ id: f.id, error: f.error, numbers: f.numbers.map((n) => [n.ok, n.text]) })));
   const ids = figs.map((f) => f.id);
-  assert.deepEqual(ids, ['fig3', 'fig4', 'fig5', 'fig6', 'dp', 'fig7', 'fig9', 'fig10', 'eq3']);
+  assert.deepEqual(ids, ['fig3', 'fig4', 'fig5', 'fig6', 'dp', 'fig7', 'fig9', 'fig10', 'eq3', 'slits', 'refraction', 'lens', 'doppler']);
   for (const f of figs) {
     assert.equal(f.error, null, f.id);
     assert.ok(f.numbers.length > 0, f.id);
