@@ -51,7 +51,9 @@
   const specs = [
     {
       id: 'slits', setup: 'double-slit', title: 'Waves 1 — the double slit',
-      caption: 'A plane wave from the far side meets a wall with two narrow slits. Each slit sends out its own ' +
+      caption: 'The four figures of this chapter use the same water as a ripple tank: walls that hold it still, ' +
+        'patches of shallow water where waves are slower, and sources that bob up and down. ' +
+        'Here a plane wave from the far side meets a wall with two narrow slits. Each slit sends out its own ' +
         'half rings, and where they meet they add up or cancel. The water is quiet where the paths from the two slits ' +
         'differ by half a wavelength: d sin θ = (m + ½) λ, with d the distance between the slits. ' +
         'The measurement: the mean of h² along a line 7 m past the slits (the chart, left to right), and the angle of its ' +
@@ -77,8 +79,9 @@
     },
     {
       id: 'refraction', setup: 'refraction', title: 'Waves 2 — refraction at a step',
-      caption: 'Past the line z = 0 the water is shallow and waves go at half the speed (s = 0.5). The wave keeps its ' +
-        'frequency, so its wavelength shrinks to s λ, and it bends toward the normal: sin θ₂ / sin θ₁ = s. ' +
+      caption: 'Past the yellow line the water is shallow and waves go at half the speed (s = 0.5). The wave keeps its ' +
+        'frequency, so its wavelength shrinks to s λ, and it bends toward the normal: sin θ₂ / sin θ₁ = s, with θ₁ and θ₂ ' +
+        'the angles between the wave’s direction and the normal to the yellow line, before and after it. ' +
         'The measurement: the phase of the water at each point over 10 periods, and from it the wave’s direction ' +
         'and wavelength in the shallow part. (On the grid a wave of 8 cells, as here, is a little slower than a long one: ' +
         'expect the wavelength about 2% short.)',
@@ -143,6 +146,7 @@
         'of each (ahead pale, behind orange; each scaled to its own height).',
       chart: 'the height of the water ahead of the source and behind it over the last second',
       views: view('a 3 Hz source moving right at 1.6 m/s'),
+      every: 9,  // then the source has crossed the tank: again from the start
       async measure([p], chart) {
         const lab = open(p, 'doppler'), src = item(lab, 'source'), dt = p.get().dt;
         const probes = { x0: 7, z0: src.z, x1: -9, z1: src.z, samples: 2 };
