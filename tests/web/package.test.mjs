@@ -105,7 +105,7 @@ z = zipfile.ZipFile(sys.argv[1])
 print(json.dumps({'sizes': {i.filename: i.file_size for i in z.infolist()}, 'howto': z.read(sys.argv[2]).decode()}))`;
   const { sizes, howto } = JSON.parse(execFileSync('python3', ['-c', read, zip, `sumyeon-web-${version}/HOW-TO.txt`], { encoding: 'utf8' }));
   const names = Object.keys(sizes).map((n) => n.replace(`sumyeon-web-${version}/`, ''));
-  for (const file of [...RUNTIME, 'index.html', 'lecture.html', 'lecture.js', 'main.js', 'HOW-TO.txt', 'THIRD-PARTY-LICENSES.txt', 'CHANGELOG.md']) {
+  for (const file of [...RUNTIME, 'index.html', 'lecture.html', 'lecture.js', 'lecture_waves.js', 'main.js', 'HOW-TO.txt', 'THIRD-PARTY-LICENSES.txt', 'CHANGELOG.md']) {
     assert.ok(names.includes(file), 'the zip lacks ' + file);
   }
   // Each file as the build made it, and the how-to of this version without a placeholder left.

@@ -11,7 +11,7 @@ set(runtime sumyeon-wasm.js sumyeon.js sumyeon.mjs sumyeon-auto.js section_plot.
   panel.js page_options.js embed.html embed.js style.css sumyeon.css poster.jpg favicon.svg sumyeon-offline.html)
 set(types sumyeon.d.ts sumyeon.d.mts sumyeon-auto.d.ts)
 # The zip adds the playground and the lecture page.
-set(pages index.html main.js lecture.html lecture.js lecture.css)
+set(pages index.html main.js lecture.html lecture.js lecture.css lecture_waves.js)
 
 # The licences of what the WebAssembly core is built from, as Debian ships them (the packages
 # scripts/setup.sh installs): GLM, stb, tinyobjloader, tinygltf, nlohmann/json, and emscripten
