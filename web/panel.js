@@ -237,7 +237,8 @@
           { id: this.id('lab-save') })]);
       return this.group('waveLab', [this.e('div', { class: 'control' }, [this.e('label', { for: id, text: t.labSetup }), select]),
         about, buttons, this.e('div', { class: 'control' }, [this.e('label', { for: fileId, text: t.labFile }), file]),
-        ...(global.SumyeonLabView ? [(this.labView = global.SumyeonLabView.attach(p, { t, id: (x) => this.id(x), doc })).element] : [])], true);
+        ...(global.SumyeonLabView ? [(this.labView = global.SumyeonLabView.attach(p, { t, id: (x) => this.id(x), doc })).element] : []),
+        ...(global.SumyeonWaveMeter ? [global.SumyeonWaveMeter.part(this)] : [])], true);  // web/wave_meter.js
     }
 
     resetView() {

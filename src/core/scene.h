@@ -10,6 +10,7 @@
 #include "core/bodies.h"
 #include "core/fixed_clock.h"
 #include "core/params.h"
+#include "core/probes.h"
 #include "core/water_backend.h"
 #include "core/wave_lab.h"
 
@@ -84,10 +85,22 @@ class Scene {
   bool removeLabItem(int id);
   std::string moveLabItem(int id, double dx, double dz);
   void clearLab();
+  // Another scene's lab, ids and all (a new backend keeps the lab: App::newScene).
+  void copyLabFrom(const Scene& other);
   const std::vector<LabItem>& lab() const { return lab_; }
   const LabField& labField() const { return labField_; }
   // Changes whenever an item is added, moved or removed (for renderers' caches).
   int labVersion() const { return labVersion_; }
+
+  // Probes (probes.h): points whose height every step records, the last kProbeWindow steps.
+  // Kept through reset() (its recording emptied: time starts again) and clearLab(); a new
+  // grid or size plans them again. addProbe() returns the id, or -1 with *error set.
+  int addProbe(double x, double z, std::string* error = nullptr);
+  bool removeProbe(int id);
+  void clearProbes() { probes_.clear(); }
+  const std::vector<ProbePoint>& probes() const { return probes_.probes(); }
+  // The recording as it is now (wait: the GPU's rows still in flight read first, blocking).
+  const ProbeRecorder& probeLog(bool wait = false);
 
   const Params& params() const { return params_; }
   const std::vector<Body>& bodies() const { return bodies_; }  // alive ones, by id order
@@ -146,12 +159,18 @@ class Scene {
   bool sampleWait_ = true;
   int lateSamples_ = 0;
   int sampleStep_ = 0;  // steps_ when the request in flight read the water
+  ProbeRecorder probes_;
   std::vector<LabItem> lab_;
   LabField labField_;
   std::vector<SourceDrive> drives_;
   int nextLabId_ = 0;
   int labVersion_ = 0;
   void rasterize();
+  // The lab's stone (wave_lab.h kWallTop): a floater that would enter it is put back where
+  // it was, its horizontal velocity reversed at half speed; any other body that comes down on
+  // it stops there, resting on its top; and no imprint is made over a wall (no crater on stone).
+  void meetWalls(Body& body, const glm::vec3& before);
+  void dropImprintsOnWalls(StepPlan& plan) const;
   Mesh customMesh_;
   std::vector<BoundingSphere> customSpheres_;
   float customMass_ = 0.0f;
