@@ -178,22 +178,14 @@ test('the drawn cross-section: its CSV has distance, x, z, h and h is p.line() a
   assert.deepEqual(problems(v.console), []);
 });
 
-test('with p.probe, the probe tool places one by a click and draws it numbered', async () => {
+test('the probe tool places a probe by a click (p.probe) and draws it numbered; delete removes it', async () => {
   const v = await openTopView('?backend=cpu&grid=64&caustics=off');
-  assert.equal(await v.page.isHidden('#top-tool-probe'), true, 'no probe tool without p.probe');
-  await v.page.evaluate(() => {
-    const p = window.playground, list = [];
-    window.probeCalls = list;
-    p.probe = ({ x, z }) => { list.push({ id: list.length, x, z }); return list.length - 1; };
-    p.probes = () => list.slice();
-    p.removeProbe = (id) => { list.splice(list.findIndex((q) => q.id === id), 1); };
-  });
-  await v.page.waitForSelector('#top-tool-probe:not([hidden])');
+  assert.equal(await v.page.isHidden('#top-tool-probe'), false, 'the probe tool is there with the probe API');
   await v.tool('probe');
   await v.click([2, 3]);
-  const calls = await v.page.evaluate(() => window.probeCalls);
-  assert.equal(calls.length, 1);
-  near(calls[0].x, 2, v.pixel + 0.01, 'probe x'); near(calls[0].z, 3, v.pixel + 0.01, 'probe z');
+  const probes = await v.page.evaluate(() => window.playground.probes());
+  assert.equal(probes.length, 1, await v.status());
+  near(probes[0].x, 2, v.pixel + 0.01, 'probe x'); near(probes[0].z, 3, v.pixel + 0.01, 'probe z');
   // Its marker (#ff4fa3) is drawn there, off the number's white.
   const [cx, cy] = v.at(2 - 5 * v.pixel, 3);
   await v.page.waitForFunction(([x, y]) => {
@@ -204,7 +196,7 @@ test('with p.probe, the probe tool places one by a click and draws it numbered',
   // The delete tool removes a probe under the pointer (p.removeProbe) when no lab item is there.
   await v.tool('delete');
   await v.click([2, 3]);
-  assert.equal(await v.page.evaluate(() => window.probeCalls.length), 0);
+  assert.equal(await v.page.evaluate(() => window.playground.probes().length), 0);
 });
 
 test('a touch screen: a tap places a source where the finger meant', async () => {
