@@ -16,22 +16,6 @@ using namespace sumyeon::test;
 
 namespace {
 
-double cap(double r, double d) {
-  d = std::clamp(d, 0.0, 2.0 * r);
-  return 3.14159265358979323846 * d * d * (3.0 * r - d) / 3.0;
-}
-// The height of the centre of mass at which the upright body's caps below level 0 displace
-// its mass (bisection here, independent of bodies.cpp's restHeight).
-double archimedesY(const std::vector<BoundingSphere>& spheres, double mass) {
-  double lo = -10.0, hi = 10.0;
-  for (int i = 0; i < 200; ++i) {
-    double y = 0.5 * (lo + hi), v = 0.0;
-    for (const BoundingSphere& s : spheres) v += cap(s.radius, -(y + s.offset.y - s.radius));
-    (1000.0 * v > mass ? lo : hi) = y;
-  }
-  return 0.5 * (lo + hi);
-}
-
 Params pressureParams(int grid, double size) {
   return ParamsBuilder().set(ParamId::Grid, grid).set(ParamId::Size, size).text(ParamId::FloatCoupling, "pressure").build();
 }

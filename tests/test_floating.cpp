@@ -18,26 +18,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Closed forms, in double: a sphere's cap under depth d, and its waterline circle's area.
-double cap(double r, double d) {
-  d = std::clamp(d, 0.0, 2.0 * r);
-  return kPi * d * d * (3.0 * r - d) / 3.0;
-}
+// A sphere's waterline circle under depth d, in double (archimedesY: test_util.h).
 double waterline(double r, double d) {
   d = std::clamp(d, 0.0, 2.0 * r);
   return kPi * (r * r - (r - d) * (r - d));
-}
-
-// Archimedes for the upright body: the height y of its centre of mass at which the spheres'
-// caps below the plane `level` displace its mass (bisection here, independent of bodies.cpp).
-double archimedesY(const std::vector<BoundingSphere>& spheres, double mass, double level) {
-  double lo = -10.0, hi = 10.0;
-  for (int i = 0; i < 200; ++i) {
-    double y = 0.5 * (lo + hi), v = 0.0;
-    for (const BoundingSphere& s : spheres) v += cap(s.radius, level - (y + s.offset.y - s.radius));
-    (1000.0 * v > mass ? lo : hi) = y;
-  }
-  return 0.5 * (lo + hi);
 }
 
 // The draft: how deep the body's lowest point is below the waterline.

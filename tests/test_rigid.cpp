@@ -352,17 +352,6 @@ double waterlineArea(double r, double d) {
   d = std::clamp(d, 0.0, 2.0 * r);
   return kPi * (r * r - (r - d) * (r - d));
 }
-// The rest height of the centre of mass on flat water (bisection on the caps, here).
-double restY(const std::vector<BoundingSphere>& spheres, double mass) {
-  double lo = -10.0, hi = 10.0;
-  for (int i = 0; i < 200; ++i) {
-    double y = 0.5 * (lo + hi), v = 0.0;
-    for (const BoundingSphere& s : spheres) v += capVolume(s.radius, -(y + s.offset.y - s.radius));
-    (1000.0 * v > mass ? lo : hi) = y;
-  }
-  return 0.5 * (lo + hi);
-}
-
 }  // namespace
 
 // The radiation damping (bodies.h): a share kFloatDamping (0.1) of critical for the upright
@@ -380,7 +369,7 @@ TEST(RigidBody, RadiationDampingIsATenthOfCriticalOnTheRestWaterplane) {
   for (const Case& c : cases) {
     FloatSpec f;
     Body b = makeFloater(f, c.spheres, static_cast<float>(c.mass));
-    double y = restY(c.spheres, c.mass), area = 0.0;
+    double y = test::archimedesY(c.spheres, c.mass), area = 0.0;
     for (const BoundingSphere& s : c.spheres) area += waterlineArea(s.radius, -(y + s.offset.y - s.radius));
     double expected = 2.0 * 0.1 * std::sqrt(1000.0 * 9.81 * area * c.mass) / area;
     EXPECT_NEAR(b.heaveDamping, expected, 2e-3 * expected) << c.name << " (waterplane " << area << " m^2)";

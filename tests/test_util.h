@@ -12,6 +12,23 @@
 
 namespace sumyeon::test {
 
+// Closed forms for the floaters' tests, in double and independent of bodies.cpp: a sphere's
+// cap under depth d, and the height y of the upright body's centre of mass at which its
+// spheres' caps below the plane `level` displace its mass (bisection on the caps).
+inline double closedCap(double r, double d) {
+  d = std::clamp(d, 0.0, 2.0 * r);
+  return 3.14159265358979323846 * d * d * (3.0 * r - d) / 3.0;
+}
+inline double archimedesY(const std::vector<BoundingSphere>& spheres, double mass, double level = 0.0) {
+  double lo = -10.0, hi = 10.0;
+  for (int i = 0; i < 200; ++i) {
+    double y = 0.5 * (lo + hi), v = 0.0;
+    for (const BoundingSphere& s : spheres) v += closedCap(s.radius, level - (y + s.offset.y - s.radius));
+    (1000.0 * v > mass ? lo : hi) = y;
+  }
+  return 0.5 * (lo + hi);
+}
+
 inline float maxAbs(const std::vector<float>& v) {
   float m = 0.0f;
   for (float x : v) m = std::max(m, std::fabs(x));

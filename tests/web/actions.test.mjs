@@ -5,9 +5,7 @@
 // the ranges are the ones known from outside the table (the square's side, the grid).
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import path from 'node:path';
-import { launch, openPage, problems, closeLeftovers, webDir } from './page_helpers.mjs';
+import { launch, openPage, problems, closeLeftovers, openPlayerHost } from './page_helpers.mjs';
 
 let browser;
 const contexts = new Set();
@@ -74,32 +72,7 @@ test('the JS API offers every action of the table, each argument refused past it
 
 // The embed player at https://player.example inside a host page at https://a.example
 // (Playwright answers every request from build/web), as tests/web/embed_origins.test.mjs.
-async function openPlayer() {
-  const context = await browser.newContext({ viewport: { width: 900, height: 600 } });
-  contexts.add(context);
-  const embed = 'https://player.example/embed.html?grid=64&size=12&sponge=4&backend=cpu&allowOrigins=' +
-    encodeURIComponent('https://a.example');
-  const host = `<!doctype html><meta charset="utf-8"><title>host</title>
-<iframe id="player" src="${embed}" width="480" height="300"></iframe>
-<script>
-  window.received = [];
-  addEventListener('message', (e) => window.received.push(e.data));
-  window.send = (m) => document.getElementById('player').contentWindow.postMessage(m, '*');
-</script>`;
-  await context.route('**/*', async (route) => {
-    const url = new URL(route.request().url());
-    if (url.pathname === '/host.html') return route.fulfill({ contentType: 'text/html', body: host });
-    const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
-    try {
-      return route.fulfill({ contentType: types[path.extname(url.pathname)] || 'application/octet-stream',
-        body: await readFile(path.join(webDir, path.normalize(url.pathname))) });
-    } catch (e) { return route.fulfill({ status: 404, body: 'not found' }); }
-  });
-  const page = await context.newPage();
-  await page.goto('https://a.example/host.html');
-  await page.waitForFunction(() => window.received.some((m) => m && m.event === 'ready'), null, { timeout: 60000 });
-  return page;
-}
+async function openPlayer() { return openPlayerHost(browser, 'grid=64&size=12&sponge=4&backend=cpu', contexts); }
 
 test('the embed protocol offers every action of the table with the API\'s ranges and messages', async () => {
   const page = await openPlayer();

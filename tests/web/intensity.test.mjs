@@ -5,9 +5,7 @@
 // panel's checkbox, the share link, and bad input refused with the core's message.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { writeFileSync } from 'node:fs';
-import path from 'node:path';
-import { launch, openPage, problems, closeLeftovers, artifacts } from './page_helpers.mjs';
+import { launch, openPage, problems, closeLeftovers, keepFrame } from './page_helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -99,24 +97,7 @@ test('intensity(), intensityLine() and intensityCSV() on the gpu and cpu backend
   }
 });
 
-// Keeps the canvas's next frame as window.__shots[name] (ImageData); with `file`, writes the PNG.
-async function grab(page, name, file) {
-  const png = await page.evaluate(async (name) => {
-    const blob = await window.playground.savePNG();
-    const bitmap = await createImageBitmap(blob);
-    const c = document.createElement('canvas');
-    c.width = bitmap.width;
-    c.height = bitmap.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(bitmap, 0, 0);
-    (window.__shots = window.__shots || {})[name] = ctx.getImageData(0, 0, c.width, c.height);
-    const bytes = new Uint8Array(await blob.arrayBuffer());
-    let s = '';
-    for (const b of bytes) s += String.fromCharCode(b);
-    return btoa(s);
-  }, name);
-  if (file) writeFileSync(path.join(artifacts, file), Buffer.from(png, 'base64'));
-}
+const grab = keepFrame;  // page_helpers.mjs
 
 // Of a kept frame: pixels of the theory lines' magenta (no water, ramp or sky has it), the
 // ramp's bright (yellow to white) and dark (navy) pixels; and the mean luminance difference of two.

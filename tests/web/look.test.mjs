@@ -5,7 +5,7 @@
 // darkens the floor beside it, where the sun puts it.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, problems, closeLeftovers } from './page_helpers.mjs';
+import { launch, openPage, problems, closeLeftovers, keepFrame } from './page_helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -14,19 +14,7 @@ after(async () => { await browser.close(); });
 
 const VIEWPORT = { viewport: { width: 480, height: 360 } };
 
-// Keeps the canvas's next frame in the page as window.__shots[name] (ImageData).
-async function grab(page, name) {
-  await page.evaluate(async (name) => {
-    const blob = await window.playground.savePNG();
-    const bitmap = await createImageBitmap(blob);
-    const c = document.createElement('canvas');
-    c.width = bitmap.width;
-    c.height = bitmap.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(bitmap, 0, 0);
-    (window.__shots = window.__shots || {})[name] = ctx.getImageData(0, 0, c.width, c.height);
-  }, name);
-}
+const grab = keepFrame;  // page_helpers.mjs
 
 // The mean absolute luminance difference of two kept frames over the middle half of the view
 // in each direction (where the default camera puts the landing point).

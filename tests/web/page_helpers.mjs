@@ -2,7 +2,8 @@
 // SwiftShader, the page opened from file://, console messages collected, and small helpers
 // that read the water through the public API.
 import { chromium } from 'playwright-core';
-import { mkdirSync, readFile } from 'node:fs';
+import { mkdirSync, readFile, writeFileSync } from 'node:fs';
+import { readFile as readFileAsync } from 'node:fs/promises';
 import http from 'node:http';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -121,4 +122,57 @@ export async function openUrl(browser, url, options = {}) {
   }
   await page.goto(url);
   return { page, context, console };
+}
+
+// The embed player at https://player.example (its URL options `query`) inside a host page at
+// https://a.example that keeps every message in window.received and posts with window.send
+// (Playwright answers every request from build/web); resolves with the host page once the
+// player said ready. The context goes into `contexts` (the caller closes it).
+export async function openPlayerHost(browser, query, contexts) {
+  const context = await browser.newContext({ viewport: { width: 900, height: 600 } });
+  contexts.add(context);
+  const embed = 'https://player.example/embed.html?' + query + '&allowOrigins=' + encodeURIComponent('https://a.example');
+  const host = `<!doctype html><meta charset="utf-8"><title>host</title>
+<iframe id="player" src="${embed}" width="480" height="300"></iframe>
+<script>
+  window.received = [];
+  addEventListener('message', (e) => window.received.push(e.data));
+  window.send = (m) => document.getElementById('player').contentWindow.postMessage(m, '*');
+</script>`;
+  await context.route('**/*', async (route) => {
+    const url = new URL(route.request().url());
+    if (url.pathname === '/host.html') return route.fulfill({ contentType: 'text/html', body: host });
+    const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
+    try {
+      return route.fulfill({ contentType: types[path.extname(url.pathname)] || 'application/octet-stream',
+        body: await readFileAsync(path.join(webDir, path.normalize(url.pathname))) });
+    } catch (e) { return route.fulfill({ status: 404, body: 'not found' }); }
+  });
+  const page = await context.newPage();
+  await page.goto('https://a.example/host.html');
+  await page.waitForFunction(() => window.received.some((m) => m && m.event === 'ready'), null, { timeout: 60000 });
+  return page;
+}
+
+// Keeps the view's next frame in the page as window.__shots[name] (ImageData, from
+// savePNG()); with `file`, also writes the PNG to build/test-artifacts.
+export async function keepFrame(page, name, file) {
+  const png = await page.evaluate(async ([name, bytesToo]) => {
+    const blob = await window.playground.savePNG();
+    const bitmap = await createImageBitmap(blob);
+    const c = document.createElement('canvas');
+    c.width = bitmap.width;
+    c.height = bitmap.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(bitmap, 0, 0);
+    (window.__shots = window.__shots || {})[name] = ctx.getImageData(0, 0, c.width, c.height);
+    if (!bytesToo) return '';
+    let s = '';
+    for (const b of new Uint8Array(await blob.arrayBuffer())) s += String.fromCharCode(b);
+    return btoa(s);
+  }, [name, Boolean(file)]);
+  if (file) {
+    mkdirSync(artifacts, { recursive: true });
+    writeFileSync(path.join(artifacts, file), Buffer.from(png, 'base64'));
+  }
 }

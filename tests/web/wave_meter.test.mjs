@@ -5,9 +5,7 @@
 // reading against steps x dt, still while paused; the words in Korean.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
-import path from 'node:path';
-import { launch, openPage, problems, closeLeftovers, webDir } from './page_helpers.mjs';
+import { launch, openPage, problems, closeLeftovers, openPlayerHost } from './page_helpers.mjs';
 
 let browser;
 const contexts = new Set();
@@ -135,31 +133,7 @@ test('probeCSV: the header names each probe, a row a step equal to the series', 
 
 // The embed player at https://player.example inside a host page at https://a.example, as
 // tests/web/actions.test.mjs opens it.
-async function openPlayer() {
-  const context = await browser.newContext({ viewport: { width: 900, height: 600 } });
-  contexts.add(context);
-  const embed = 'https://player.example/embed.html?backend=cpu&' + QUERY + '&allowOrigins=' + encodeURIComponent('https://a.example');
-  const host = `<!doctype html><meta charset="utf-8"><title>host</title>
-<iframe id="player" src="${embed}" width="480" height="300"></iframe>
-<script>
-  window.received = [];
-  addEventListener('message', (e) => window.received.push(e.data));
-  window.send = (m) => document.getElementById('player').contentWindow.postMessage(m, '*');
-</script>`;
-  await context.route('**/*', async (route) => {
-    const url = new URL(route.request().url());
-    if (url.pathname === '/host.html') return route.fulfill({ contentType: 'text/html', body: host });
-    const types = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml' };
-    try {
-      return route.fulfill({ contentType: types[path.extname(url.pathname)] || 'application/octet-stream',
-        body: await readFile(path.join(webDir, path.normalize(url.pathname))) });
-    } catch (e) { return route.fulfill({ status: 404, body: 'not found' }); }
-  });
-  const page = await context.newPage();
-  await page.goto('https://a.example/host.html');
-  await page.waitForFunction(() => window.received.some((m) => m && m.event === 'ready'), null, { timeout: 60000 });
-  return page;
-}
+async function openPlayer() { return openPlayerHost(browser, 'backend=cpu&' + QUERY, contexts); }
 
 test('the embed protocol places, reads and removes probes', async () => {
   const page = await openPlayer();
