@@ -3,6 +3,10 @@
 
 #include <GLFW/glfw3.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
 #include "gpu/gpu_targets.h"
 
 namespace sumyeon {
@@ -14,10 +18,23 @@ std::string lastGlfwError() {
   return text ? text : "unknown GLFW error";
 }
 
+// glfwInit, asked again a few times over about a second when it fails while DISPLAY is set:
+// under a busy xvfb-run the X server has once refused one connection among hundreds (CI: "Failed
+// to open display :100", the tests before and after it connected). No display at all fails at once.
+bool initGlfw() {
+  if (glfwInit()) return true;
+  if (!std::getenv("DISPLAY")) return false;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    if (glfwInit()) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 HeadlessGl::HeadlessGl() {
-  if (!glfwInit()) {
+  if (!initGlfw()) {
     error_ = "no GL context: glfwInit failed (" + lastGlfwError() +
              "); without a display run under xvfb-run -a";
     return;
