@@ -155,12 +155,14 @@
       return { w, h, dpr, size, k, px: (x) => (x / size + 0.5) * w, pz: (z) => (z / size + 0.5) * h };
     }
 
+    // On the page, its group open (a closed <details> keeps its content laid out: offsetParent is not enough).
+    shown() { const g = this.canvas.closest('details'); return this.canvas.offsetParent !== null && (!g || g.open); }
     // ---- refresh: the field every ~100 ms (gpu: ~500 ms), only while the view is shown ----
     tick() {
       const now = global.performance.now();
       const probe = this.toolButtons.get('probe');
       if (probe) probe.hidden = typeof this.p.probe !== 'function';
-      if (this.canvas.offsetParent === null) return;
+      if (!this.shown()) return;
       const gpu = this.p.stats().backend === 'gpu';
       if (now - this.lastRead >= (gpu ? 500 : 100)) {
         this.lastRead = now;
@@ -199,7 +201,7 @@
       this.fieldInfo = { n, step, m };
     }
     draw() {
-      if (this.canvas.offsetParent === null) return;  // the group is closed
+      if (!this.shown()) return;
       const g = this.frame(), ctx = this.canvas.getContext('2d');
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.fillStyle = '#285aa5';

@@ -17,6 +17,7 @@ function runLab(steps) {
   const p = window.playground;
   p.pause();
   p.reset();
+  p.clearLab();  // a change of backend keeps the lab: each run starts from none
   p.source({ x: 0.13, z: -2.71, f: 5, a: 0.02, vx: 0.3 });
   p.source({ x: -4.62, z: 1.23, f: 4, a: 0.015 });
   p.lineSource({ x0: -7.1, z0: -6.2, x1: -2.3, z1: 8.4, f: 4, a: 0.01 });
