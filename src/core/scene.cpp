@@ -150,8 +150,12 @@ void Scene::step() {
   for (Body& b : bodies_) {
     bool before = b.firstImpact.has_value();
     glm::vec3 was = b.position;
+    size_t pressed = plan.displacements.size();
     advanceBody(b, params_.dt(), params_, spacing, steps_ + 1, plan);
-    if (!labField_.wall.empty()) meetWalls(b, was);
+    if (!labField_.wall.empty() && meetWalls(b, was) && plan.displacements.size() > pressed) {
+      plan.displacements.resize(pressed);  // it presses where it was put back, not in the stone
+      appendDisplacements(b, plan.displacements);
+    }
     if (!before && b.firstImpact) { ++impacts_; lastImpact_ = *b.firstImpact; }
   }
   if (!labField_.wall.empty()) dropImprintsOnWalls(plan);
@@ -260,7 +264,7 @@ void Scene::rasterize() {
   ++labVersion_;
 }
 
-void Scene::meetWalls(Body& b, const glm::vec3& before) {
+bool Scene::meetWalls(Body& b, const glm::vec3& before) {
   const float size = params_.size();
   bool floats = b.motion == Motion::Float;
   for (size_t i = 0; i < b.spheres.size() && b.alive; ++i) {
@@ -278,14 +282,15 @@ void Scene::meetWalls(Body& b, const glm::vec3& before) {
       b.position.z = before.z;
       b.velocity.x *= -0.5f;
       b.velocity.z *= -0.5f;
-      return;
+      return true;
     }
     // It lands on the stone and stays there, resting on its top.
     b.position.y += kWallTop - (c.y - r);
     b.velocity = glm::vec3(0.0f);
     b.spin = glm::vec3(0.0f);
-    return;
+    return false;
   }
+  return false;
 }
 
 void Scene::dropImprintsOnWalls(StepPlan& plan) const {

@@ -180,7 +180,8 @@ class Scene {
   // The lab's stone (wave_lab.h kWallTop): a floater that would enter it is put back where
   // it was, its horizontal velocity reversed at half speed; any other body that comes down on
   // it stops there, resting on its top; and no imprint is made over a wall (no crater on stone).
-  void meetWalls(Body& body, const glm::vec3& before);
+  // Whether it put a floater back.
+  bool meetWalls(Body& body, const glm::vec3& before);
   void dropImprintsOnWalls(StepPlan& plan) const;
   bool intensityOn_ = false;
   int intensityFrom_ = 0;
