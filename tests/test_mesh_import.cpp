@@ -110,6 +110,25 @@ TEST(MeshImport, EveryFormatReadsBackTheBox) {
   }
 }
 
+TEST(MeshImport, ATriangleWeldedAwayLeavesNoMarkOnTheBox) {
+  // A 2 x 1 x 0.5 box and one more triangle out at x = 10 whose corners are equal: in the
+  // file (the fuzzer's find), or only once scaled to floats (1e-9 apart). Neither is kept,
+  // so the box alone is the size, centred, and scale and fileCentre still map the file to it.
+  // The extra corners: two equal ones in the file; two 1e-9 apart, one float once scaled.
+  for (const char* extra : {"v 10 0 0\nv 10 0 0\nv 0 0 0.1\n", "v 10 0 0\nv 10.000000001 0 0\nv 0 0 0.1\n"})
+    for (double size : {1.0, 3.0}) {
+      std::string text = obj(box(2, 1, 0.5f)) + extra + "f 9 10 11\n";
+      MeshImportResult r = import(bytes(text), "m.obj", size);
+      ASSERT_TRUE(r.ok()) << extra << r.error;
+      double k = size / 2.0;
+      EXPECT_EQ(r.mesh.mesh.triangles(), 12u);
+      expectExtent(r.mesh.mesh, {2 * k, k, 0.5 * k}, 1e-6 * size);
+      EXPECT_NEAR(r.mesh.scale, k, 1e-7 * k);  // refitted from the float corners
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(r.mesh.fileCentre[a], 0.0, 1e-7) << "axis " << a;
+      EXPECT_NEAR(r.mesh.volume, k * k * k, 1e-6 * size * size * size);
+    }
+}
+
 TEST(MeshImport, EveryFormatReadsBackTheSphereOffCentre) {
   Profile p = sphereProfile(2.0, 12);
   TriMesh m = revolve(p, 20);

@@ -163,6 +163,25 @@ void orientAndMeasure(TriMesh& m, ImportedMesh& out) {
   }
 }
 
+// Scales and centres the welded mesh again where welding changed its box: a triangle dropped
+// for two equal corners (in the file, or once its corners round to one float) may have held
+// the box's extreme vertex. `out`'s scale and file centre follow, so they still map the file.
+void refitBox(TriMesh& m, double size, ImportedMesh& out) {
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& p : m.positions) {
+    lo = glm::min(lo, glm::dvec3(p));
+    hi = glm::max(hi, glm::dvec3(p));
+  }
+  double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  glm::dvec3 centre = 0.5 * (lo + hi);
+  double off = std::max({std::fabs(centre.x), std::fabs(centre.y), std::fabs(centre.z)});
+  if (std::fabs(extent - size) <= 1e-6 * size && off <= 1e-6 * size) return;
+  double s = size / extent;
+  for (glm::vec3& p : m.positions) p = glm::vec3((glm::dvec3(p) - centre) * s);
+  out.fileCentre += centre / out.scale;
+  out.scale *= s;
+}
+
 }  // namespace
 
 MeshImportResult importMesh(const uint8_t* data, size_t size, std::string_view fileName,
@@ -203,6 +222,7 @@ MeshImportResult importMesh(const uint8_t* data, size_t size, std::string_view f
   raw.indices = std::move(soup.indices);
   TriMesh m = weld(raw);
   if (m.indices.empty()) return fail("degenerate: every triangle has two equal corners");
+  refitBox(m, options.size, r.mesh);
   orientAndMeasure(m, r.mesh);
   double cube = options.size * options.size * options.size;
   if (!(r.mesh.volume > 1e-9 * cube))
