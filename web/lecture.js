@@ -102,6 +102,8 @@
     });
   }
 
+  const reducedMotion = () => !!(window.matchMedia && matchMedia('(prefers-reduced-motion: reduce)').matches);
+
   // Pause/Play, Step and Again for the figure's playgrounds, and its first run (or still).
   function figureButtons(spec, ps, buttons, rerun) {
     const again = () => { for (const p of ps) p.reset(); spec.animate(ps); for (const p of ps) p.resume(); };
@@ -123,10 +125,14 @@
     if (rerun) {
       const b = add(spec.rerun, async () => { b.disabled = true; await rerun(); for (const p of ps) p.resume(); play.textContent = 'Pause'; b.disabled = false; });
     }
+    // prefers-reduced-motion: reduce: the figures are measured, then wait for Play (the water
+    // does not go on by itself, and no shot is fired again on a timer until the reader asks).
+    const still = () => { for (const p of ps) p.pause(); play.textContent = 'Play'; };
     if (spec.still) { spec.still(ps); play.textContent = 'Play'; }
-    else if (rerun) for (const p of ps) p.resume();  // the measured water goes on
+    else if (rerun) { if (reducedMotion()) still(); else for (const p of ps) p.resume(); }  // the measured water goes on
     else {
       again();
+      if (reducedMotion()) still();
       if (spec.every) setInterval(() => { if (!ps[0].stats().paused) again(); }, spec.every * 1000);
     }
   }

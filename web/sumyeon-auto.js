@@ -37,19 +37,29 @@
   const PAGE_KEYS = ['sumyeon', 'preset', 'panel', 'lang', 'theme', 'autoplay', 'camera', 'readouts', 'width', 'height'];
 
   // The element's stage (canvas, readouts, messages) and panel, in the element.
-  function buildStage(element) {
+  // The widget's stage and panel, labelled in its language. Each panel is a landmark named
+  // apart from the page's other widgets ("Controls", "Controls 2", ...: axe's landmark-unique);
+  // with no panel it is a plain, empty box.
+  let widgets = 0;
+  function buildStage(element, lang, panelMode) {
+    const t = SumyeonPanelText.for(lang);
+    element.lang = lang;
     const stage = document.createElement('div');
     stage.className = 'stage';
     const canvas = document.createElement('canvas');
     canvas.className = 'sumyeon-canvas';
-    canvas.setAttribute('aria-label', 'Water surface; drag to turn, wheel to zoom, click to drop a sphere');
+    canvas.setAttribute('aria-label', t.viewMouse);
     const readouts = document.createElement('div');
     readouts.className = 'readouts';
     const messages = document.createElement('div');
     messages.className = 'messages';
     stage.append(canvas, readouts, messages);
-    const panel = document.createElement('aside');
+    const panel = document.createElement(panelMode === 'none' ? 'div' : 'aside');
     panel.className = 'panel';
+    if (panelMode !== 'none') {
+      widgets += 1;
+      panel.setAttribute('aria-label', widgets === 1 ? t.controls : t.controls + ' ' + widgets);
+    }
     element.append(stage, panel);
     return { stage, canvas, readouts, messages, panel };
   }
@@ -75,7 +85,7 @@
       const panelMode = page.panel;
       element.classList.add('sumyeon', 'sumyeon-auto', 'panel-' + panelMode);
       if (page.theme === 'projector') element.classList.add('theme-projector');
-      const { stage, canvas, readouts, messages, panel } = buildStage(element);
+      const { stage, canvas, readouts, messages, panel } = buildStage(element, lang, panelMode);
       for (const text of page.messages) SumyeonPanel.showMessage(messages, text, false, lang);
       // data-width, data-height: the element's size (CSS pixels, or a CSS length), set through
       // the CSSOM, so a page under a strict style-src needs no style attribute.

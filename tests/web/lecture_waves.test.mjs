@@ -22,9 +22,11 @@ function wavelength(f, params, dt) {
 const near = (value, expected, tol, what) =>
   assert.ok(Math.abs(value - expected) <= tol * Math.abs(expected), `${what}: ${value} against ${expected} (within ${100 * tol}%)`);
 
+// NOTE: the page is opened with prefers-reduced-motion: reduce (embedding.test.mjs opens it
+// without, and sees every figure animate): the figures still measure, then wait for Play.
 test('lecture.html, the waves chapter: the double slit, refraction, the lens and Doppler each measure what theory says', async () => {
   const url = pathToFileURL(path.join(webDir, 'lecture.html')).href;
-  const { page, console } = await openUrl(browser, url, { viewport: { width: 1000, height: 800 } });
+  const { page, console } = await openUrl(browser, url, { viewport: { width: 1000, height: 800 }, reducedMotion: 'reduce' });
   await page.waitForFunction(() => window.lecture && window.lecture.readyMs !== undefined, null, { timeout: 180000 });
   const got = await page.evaluate(() => {
     const out = {};
@@ -37,6 +39,19 @@ test('lecture.html, the waves chapter: the double slit, refraction, the lens and
     }
     return out;
   });
+  // Reduced motion: once measured, no figure moves by itself; each offers Play.
+  const resting = () => page.evaluate(() => window.lecture.figures.map((f) => ({ id: f.id,
+    paused: f.playgrounds.every((p) => p.stats().paused), steps: f.playgrounds.map((p) => p.stats().steps),
+    button: f.playgrounds.length ? document.querySelector('#' + f.id + ' .buttons button').textContent : 'Play' })));
+  const before = await resting();
+  await page.evaluate(() => new Promise((resolve) => { let n = 0; const tick = () => (++n < 10 ? requestAnimationFrame(tick) : resolve()); requestAnimationFrame(tick); }));
+  const after = await resting();
+  assert.ok(before.length >= 13, before.length + ' figures');
+  for (const [i, f] of after.entries()) {
+    assert.ok(f.paused, f.id + ' is paused under reduced motion');
+    assert.equal(f.button, 'Play', f.id);
+    assert.deepEqual(f.steps, before[i].steps, f.id + ' takes no steps by itself');
+  }
   const setup = (name) => got.gallery[name];
   const act = (name, action) => setup(name).do.find((a) => a.action === action);
   const value = (id, label) => got[id].numbers.find((n) => n.label === label).value;

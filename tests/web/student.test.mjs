@@ -77,6 +77,16 @@ test('auto-mount takes data-readouts; fullscreen shows the line only unless read
     return SumyeonAuto.mount(d);
   });
   assert.equal(await auto.page.evaluate(() => !!window.extra.querySelector('.readout-toggle')), true, 'data-readouts="full"');
+  // Each widget speaks its own language to a screen reader, and its panel is a landmark of its own name.
+  const spoken = await auto.page.evaluate(() => ({
+    langs: ['w', 'k'].map((id) => document.getElementById(id).lang),
+    view: document.querySelector('#k canvas').getAttribute('aria-label'),
+    panels: [...document.querySelectorAll('[data-sumyeon] aside')].map((a) => a.getAttribute('aria-label')),
+  }));
+  assert.deepEqual(spoken.langs, ['en', 'ko']);
+  assert.match(spoken.view, /[가-힣]/, 'the Korean widget names its view in Korean: ' + spoken.view);
+  assert.equal(new Set(spoken.panels).size, spoken.panels.length, 'panels named apart: ' + spoken.panels.join(' | '));
+  assert.equal(spoken.panels.length, 3);
 });
 
 test('autoplay=0: a poster under the Play button, its name the visible word', async () => {
@@ -148,7 +158,7 @@ const AXE_PAGES = [
   '/embed.html?' + SMALL, '/embed.html?' + SMALL + '&panel=compact', '/embed.html?' + SMALL + '&panel=full',
   '/embed.html?' + SMALL + '&autoplay=0', '/embed.html?' + SMALL + '&autoplay=0&lang=ko&theme=projector&panel=compact',
   '/embed.html?' + SMALL + '&panel=compact&readouts=full&lang=ko', '/embed.html?' + SMALL + '&panel=none&readouts=line&theme=projector',
-  '/lecture.html',
+  '/lecture.html', '/fixtures/course.html',
 ];
 test('axe-core: no violation on any page, embed variant, theme or language', async () => {
   const found = [];
@@ -157,7 +167,10 @@ test('axe-core: no violation on any page, embed variant, theme or language', asy
     const context = await browser.newContext({ viewport: { width: 1000, height: 640 } });
     const page = await context.newPage();
     await page.goto(server.url(url), { waitUntil: 'domcontentloaded', timeout: 180000 });
-    await page.waitForFunction(() => window.playground || window.playgroundWaiting || (window.lecture && window.lecture.readyMs), null, { timeout: 180000 });
+    // An auto-mounted widget is ready once it holds its playground (not the promise) or its Play button.
+    await page.waitForFunction(() => window.playground || window.playgroundWaiting || (window.lecture && window.lecture.readyMs) ||
+      [...document.querySelectorAll('[data-sumyeon]')].some(Boolean) && [...document.querySelectorAll('[data-sumyeon]')]
+        .every((e) => (e.sumyeon && typeof e.sumyeon.then !== 'function') || e.querySelector('.play-button')), null, { timeout: 180000 });
     // The readouts have ticked (their text is part of the page).
     await page.waitForFunction(() => { const r = document.getElementById('readouts'); return !r || !r.querySelector('.readout-line') || /\d/.test(r.textContent); });
     await page.addScriptTag({ content: AXE });
