@@ -47,8 +47,9 @@ list(APPEND copied ${api_out})
 # build/web/sumyeon-offline.html: index.html with its scripts and styles inside, one file to
 # download that runs with the network off.
 set(offline ${CMAKE_BINARY_DIR}/sumyeon-offline.html)
+find_program(SUMYEON_PYTHON3 python3 REQUIRED)
 add_custom_command(OUTPUT ${offline}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_BINARY_DIR}/index.html -DOUT=${offline} -DDIR=${CMAKE_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_BINARY_DIR}/index.html -DOUT=${offline} -DDIR=${CMAKE_BINARY_DIR} -DPYTHON=${SUMYEON_PYTHON3}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake
   DEPENDS ${copied} sumyeon-wasm ${CMAKE_CURRENT_SOURCE_DIR}/inline_page.cmake VERBATIM)
 add_custom_target(web_page ALL DEPENDS ${copied} sumyeon-wasm ${offline})

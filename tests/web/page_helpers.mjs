@@ -176,3 +176,24 @@ export async function keepFrame(page, name, file) {
     writeFileSync(path.join(artifacts, file), Buffer.from(png, 'base64'));
   }
 }
+
+// The image behind `selector` (its CSS background, as the poster under autoplay=0's Play
+// button): its URL, natural width and mean grey (0..255) drawn at 64 x 64.
+export async function backgroundLook(page, selector = '.stage') {
+  return page.evaluate(async (selector) => {
+    const bg = getComputedStyle(document.querySelector(selector)).backgroundImage;
+    const found = /url\("?([^")]+)"?\)/.exec(bg);
+    if (!found) return { url: null, w: 0, mean: 0 };
+    const img = new Image();
+    img.src = found[1];
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = 64; c.height = 64;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0, 64, 64);
+    const d = g.getImageData(0, 0, 64, 64).data;
+    let sum = 0;
+    for (let i = 0; i < d.length; i += 4) sum += (d[i] + d[i + 1] + d[i + 2]) / 3;
+    return { url: found[1], w: img.naturalWidth, mean: sum / (64 * 64) };
+  }, selector);
+}

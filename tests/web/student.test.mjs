@@ -7,7 +7,7 @@ import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { launch, openUrl, serve, problems, closeLeftovers, repo } from './page_helpers.mjs';
+import { launch, openUrl, serve, problems, closeLeftovers, repo, backgroundLook } from './page_helpers.mjs';
 
 const AXE = readFileSync(path.join(repo, 'node_modules/axe-core/axe.min.js'), 'utf8');
 let browser, server;
@@ -92,22 +92,10 @@ test('auto-mount takes data-readouts; fullscreen shows the line only unless read
 test('autoplay=0: a poster under the Play button, its name the visible word', async () => {
   const { page, console } = await openUrl(browser, server.url('/embed.html?' + SMALL + '&autoplay=0'));
   await page.waitForSelector('#play');
-  const look = await page.evaluate(async () => {
-    const stage = document.querySelector('.stage'), bg = getComputedStyle(stage).backgroundImage;
-    const url = /url\("?([^")]+)"?\)/.exec(bg)[1];
-    const img = new Image();
-    img.src = url;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = 64; c.height = 64;
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0, 64, 64);
-    const d = g.getImageData(0, 0, 64, 64).data;
-    let sum = 0;
-    for (let i = 0; i < d.length; i += 4) sum += (d[i] + d[i + 1] + d[i + 2]) / 3;
+  const look = Object.assign(await backgroundLook(page), await page.evaluate(() => {
     const play = document.getElementById('play');
-    return { url, w: img.naturalWidth, mean: sum / (64 * 64), name: play.textContent.trim(), label: play.getAttribute('aria-label') };
-  });
+    return { name: play.textContent.trim(), label: play.getAttribute('aria-label') };
+  }));
   assert.match(look.url, /poster\.jpg$/);
   assert.ok(look.w >= 320, 'a poster of ' + look.w + ' px');
   assert.ok(look.mean > 60, 'not a black stage: mean ' + look.mean.toFixed(1) + ' of 255');
