@@ -60,6 +60,13 @@ add_test(NAME room_check COMMAND ${SUMYEON_PYTHON} ${PROJECT_SOURCE_DIR}/scripts
   --root ${PROJECT_SOURCE_DIR})
 add_test(NAME room_check_selftest COMMAND ${SUMYEON_PYTHON}
   ${CMAKE_CURRENT_SOURCE_DIR}/room_check/test_room_check.py ${PROJECT_SOURCE_DIR}/scripts/room_check.py)
+# Each mutant of both lists still applies exactly once (scripts/mutate.py --list): a list whose
+# edits no longer match the source cannot run (SUMYEON_MUTATE=1), so a change of the code that
+# a mutant names must update the mutant too.
+foreach(list mutants mutants_web)
+  add_test(NAME mutants_apply_${list} COMMAND ${SUMYEON_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/mutate.py --list
+           --file ${CMAKE_CURRENT_SOURCE_DIR}/mutation/${list}.txt)
+endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt AND "src/gpu" IN_LIST SUMYEON_MODULES)
   add_subdirectory(gpu)
 endif()

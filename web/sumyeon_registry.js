@@ -173,7 +173,19 @@
     if (r.width === 0 && r.height === 0) return true;
     return r.bottom > 0 && r.right > 0 && r.top < view.innerHeight && r.left < view.innerWidth;
   }
+  // NOTE: while one playground makes room, a context given back is not offered round (offerRoom):
+  // the one making room takes it; offered, a waiting `except` would take it inside the loop, which
+  // would then give back one more.
+  let makingRoom = false;
   function makeRoom(except) {
+    makingRoom = true;
+    try {
+      return evict(except);
+    } finally {
+      makingRoom = false;
+    }
+  }
+  function evict(except) {
     while (activeCount() >= registry.budget) {
       let victim = null;
       for (const p of registry.instances) {
@@ -187,6 +199,7 @@
     return true;
   }
   function offerRoom() {
+    if (makingRoom) return;
     for (const p of registry.instances) if (p._wantsContext()) p._resume();
   }
   // NOTE: the browser drops the oldest context beyond its limit; such a playground is "lost"
@@ -221,10 +234,13 @@
       else if (this._state === 'running') this._suspend(this._canvas.ownerDocument.visibilityState === 'hidden' ? 'hidden tab' : 'out of view');
     }
     _holdsContext() { return this._state === 'running' || this._state === 'lost'; }
+    // NOTE: a suspended one asks again only while its still is on screen now, not just as the
+    // IntersectionObserver last reported: a page scrolled at its budget would otherwise hand
+    // one context back and forth between playgrounds just scrolled away (without end).
     _wantsContext() {
       if (!this._core) return false;
       const seen = this._visible && this._canvas.ownerDocument.visibilityState !== 'hidden';
-      return this._state === 'waiting' || (this._state === 'suspended' && seen);
+      return this._state === 'waiting' || (this._state === 'suspended' && seen && onScreen(this._still || this._canvas));
     }
     _suspend(why) {
       if (this._state !== 'running' || !this._loseExt) return;

@@ -50,3 +50,39 @@ test('thirteen playgrounds all in view: at most 12 live WebGL contexts, the othe
   assert.equal(after.filter((s) => s.context === 'waiting').length, 0);
   assert.deepEqual(problems(console).filter((m) => !/CONTEXT_LOST_WEBGL/.test(m.text)), []);
 });
+
+// NOTE: which playground gives its context back is decided in one task (makeRoom, when another
+// is seen and the page is at its budget), so the test sets the playgrounds' last-seen times
+// (_seenAt) and, in the same task, moves them out of view and shows the waiting one; a frame
+// later they would all give their contexts back for being out of view anyway.
+test('at the budget, the playground seen longest ago gives its context back, and only it', async () => {
+  for (const oldest of [7, 0, 11]) {
+    const { page, console } = await openUrl(browser, server.url('/fixtures/many.html?count=0'), { viewport: { width: 800, height: 600 } });
+    await page.evaluate(async () => {
+      const box = document.createElement('div');
+      box.id = 'box';
+      document.getElementById('list').appendChild(box);
+      for (let i = 0; i < 13; i++) {
+        const c = document.createElement('canvas');
+        c.style.cssText = 'display: inline-block; width: 90px; height: 60px; margin: 2px';
+        (i < 12 ? box : document.body).appendChild(c);
+        window.many.push(await Sumyeon.create(c, { grid: 16, sponge: 2, backend: 'cpu' }));
+      }
+    });
+    await page.waitForFunction(() => window.many[12].stats().context === 'waiting', null, { timeout: 8000 });
+    const r = await page.evaluate((oldest) => {
+      const ps = window.many.slice(0, 12), last = window.many[12], now = performance.now();
+      // Seen in a shuffled order, `oldest` longest ago.
+      ps.forEach((p, i) => { p._seenAt = now - 1000 + ((i * 5 + 3) % 12) * 10; });
+      ps[oldest]._seenAt = now - 5000;
+      document.getElementById('box').style.transform = 'translateY(-5000px)';  // all twelve out of view, still running
+      last._resume();
+      return window.many.map((p) => p.stats().context);
+    }, oldest);
+    assert.equal(r[12], 'running', 'the one now seen takes a context: ' + r.join(' '));
+    assert.equal(r[oldest], 'suspended', `playground ${oldest}, seen longest ago, gives its context back: ${r.join(' ')}`);
+    assert.equal(r.filter((s) => s === 'running').length, 12, 'only one gives its context back: ' + r.join(' '));
+    assert.deepEqual(problems(console).filter((m) => !/CONTEXT_LOST_WEBGL/.test(m.text)), []);
+    await page.context().close();
+  }
+});
