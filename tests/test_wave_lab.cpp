@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <regex>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -563,5 +564,33 @@ TEST(WaveLab, BodiesMeetTheStone) {
         EXPECT_GT(e, 1e-3) << "grid " << grid << ": beside the block the drop makes waves";
       }
     }
+  }
+}
+
+// A gallery setup's words say the angle its geometry makes: the plane wave of the refraction
+// and total-internal-reflection setups meets the medium's straight edge (a line z = const) at
+// the angle "about" names (the refraction setup's text said 35 while its line met at 42.9).
+TEST(Setups, TheStatedAngleOfIncidenceIsTheGeometrys) {
+  for (const char* name : {"refraction", "total-internal-reflection"}) {
+    sumyeon::Setup s;
+    ASSERT_EQ(parseSetup(findGallerySetup(name), s), "") << name;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(s.about, m, std::regex(R"((\d+) degrees)"))) << s.about;
+    double stated = std::stod(m[1]);
+    const SetupAction* line = nullptr;
+    for (const SetupAction& a : s.actions) if (a.action == "lineSource") line = &a;
+    ASSERT_NE(line, nullptr) << name;
+    auto value = [&](const char* key) {
+      for (const auto& [k, v] : line->input.values) if (k == key) return v;
+      ADD_FAILURE() << name << ": no " << key;
+      return 0.0;
+    };
+    // The wave runs across its source line, so it meets the edge's normal (z) at the angle the
+    // line makes with the edge (x).
+    double angle = std::atan2(std::fabs(value("z1") - value("z0")), std::fabs(value("x1") - value("x0"))) * 180.0 / M_PI;
+    EXPECT_NEAR(angle, stated, 1.0) << name << ": \"" << s.about << "\"";
+    std::smatch k;
+    ASSERT_TRUE(std::regex_search(s.aboutKo, k, std::regex(R"((\d+)도)"))) << s.aboutKo;
+    EXPECT_EQ(k[1].str(), m[1].str()) << name << ": the Korean text says another angle";
   }
 }

@@ -72,7 +72,7 @@ const std::vector<GallerySetup>& setupGallery() {
         {"action": "source", "x": -1.5, "z": 1, "f": 2, "a": 0.1, "wave": "pulse"}],
  "camera": {"yaw": 0, "pitch": 65, "distance": 26}})"},
       {"refraction", R"({"name": "refraction", "title": "Refraction at a shallow step", "titleKo": "얕은 턱에서의 굴절",
- "about": "a plane wave at 35 degrees onto water where waves go at half the speed: it bends, sin(theta2) / sin(theta1) = s", "aboutKo": "속도가 절반인 물로 35도로 들어가는 평면파: 꺾입니다, sin(θ2) / sin(θ1) = s",
+ "about": "a plane wave at 43 degrees onto water where waves go at half the speed: it bends, sin(theta2) / sin(theta1) = s", "aboutKo": "속도가 절반인 물로 43도로 들어가는 평면파: 꺾입니다, sin(θ2) / sin(θ1) = s",
  "params": {)" SUMYEON_TANK R"(},
  "do": [{"action": "lineSource", "x0": -10, "z0": -2.2, "x1": -1.6, "z1": -10, "f": 3, "a": 0.1},
         {"action": "medium", "shape": "box", "x0": -10, "z0": 0, "x1": 10, "z1": 10, "s": 0.5}],
