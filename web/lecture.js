@@ -123,7 +123,15 @@
     add('Step', () => { for (const p of ps) { p.pause(); p.step(1); } play.textContent = 'Play'; });
     add('Again', again);
     if (rerun) {
-      const b = add(spec.rerun, async () => { b.disabled = true; await rerun(); for (const p of ps) p.resume(); play.textContent = 'Pause'; b.disabled = false; });
+      // NOTE: every button of the figure waits while it measures: Play or Step would add steps
+      // between the measurement's own and spoil its numbers.
+      const b = add(spec.rerun, async () => {
+        const all = [...buttons.children];
+        for (const x of all) x.disabled = true;
+        try { await rerun(); } finally { for (const x of all) x.disabled = false; }
+        for (const p of ps) p.resume();
+        play.textContent = 'Pause';
+      });
     }
     // prefers-reduced-motion: reduce: the figures are measured, then wait for Play (the water
     // does not go on by itself, and no shot is fired again on a timer until the reader asks).

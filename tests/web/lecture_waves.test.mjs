@@ -86,10 +86,14 @@ test('lecture.html, the waves chapter: the double slit, refraction, the lens and
 
   // "Run the measurement" runs it again (the page goes on meanwhile) and ticks the same.
   await page.evaluate(() => document.getElementById('doppler').scrollIntoView({ block: 'center' }));
-  const button = page.locator('#doppler .buttons button', { hasText: 'Run the measurement' });
-  await button.click();
-  await page.waitForFunction(() => /Measuring/.test(document.querySelector('#doppler .numbers').textContent) ||
-    document.querySelector('#doppler .buttons button:last-child').disabled, null, { timeout: 10000 }).catch(() => {});
+  // While it measures, no button of the figure can add steps of its own (Play, Step, Again).
+  const during = await page.evaluate(() => {
+    [...document.querySelectorAll('#doppler .buttons button')].find((b) => b.textContent === 'Run the measurement').click();
+    return { measuring: document.querySelector('#doppler .numbers').textContent,
+      buttons: [...document.querySelectorAll('#doppler .buttons button')].map((b) => [b.textContent, b.disabled]) };
+  });
+  assert.match(during.measuring, /Measuring/);
+  assert.ok(during.buttons.length >= 4 && during.buttons.every(([, d]) => d), JSON.stringify(during.buttons));
   await page.waitForFunction(() => !document.querySelector('#doppler .buttons button:last-child').disabled &&
     document.querySelectorAll('#doppler .numbers div').length === 2, null, { timeout: 60000 });
   const again = await page.evaluate(() => window.lecture.figures.find((x) => x.id === 'doppler').numbers.map((x) => [x.ok, x.value]));
