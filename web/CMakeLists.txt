@@ -11,12 +11,12 @@ foreach(file ${page_files})
   list(APPEND copied ${out})
 endforeach()
 # build/web/panel.js: the panel's words (panel_text.js), the panel (panel.js, panel_intensity.js, panel_readouts.js), then the live region
-# (narrator.js) and the wave lab's top view (lab_view.js) and the wave meter (wave_meter.js), one script, so a page loads the panel with one tag as it always has.
+# (narrator.js) and the wave lab's top view (lab_view.js, by keyboard lab_view_keys.js) and the wave meter (wave_meter.js), one script, so a page loads the panel with one tag as it always has.
 set(panel_out ${CMAKE_BINARY_DIR}/panel.js)
 add_custom_command(OUTPUT ${panel_out}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_intensity.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js|${CMAKE_CURRENT_SOURCE_DIR}/narrator.js|${CMAKE_CURRENT_SOURCE_DIR}/lab_view.js|${CMAKE_CURRENT_SOURCE_DIR}/wave_meter.js
+  COMMAND ${CMAKE_COMMAND} -DOUT=${panel_out} -DPARTS=${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js|${CMAKE_CURRENT_SOURCE_DIR}/panel.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_intensity.js|${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js|${CMAKE_CURRENT_SOURCE_DIR}/narrator.js|${CMAKE_CURRENT_SOURCE_DIR}/lab_view.js|${CMAKE_CURRENT_SOURCE_DIR}/lab_view_keys.js|${CMAKE_CURRENT_SOURCE_DIR}/wave_meter.js
           -P ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_intensity.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js ${CMAKE_CURRENT_SOURCE_DIR}/narrator.js ${CMAKE_CURRENT_SOURCE_DIR}/lab_view.js ${CMAKE_CURRENT_SOURCE_DIR}/wave_meter.js
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/panel_text.js ${CMAKE_CURRENT_SOURCE_DIR}/panel.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_intensity.js ${CMAKE_CURRENT_SOURCE_DIR}/panel_readouts.js ${CMAKE_CURRENT_SOURCE_DIR}/narrator.js ${CMAKE_CURRENT_SOURCE_DIR}/lab_view.js ${CMAKE_CURRENT_SOURCE_DIR}/lab_view_keys.js ${CMAKE_CURRENT_SOURCE_DIR}/wave_meter.js
           ${CMAKE_CURRENT_SOURCE_DIR}/concat.cmake VERBATIM)
 list(APPEND copied ${panel_out})
 # build/web/sumyeon-auto.js and sumyeon.mjs: the entry pages' options (page_options.js, which

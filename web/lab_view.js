@@ -67,6 +67,7 @@
       this.lastSection = -Infinity;
       this.actions = new Map(playground.actions().map((a) => [a.name, a]));
       this.element = this.build();  // the canvas above the fields: a tool's fields never move it
+      this.keys = global.SumyeonLabViewKeys ? global.SumyeonLabViewKeys.attach(this) : null;  // lab_view_keys.js
       this.offFrame = playground.onFrame(() => this.tick());
       this.offChange = playground.onChange(() => this.draw());
     }
@@ -218,6 +219,7 @@
         this.drawItem(ctx, g, item, off);
       }
       this.drawMarks(ctx, g);
+      if (this.keys) this.keys.draw(ctx, g);
     }
     // One item of p.lab() (shifted by off while it is being moved).
     drawItem(ctx, g, it, off) {

@@ -15,7 +15,8 @@ after(async () => { await browser.close(); });
 const KEPT = ['Sumyeon', 'Space', 'WebGL2', 'WebGL', 'WebM', 'PNG', 'OBJ', 'STL', 'glTF', 'GPU', 'CPU', 'iWave', 'iso',
   'offset', 'push', 'body', 'share', 'backend', 'AF', 'Dp', 'ln', 'kg', 'N·s', 'm/s', 'kg·m/s', 'kg/m³', 'fps', 'ms',
   'Hz', 'sin', 'asin',  // units and the formulas' functions (the wave lab's setups)
-  'CSV', 'mm'];  // the wave meter's file and height unit
+  'CSV', 'mm',  // the wave meter's file and height unit
+  'Shift', 'Enter', 'Escape'];  // keys by the names on their caps (the top view's keyboard)
 
 // The English left in a string: runs of two or more Latin letters that are not kept names.
 function english(text) {

@@ -199,6 +199,43 @@ test('the probe tool places a probe by a click (p.probe) and draws it numbered; 
   assert.equal(await v.page.evaluate(() => window.playground.probes().length), 0);
 });
 
+// The keyboard (web/lab_view_keys.js): arrows move the cross-hair by size/40 (Shift size/8)
+// from the centre, Enter starts and ends a drawing tool's gesture, Space places a point tool,
+// Escape lets go; the status line says where the cross-hair is.
+test('by keyboard: arrows, Enter and Space draw a wall, place a source and a probe; Escape lets go', async () => {
+  const v = await openTopView('?backend=cpu&grid=64&caustics=off');
+  const size = await v.page.evaluate(() => window.playground.get().size), step = size / 40, far = size / 8;
+  const keys = async (...list) => { for (const k of list) await v.page.keyboard.press(k); };
+  await v.tool('wall');
+  await v.page.focus('#top-view');
+  assert.equal(await v.page.getAttribute('#top-view', 'role'), 'application');
+  await keys('ArrowLeft', 'ArrowLeft', 'ArrowUp', 'Enter');           // (-2, -1) steps
+  assert.match(await v.status(), new RegExp('x ' + (-2 * step).toFixed(2) + ' m, z ' + (-step).toFixed(2) + ' m'));
+  await keys('Shift+ArrowRight', 'ArrowDown', 'ArrowDown', 'Enter');  // to (-2 steps + size/8, +1 step)
+  let lab = await v.lab();
+  assert.deepEqual(lab.map((it) => it.kind), ['wall'], await v.status());
+  for (const [k, e] of [['x0', -2 * step], ['z0', -step], ['x1', -2 * step + far], ['z1', step]]) near(lab[0][k], e, 0.011, 'wall ' + k);
+  // Escape lets a started wall go: nothing is added.
+  await keys('Enter', 'ArrowUp', 'Escape', 'Enter');
+  assert.equal((await v.lab()).length, 1, 'Escape, then Enter starts again rather than ending');
+  await keys('Escape');
+  await v.tool('source');
+  await v.page.focus('#top-view');
+  await keys('ArrowDown', ' ');
+  lab = await v.lab();
+  assert.equal(lab[1].kind, 'source');
+  near(lab[1].x, -2 * step + far, 0.011, 'source x'); near(lab[1].z, step, 0.011, 'source z');  // the Escape'd start went up a step
+  await v.tool('probe');
+  await v.page.focus('#top-view');
+  await keys('ArrowLeft', 'Enter');
+  const probes = await v.page.evaluate(() => window.playground.probes());
+  assert.equal(probes.length, 1);
+  near(probes[0].x, -3 * step + far, 0.011, 'probe x'); near(probes[0].z, step, 0.011, 'probe z');
+  // The cross-hair never leaves the square.
+  for (let k = 0; k < 12; k++) await keys('Shift+ArrowUp');
+  assert.match(await v.status(), new RegExp('z ' + (-size / 2).toFixed(2) + ' m'));
+});
+
 test('a touch screen: a tap places a source where the finger meant', async () => {
   const v = await openTopView('?backend=cpu&grid=64&caustics=off', { hasTouch: true, isMobile: true });
   await v.tool('source');
@@ -233,7 +270,8 @@ test('lang=ko: the tools, the hint and the tape in Korean', async () => {
   const texts = await v.page.evaluate(() => [...document.querySelectorAll('.top-tools button, .top-block .explain')]
     .map((b) => b.textContent).concat(document.querySelector('#top-view').getAttribute('aria-label')));
   assert.ok(texts.length >= 14);
-  for (const text of texts) assert.doesNotMatch(text.replace(/\b[xz]\b/g, ''), /[A-Za-z]{2,}/, text);
+  // x, z and the keys' names as their caps print them (Shift, Enter, Space, Escape) stay.
+  for (const text of texts) assert.doesNotMatch(text.replace(/\b[xz]\b|Shift|Enter|Space|Escape/g, ''), /[A-Za-z]{2,}/, text);
   await v.page.evaluate(() => window.playground.source({ x: 0, z: 0, f: 1 }));
   await v.tool('tape');
   await v.drag([-4, 0], [4, 0]);
