@@ -23,6 +23,7 @@ add_executable(core_tests
   test_wave_lab.cpp
   test_probes.cpp
   test_intensity.cpp
+  test_mesh_adopt.cpp
   # NOTE: the backend decision alone: plain logic over core/params.h, no GL (src/app around it).
   ${PROJECT_SOURCE_DIR}/src/app/backend_choice.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

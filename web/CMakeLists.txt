@@ -32,7 +32,7 @@ endforeach()
 # build/web/sumyeon.js, the JS API as one classic script (file:// loads no modules), from its
 # parts in order (web/sumyeon_values.js opens the one function scope, sumyeon_playground.js
 # closes it), with the project's version in place of @SUMYEON_VERSION@.
-set(api_parts values registry adaptive input lab probes intensity playground)
+set(api_parts values registry adaptive input lab probes intensity mesh_worker playground)
 set(api_files "")
 foreach(part ${api_parts})
   list(APPEND api_files ${CMAKE_CURRENT_SOURCE_DIR}/sumyeon_${part}.js)

@@ -119,8 +119,7 @@
       if (triangles > MESH_MAX_TRIANGLES) {
         throw new RangeError(quote(o.name) + ': too many triangles: ' + triangles + ' (the limit is ' + MESH_MAX_TRIANGLES + ')');
       }
-      this._act('loadMesh', o, bytes);
-      const info = this._live().lastMesh();
+      const info = await this._meshIntoCore(o, bytes);  // in a worker where one can be made
       return Object.assign({}, info, { warnings: toArray(info.warnings) });
     }
     /** The body kinds: [{name, label, labelKo, motion, placeable, spheres, mass, help}]. */
@@ -486,6 +485,7 @@
   mixIn(Playground, StepMethods);
   mixIn(Playground, ProbeMethods);
   mixIn(Playground, IntensityMethods);
+  mixIn(Playground, MeshWorkerMethods);
 
 
   global.Sumyeon = { create, version: VERSION, registry };

@@ -24,7 +24,10 @@ class AppActionHost : public ActionHost {
   // The object's report (format, triangles, volume, ...) stays in lastMesh(); its mesh and
   // spheres go to the App.
   std::string loadMesh(const std::string& bytes, const std::string& name, const CustomObjectOptions& o) override {
-    CustomObject obj = makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o);
+    return adoptMesh(makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o));
+  }
+  // An object made elsewhere (the page's mesh worker: custom_object.h adoptCustomObject).
+  std::string adoptMesh(CustomObject obj) {
     if (!obj.error.empty()) return obj.error;
     app_.setCustomObject(std::move(obj.mesh), obj.spheres, obj.mass);
     obj.mesh = Mesh{};

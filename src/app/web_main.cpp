@@ -116,6 +116,28 @@ class WebPlayground {
     return out;
   }
   val lastMesh() const { return lastMesh_; }
+  // The mesh worker's result (parseMesh below, in the worker's own module) installed as
+  // loadMesh would install it, nothing computed again: "" or why it was refused.
+  std::string adoptMesh(val r) {
+    FlatCustomObject flat;
+    flat.positions = emscripten::convertJSArrayToNumberVector<float>(r["positions"]);
+    flat.normals = emscripten::convertJSArrayToNumberVector<float>(r["normals"]);
+    flat.indices = emscripten::convertJSArrayToNumberVector<uint32_t>(r["indices"]);
+    flat.spheres = emscripten::convertJSArrayToNumberVector<float>(r["spheres"]);
+    val report = r["report"], warnings = report["warnings"];
+    CustomObject& o = flat.object;
+    o.format = report["format"].as<std::string>();
+    o.triangles = static_cast<size_t>(report["triangles"].as<double>());
+    o.closed = report["closed"].as<bool>();
+    o.volume = report["volume"].as<double>();
+    o.mass = report["mass"].as<float>();
+    o.quality = {report["coverage"].as<double>(), report["excess"].as<double>(), r["meshVolume"].as<double>(), r["unionVolume"].as<double>()};
+    for (int i = 0, n = warnings["length"].as<int>(); i < n; ++i) o.warnings.push_back(warnings[i].as<std::string>());
+    current();
+    std::string e = host_->adoptMesh(adoptCustomObject(flat));
+    if (e.empty()) lastMesh_ = meshReport(host_->lastMesh());
+    return e;
+  }
   // The kinds, for menus: [{name, label, labelKo, motion, placeable, spheres, mass, help}].
   val kinds() const { return kindsValue(); }
   double energy() { current(); return app_->energy(); }
@@ -320,6 +342,37 @@ class WebPlayground {
   std::vector<float> heights_;
 };
 
+// loadMesh's work without a playground, for the page's mesh worker (web/sumyeon_mesh_worker.js):
+// the same checks and messages as act('loadMesh', values, bytes), then {error, report (as
+// lastMesh), positions, normals, spheres (Float32Array), indices (Uint32Array), meshVolume,
+// unionVolume}, JS-owned copies the worker can transfer.
+val parseMesh(val values, std::string bytes) {
+  const ActionDef& def = *findAction("loadMesh");
+  Params params;  // loadMesh's arguments do not depend on the parameters
+  ActionInput input;
+  CustomObjectOptions options;
+  std::string e = actionInputOf(def, params, values, input);
+  if (e.empty()) e = meshOptionsWith(params, input.values, options);
+  CustomObject obj;
+  if (e.empty()) {
+    obj = makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), input.text.empty() ? "mesh" : input.text, options);
+    e = obj.error;
+  }
+  val out = val::object();
+  out.set("error", e);
+  if (!e.empty()) return out;
+  FlatCustomObject flat = flattenCustomObject(obj);
+  auto copy = [](const char* type, auto& v) { return val::global(type).new_(val(emscripten::typed_memory_view(v.size(), v.data()))); };
+  out.set("report", meshReport(obj));
+  out.set("positions", copy("Float32Array", flat.positions));
+  out.set("normals", copy("Float32Array", flat.normals));
+  out.set("indices", copy("Uint32Array", flat.indices));
+  out.set("spheres", copy("Float32Array", flat.spheres));
+  out.set("meshVolume", obj.quality.meshVolume);
+  out.set("unionVolume", obj.quality.unionVolume);
+  return out;
+}
+
 }  // namespace sumyeon
 
 EMSCRIPTEN_BINDINGS(sumyeon) {
@@ -332,6 +385,7 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
   function("actionSpecs", &sumyeon::actionSpecsValue);
   function("isSoftwareRenderer", &sumyeon::isSoftwareRenderer);
   function("setups", &sumyeon::setupsValue);
+  function("parseMesh", &sumyeon::parseMesh);
   class_<WebPlayground>("WebPlayground")
       .constructor<>()
       .function("start", &WebPlayground::start)
@@ -377,5 +431,6 @@ EMSCRIPTEN_BINDINGS(sumyeon) {
       .function("contextRestored", &WebPlayground::contextRestored)
       .function("destroy", &WebPlayground::destroy)
       .function("intensity", &WebPlayground::intensity)
-      .function("benchmarkMediumPass", &WebPlayground::benchmarkMediumPass);
+      .function("benchmarkMediumPass", &WebPlayground::benchmarkMediumPass)
+      .function("adoptMesh", &WebPlayground::adoptMesh);
 }

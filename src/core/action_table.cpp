@@ -69,14 +69,9 @@ ActionResult runLine(ActionHost& host, const Params& params, const ActionInput& 
   return r;
 }
 ActionResult runLoadMesh(ActionHost& host, const Params& params, const ActionInput& in) {
-  const ActionDef& def = *findAction("loadMesh");
-  ActionResult r{checkActionValues(def, params, in.values)};
-  if (!r.error.empty()) return r;
   CustomObjectOptions o;
-  o.size = actionValue(def, params, in.values, "size");
-  o.density = actionValue(def, params, in.values, "density");
-  o.spheres = static_cast<int>(actionValue(def, params, in.values, "spheres"));
-  r.error = host.loadMesh(in.bytes, in.text.empty() ? "mesh" : in.text, o);
+  ActionResult r{meshOptionsWith(params, in.values, o)};
+  if (r.error.empty()) r.error = host.loadMesh(in.bytes, in.text.empty() ? "mesh" : in.text, o);
   return r;
 }
 
@@ -334,6 +329,15 @@ double actionValue(const ActionDef& def, const Params& params, const ActionValue
   for (const auto& [k, v] : values)
     if (k == key) return v;
   return findArg(def, key)->spec(params).def;
+}
+
+std::string meshOptionsWith(const Params& params, const ActionValues& values, CustomObjectOptions& out) {
+  const ActionDef& def = *findAction("loadMesh");
+  if (std::string e = checkActionValues(def, params, values); !e.empty()) return e;
+  out.size = actionValue(def, params, values, "size");
+  out.density = actionValue(def, params, values, "density");
+  out.spheres = static_cast<int>(actionValue(def, params, values, "spheres"));
+  return "";
 }
 
 ActionResult runAction(std::string_view name, ActionHost& host, const Params& params, const ActionInput& input) {

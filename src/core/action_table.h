@@ -136,6 +136,8 @@ std::string dentWith(const Params& params, const ActionValues& values, DentSpec&
 // `kind`: a placeable kind's name (buoy|boat|duck|mesh).
 std::string floatWith(const Params& params, const std::string& kind, const ActionValues& values, FloatSpec& out);
 std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out);
+// loadMesh's options (size, density, spheres): what the page's mesh worker checks with.
+std::string meshOptionsWith(const Params& params, const ActionValues& values, CustomObjectOptions& out);
 // The same for another row with line's arguments (intensityLine), its messages naming `who`.
 std::string lineWith(const Params& params, const ActionValues& values, LineSpec& out, const char* who);
 // A wave-lab action's item (wall, slits, block, disc, medium, source, lineSource): the keys

@@ -87,4 +87,52 @@ CustomObject makeCustomObject(const uint8_t* data, size_t size, const std::strin
   return out;
 }
 
+FlatCustomObject flattenCustomObject(const CustomObject& o) {
+  FlatCustomObject flat;
+  for (const glm::vec3& p : o.mesh.positions) flat.positions.insert(flat.positions.end(), {p.x, p.y, p.z});
+  for (const glm::vec3& n : o.mesh.normals) flat.normals.insert(flat.normals.end(), {n.x, n.y, n.z});
+  flat.indices = o.mesh.indices;
+  for (const BoundingSphere& b : o.spheres) flat.spheres.insert(flat.spheres.end(), {b.offset.x, b.offset.y, b.offset.z, b.radius});
+  flat.object = o;
+  flat.object.mesh = Mesh{};
+  flat.object.spheres.clear();
+  return flat;
+}
+
+CustomObject adoptCustomObject(const FlatCustomObject& flat) {
+  CustomObject out = flat.object;
+  out.mesh = Mesh{};
+  out.spheres.clear();
+  const size_t vertices = flat.positions.size() / 3, count = flat.spheres.size() / 4;
+  auto finite = [](const std::vector<float>& v) {
+    for (float x : v)
+      if (!std::isfinite(x)) return false;
+    return true;
+  };
+  if (!out.error.empty()) return out;
+  if (flat.positions.size() % 3 || flat.normals.size() != flat.positions.size() || flat.indices.size() % 3 ||
+      flat.indices.empty() || flat.spheres.size() % 4 || out.triangles != flat.indices.size() / 3) {
+    out.error = "mesh: the worker's result does not fit together (array lengths)";
+  } else if (count < 1 || count > 64 || !finite(flat.positions) || !finite(flat.normals) || !finite(flat.spheres)) {
+    out.error = "mesh: the worker's result has no spheres or a value that is not finite";
+  } else if (!(out.mass > 0.0f) || !std::isfinite(out.mass) || !(out.volume > 0.0)) {
+    out.error = "mesh: the worker's result has no mass";
+  }
+  for (uint32_t i : flat.indices)
+    if (out.error.empty() && i >= vertices) out.error = "mesh: the worker's result has an index past its vertices";
+  for (size_t s = 0; s < count && out.error.empty(); ++s)
+    if (!(flat.spheres[4 * s + 3] > 0.0f)) out.error = "mesh: the worker's result has a sphere of no radius";
+  if (!out.error.empty()) return out;
+  out.mesh.positions.resize(vertices);
+  out.mesh.normals.resize(vertices);
+  for (size_t v = 0; v < vertices; ++v) {
+    out.mesh.positions[v] = glm::vec3(flat.positions[3 * v], flat.positions[3 * v + 1], flat.positions[3 * v + 2]);
+    out.mesh.normals[v] = glm::vec3(flat.normals[3 * v], flat.normals[3 * v + 1], flat.normals[3 * v + 2]);
+  }
+  out.mesh.indices = flat.indices;
+  for (size_t s = 0; s < count; ++s)
+    out.spheres.push_back({glm::vec3(flat.spheres[4 * s], flat.spheres[4 * s + 1], flat.spheres[4 * s + 2]), flat.spheres[4 * s + 3]});
+  return out;
+}
+
 }  // namespace sumyeon

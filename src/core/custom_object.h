@@ -38,4 +38,20 @@ const ParamSpec& meshDensitySpec();
 CustomObject makeCustomObject(const uint8_t* data, size_t size, const std::string& fileName,
                               const CustomObjectOptions& options);
 
+// The object as flat arrays, for the page's mesh worker (web/sumyeon_mesh_worker.js): the
+// worker runs makeCustomObject and posts this back; the page's core adopts it as it is,
+// computing nothing again. `object` carries the report (mass, volume, quality, format,
+// triangles, closed, warnings); its mesh and spheres travel in the arrays.
+struct FlatCustomObject {
+  std::vector<float> positions;   // x, y, z a vertex (body frame)
+  std::vector<float> normals;     // x, y, z a vertex
+  std::vector<uint32_t> indices;  // three a triangle
+  std::vector<float> spheres;     // x, y, z, radius a sphere
+  CustomObject object;            // mesh and spheres empty
+};
+FlatCustomObject flattenCustomObject(const CustomObject& object);
+// The object back from its flat form, checked (array lengths, indices in range, finite
+// values, 1..64 spheres of positive radius, a positive mass): error names what is wrong.
+CustomObject adoptCustomObject(const FlatCustomObject& flat);
+
 }  // namespace sumyeon

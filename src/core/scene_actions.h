@@ -25,7 +25,11 @@ class SceneActionHost : public ActionHost {
     return readLine(scene_.water(), spec, scene_.params().grid(), scene_.params().size());
   }
   std::string loadMesh(const std::string& bytes, const std::string& name, const CustomObjectOptions& o) override {
-    CustomObject obj = makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o);
+    return adoptMesh(makeCustomObject(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), name, o));
+  }
+  // An object made elsewhere (the page's mesh worker, custom_object.h adoptCustomObject)
+  // installed as loadMesh installs its own: "" or its error, which changes nothing.
+  std::string adoptMesh(CustomObject obj) {
     if (obj.error.empty()) scene_.setCustomObject(std::move(obj.mesh), std::move(obj.spheres), obj.mass);
     return obj.error;
   }

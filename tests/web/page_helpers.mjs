@@ -81,7 +81,7 @@ const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/ja
   '.svg': 'image/svg+xml', '.png': 'image/png', '.jpg': 'image/jpeg' };
 
 // A static server on 127.0.0.1 (a free port): / is build/web, /fixtures/ is tests/web/fixtures.
-// options.csp: send STRICT_CSP with every response. Resolves {url, origin, close()}.
+// options.csp: send STRICT_CSP (true) or that policy (a string) with every response. Resolves {url, origin, close()}.
 export function serve(options = {}) {
   const roots = { '/fixtures/': path.join(repo, 'tests/web/fixtures'), '/': webDir };
   const server = http.createServer((req, res) => {
@@ -93,7 +93,7 @@ export function serve(options = {}) {
     readFile(file, (err, data) => {
       if (err) { res.writeHead(404); res.end('not found'); return; }
       const headers = { 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' };
-      if (options.csp) headers['Content-Security-Policy'] = STRICT_CSP;
+      if (options.csp) headers['Content-Security-Policy'] = options.csp === true ? STRICT_CSP : options.csp;
       res.writeHead(200, headers);
       res.end(data);
     });
