@@ -124,7 +124,7 @@ test('a 150,000-triangle OBJ loads in a worker: the page keeps ticking, far less
   assert.deepEqual(problems(console), []);
 });
 
-test('the worker and the page give the same report, the same bodies and the same refusals', async () => {
+test('the worker and the page give the same report, the same bodies and the same refusals', async (t) => {
   const { page, console } = await openPage(browser, '?backend=cpu&grid=64', { init: pageTools, viewport: { width: 480, height: 320 } });
   await page.evaluate(() => window.playground.pause());
   const r = await page.evaluate(async () => {
@@ -161,6 +161,7 @@ test('the worker and the page give the same report, the same bodies and the same
     assert.deepEqual(c.bodyWorker, c.bodyPage, `${c.name}: the same body placed`);
   }
   const [box, ball, lop, junk, light, many, text, flat] = r.map((c) => c.worker);
+  t.diagnostic('refusals: ' + [junk, light, many, text, flat].join(' | '));
   // The box: 2 x 1 x 0.5 scaled to a 1 m largest extent, 1 x 0.5 x 0.25 = 0.125 m^3; 800 kg/m^3.
   assert.equal(box.triangles, 12 * 16);
   assert.equal(box.closed, true);
@@ -176,15 +177,15 @@ test('the worker and the page give the same report, the same bodies and the same
   assert.equal(lop.triangles, 2 * 16 * 11 + 12 * 4);
   assert.ok(lop.volume > 0.9 * 4 / 3 * Math.PI + 0.6 && lop.volume < 4 / 3 * Math.PI + 0.6, `lopsided volume ${lop.volume}`);
   assert.ok(lop.spheres >= 1 && lop.spheres <= 6);
-  assert.match(junk, /^RangeError: junk\.obj: /);
-  assert.match(light, /^RangeError: density: '5' is out of range \[10, 20000\]/);
-  assert.match(many, /^RangeError: sphereCount: '65' is out of range \[1, 64\]|^RangeError: spheres: /);
-  assert.match(text, /^RangeError: size: /);
-  assert.match(flat, /^RangeError: flat\.obj: /);
+  assert.equal(junk, 'RangeError: junk.obj: the file holds no triangles');
+  assert.equal(light, "RangeError: density: '5' is out of range [10, 20000] kg/m^3");
+  assert.equal(many, "RangeError: sphereCount: '65' is out of range [1, 64] (an integer)");
+  assert.equal(text, "RangeError: meshSize: a string ('2') is not a number; range [0.01, 100] m");
+  assert.equal(flat, 'RangeError: flat.obj: degenerate: the mesh encloses no volume (0 m^3 at size 1 m)');
   assert.deepEqual(problems(console), []);
 });
 
-test('under a policy without worker-src blob: the mesh still loads, on the page; with it, in the worker', async () => {
+test('under a policy without worker-src blob: the mesh still loads, on the page; with it, in the worker', async (t) => {
   const strict = await serve({ csp: STRICT_CSP });
   const open = await serve({ csp: STRICT_CSP + '; worker-src blob:' });
   try {
@@ -200,6 +201,7 @@ test('under a policy without worker-src blob: the mesh still loads, on the page;
         return { first, second, refused, made: window.workersMade, violations: window.violations };
       });
       results.push(Object.assign(r, { console }));
+      t.diagnostic(JSON.stringify({ made: r.made, violations: r.violations, console: problems(console) }));
     }
     const [fallback, worker] = results;
     for (const r of results) {
@@ -209,7 +211,9 @@ test('under a policy without worker-src blob: the mesh still loads, on the page;
       assert.deepEqual(r.second, r.first);
       assert.match(r.refused, /^RangeError: junk\.obj: /);
     }
-    assert.equal(fallback.made, 0, 'no worker could be made');
+    // NOTE: Chromium makes the Worker object and refuses its script after: one try, then the
+    // page's core parses every file.
+    assert.equal(fallback.made, 1, 'one worker tried, none after it was refused');
     assert.deepEqual(fallback.violations, ['worker-src'], 'the policy refused it once, and it was not asked again');
     assert.equal(worker.made, 3, 'one worker a file');
     assert.deepEqual(worker.violations, []);
