@@ -3,10 +3,13 @@
 // same page's synchronous load, window.__sumyeonNoMeshWorker = true); both paths give the same
 // report (and it is the shape's closed-form volume and mass) on a box, a sphere and an
 // off-centre shape, and the same refusals; under a policy without worker-src blob: the file
-// still loads, on the page, and with worker-src blob: it loads in the worker.
+// still loads, on the page, and with worker-src blob: it loads in the worker; the offline file
+// from file:// loads in a worker too.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, openUrl, problems, closeLeftovers, serve, STRICT_CSP } from './page_helpers.mjs';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { launch, openPage, openUrl, problems, closeLeftovers, serve, STRICT_CSP, webDir } from './page_helpers.mjs';
 
 let browser;
 before(async () => { browser = await launch(); });
@@ -225,4 +228,21 @@ test('under a policy without worker-src blob: the mesh still loads, on the page;
     await strict.close();
     await open.close();
   }
+});
+
+test('the offline file, opened from file://, loads a mesh in a worker too', async () => {
+  const offline = pathToFileURL(path.join(webDir, 'sumyeon-offline.html')).href;
+  const { page, console } = await openUrl(browser, offline + '?backend=cpu&grid=64', { init: pageTools, viewport: { width: 480, height: 320 } });
+  await page.waitForFunction(() => window.playground || window.playgroundError, null, { timeout: 60000 });
+  const r = await page.evaluate(async () => {
+    window.playground.pause();
+    const report = await window.load(window.shapes.box(1, 2, 1, 2), { name: 'tall.obj', density: 250 }, true);
+    return { report, made: window.workersMade, refused: Boolean(window.Sumyeon.registry.meshWorkerRefused) };
+  });
+  assert.equal(r.made, 1);
+  assert.equal(r.refused, false);
+  assert.equal(r.report.triangles, 48);
+  assert.ok(Math.abs(r.report.volume - 0.25) < 1e-6, `volume ${r.report.volume}`);  // 0.5 x 1 x 0.5
+  assert.ok(Math.abs(r.report.mass - 62.5) < 1e-3, `mass ${r.report.mass}`);
+  assert.deepEqual(problems(console), []);
 });
