@@ -11,15 +11,24 @@
   const meshWorkerUrls = registry.meshWorkerUrls || (registry.meshWorkerUrls = new WeakMap());
 
   // The worker's own code (runs there, after the factory's source): one request, one answer.
+  // {failed}: it could not start (the page parses instead); {error}: the core's refusal, or
+  // the core stopped on this file (not tried again on the page, where it would stop the same).
   function meshWorkerMain() {
+    var fail = function (e) { self.postMessage({ failed: String(e && e.message || e) }); };
+    self.onmessageerror = fail;
     self.onmessage = function (event) {
       var d = event.data;
-      var fail = function (e) { self.postMessage({ failed: String(e && e.message || e) }); };
       SumyeonWasm({ instantiateWasm: function (imports, receive) {
         WebAssembly.instantiate(d.module, imports).then(function (instance) { receive(instance, d.module); }, fail);
         return {};
       } }).then(function (core) {
-        var r = core.parseMesh(d.values, d.bytes);
+        var r;
+        try {
+          r = core.parseMesh(d.values, d.bytes);
+        } catch (e) {
+          self.postMessage({ error: 'mesh: the core stopped while reading the file (' + String(e && e.message || e) + ')' });
+          return;
+        }
         if (r.error) { self.postMessage({ error: r.error }); return; }
         self.postMessage(r, [r.positions.buffer, r.normals.buffer, r.indices.buffer, r.spheres.buffer]);
       }, fail);

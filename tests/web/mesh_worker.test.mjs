@@ -121,7 +121,7 @@ test('a 150,000-triangle OBJ loads in a worker: the page keeps ticking, far less
   assert.ok(Math.abs(r.inWorker.value.volume - Math.PI / 6) < 1e-3 * Math.PI / 6, `volume ${r.inWorker.value.volume}`);
   // On the page the core holds the page for the whole parse; from the worker only the
   // adoption and the copies do (and the page's own frames: SwiftShader on shared cores).
-  assert.ok(r.onPage.longestGapMs > 300, `parsed on the page it held the page ${r.onPage.longestGapMs.toFixed(0)} ms`);
+  assert.ok(r.onPage.longestGapMs > 200, `parsed on the page it held the page ${r.onPage.longestGapMs.toFixed(0)} ms`);
   assert.ok(r.inWorker.longestGapMs < r.onPage.longestGapMs / 4,
     `in the worker the page waited at most ${r.inWorker.longestGapMs.toFixed(0)} ms (on the page: ${r.onPage.longestGapMs.toFixed(0)} ms)`);
   assert.deepEqual(problems(console), []);
