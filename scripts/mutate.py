@@ -73,7 +73,8 @@ def build(jobs):
 
 def suite():
     """The first failing part's name, or None when everything passes."""
-    if not run([os.path.join(BUILD, "core_tests"), "--gtest_brief=1"], 300):
+    # NOTE: the first failing test is enough to kill a mutant (--gtest_fail_fast).
+    if not run([os.path.join(BUILD, "core_tests"), "--gtest_brief=1", "--gtest_fail_fast"], 600):
         return "core_tests"
     if not run(["bash", "tests/cli_test.sh", os.path.join(BUILD, "water-sim")], 300):
         return "cli_test"
@@ -139,8 +140,9 @@ def main():
             subprocess.run(["cmake", "-S", ROOT, "-B", BUILD, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                             "-DSUMYEON_MODULES=", "-DSUMYEON_WEB_BUILD=" + WEB_BUILD],
                            check=True, stdout=subprocess.DEVNULL)
-        if not build(args.jobs) or suite() is not None:
-            sys.exit("mutate: the unmutated suite does not pass; fix that first")
+        failed = "the build" if not build(args.jobs) else suite()
+        if failed is not None:
+            sys.exit("mutate: the unmutated suite does not pass (%s); fix that first" % failed)
     if web:
         if not os.path.exists(os.path.join(WEB_BUILD, "build.ninja")):
             subprocess.run(["bash", os.path.join(ROOT, "scripts", "build.sh"), "web"], cwd=ROOT, check=True,
