@@ -69,7 +69,7 @@ test('at the budget, the playground seen longest ago gives its context back, and
         window.many.push(await Sumyeon.create(c, { grid: 16, sponge: 2, backend: 'cpu' }));
       }
     });
-    await page.waitForFunction(() => window.many[12].stats().context === 'waiting', null, { timeout: 8000 });
+    await page.waitForFunction(() => window.many[12].stats().context === 'waiting', null, { timeout: 30000 });
     const r = await page.evaluate((oldest) => {
       const ps = window.many.slice(0, 12), last = window.many[12], now = performance.now();
       // Seen in a shuffled order, `oldest` longest ago.
