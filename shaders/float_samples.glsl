@@ -14,8 +14,8 @@ void main() {
   if (t.y * width + t.x >= u_count) { o_height = vec4(0.0); return; }
   vec2 p = texelFetch(u_points, t, 0).rg;
   float last = float(u_n - 1);
-  float gx = clamp((p.x + 0.5 * u_size) / u_spacing, 0.0, last);
-  float gz = clamp((p.y + 0.5 * u_size) / u_spacing, 0.0, last);
+  float gx = clamp(gridCoord(p.x, u_size, u_spacing), 0.0, last);
+  float gz = clamp(gridCoord(p.y, u_size, u_spacing), 0.0, last);
   int x0 = min(int(gx), u_n - 2), z0 = min(int(gz), u_n - 2);
   float fx = gx - float(x0), fz = gz - float(z0);
   float h00 = texelFetch(u_state, ivec2(x0, z0), 0).r, h10 = texelFetch(u_state, ivec2(x0 + 1, z0), 0).r;

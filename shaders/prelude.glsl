@@ -7,8 +7,16 @@
 uniform uint u_zeroBits;
 float exact(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ u_zeroBits); }
 
-// World x (or z) of vertex index i, as HeightField::worldX computes it: -L/2 + i * spacing.
-float worldAt(int i, float size, float spacing) { return -0.5 * size + exact(float(i) * spacing); }
+// World x (or z) of vertex index i, as core/grid_coords.h vertexAt computes it: -L/2 + i * spacing
+// (SUMYEON_GRID_ORIGIN is its kGridOrigin, -1/2). No other shader maps a vertex to metres.
+float worldAt(int i, float size, float spacing) { return SUMYEON_GRID_ORIGIN * size + exact(float(i) * spacing); }
+// The inverse, as grid_coords.h gridCoord: the fractional vertex index of world x, not clamped.
+float gridCoord(float x, float size, float spacing) { return (x - SUMYEON_GRID_ORIGIN * size) / spacing; }
+// The drawing's form of the same rule, by texture coordinate (uv in [0, 1]^2 over the square,
+// vertex i of n at i / (n - 1)): the point in metres, and the fractional vertex of world xz on
+// a grid of `cells` cells a side (grid_coords.h gridCoordLine, in floats).
+vec2 worldOfUv(vec2 uv, float size) { return (uv + SUMYEON_GRID_ORIGIN) * size; }
+vec2 gridOfWorld(vec2 xz, float size, vec2 cells) { return (xz / size - SUMYEON_GRID_ORIGIN) * cells; }
 
 // Equation (1) at vertex p of the r channel of `field` (n x n), with the border clamped (the
 // reflecting edge), in height_field.cpp's exact order: kernel 8 and 4 their own sums, 0 any

@@ -31,7 +31,7 @@ void main() {
   float du = float(k) / float(fieldCells);
   vec3 n = normalize(vec3(-dx, 2.0 * u_size * du, -dz));
   vec3 ray = refract(-u_sun, n, 1.0 / WATER_IOR);
-  vec2 entry = (uv - 0.5) * u_size;
+  vec2 entry = worldOfUv(uv, u_size);
   // From the surface point (entry, h) down to the floor at -depth.
   vec2 floorHit = entry + ray.xz * ((h + u_depth) / max(-ray.y, 1e-3));
   v_before = entry;

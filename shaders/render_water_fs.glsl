@@ -29,7 +29,7 @@ uniform float u_intensityScale;
 // The mean at world (x, z), bilinear between the four texels around it.
 float intensityAt(vec2 xz) {
   ivec2 size = textureSize(u_intensity, 0);
-  vec2 c = clamp((xz / u_size + 0.5) * vec2(size - 1), vec2(0.0), vec2(size - 1));
+  vec2 c = clamp(gridOfWorld(xz, u_size, vec2(size - 1)), vec2(0.0), vec2(size - 1));
   ivec2 i = min(ivec2(floor(c)), size - 2);
   vec2 f = c - vec2(i);
   float a = texelFetch(u_intensity, i, 0).r, b = texelFetch(u_intensity, i + ivec2(1, 0), 0).r;

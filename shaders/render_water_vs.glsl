@@ -27,6 +27,7 @@ void main() {
   float dz = texelHeight(p + ivec2(0, k)) - texelHeight(p - ivec2(0, k));
   float du = float(k) / float(fieldCells);
   v_normal = normalize(vec3(-dx * u_exaggeration, 2.0 * u_size * du, -dz * u_exaggeration));
-  v_world = vec3((uv.x - 0.5) * u_size, h * u_exaggeration, (uv.y - 0.5) * u_size);
+  vec2 xz = worldOfUv(uv, u_size);
+  v_world = vec3(xz.x, h * u_exaggeration, xz.y);
   gl_Position = u_viewProj * vec4(v_world, 1.0);
 }

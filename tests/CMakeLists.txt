@@ -23,11 +23,13 @@ add_executable(core_tests
   test_wave_lab.cpp
   test_probes.cpp
   test_intensity.cpp
+  test_grid_coords.cpp
   # NOTE: the backend decision alone: plain logic over core/params.h, no GL (src/app around it).
   ${PROJECT_SOURCE_DIR}/src/app/backend_choice.cpp)
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The committed fixtures (tests/fixtures/param_ranges.txt: the documented parameter ranges).
-target_compile_definitions(core_tests PRIVATE SUMYEON_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+target_compile_definitions(core_tests PRIVATE SUMYEON_TEST_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+                                             SUMYEON_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(core_tests PRIVATE sumyeon_tools GTest::gtest GTest::gtest_main)
 if(SUMYEON_SANITIZE)
   target_compile_definitions(core_tests PRIVATE SUMYEON_SANITIZED=1)  # looser time bounds

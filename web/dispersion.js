@@ -37,6 +37,7 @@
       measured: (m, p) => '  속도 측정 ' + m + ', 예측 ' + p },
   };
   const DIAGONAL = Math.PI / 4;
+  const RAY_SAMPLES = 1024;  // a ray's samples per p.line() read
 
   // Re S(k) = sum C(i,j) cos(i kx + j ky), weights row-major: index (j + 1) * 3 + (i + 1).
   function symbol(w, kx, ky) {
@@ -70,25 +71,22 @@
    * {axis, diagonal} in cells, or null where the field is flat there.
    */
   function measureRing(playground, centre, from) {
-    const p = playground.get(), h = playground.heights(), n = p.grid;
+    const p = playground.get(), cell = p.size / (p.grid - 1);
     const c = centre || { x: 0, z: 0 };
-    const cx = (c.x / p.size + 0.5) * (n - 1), cz = (c.z / p.size + 0.5) * (n - 1);
-    const at = (x, z) => {
-      if (x < 0 || z < 0 || x > n - 1 || z > n - 1) return null;
-      const i = Math.min(Math.floor(x), n - 2), j = Math.min(Math.floor(z), n - 2), u = x - i, v = z - j;
-      const f = (a, b) => h[b * n + a];
-      return (f(i, j) * (1 - u) + f(i + 1, j) * u) * (1 - v) + (f(i, j + 1) * (1 - u) + f(i + 1, j + 1) * u) * v;
-    };
     const start = from === undefined ? 2 : from;
+    // Each ray read with p.line() (the core's bilinear read, line_read.h): samples 0.1 cell
+    // apart from `start` cells out, in segments of RAY_SAMPLES, until one is off the square (NaN).
     const ray = (angle) => {
-      const dx = Math.cos(angle), dz = Math.sin(angle);
-      let best = 0, bestR = null;
-      for (let r = start; ; r += 0.1) {
-        const y = at(cx + r * dx, cz + r * dz);
-        if (y === null) break;
-        if (Math.abs(y) > best) { best = Math.abs(y); bestR = r; }
+      const dx = Math.cos(angle), dz = Math.sin(angle), x = (r) => c.x + r * dx * cell, z = (r) => c.z + r * dz * cell;
+      let best = 0, bestR = null, r = start;
+      for (;;) {
+        const end = r + (RAY_SAMPLES - 1) * 0.1;
+        const h = playground.line({ x0: x(r), z0: z(r), x1: x(end), z1: z(end), samples: RAY_SAMPLES });
+        for (let k = 0; k < RAY_SAMPLES; ++k, r += 0.1) {
+          if (Number.isNaN(h[k])) return best > 0 ? bestR : null;
+          if (Math.abs(h[k]) > best) { best = Math.abs(h[k]); bestR = r; }
+        }
       }
-      return best > 0 ? bestR : null;
     };
     const mean = (start) => {
       const r = [0, 1, 2, 3].map((q) => ray(start + q * Math.PI / 2));

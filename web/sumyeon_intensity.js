@@ -1,4 +1,10 @@
   // ---- part 5b: the wave lab's time-averaged intensity (src/core/intensity.h) ----
+
+  // World x (or z) of vertex `index` of a grid of `grid` vertices a side on a square of side
+  // `size`: core/grid_coords.h vertexAt in doubles, -size/2 + index * size/(grid - 1). The
+  // API's only copy of the rule (tests/web/one_source.test.mjs checks it against the core);
+  // everything else reads the water through line(), which places points in the core.
+  function vertexAt(index, grid, size) { return -size / 2 + index * (size / (grid - 1)); }
   class IntensityMethods {
     /**
      * Starts (again) the time-averaged intensity, the mean of h^2 per cell, over the steps
@@ -27,10 +33,10 @@
     /** intensityLine(spec) as CSV text: distance_m, x_m, z_m, mean_h2_m2 (empty off the square). */
     intensityCSV(spec) {
       const values = lineValues(spec, 'intensityCSV'), samples = this.intensityLine(values);
-      const { grid, size } = this.get(), spacing = size / (grid - 1), rows = ['distance_m,x_m,z_m,mean_h2_m2'];
+      const { grid, size } = this.get(), rows = ['distance_m,x_m,z_m,mean_h2_m2'], v = (k) => vertexAt(k, grid, size);
       const at = (k) => {
-        if ('row' in values) return [-size / 2 + k * spacing, -size / 2 + values.row * spacing];
-        if ('column' in values) return [-size / 2 + values.column * spacing, -size / 2 + k * spacing];
+        if ('row' in values) return [v(k), v(values.row)];
+        if ('column' in values) return [v(values.column), v(k)];
         const u = samples.length > 1 ? k / (samples.length - 1) : 0;
         return [values.x0 + u * (values.x1 - values.x0), values.z0 + u * (values.z1 - values.z0)];
       };

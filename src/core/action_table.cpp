@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "core/grid_coords.h"
+
 namespace sumyeon {
 namespace {
 
@@ -14,7 +16,7 @@ ParamSpec renamed(ParamSpec spec, const char* name) {
   spec.name = name;
   return spec;
 }
-double spacingOf(const Params& p) { return p.size() / (p.grid() - 1.0); }
+double spacingOf(const Params& p) { return gridSpacing<double>(p.size(), p.grid()); }
 const char* const kXHelp0 = "metres east of the centre, on the water";
 const char* const kXHelpKo0 = "수면 위, 중심에서 동쪽으로 (m)";
 const char* const kZHelp0 = "metres south of the centre, on the water";

@@ -12,10 +12,14 @@
 
 namespace sumyeon {
 
+const ParamSpec& meshDensitySpec();  // below
+
+// The defaults are the specs' (the one source: loadMesh's and --mesh's defaults, their docs
+// checked against them by tests/test_mesh_import.cpp and tests/web/mesh_defaults.test.mjs).
 struct CustomObjectOptions {
-  double size = 1.0;        // largest extent, metres (meshSizeSpec)
-  double density = 500.0;   // kg/m^3 (meshDensitySpec): below 1000 it floats
-  int spheres = 8;          // 1..64 (sphereCountSpec)
+  double size = meshSizeSpec().def;                            // largest extent, metres (meshSizeSpec)
+  double density = meshDensitySpec().def;                      // kg/m^3 (meshDensitySpec): below 1000 it floats
+  int spheres = static_cast<int>(sphereCountSpec().def);       // 1..64 (sphereCountSpec)
 };
 
 struct CustomObject {

@@ -8,12 +8,13 @@
 
 #include "core/bodies.h"
 #include "core/det_math.h"
+#include "core/grid_coords.h"
 #include "core/height_field.h"
 
 namespace sumyeon {
 
 float ringRadius(const Body& b, const Params& p) {
-  float spacing = p.size() / static_cast<float>(p.grid() - 1);
+  float spacing = gridSpacing(p.size(), p.grid());
   if (p.floatCoupling() == FloatCoupling::Imprint) {
     // NOTE: inside the imprint's rim (rimOuterRadius reaches 2 r or 8 cells past the
     // footprint): the floater reads part of the mound its own dent keeps up (src/core/README.md,

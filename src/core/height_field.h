@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/grid_coords.h"
 #include "core/params.h"
 #include "core/wave_lab.h"
 
@@ -51,8 +52,8 @@ class HeightField {
 
   int n() const { return n_; }
   float size() const { return size_; }
-  float spacing() const { return size_ / static_cast<float>(n_ - 1); }
-  float worldX(int col) const { return -0.5f * size_ + static_cast<float>(col) * spacing(); }
+  float spacing() const { return gridSpacing(size_, n_); }
+  float worldX(int col) const { return vertexAt(col, size_, spacing()); }
   float worldZ(int row) const { return worldX(row); }
 
   std::vector<float>& current() { return cur_; }    // h[t]

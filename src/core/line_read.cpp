@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/grid_coords.h"
+
 namespace sumyeon {
 
 std::string checkLine(const LineSpec& s, int n, const char* who) {
@@ -38,12 +40,12 @@ LinePlan planLine(const LineSpec& s, int n, float size) {
     p.inside.assign(static_cast<size_t>(n), 1);
     return p;
   }
-  const double L = size, last = n - 1;
+  const double last = n - 1;
   for (int k = 0; k < s.samples; ++k) {
     double t = s.samples == 1 ? 0.0 : static_cast<double>(k) / (s.samples - 1);
     double x = s.x0 + (s.x1 - s.x0) * t, z = s.z0 + (s.z1 - s.z0) * t;
     // NOTE: section_plot.js's sample(): fx = (x / size + 0.5) * (n - 1), floor, the last cell shared.
-    double fx = (x / L + 0.5) * last, fz = (z / L + 0.5) * last;
+    double fx = gridCoordLine(x, size, n), fz = gridCoordLine(z, size, n);
     bool in = !(fx < 0 || fz < 0 || fx > last || fz > last);
     int i = in ? std::min(static_cast<int>(std::floor(fx)), n - 2) : 0;
     int j = in ? std::min(static_cast<int>(std::floor(fz)), n - 2) : 0;

@@ -38,8 +38,10 @@ struct TriMesh {
   size_t triangles() const { return indices.size() / 3; }
 };
 
+const ParamSpec& meshSizeSpec();  // below; its default is every mesh option's size
+
 struct MeshImportOptions {
-  double size = 1.0;                       // largest extent after scaling, metres (meshSizeSpec)
+  double size = meshSizeSpec().def;        // largest extent after scaling, metres (meshSizeSpec)
   size_t maxBytes = 32u << 20;             // the file's size limit (32 MiB)
   size_t maxTriangles = 500000;            // the triangle limit, counted before welding
 };

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/det_math.h"
+#include "core/grid_coords.h"
 
 namespace sumyeon {
 
@@ -145,7 +146,7 @@ void Scene::step() {
   if (!stopped_.empty()) return;
   takeFloaterSamples();  // the water around each floater, as the last step left it
   StepPlan plan;
-  float spacing = params_.size() / static_cast<float>(params_.grid() - 1);
+  float spacing = gridSpacing(params_.size(), params_.grid());
   // Bodies record impacts by the number this step will have once done (CSV rows, --png-step).
   for (Body& b : bodies_) {
     bool before = b.firstImpact.has_value();
@@ -401,8 +402,7 @@ const Body* Scene::body(int id) const {
 }
 
 float Scene::worldOf(int index) const {
-  return -0.5f * params_.size() + static_cast<float>(index) * params_.size() /
-                                      static_cast<float>(params_.grid() - 1);
+  return vertexAt(index, params_.size(), gridSpacing(params_.size(), params_.grid()));
 }
 
 void Scene::addDent(float x, float z, float depth, float radius) {

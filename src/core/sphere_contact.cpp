@@ -9,14 +9,15 @@
 #include <cmath>
 #include <limits>
 
+#include "core/grid_coords.h"
 #include "core/height_field.h"
 
 namespace sumyeon {
 
 CellBox cellsNear(int n, float size, float x, float z, float radius) {
-  float h = size / static_cast<float>(n - 1), half = 0.5f * size;
-  auto lo = [&](float v) { return std::max(0, static_cast<int>(std::floor((v - radius + half) / h))); };
-  auto hi = [&](float v) { return std::min(n - 1, static_cast<int>(std::ceil((v + radius + half) / h))); };
+  float h = gridSpacing(size, n);
+  auto lo = [&](float v) { return std::max(0, static_cast<int>(std::floor(gridCoord(v - radius, size, h)))); };
+  auto hi = [&](float v) { return std::min(n - 1, static_cast<int>(std::ceil(gridCoord(v + radius, size, h)))); };
   CellBox b;
   b.c0 = lo(x); b.c1 = hi(x); b.r0 = lo(z); b.r1 = hi(z);
   return b;
@@ -38,9 +39,7 @@ inline float dist2(float wx, float wz, float x, float z) {
   return dx * dx + dz * dz;
 }
 
-inline float worldAt(int index, float size, float spacing) {
-  return -0.5f * size + static_cast<float>(index) * spacing;
-}
+inline float worldAt(int index, float size, float spacing) { return vertexAt(index, size, spacing); }
 
 // The rim weight of a vertex (sphere_contact.h): the largest 16 (q (1 - q))^2 over the
 // imprints whose band holds it, times, for every imprint, the smooth mask that is 0 inside
@@ -90,7 +89,7 @@ ImprintGeometry imprintGeometry(const Imprint& m, float spacing, float halfSoft)
 ImprintPlan planImprints(const std::vector<Imprint>& imprints, int n, float size,
                          const ImprintOptions& o) {
   ImprintPlan plan;
-  plan.spacing = size / static_cast<float>(n - 1);
+  plan.spacing = gridSpacing(size, n);
   plan.halfSoft = 0.5f * o.softness * plan.spacing;
   plan.invSoft = plan.halfSoft > 0.0f ? 1.0f / (2.0f * plan.halfSoft) : 0.0f;
   for (const Imprint& m : imprints) {

@@ -48,8 +48,10 @@ struct SphereSetQuality {
   double unionVolume = 0;   // sampled, m^3
 };
 
+const ParamSpec& sphereCountSpec();  // below; its default is every sphere fit's count
+
 struct SphereFitOptions {
-  int count = 8;                    // 1..64 (sphereCountSpec)
+  int count = static_cast<int>(sphereCountSpec().def);  // 1..64 (sphereCountSpec)
   std::string method = "inscribed"; // sphereFitMethods()
   int resolution = 64;              // sample cells along the mesh's largest extent, 8..256
 };

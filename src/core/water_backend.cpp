@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/grid_coords.h"
+
 namespace sumyeon {
 
 void CpuWater::reset(int n, float size) {
@@ -40,9 +42,9 @@ FieldState CpuWater::readState() {
 }
 
 float sampleHeight(const float* h, int n, float size, float x, float z) {
-  float spacing = size / static_cast<float>(n - 1);
-  float gx = std::clamp((x + 0.5f * size) / spacing, 0.0f, static_cast<float>(n - 1));
-  float gz = std::clamp((z + 0.5f * size) / spacing, 0.0f, static_cast<float>(n - 1));
+  float spacing = gridSpacing(size, n);
+  float gx = std::clamp(gridCoord(x, size, spacing), 0.0f, static_cast<float>(n - 1));
+  float gz = std::clamp(gridCoord(z, size, spacing), 0.0f, static_cast<float>(n - 1));
   int x0 = std::min(static_cast<int>(gx), n - 2), z0 = std::min(static_cast<int>(gz), n - 2);
   float fx = gx - static_cast<float>(x0), fz = gz - static_cast<float>(z0);
   const float* r0 = h + static_cast<size_t>(z0) * n + x0;

@@ -7,6 +7,7 @@
 
 #include "core/det_math.h"
 #include "core/filter.h"
+#include "core/grid_coords.h"
 
 namespace sumyeon {
 namespace {
@@ -80,7 +81,7 @@ double mediumFactor(const LabItem& m, double x, double z) {
   return 1.0;
 }
 
-double spacingOf(const Params& p) { return p.size() / (p.grid() - 1.0); }
+double spacingOf(const Params& p) { return gridSpacing<double>(p.size(), p.grid()); }
 
 std::string outOfRange(const char* key, double v, const char* range) {
   return std::string(key) + ": " + formatNumber(v) + " is out of range " + range;
@@ -204,7 +205,7 @@ LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size) {
   LabField f;
   f.n = n;
   f.version = ++versions;
-  double sp = size / (n - 1.0), half = 0.5 * size;
+  double sp = gridSpacing<double>(size, n);
   size_t cells = static_cast<size_t>(n) * n;
   for (const LabItem& it : items) {
     bool obstacle = it.kind == LabKind::Wall || it.kind == LabKind::Slits || it.kind == LabKind::Block ||
@@ -214,7 +215,7 @@ LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size) {
     if (!obstacle && f.speed2.empty()) f.speed2.assign(cells, 1.0f);
     for (int row = 0; row < n; ++row)
       for (int col = 0; col < n; ++col) {
-        double x = -half + col * sp, z = -half + row * sp;
+        double x = vertexAt<double>(col, size, sp), z = vertexAt<double>(row, size, sp);
         size_t i = static_cast<size_t>(row) * n + col;
         if (obstacle) {
           if (inObstacle(it, x, z, sp)) f.wall[i] = 1;
@@ -230,8 +231,8 @@ LabField rasterizeLab(const std::vector<LabItem>& items, int n, float size) {
 
 std::vector<SourceDrive> sourceDrives(const std::vector<LabItem>& items, double t, int n, float size) {
   std::vector<SourceDrive> out;
-  double sp = size / (n - 1.0), half = 0.5 * size;
-  auto cell = [&](double w) { return static_cast<float>((w + half) / sp); };
+  double sp = gridSpacing<double>(size, n);
+  auto cell = [&](double w) { return static_cast<float>(gridCoord<double>(w, size, sp)); };
   for (const LabItem& it : items) {
     if (it.kind != LabKind::Source && it.kind != LabKind::LineSource) continue;
     double v;
@@ -383,8 +384,8 @@ std::string checkLabItem(const LabItem& it, const Params& p) {
 
 bool wallAt(const LabField& f, float size, float x, float z) {
   if (f.wall.empty() || f.n < 2) return false;
-  float cell = size / static_cast<float>(f.n - 1);
-  long col = std::lround((x + 0.5f * size) / cell), row = std::lround((z + 0.5f * size) / cell);
+  float cell = gridSpacing(size, f.n);
+  long col = std::lround(gridCoord(x, size, cell)), row = std::lround(gridCoord(z, size, cell));
   if (col < 0 || row < 0 || col >= f.n || row >= f.n) return false;
   return f.wall[static_cast<size_t>(row) * f.n + col] != 0;
 }

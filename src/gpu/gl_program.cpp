@@ -68,6 +68,7 @@ const std::string& glslPrelude() {
     bits("SUMYEON_FLUSH_HEIGHT", kFlushHeight);
     bits("SUMYEON_SOURCE_R2", kSourceRadius2);
     bits("SUMYEON_SOURCE_INV_R2", kSourceInvRadius2);
+    bits("SUMYEON_GRID_ORIGIN", kGridOrigin);  // core/grid_coords.h: worldAt, gridCoord
     s += "#line 1\n";
     s += shaderSource("prelude");
     s += "#line 1\n";

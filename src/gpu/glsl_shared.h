@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/float_pressure.h"
+#include "core/grid_coords.h"
 #include "core/height_field.h"
 #include "core/sphere_contact.h"
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/grid_coords.h"
 #include "gpu/gpu_pass.h"
 
 #ifdef __EMSCRIPTEN__
@@ -66,7 +67,7 @@ void GpuGather::request(GLuint state, int n, float size, const std::vector<glm::
     glUniform1i(program_.uniform("u_count"), count_);
     glUniform1i(program_.uniform("u_n"), n);
     glUniform1f(program_.uniform("u_size"), size);
-    glUniform1f(program_.uniform("u_spacing"), size / static_cast<float>(n - 1));
+    glUniform1f(program_.uniform("u_spacing"), gridSpacing(size, n));
     glUniform1ui(program_.uniform("u_zeroBits"), 0u);
     RenderTarget rowsOnly = target_;
     rowsOnly.height = rows;

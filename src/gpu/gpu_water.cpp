@@ -9,6 +9,7 @@
 #include <chrono>
 
 #include "core/bodies.h"
+#include "core/grid_coords.h"
 #include "gpu/gpu_pass.h"
 #include "gpu/gpu_water_impl.h"
 
@@ -97,7 +98,7 @@ void GpuWater::capture(const std::vector<CaptureDisk>& disks) {
   GlProgram& p = impl_->capture;
   p.use();
   glUniform1f(p.uniform("u_size"), size_);
-  glUniform1f(p.uniform("u_spacing"), size_ / static_cast<float>(n_ - 1));
+  glUniform1f(p.uniform("u_spacing"), gridSpacing(size_, n_));
   glUniform1ui(p.uniform("u_zeroBits"), 0u);
   // NOTE: every disc copies the same h[t], so splitting the list over passes is exact.
   for (size_t first = 0; first < disks.size(); first += kDisksPerPass) {
@@ -209,7 +210,7 @@ void GpuWater::displace(const std::vector<Displacement>& list, float sign, float
   PassScope scope;
   GlProgram& p = impl_->displace;
   p.use();
-  const float spacing = size_ / static_cast<float>(n_ - 1);
+  const float spacing = gridSpacing(size_, n_);
   const float halfSoft = 0.5f * softness * spacing;  // float_pressure.cpp's, from the same floats
   glUniform1f(p.uniform("u_size"), size_);
   glUniform1f(p.uniform("u_spacing"), spacing);

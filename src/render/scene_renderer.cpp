@@ -11,6 +11,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/fish_mesh.h"
+#include "core/grid_coords.h"
 #include "render/mesh_shapes.h"
 
 namespace sumyeon {
@@ -208,7 +209,7 @@ void SceneRenderer::drawBodies(const Scene& scene) {
 void SceneRenderer::drawLab(const Scene& scene) {
   const Params& params = scene.params();
   if (labVersion_ != scene.labVersion()) {
-    float spacing = params.size() / static_cast<float>(params.grid() - 1);
+    float spacing = gridSpacing(params.size(), params.grid());
     labSolids_.upload(makeLabSolids(scene.lab(), spacing));
     labLines_.upload(makeLabOutlines(scene.lab(), params.size(), 0.03f));
     labVersion_ = scene.labVersion();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/bodies.h"
+#include "core/custom_object.h"
 #include "core/params.h"
 #include "core/scene.h"
 #include "core/setup.h"
@@ -28,9 +29,11 @@ struct SimOptions {
   std::optional<SphereDropSpec> sphereDrop;  // --drop-sphere
   std::vector<FloatSpec> floats;   // --float KIND,X,Z[,HEADING] (repeatable)
   std::string mesh;                // --mesh FILE: "your own object" (kind mesh)
-  float meshSize = 1.0f;           // --mesh-size M: its largest extent, metres [0.01, 100]
-  float meshDensity = 500.0f;      // --mesh-density D: kg/m^3 (below 1000 floats)
-  int meshSpheres = 8;             // --mesh-spheres N: its fitted sphere set, 1..64
+  // --mesh-size M: its largest extent, metres; --mesh-density D: kg/m^3 (below 1000 floats);
+  // --mesh-spheres N: its fitted sphere set. Defaults and ranges: CustomObjectOptions' specs.
+  float meshSize = static_cast<float>(CustomObjectOptions{}.size);
+  float meshDensity = static_cast<float>(CustomObjectOptions{}.density);
+  int meshSpheres = CustomObjectOptions{}.spheres;
   float fishX = 0.0f, fishZ = 0.0f, fishHeading = 0.0f;
   std::string csv, out, png;
   std::vector<int> pngSteps;

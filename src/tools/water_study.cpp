@@ -12,6 +12,7 @@
 
 #include <ctime>
 
+#include "core/grid_coords.h"
 #include "core/scene.h"
 #include "core/sphere_fit.h"
 
@@ -54,9 +55,9 @@ double speckleRatio(const std::vector<float>& h, int n) {
 
 float at(const std::vector<float>& h, const Params& p, float x, float z) {
   int n = p.grid();
-  float sp = p.size() / static_cast<float>(n - 1);
-  int c = std::min(n - 1, std::max(0, static_cast<int>(std::lround((x + 0.5f * p.size()) / sp))));
-  int r = std::min(n - 1, std::max(0, static_cast<int>(std::lround((z + 0.5f * p.size()) / sp))));
+  float sp = gridSpacing(p.size(), n);
+  int c = std::min(n - 1, std::max(0, static_cast<int>(std::lround(gridCoord(x, p.size(), sp)))));
+  int r = std::min(n - 1, std::max(0, static_cast<int>(std::lround(gridCoord(z, p.size(), sp)))));
   return h[static_cast<size_t>(r) * n + c];
 }
 
