@@ -21,7 +21,8 @@ static_assert(kSpongeSlots % 4 == 0, "the sponge profile travels as vec4s");
 // convolve.glsl: SUMYEON_FLUSH_HEIGHT is the core's kFlushHeight (height_field.h, equation
 // (2)'s flush), and SUMYEON_SOURCE_R2 / SUMYEON_SOURCE_INV_R2 the wave lab's kSourceRadius2 /
 // kSourceInvRadius2 (wave_lab.h), each written as uintBitsToFloat of its bits;
-// SUMYEON_MAX_SOURCES is kMaxSources, the drives' uniform arrays.
+// SUMYEON_MAX_SOURCES is kMaxSources, the drives' uniform arrays; SUMYEON_GRID_ORIGIN is
+// core/grid_coords.h kGridOrigin, the prelude's vertex position (worldAt, gridCoord).
 
 // "#version 300 es", precisions, the #defines and shaders/prelude.glsl.
 const std::string& glslPrelude();
