@@ -53,7 +53,7 @@ TEST(GridCoords, VerticesSpanTheSquareAndTheInversesFindThem) {
 TEST(GridCoords, TheFieldAndTheSceneUseTheOneRule) {
   for (const Grid& g : kGrids) {
     HeightField field(g.n, g.size);
-    Params p = ParamsBuilder().set(ParamId::Grid, g.n).set(ParamId::Size, g.size).p;
+    Params p = test::ParamsBuilder().set(ParamId::Grid, g.n).set(ParamId::Size, g.size).p;
     Scene scene(p);
     float s = gridSpacing(g.size, g.n);
     EXPECT_EQ(field.spacing(), s);
@@ -68,7 +68,7 @@ TEST(GridCoords, TheFieldAndTheSceneUseTheOneRule) {
 // depth: the dent measures its distances from the same vertex positions.
 TEST(GridCoords, ADentOnAVertexLowersItByItsDepth) {
   for (const Grid& g : kGrids) {
-    Params p = ParamsBuilder().set(ParamId::Grid, g.n).set(ParamId::Size, g.size).p;
+    Params p = test::ParamsBuilder().set(ParamId::Grid, g.n).set(ParamId::Size, g.size).p;
     float s = gridSpacing(g.size, g.n);
     for (int c : {1, g.n / 3, g.n / 2 + 1, g.n - 2}) {
       Scene scene(p);

@@ -67,11 +67,13 @@ async function ringReads(page, backend, grid) {
   }, { backend, grid });
 }
 
-test('dispersion.js measures the ring through p.line(): the same samples and radii as its own bilinear read gave', async () => {
+test('dispersion.js measures the ring through p.line(): the same samples and radii as its own bilinear read gave', async (t) => {
   const { page, console } = await openPage(browser, '?backend=cpu&grid=96&size=10&sponge=4');
   for (const [backend, grid] of [['cpu', 96], ['cpu', 129], ['gpu', 96]]) {
     const r = await ringReads(page, backend, grid);
     const what = `${r.backend} grid ${grid}`;
+    t.diagnostic(`${what}: ${r.calls} line reads, ${r.points} samples, worst ${r.worst} of peak ${r.peak}, radii ${JSON.stringify(r.ring)}`);
+    assert.equal(r.backend, backend);
     assert.ok(r.peak > 1e-4, `${what}: waves to measure (peak ${r.peak})`);
     assert.ok(r.calls >= 8, `${what}: every ray is read with p.line() (${r.calls} reads)`);
     assert.ok(r.points > 8 * 30, `${what}: ${r.points} samples`);
@@ -84,7 +86,7 @@ test('dispersion.js measures the ring through p.line(): the same samples and rad
   assert.deepEqual(problems(console), []);
 });
 
-test('intensityCSV places a row\'s and a column\'s samples on the core\'s vertices', async () => {
+test('intensityCSV places a row\'s and a column\'s samples on the core\'s vertices', async (t) => {
   const { page, console } = await openPage(browser, '?backend=cpu&grid=97&size=7.3&sponge=4');
   const r = await page.evaluate(() => {
     const p = window.playground;
@@ -108,6 +110,7 @@ test('intensityCSV places a row\'s and a column\'s samples on the core\'s vertic
     }
     return out;
   });
+  t.diagnostic(`first ${r.firstX} (core ${r.min}), last ${r.lastX} (core ${r.max}), worst ${r.worst} of peak ${r.peak}`);
   assert.equal(r.count, 2 * 97);
   // The square's ends as the core's action table gives them, and its grid's vertices between.
   assert.ok(Math.abs(r.firstX - r.min) < 1e-6, `first vertex ${r.firstX} vs ${r.min}`);
