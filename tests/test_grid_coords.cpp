@@ -117,7 +117,7 @@ TEST(GridCoords, ShadersMapVerticesOnlyThroughThePrelude) {
   EXPECT_NE(readSource("src/gpu/gl_program.cpp").find("bits(\"SUMYEON_GRID_ORIGIN\", kGridOrigin)"), std::string::npos);
   // Outside the prelude, u_spacing appears only as worldAt's or gridCoord's argument, and no
   // shader offsets by half the side by hand.
-  const std::regex ownMap(R"((0\.5 \* u_size\)|[-+] 0\.5\) \* u_size|u_size \+ 0\.5))");
+  const std::regex ownMap(R"(([-+] 0\.5 \* u_size|[-+] 0\.5\) \* u_size|u_size \+ 0\.5))");
   for (const char* name : {"capture", "displace", "imprint", "imprint_rim", "float_samples", "render_water_vs",
                            "render_water_fs", "render_caustics_vs"}) {
     std::string text = readSource(std::string("shaders/") + name + ".glsl");
