@@ -11,6 +11,7 @@
 
 #include "core/action_table.h"
 #include "core/custom_object.h"
+#include "core/det_math.h"
 #include "core/grid_coords.h"
 #include "core/height_field.h"
 #include "core/line_read.h"
@@ -64,20 +65,30 @@ TEST(GridCoords, TheFieldAndTheSceneUseTheOneRule) {
   }
 }
 
-// A dent centred on a vertex (placed where the rule puts it) lowers that vertex by exactly its
-// depth: the dent measures its distances from the same vertex positions.
-TEST(GridCoords, ADentOnAVertexLowersItByItsDepth) {
+// A dent's heights are measured from the field's own vertex positions: each vertex gets
+// -depth * (1 + cos(pi d / R)) / 2 (core/README.md), d from where the field puts it.
+TEST(GridCoords, ADentIsMeasuredFromTheFieldsVertices) {
   for (const Grid& g : kGrids) {
     Params p = test::ParamsBuilder().set(ParamId::Grid, g.n).set(ParamId::Size, g.size).p;
-    float s = gridSpacing(g.size, g.n);
-    for (int c : {1, g.n / 3, g.n / 2 + 1, g.n - 2}) {
-      Scene scene(p);
-      int r = g.n - 1 - c;
-      scene.addDent(vertexAt(c, g.size, s), vertexAt(r, g.size, s), 0.25f, 3.0f * s);
-      std::vector<float> h;
-      scene.heights(h);
-      EXPECT_EQ(h[static_cast<size_t>(r) * g.n + c], -0.25f) << g.n << " vertex " << c << ", " << r;
-    }
+    Scene scene(p);
+    const float x = 0.137f * g.size, z = -0.071f * g.size, depth = 0.25f, radius = 0.23f * g.size;
+    scene.addDent(x, z, depth, radius);
+    std::vector<float> h;
+    scene.heights(h);
+    HeightField field(g.n, g.size);
+    int inside = 0, wrong = 0;
+    for (int row = 0; row < g.n; ++row)
+      for (int col = 0; col < g.n; ++col) {
+        float dx = field.worldX(col) - x, dz = field.worldZ(row) - z, d2 = dx * dx + dz * dz, want = 0.0f;
+        if (d2 < radius * radius) {
+          float shape = 0.5f * (1.0f + static_cast<float>(det::cos(det::kPi * std::sqrt(d2) / radius)));
+          want = 0.0f - depth * shape;
+          ++inside;
+        }
+        wrong += h[static_cast<size_t>(row) * g.n + col] != want ? 1 : 0;
+      }
+    EXPECT_GT(inside, 20) << g.n;
+    EXPECT_EQ(wrong, 0) << "grid " << g.n << ": " << wrong << " of " << inside << " vertices";
   }
 }
 
