@@ -51,8 +51,15 @@ async function ringReads(page, backend, grid) {
     p.line = (spec) => { const r = line.call(p, spec); calls.push({ spec, r: Array.from(r) }); return r; };
     let ring;
     try { ring = D.measureRing(p, centre); } finally { delete p.line; }
-    let peak = 0, worst = 0, points = 0, nanAgree = true;
+    let peak = 0, worst = 0, points = 0, nanAgree = true, offRay = 0;
     for (const v of h) peak = Math.max(peak, Math.abs(v));
+    // The points are the old ones: from 2 cells out from the centre, 0.1 cell apart (grid units).
+    const g = (w) => (w / size + 0.5) * (n - 1), cx = g(centre.x), cz = g(centre.z);
+    for (const { spec } of calls) {
+      const r0 = Math.hypot(g(spec.x0) - cx, g(spec.z0) - cz), q = (r0 - 2) / 0.1;
+      const step = Math.hypot(g(spec.x1) - g(spec.x0), g(spec.z1) - g(spec.z0)) / (spec.samples - 1);
+      offRay = Math.max(offRay, Math.abs(step - 0.1), 0.1 * Math.abs(q - Math.round(q)));
+    }
     for (const { spec, r } of calls) {
       for (let k = 0; k < r.length; ++k) {
         const t = spec.samples > 1 ? k / (spec.samples - 1) : 0;
@@ -63,7 +70,7 @@ async function ringReads(page, backend, grid) {
         ++points;
       }
     }
-    return { backend: p.stats().backend, ring, old: oldRing(), calls: calls.length, points, worst, peak, nanAgree };
+    return { backend: p.stats().backend, ring, old: oldRing(), calls: calls.length, points, worst, peak, nanAgree, offRay };
   }, { backend, grid });
 }
 
@@ -72,11 +79,12 @@ test('dispersion.js measures the ring through p.line(): the same samples and rad
   for (const [backend, grid] of [['cpu', 96], ['cpu', 129], ['gpu', 96]]) {
     const r = await ringReads(page, backend, grid);
     const what = `${r.backend} grid ${grid}`;
-    t.diagnostic(`${what}: ${r.calls} line reads, ${r.points} samples, worst ${r.worst} of peak ${r.peak}, radii ${JSON.stringify(r.ring)}`);
+    t.diagnostic(`${what}: ${r.calls} line reads, ${r.points} samples, worst ${r.worst} of peak ${r.peak}, off the rays ${r.offRay} cells, radii ${JSON.stringify(r.ring)}`);
     assert.equal(r.backend, backend);
     assert.ok(r.peak > 1e-4, `${what}: waves to measure (peak ${r.peak})`);
     assert.ok(r.calls >= 8, `${what}: every ray is read with p.line() (${r.calls} reads)`);
     assert.ok(r.points > 8 * 30, `${what}: ${r.points} samples`);
+    assert.ok(r.offRay < 1e-9, `${what}: the rays' points are 0.1 cell apart from 2 cells out (off by ${r.offRay} cells)`);
     assert.ok(r.nanAgree, `${what}: p.line() is NaN exactly where the old read was off the square`);
     assert.ok(r.worst <= 1e-12 * r.peak, `${what}: p.line() vs the old bilinear: ${r.worst} (peak ${r.peak})`);
     assert.ok(r.ring && r.old.axis > 2, `${what}: a ring`);
