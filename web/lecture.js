@@ -10,12 +10,8 @@
   window.lecture = lecture;
 
   // ---- measures on a field (row-major, n x n) ----
-  function at(h, n, size, x, z) {
-    const sp = size / (n - 1);
-    const c = Math.min(n - 1, Math.max(0, Math.round((x + size / 2) / sp)));
-    const r = Math.min(n - 1, Math.max(0, Math.round((z + size / 2) / sp)));
-    return h[r * n + c];
-  }
+  // h[t] at world (x, z), as the core reads it (p.line(): bilinear between the vertices around).
+  function at(p, x, z) { return p.line({ x0: x, z0: z, x1: x, z1: z, samples: 1 })[0]; }
   // Radius (cells) of the ring's outermost crest: the last local maximum of the radially
   // averaged |h| above a tenth of its largest value (as tests/test_height_field.cpp).
   function ringRadius(h, n, cx, cy) {
@@ -210,7 +206,7 @@
       measure([p]) {
         p.reset(); p.drop({ x: 0, z: 0, radius: 0.5, height: 1 });
         let low = 0;
-        for (let k = 0; k < 80; k++) { p.step(1); low = Math.min(low, at(p.heights(), 128, 10, 0, 0)); }
+        for (let k = 0; k < 80; k++) { p.step(1); low = Math.min(low, at(p, 0, 0)); }
         const d = -low / 0.5;
         return [{ label: 'crater', value: d, ok: d > 1 && d <= 3, text: 'crater ' + fmt(-low) + ' m = ' + fmt(d, 2) + ' radii (a few radii at most)' }];
       },
@@ -297,7 +293,7 @@
           const b = p.bodies().find((x) => x.kind === 'shell');
           if (b && b.y + r > 0) under = b;
           const pos = under || p.stats().lastImpact;
-          const v = at(p.heights(), 160, 10, pos.x, pos.z);
+          const v = at(p, pos.x, pos.z);
           if (v < low) { low = v; lowStep = s; }
           if (lowStep > 0 && s > lowStep) high = Math.max(high, v);
         }
