@@ -162,3 +162,17 @@ test('the mesh defaults in the JSDoc and the package declarations are the core\'
   assert.match(tools, new RegExp(`--mesh-spheres N \\(${core.spheres.min}\\.\\.${core.spheres.max}, default ${core.spheres.default}\\)`));
   assert.deepEqual(problems(console), []);
 });
+
+// No script of the web folder maps a vertex and metres by hand but the API's vertexAt: the
+// forms the copies had (dispersion.js's (x / size + 0.5) * (n - 1), lecture.js's
+// (x + size / 2) / spacing, intensityCSV's -size / 2 + k * spacing).
+test('no web script but sumyeon_intensity.js\'s vertexAt states the vertex position', () => {
+  const forms = /\+ 0\.5\) \* \((n|grid|p\.grid|v\.grid) - 1\)|\+ (p\.)?size \/ 2\) \/|-(p\.)?size \/ 2 \+ \w+ \*/;
+  const bad = [];
+  for (const f of fs.readdirSync(path.join(repo, 'web')).filter((f) => f.endsWith('.js'))) {
+    fs.readFileSync(path.join(repo, 'web', f), 'utf8').split('\n').forEach((line, i) => {
+      if (forms.test(line) && !line.includes('function vertexAt(')) bad.push(`${f}:${i + 1}: ${line.trim()}`);
+    });
+  }
+  assert.deepEqual(bad, []);
+});
