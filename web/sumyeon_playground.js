@@ -1,4 +1,4 @@
-  // ---- part 6 of 6: the playground, the API's one class ----
+  // ---- part 8 of 8: the playground, the API's one class ----
   class Playground {
     constructor(parts) {
       this._core = parts.core;
