@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds both targets and runs every test: the native CTest suite
+# Installs what is missing, builds native, web and asan and runs every test: the native CTest suite
 # (core, tools, native-vs-WASM hashes, a short soak and the GL path under Xvfb), the same
 # core suite under AddressSanitizer + UBSan (build/asan), the libFuzzer targets for a bounded
 # time (build/fuzz) and the browser suite (headless Chromium through Playwright).

@@ -1,4 +1,4 @@
-// Issue 11 item 1: the adaptive frame budget. The controller (sumyeon.js, _adapt) is given
+// Issue 11 item 1: the adaptive frame budget. The controller (web/sumyeon_adaptive.js, _adapt) is given
 // made-up frame intervals through its test hook (_fakeFrameMs): slow frames take it down its
 // steps (drawing-buffer scale and water-mesh level) to the floor, fast ones bring it back to
 // the full view, a machine where only a middle step is fast enough keeps it there (it may

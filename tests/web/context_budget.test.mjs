@@ -1,4 +1,4 @@
-// Issue 23: the page-wide WebGL context budget (CONTEXT_BUDGET in web/sumyeon_registry.js, 12; web/README.md,
+// Issue 23: the page-wide WebGL context budget (CONTEXT_BUDGET in web/sumyeon_values.js, 12; web/README.md,
 // "Browsers keep a few WebGL contexts a page"): more playgrounds than that, all in view, keep
 // at most 12 live contexts; each one left without says so (stats().context 'waiting' and its
 // contextNote), and takes a context once another playground gives one back.
