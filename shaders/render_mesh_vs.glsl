@@ -1,4 +1,5 @@
-// Solid objects: the deck and pool walls, the cannon, shells and the fish.
+// Solid objects: the deck and pool walls, the cannon, every body and the wave lab's solids
+// (and, with render_pool_fs.glsl, the pool seen from under the water).
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 

@@ -1,7 +1,8 @@
-// What C++ and GLSL share: the sizes of the uniform arrays the passes fill, and the prelude
-// every shader body is compiled after: the version line, the precisions, these sizes as
-// #defines, then shaders/prelude.glsl (exact(), the world position, the sky lookup and the
-// tone map). No shader states a size or copies a helper of its own.
+// What C++ and GLSL share: the sizes of the uniform arrays the passes fill and the core's
+// constants convolve.glsl needs, and the prelude every shader body is compiled after: the
+// version line, the precisions, these as #defines, then shaders/prelude.glsl (exact(), the
+// world position, equation (1), the soft edge's coverage, and the drawing passes' helpers:
+// height, sky, tiles, caustics, light, shadow). No shader states a size or copies a helper.
 #pragma once
 
 #include <string>

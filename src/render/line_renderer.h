@@ -1,5 +1,6 @@
-// Debug lines over the scene: the predicted trajectory and its landing ring, and the bodies'
-// bounding spheres as wireframes (the paper's Figure 9 view).
+// Lines over the scene: the predicted trajectory and its landing ring, the bodies' bounding
+// spheres as wireframes (the paper's Figure 9 view), and any line mesh (drawLines: the wave
+// lab's outlines, the intensity view's lines).
 #pragma once
 
 #include <string>
