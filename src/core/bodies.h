@@ -1,6 +1,7 @@
-// Bodies that meet the water: cannon shells, the jumping fish and dropped spheres. Each
-// carries bounding spheres (paper section IV); advance() moves them one fixed step and says,
-// by Table 1, which spheres reshape the field: captures (step 1) and imprints (steps 3-6).
+// Bodies that meet the water: cannon shells, the jumping fish, dropped spheres and floaters.
+// Each carries bounding spheres (paper section IV); advanceBody() moves one a fixed step and
+// says, by Table 1, which spheres reshape the field: captures (step 1) and imprints (steps
+// 3-6), or a floater's pressure (float_pressure.h).
 #pragma once
 
 #include <optional>

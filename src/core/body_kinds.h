@@ -1,4 +1,4 @@
-// Body kinds as data. A kind is one definition in kBodyKinds (body_kinds.cpp): its name, its
+// Body kinds as data. A kind is one row of bodyKinds() (body_kinds.cpp): its name, its
 // motion model, its sphere set, its mass, its mesh and its look. Every front end (water-sim,
 // the JavaScript API, the panel, the renderers) lists and builds bodies from this one table;
 // where code still has to tell motion models apart it switches on Motion, which -Wswitch

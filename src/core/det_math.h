@@ -1,4 +1,4 @@
-// Deterministic sin, cos and atan2 built from + - * / only, so that native and WebAssembly
+// Deterministic sin, cos, atan2 and log built from + - * / only, so that native and WebAssembly
 // builds (glibc vs musl libm) compute bit-identical body paths.
 #pragma once
 

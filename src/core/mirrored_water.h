@@ -1,11 +1,11 @@
 // A water on one backend (the GPU) followed, call for call, by a copy on the CPU: the state a
 // lost GL context restores from, without reading the GPU back (issue 11, item 3).
 //
-// Every call that changes the fields (reset, capture, imprint, convolve, writeState) goes to
-// both; every read (heights, corners, the floaters' samples, readState) goes to the primary,
-// so what is drawn and what the bodies feel stay the primary's. The copy runs the CPU
-// reference on the same inputs, so it stays within the two backends' float32 rounding of the
-// primary (the GPU equivalence tests' 1e-5 of the peak).
+// Every call that changes the fields (reset, capture, imprint, displace, convolve,
+// writeState) goes to both; every read (heights, corners, the floaters' samples, readState)
+// goes to the primary, so what is drawn and what the bodies feel stay the primary's. The copy
+// runs the CPU reference on the same inputs, so it stays within the two backends' float32
+// rounding of the primary (the GPU equivalence tests' 1e-5 of the peak).
 //
 // Why: on a software rasteriser every read-back waits for the frames in flight (30 to 60 ms
 // on SwiftShader at grid 256, twice a second), while the CPU step of a small grid costs a
