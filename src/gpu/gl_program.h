@@ -1,4 +1,4 @@
-// A GL program from two embedded shader bodies: prepends the version line, compiles, links,
+// A GL program from two embedded shader bodies: prepends the prelude, compiles, links,
 // and keeps the log as a message naming the shader. uniform() asks GL for a location each
 // call (nothing is cached).
 #pragma once

@@ -1,5 +1,5 @@
-// The shapes the renderer builds for itself (the core supplies the fish and the sphere):
-// boxes, cylinders, the water grid, the pool and its deck, and line rings.
+// The shapes the renderer builds for itself (the core supplies every body's, fish_mesh.h):
+// boxes, cylinders, the water grid, the pool, its deck and its inside, and line rings.
 #pragma once
 
 #include "render/gpu_mesh.h"

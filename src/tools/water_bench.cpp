@@ -1,6 +1,8 @@
 // water-bench: the core's step rate against a memory-bandwidth reference, per grid size.
 // A step reads h[t] and h[t-1] and writes h[t+1]: 12 bytes of traffic per cell. The reference
 // moves the same 12 bytes per cell with memcpy (6 bytes per cell copied: 6 read + 6 written).
+// Then two rows: a wave lab medium against the uniform step, and a field decayed at Dp 0.95
+// against the live one (--decayed).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
