@@ -2,7 +2,8 @@
 // water-sim (--setup double-slit --intensity, steps 400 to 900), its mean h^2 drawn on a
 // log scale (3 decades below the largest 2 m past the barrier; the source's side saturates), with the bright lines of d sin(theta) = m lambda from the slits' midpoint
 // dashed over it; lambda from kernel 8's dispersion at 3 Hz (cos w = 0.75 cos k + 0.25).
-// Usage: node scripts/figure_lab.mjs (after the native build: build/native/water-sim).
+// Usage: node scripts/figure_lab.mjs [--page] (after the native build: build/native/water-sim;
+// --page also makes web/figures/intensity-view.png from build/web).
 import { execFileSync } from 'node:child_process';
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import os from 'node:os';
