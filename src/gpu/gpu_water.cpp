@@ -1,8 +1,9 @@
 // The GPU water's passes (see gpu_water.h): the convolution, the capture and the imprint's
 // passes (imprint, imprint_prev, and for the volume-keeping rim imprint_rows, imprint_total
 // and imprint_rim, which draws back into the state the imprint started from instead of
-// swapping), and the state's upload. The reads back to the CPU (state, heights, the line
-// read's gather and the chunked snapshot, with their fences) are in gpu_readback.cpp.
+// swapping), the floaters' displace pass, and the state's and the lab's uploads. The reads
+// back to the CPU (state, heights, the line read's gather and the chunked snapshot, with
+// their fences) are in gpu_readback.cpp, the intensity's sums in gpu_intensity.cpp.
 #include "gpu/gpu_water.h"
 
 #include <algorithm>

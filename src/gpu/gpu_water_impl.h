@@ -1,6 +1,7 @@
-// The GPU water's insides, shared by its two files: gpu_water.cpp (the passes) and
-// gpu_readback.cpp (the reads back to the CPU: the whole state, the heights, the line read's
-// corners and the chunked snapshot, with their fences). Not for use outside src/gpu.
+// The GPU water's insides, shared by its files: gpu_water.cpp (the passes), gpu_readback.cpp
+// (the reads back to the CPU: the whole state, the heights, the line read's corners and the
+// chunked snapshot, with their fences) and gpu_intensity.cpp (the intensity's sums); the
+// async read's pieces also with gpu_probes.cpp (the probes' ring). Not for use outside src/gpu.
 #pragma once
 
 #include <cstdint>
