@@ -217,10 +217,12 @@ TEST(Camera, FrameGivesTheDefaultViewBack) {
   EXPECT_NEAR(c.pitch, start.pitch, 1e-6f);
   EXPECT_NEAR(c.distance, start.distance, 1e-5f);
   EXPECT_NEAR(glm::length(c.target - start.target), 0.0f, 1e-6f);
-  EXPECT_TRUE(c.underwaterAllowed());
-  // A fresh start: a drag from the default view stops at the surface.
+  // A fresh start: a drag from the default view stops at the surface, and the underwater
+  // view is still on (the next drag from the stop goes under).
   drag(c, 300, -0.01f);
   EXPECT_NEAR(c.pitch, OrbitCamera::surfacePitch(), 1e-6f);
+  drag(c, 30, -0.01f);
+  EXPECT_LT(c.pitch, 0.0f);
 }
 
 TEST(Camera, PlaceStillPutsTheEyeUnderAtOnce) {

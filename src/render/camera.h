@@ -33,12 +33,11 @@ class OrbitCamera {
   // shared link restores the view with it).
   void place(float yawRadians, float pitchRadians, float distanceMetres);
 
-  // On: the pitch may go below the horizon (to -kUnderwaterPitch) so the eye dips under the
+  // On: the pitch may go below the horizon (to 60 degrees below it) so the eye dips under the
   // water; below it the distance is cut so the eye stays inside the pool (its walls and floor),
   // and given back (the distance last chosen by the wheel, a pinch, place() or frame()) above.
   // Off: the view from above only (pitch at least 5 degrees), as before.
   void allowUnderwater(bool on);
-  bool underwaterAllowed() const { return underwater_; }
 
   glm::mat4 view() const;
   glm::mat4 projection(float aspect) const;
