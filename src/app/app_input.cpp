@@ -1,8 +1,8 @@
 // The orbit camera's pointer input and the click that drops a sphere (see app.h).
 #include <cmath>
 
-#include "app/actions.h"
 #include "app/app.h"
+#include "core/action_table.h"
 
 namespace sumyeon {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "app/actions.h"
 #include "app/app.h"
+#include "core/action_table.h"
 #include "core/wave_lab.h"
 #include "core/custom_object.h"
 
