@@ -17,8 +17,6 @@ namespace {
 
 constexpr int kMaxSteps = 10000000;
 
-bool parseNumber(const std::string& text, double& out) { return parseDecimal(text, out); }
-
 // "none|drop|...": the scenarios' names, for the flag's check and for --help.
 const std::string& scenarioChoices() {
   static const std::string choices = [] {
@@ -36,7 +34,7 @@ bool parseList(const std::string& text, size_t count, std::vector<double>& out) 
   std::string item;
   while (std::getline(ss, item, ',')) {
     double v;
-    if (!parseNumber(item, v)) return false;
+    if (!parseDecimal(item, v)) return false;
     out.push_back(v);
   }
   return out.size() == count && text.back() != ',';
@@ -105,7 +103,7 @@ struct Parser {
     ParamSpec spec{ParamId::Count, flag.c_str(), flag.c_str(), "", 0, double(lo), double(hi),
                    true, nullptr, ""};
     double d;
-    if (!parseNumber(v, d)) return fail(valueError("--" + flag, v, spec, Problem::NotNumber));
+    if (!parseDecimal(v, d)) return fail(valueError("--" + flag, v, spec, Problem::NotNumber));
     if (d != std::floor(d) || d < lo || d > hi) return fail(valueError("--" + flag, v, spec));
     out = static_cast<int>(d);
     return true;
@@ -124,7 +122,7 @@ struct Parser {
   bool option(const ActionDef& def, const std::string& arg, const std::string& flag, const std::string& v) {
     ParamSpec spec = findArg(def, arg)->spec(o.params);
     double d;
-    if (!parseNumber(v, d)) return fail(valueError("--" + flag, v, spec, Problem::NotNumber));
+    if (!parseDecimal(v, d)) return fail(valueError("--" + flag, v, spec, Problem::NotNumber));
     if (std::string e = checkActionValue(def, o.params, arg, d, "--" + flag); !e.empty()) return fail(e);
     if (flag == "fish-heading") o.fishHeading = static_cast<float>(d);
     else if (flag == "mesh-size") o.meshSize = static_cast<float>(d);
@@ -150,7 +148,7 @@ bool Parser::labItem(const ActionDef& def, const std::string& v) {
     const ActionArg* arg = findArg(def, key);
     if (!arg) return fail(flag + " " + unknownKey(def, key));
     double d;
-    if (!parseNumber(text, d)) return fail(valueError(flag + " " + key, text, arg->spec(o.params), Problem::NotNumber));
+    if (!parseDecimal(text, d)) return fail(valueError(flag + " " + key, text, arg->spec(o.params), Problem::NotNumber));
     for (const auto& kv : in.values)
       if (kv.first == key) return fail(flag + " " + key + ": given twice");
     in.values.emplace_back(key, d);

@@ -33,7 +33,6 @@ struct Result {
   int recover = -1;       // steps from the first touch until the impact point has settled
   float halfway = -1;     // steps from the deepest point until it is back halfway to rest
   double speckle = 0;     // grid-scale share of the energy at the speckle step
-  double meanLevel = 0;   // mean of h at the end
 };
 
 // Share of the energy of h minus its 3x3 mean (the measure of grid-scale noise).
@@ -106,9 +105,6 @@ Result run(const Case& c, Params p, int speckleStep, int steps, float settle) {
     wasTouching = touching;
   }
   res.crater = -deepest / r;
-  double sum = 0;
-  for (float v : h) sum += v;
-  res.meanLevel = sum / static_cast<double>(h.size());
   return res;
 }
 
