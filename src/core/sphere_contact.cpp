@@ -209,27 +209,21 @@ float imprintPrevAt(const ImprintWork& work, const ImprintOptions& o, int col, i
   const std::vector<float>& cur = work.field.current();
   const std::vector<float>& fix = work.fix;
   float y = w[0], af = w[1], before = w[4];
-  float p = 0.0f;
-  if (o.form == AfForm::Offset) {
-    p = y - af * (y - fix[i]);
-  } else {
-    // h[t-1] = (S h[t]) / 2 is the water at rest at time t (h[t+1] = h[t-1]): the wave
-    // energy is least there for this h[t]. The form's push is added, scaled by (1 + AF).
-    float push = 0.0f;
-    switch (o.form) {
-      case AfForm::Offset: break;
-      case AfForm::Push: push = y - before; break;
-      case AfForm::Body: {
-        // Never more than the dent's own depth a step (a 60 m/s shell moves 1 m a step).
-        float depth = std::fabs(y - fix[i]);
-        push = std::clamp(w[2], -depth, depth);
-        break;
-      }
-      case AfForm::Share: push = 0.5f * (y - fix[i]); break;
+  float push = 0.0f;
+  switch (o.form) {
+    case AfForm::Offset: return y - af * (y - fix[i]);
+    case AfForm::Push: push = y - before; break;
+    case AfForm::Body: {
+      // Never more than the dent's own depth a step (a 60 m/s shell moves 1 m a step).
+      float depth = std::fabs(y - fix[i]);
+      push = std::clamp(w[2], -depth, depth);
+      break;
     }
-    p = 0.5f * convolveAt(cur.data(), n, col, row, o.kernel, o.weights.data()) - (1.0f + af) * push;
+    case AfForm::Share: push = 0.5f * (y - fix[i]); break;
   }
-  return p;
+  // h[t-1] = (S h[t]) / 2 is the water at rest at time t (h[t+1] = h[t-1]): the wave
+  // energy is least there for this h[t]. The form's push is added, scaled by (1 + AF).
+  return 0.5f * convolveAt(cur.data(), n, col, row, o.kernel, o.weights.data()) - (1.0f + af) * push;
 }
 
 // imprint_prev.glsl: Table 1, step 6, equation (3) at every changed vertex; in the same walk
