@@ -1,5 +1,6 @@
 // Which water backend a front end runs, and why: `auto` takes the GPU path where float render
-// targets work, else the CPU core; every choice comes with a reason in words for the page.
+// targets work, except on a software rasteriser, else the CPU core; every choice comes with a
+// reason in words for the page.
 #pragma once
 
 #include <string>
