@@ -4,7 +4,7 @@
 // JS method, the embed protocol's call, the WASM binding's act(name, values)), its arguments
 // as parameter specs (range, default, unit, English and Korean help), the water-sim flag and
 // the window key that do it, and the scene function it calls. Every front end reads this
-// table: the WASM binding (app/web_main.cpp), the JS API (web/sumyeon-*.js), the embed
+// table: the WASM binding (app/web_main.cpp), the JS API (web/sumyeon_*.js), the embed
 // protocol (web/embed.js), water-sim (tools/sim_cli.cpp) and the native window
 // (app/native_main.cpp). Adding an action: src/app/README.md.
 #pragma once

@@ -1,7 +1,7 @@
 // The line read (issue 11): what a cross-section needs of the water, and no more. A row, a
 // column, or N samples along a segment in world metres, each sample bilinear between the four
 // vertices around it. The backend reads only those vertices (WaterBackend::readCorners): a
-// strided read of the CPU field, a small gather pass on the GPU (1 x N target read back).
+// strided read of the CPU field, a small gather pass on the GPU (a texel a cell read back).
 #pragma once
 
 #include <string>
