@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the seed corpus of fuzz_mesh (tests/fuzz/corpus/fuzz_mesh/): a tetrahedron in each
-format the importer reads. The first byte of a seed picks the file name (0 .stl, 1 .obj,
-2 .gltf, 3 .glb, 4 none; its high nibble the size), the rest is the file."""
+format the importer reads. The first byte of a seed picks the file name (the byte mod 5:
+0 .stl, 1 .obj, 2 .gltf, 3 .glb, 4 none) and its high nibble the size; the rest is the file."""
 import base64, json, os, struct
 
 V = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
@@ -45,9 +45,9 @@ def glb():
     return b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body
 
 seeds = {
-    "ascii_stl": (0x00, ascii_stl()), "binary_stl": (0x10, binary_stl()), "obj": (0x01, obj()),
+    "ascii_stl": (0x00, ascii_stl()), "binary_stl": (0x14, binary_stl()), "obj": (0x01, obj()),
     "gltf": (0x02, json.dumps(gltf("data:application/octet-stream;base64," + base64.b64encode(buffer()).decode())).encode()),
-    "glb": (0x23, glb()), "sniff_obj": (0x04, obj()), "sniff_glb": (0x04, glb()),
+    "glb": (0x21, glb()), "sniff_obj": (0x04, obj()), "sniff_glb": (0x04, glb()),
 }
 for name, (first, data) in seeds.items():
     with open(os.path.join(out, name), "wb") as f:
