@@ -1,4 +1,6 @@
-# water-sim (batch runs, figures, hashes) and water-bench (step rate against memcpy).
+# water-sim (batch runs, figures, hashes), water-bench (step rate against memcpy),
+# water-gpu-bench (with GL), water-study (equation (3)'s forms measured) and water-reference
+# (the docs' generated references).
 add_library(sumyeon_tools STATIC sim_cli.cpp backend_factory.cpp)
 target_link_libraries(sumyeon_tools PUBLIC sumyeon_core)
 if(TARGET sumyeon_gpu_headless)
