@@ -90,7 +90,7 @@ export async function openView(browser, [, screen, query, prepare]) {
   return { page, context };
 }
 
-export const shotsDir = path.join(repo, 'build/shots');
+const shotsDir = path.join(repo, 'build/shots');
 
 // webgl-water's view at `viewport` after its first few frames, as a PNG buffer.
 async function peerShot(browser, folder, viewport) {
