@@ -134,5 +134,5 @@
       chain.then(() => (global[name] ? null : loadScript(new URL(file, base).href))), Promise.resolve());
   }
 
-  global.SumyeonPageOptions = { fromQuery, fromDataset, applyPreset, playButton, hiddenHeading, loadScripts, CHOICES };
+  global.SumyeonPageOptions = { fromQuery, fromDataset, applyPreset, playButton, hiddenHeading, loadScripts };
 })(typeof window !== 'undefined' ? window : globalThis);

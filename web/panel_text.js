@@ -246,5 +246,5 @@
     return t;
   }
 
-  global.SumyeonPanelText = { for: forLang, en, ko, PARAMS, CHOICES, UNITS };
+  global.SumyeonPanelText = { for: forLang, en, ko };
 })(typeof window !== 'undefined' ? window : globalThis);
