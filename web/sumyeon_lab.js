@@ -45,7 +45,6 @@
       if (e) throw new RangeError(e);
       const camera = JSON.parse(text).camera;
       if (camera) this.setCamera(camera);
-      this._setupProbes = JSON.parse(text).probes || [];
       this._changed();
     }
     /** The scene as a setup's JSON text: the parameters that differ from their defaults and the lab's items. */
