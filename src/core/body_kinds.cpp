@@ -62,7 +62,9 @@ std::vector<MeshPart> duckParts() {
           {makeEllipsoidMesh({0.32f, 0.24f, 0.0f}, {0.07f, 0.025f, 0.05f}, 6, 12), {0.95f, 0.45f, 0.1f}, Surface::Plain, 0.4f}};
 }
 
-const std::vector<BodyKindDef>& table() {
+}  // namespace
+
+const std::vector<BodyKindDef>& bodyKinds() {
   static const std::vector<BodyKindDef> kinds = {
       {BodyKind::Shell, "shell", "Cannon shell", "포탄", Motion::Ballistic, {{glm::vec3(0.0f), 1.0f}}, 0.0f,
        shellParts, false, "the cannon's shell (fire()): radius, material or density from the parameters"},
@@ -83,10 +85,6 @@ const std::vector<BodyKindDef>& table() {
   return kinds;
 }
 
-}  // namespace
-
-const std::vector<BodyKindDef>& bodyKinds() { return table(); }
-
 float sphereCapVolume(float r, float d) {
   d = std::clamp(d, 0.0f, 2.0f * r);
   return kPi * d * d * (3.0f * r - d) / 3.0f;
@@ -103,20 +101,20 @@ const char* motionName(Motion m) {
 }
 
 const BodyKindDef& kindDef(BodyKind kind) {
-  for (const BodyKindDef& d : table())
+  for (const BodyKindDef& d : bodyKinds())
     if (d.kind == kind) return d;
-  return table().front();  // unreachable: every BodyKind has its row (tests check)
+  return bodyKinds().front();  // unreachable: every BodyKind has its row (tests check)
 }
 
 const BodyKindDef* kindByName(const std::string& name) {
-  for (const BodyKindDef& d : table())
+  for (const BodyKindDef& d : bodyKinds())
     if (name == d.name) return &d;
   return nullptr;
 }
 
 std::string placeableKindNames() {
   std::string s;
-  for (const BodyKindDef& d : table())
+  for (const BodyKindDef& d : bodyKinds())
     if (d.placeable) s += (s.empty() ? "" : "|") + std::string(d.name);
   return s;
 }
