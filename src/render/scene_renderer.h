@@ -1,6 +1,6 @@
-// The whole frame: deck and pool, cannon, bodies, water, the sky behind them, then the
-// debug lines. Reads the core's plain data (the scene's parameters and bodies, the predicted
-// shot) and a height texture; owns every GL object it draws with.
+// The whole frame: deck and pool, cannon, bodies, the wave lab's solids, water, the sky behind
+// them, then the spray and the lines. Reads the core's plain data (the scene's parameters,
+// bodies and lab, the predicted shot) and a height texture; owns every GL object it draws with.
 #pragma once
 
 #include <memory>
