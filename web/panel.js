@@ -7,7 +7,8 @@
 //
 // `SumyeonPanel.attach(playground, panelElement, readoutsElement, options)` returns a handle
 // whose destroy() removes everything it added; ids are unique per panel, so two panels
-// share a page. options: {lang: 'en'|'ko', mode: 'full'|'compact', embedUrl}.
+// share a page. options: {lang: 'en'|'ko', mode: 'full'|'compact', embedUrl,
+// readouts: 'none'|'line'|'full' (default full), strip: false (no cross-section strip)}.
 (function (global) {
   'use strict';
 
