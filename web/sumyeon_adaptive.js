@@ -1,4 +1,4 @@
-  // ---- part 3 of 8: the adaptive controller (resolution and water-mesh level from the
+  // ---- part 3 of 9: the adaptive controller (resolution and water-mesh level from the
   // measured frame time) ----
   // Adaptive resolution (web/README.md, Adaptive resolution): the frame's cost is cut in
   // steps, each [drawing-buffer scale, water-mesh level] (a level halves the water's and the

@@ -1,4 +1,4 @@
-  // ---- part 4 of 8: input ----
+  // ---- part 4 of 9: input ----
   class InputMethods {
     // ---- input: pointer on the canvas; keys while the canvas has focus (or, with the option
     // keys: 'page', anywhere on the page but in a text field) ----

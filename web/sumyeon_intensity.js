@@ -1,4 +1,4 @@
-  // ---- part 7 of 8: the wave lab's time-averaged intensity (src/core/intensity.h) ----
+  // ---- part 7 of 9: the wave lab's time-averaged intensity (src/core/intensity.h) ----
   class IntensityMethods {
     /**
      * Starts (again) the time-averaged intensity, the mean of h^2 per cell, over the steps

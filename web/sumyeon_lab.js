@@ -1,4 +1,4 @@
-  // ---- part 5 of 8: the wave lab, setups and sliced steps ----
+  // ---- part 5 of 9: the wave lab, setups and sliced steps ----
   class LabMethods {
     // ---- the wave lab (src/core/wave_lab.h): each placing call returns the item's id ----
     /** A wall from (x0, z0) to (x1, z1), thickness t (m; 0: the thinnest that blocks): it holds the water at rest. */

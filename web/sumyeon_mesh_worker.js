@@ -1,4 +1,4 @@
-  // ---- part 5c: loadMesh off the page's thread (issue 24 item 4) ----
+  // ---- part 8 of 9: loadMesh off the page's thread (issue 24 item 4) ----
   // A mesh is imported, welded and fitted (src/core/custom_object.h makeCustomObject: seconds
   // for a few hundred thousand triangles) in a Web Worker that runs its own instance of the
   // core: this copy of sumyeon-wasm.js, its factory's source as a blob: URL (no network, so

@@ -1,4 +1,4 @@
-  // ---- part 8 of 8: the playground, the API's one class ----
+  // ---- part 9 of 9: the playground, the API's one class ----
   class Playground {
     constructor(parts) {
       this._core = parts.core;

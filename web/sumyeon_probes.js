@@ -1,4 +1,4 @@
-  // ---- part 6 of 8: probes, the wave meter's data (src/core/probes.h) ----
+  // ---- part 6 of 9: probes, the wave meter's data (src/core/probes.h) ----
   // A probe records the water's height at its point after every step (the cpu backend: in the
   // step itself; the gpu backend: gathered every step on the GPU and read back behind a fence
   // once a frame, so its newest samples come a frame or two late). The recording keeps the

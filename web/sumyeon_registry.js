@@ -1,4 +1,4 @@
-  // ---- part 2 of 8: the context registry, shared by every copy of these scripts on a page:
+  // ---- part 2 of 9: the context registry, shared by every copy of these scripts on a page:
   // one playground a canvas, the WebGL contexts shared out, create() ----
   const registry = global.__sumyeonRegistry || (global.__sumyeonRegistry = {
     canvases: new WeakMap(),  // canvas -> playground (or 'starting')

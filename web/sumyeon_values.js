@@ -1,8 +1,8 @@
-// Sumyeon's JavaScript API, part 1 of 8: value conversion. The API is one classic script,
+// Sumyeon's JavaScript API, part 1 of 9: value conversion. The API is one classic script,
 // build/web/sumyeon.js, concatenated from web/sumyeon_values.js, sumyeon_registry.js,
 // sumyeon_adaptive.js, sumyeon_input.js, sumyeon_lab.js, sumyeon_probes.js,
-// sumyeon_intensity.js and sumyeon_playground.js (web/CMakeLists.txt, concat.cmake) so the
-// page still opens from file://; the parts share one function scope.
+// sumyeon_intensity.js, sumyeon_mesh_worker.js and sumyeon_playground.js (web/CMakeLists.txt,
+// concat.cmake) so the page still opens from file://; the parts share one function scope.
 // This part opens it and holds what only JavaScript can see of a value (bigint, arrays,
 // getters, booleans): it reads and converts, and the core (core/params.h,
 // core/action_table.h) checks ranges and words every message.
