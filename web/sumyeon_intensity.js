@@ -1,4 +1,4 @@
-  // ---- part 5b: the wave lab's time-averaged intensity (src/core/intensity.h) ----
+  // ---- part 7 of 9: the wave lab's time-averaged intensity (src/core/intensity.h) ----
 
   // World x (or z) of vertex `index` of a grid of `grid` vertices a side on a square of side
   // `size`: core/grid_coords.h vertexAt in doubles, -size/2 + index * size/(grid - 1). The
