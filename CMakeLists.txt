@@ -4,7 +4,7 @@
 cmake_minimum_required(VERSION 3.20)
 # The one version number: water-sim --version, Sumyeon.version and the embed player's ready
 # event take it from here; package.json states it too (tests/web/version.test.mjs checks all).
-project(Sumyeon VERSION 0.2.0 LANGUAGES C CXX)
+project(Sumyeon VERSION 0.3.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

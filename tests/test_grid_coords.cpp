@@ -135,9 +135,10 @@ TEST(GridCoords, ShadersMapVerticesOnlyThroughThePrelude) {
     ASSERT_FALSE(text.empty()) << name;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);) {
-      if (line.find("u_spacing") != std::string::npos && line.find("uniform float u_spacing") == std::string::npos)
+      if (line.find("u_spacing") != std::string::npos && line.find("uniform float u_spacing") == std::string::npos) {
         EXPECT_TRUE(line.find("worldAt(") != std::string::npos || line.find("gridCoord(") != std::string::npos)
             << name << ": " << line;
+      }
       EXPECT_FALSE(std::regex_search(line, ownMap)) << name << ": " << line;
     }
   }
