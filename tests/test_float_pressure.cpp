@@ -118,18 +118,7 @@ TEST(FloatPressure, ADropPushesFloatersAwayNotIn) {
   for (Case c : {Case{BodyKind::Buoy, 2.0f, 0.5f, 0.1}, Case{BodyKind::Duck, 0.0f, 2.0f, 0.1},
                  Case{BodyKind::Buoy, 0.0f, -1.5f, 0.1}, Case{BodyKind::Boat, -2.5f, 0.5f, 0.0}}) {
     Scene s(pressureParams(160, 12.0));
-    FloatSpec f;
-    f.kind = c.kind;
-    f.x = c.x;
-    f.z = c.z;
-    int id = s.addFloater(f);
-    for (int k = 0; k < 180; ++k) s.step();
-    glm::vec3 before = s.body(id)->position;
-    s.dropSphere({0.0f, 0.5f, 0.4f, 2.0f, 1500.0f});
-    for (int k = 0; k < 360; ++k) s.step();
-    glm::vec3 after = s.body(id)->position;
-    glm::vec2 out = glm::normalize(glm::vec2(c.x, c.z - 0.5f)), moved(after.x - before.x, after.z - before.z);
-    double away = glm::dot(moved, out);
+    double away = pushByADrop(s, c.kind, c.x, c.z).away;
     EXPECT_GT(away, c.least) << kindDef(c.kind).name << " at " << c.x << "," << c.z;
     std::printf("pressure: %s at (%.1f, %.1f), grid 160: pushed %.3f m away in 6 s\n", kindDef(c.kind).name, c.x, c.z, away);
   }

@@ -189,26 +189,21 @@ TEST(Floating, IsPushedAwayFromAnImpact) {
   for (Case c : {Case{BodyKind::Buoy, 2.0f, 0.5f}, Case{BodyKind::Boat, -2.5f, 0.5f}, Case{BodyKind::Duck, 0.0f, 2.0f},
                  Case{BodyKind::Buoy, 0.0f, -1.5f}}) {
     Scene s(floatParams(grid, 12.0));
-    FloatSpec f;
-    f.kind = c.kind;
-    f.x = c.x;
-    f.z = c.z;
-    int id = s.addFloater(f);
-    for (int k = 0; k < 180; ++k) s.step();
-    glm::vec3 before = s.body(id)->position;
-    s.dropSphere({0.0f, 0.5f, 0.4f, 2.0f, 1500.0f});
-    for (int k = 0; k < 360; ++k) s.step();
-    glm::vec3 after = s.body(id)->position;
-    glm::vec2 out = glm::normalize(glm::vec2(c.x, c.z - 0.5f)), moved(after.x - before.x, after.z - before.z);
-    float away = glm::dot(moved, out), across = std::fabs(moved.x * out.y - moved.y * out.x);
+    auto [away, across] = pushByADrop(s, c.kind, c.x, c.z);
     EXPECT_GT(away, 0.1f) << kindDef(c.kind).name << " at " << c.x << "," << c.z;
     EXPECT_LT(across, 0.5f * away) << kindDef(c.kind).name << " at " << c.x << "," << c.z;
     std::printf("%s at (%.1f, %.1f), grid %d: pushed %.3f m away in 6 s (%.3f m across)\n", kindDef(c.kind).name,
                 c.x, c.z, grid, away, across);
     // Without the impact it stays put.
     Scene calm(floatParams(grid, 12.0));
+    FloatSpec f;
+    f.kind = c.kind;
+    f.x = c.x;
+    f.z = c.z;
     int still = calm.addFloater(f);
-    for (int k = 0; k < 540; ++k) calm.step();
+    for (int k = 0; k < 180; ++k) calm.step();
+    glm::vec3 before = calm.body(still)->position;  // where the other scene's drop found it
+    for (int k = 0; k < 360; ++k) calm.step();
     float drift = glm::length(calm.body(still)->position - before);
     EXPECT_LT(drift, 0.25f * away) << kindDef(c.kind).name;
   }

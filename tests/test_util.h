@@ -75,4 +75,22 @@ inline float heightAt(const std::vector<float>& h, const Params& p, float x, flo
   return h[static_cast<size_t>(row) * n + col];
 }
 
+// A floater of `kind` placed at (x, z) and left 3 s, then a 0.4 m sphere dropped at (0, 0.5):
+// how far the floater moved in the next 6 s, away from the drop and across that line (m).
+struct DropPush { float away, across; };
+inline DropPush pushByADrop(Scene& s, BodyKind kind, float x, float z) {
+  FloatSpec f;
+  f.kind = kind;
+  f.x = x;
+  f.z = z;
+  int id = s.addFloater(f);
+  for (int k = 0; k < 180; ++k) s.step();
+  glm::vec3 before = s.body(id)->position;
+  s.dropSphere({0.0f, 0.5f, 0.4f, 2.0f, 1500.0f});
+  for (int k = 0; k < 360; ++k) s.step();
+  glm::vec3 after = s.body(id)->position;
+  glm::vec2 out = glm::normalize(glm::vec2(x, z - 0.5f)), moved(after.x - before.x, after.z - before.z);
+  return {glm::dot(moved, out), std::fabs(moved.x * out.y - moved.y * out.x)};
+}
+
 }  // namespace sumyeon::test
