@@ -12,10 +12,11 @@
 
 namespace sumyeon {
 
-const ParamSpec& meshDensitySpec();  // below
+// The density: [10, 20000] kg/m^3; "density" in messages.
+const ParamSpec& meshDensitySpec();
 
 // The defaults are the specs' (the one source: loadMesh's and --mesh's defaults, their docs
-// checked against them by tests/test_mesh_import.cpp and tests/web/mesh_defaults.test.mjs).
+// checked against them by tests/test_grid_coords.cpp and tests/web/one_source.test.mjs).
 struct CustomObjectOptions {
   double size = meshSizeSpec().def;                            // largest extent, metres (meshSizeSpec)
   double density = meshDensitySpec().def;                      // kg/m^3 (meshDensitySpec): below 1000 it floats
@@ -35,8 +36,6 @@ struct CustomObject {
   std::string error;                  // one line naming the problem; "" on success
 };
 
-// The density: [10, 20000] kg/m^3; "density" in messages.
-const ParamSpec& meshDensitySpec();
 // Imports, checks the options (the message names the option and its range), fits, weighs.
 // A bad or huge file gives the importer's message and nothing else.
 CustomObject makeCustomObject(const uint8_t* data, size_t size, const std::string& fileName,
