@@ -39,8 +39,6 @@ inline float dist2(float wx, float wz, float x, float z) {
   return dx * dx + dz * dz;
 }
 
-inline float worldAt(int index, float size, float spacing) { return vertexAt(index, size, spacing); }
-
 // The rim weight of a vertex (sphere_contact.h): the largest 16 (q (1 - q))^2 over the
 // imprints whose band holds it, times, for every imprint, the smooth mask that is 0 inside
 // its footprint and 1 from a quarter of its band outward (so a swept path's rims never cut
@@ -104,7 +102,7 @@ ImprintPlan planImprints(const std::vector<Imprint>& imprints, int n, float size
   const CellBox& b = plan.rims;
   for (int row = b.r0; row <= b.r1; ++row)
     for (int col = b.c0; col <= b.c1; ++col)
-      sum += rimWeightAt(worldAt(col, size, plan.spacing), worldAt(row, size, plan.spacing), imprints,
+      sum += rimWeightAt(vertexAt(col, size, plan.spacing), vertexAt(row, size, plan.spacing), imprints,
                          plan.geometry);
   plan.rimWeight = sum;
   return plan;
@@ -127,8 +125,8 @@ struct ImprintWork {
     const CellBox& box = plan.footprints;
     return &scratch[(static_cast<size_t>(row - box.r0) * bw + (col - box.c0)) * 8];
   }
-  float worldX(int col) const { return worldAt(col, field.size(), plan.spacing); }
-  float worldZ(int row) const { return worldAt(row, field.size(), plan.spacing); }
+  float worldX(int col) const { return vertexAt(col, field.size(), plan.spacing); }
+  float worldZ(int row) const { return vertexAt(row, field.size(), plan.spacing); }
 };
 
 // What the imprint changed in the footprint box, summed row by row (imprint_rows.glsl, then
