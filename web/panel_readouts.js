@@ -101,5 +101,5 @@
     set('#view', 'aria-label', coarsePointer() ? t.viewTouch : t.viewMouse);
   }
 
-  global.SumyeonPanel = { attach, attachReadouts, showMessage, lifetimeSeconds, pageWords, READOUTS };
+  global.SumyeonPanel = { attach, attachReadouts, showMessage, lifetimeSeconds, pageWords, coarsePointer, READOUTS };
 })(window);

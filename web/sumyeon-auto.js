@@ -36,10 +36,9 @@
 
   const PAGE_KEYS = ['sumyeon', 'preset', 'panel', 'lang', 'theme', 'autoplay', 'camera', 'readouts', 'width', 'height'];
 
-  // The element's stage (canvas, readouts, messages) and panel, in the element.
-  // The widget's stage and panel, labelled in its language. Each panel is a landmark named
-  // apart from the page's other widgets ("Controls", "Controls 2", ...: axe's landmark-unique);
-  // with no panel it is a plain, empty box.
+  // The widget's stage (canvas, readouts, messages) and panel, labelled in its language. Each
+  // panel is a landmark named apart from the page's other widgets ("Controls", "Controls 2",
+  // ...: axe's landmark-unique); with no panel it is a plain, empty box.
   let widgets = 0;
   function buildStage(element, lang, panelMode) {
     const t = SumyeonPanelText.for(lang);
@@ -48,7 +47,7 @@
     stage.className = 'stage';
     const canvas = document.createElement('canvas');
     canvas.className = 'sumyeon-canvas';
-    canvas.setAttribute('aria-label', t.viewMouse);
+    canvas.setAttribute('aria-label', SumyeonPanel.coarsePointer() ? t.viewTouch : t.viewMouse);  // as the pages' own view
     const readouts = document.createElement('div');
     readouts.className = 'readouts';
     const messages = document.createElement('div');

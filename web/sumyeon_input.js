@@ -25,14 +25,9 @@
       else this._on(canvas, 'keydown', (e) => this._key(e));
       // On a touch screen the view's own hint ("Water surface; drag to turn, wheel ... to zoom,
       // click ...") speaks of pinching and tapping instead.
-      // The panel's words, in either language, when the page loaded them (web/panel_text.js).
       const label = canvas.getAttribute('aria-label');
-      if (label && global.matchMedia && global.matchMedia('(pointer: coarse)').matches) {
-        const words = global.SumyeonPanelText && [SumyeonPanelText.en, SumyeonPanelText.ko].find((t) => t.viewMouse === label);
-        if (words) canvas.setAttribute('aria-label', words.viewTouch);
-        else if (label.startsWith('Water surface; drag to turn')) {
-          canvas.setAttribute('aria-label', label.replace(/wheel( or pinch)? to zoom/, 'pinch to zoom').replace(/\bclick\b/, 'tap'));
-        }
+      if (label && label.startsWith('Water surface; drag to turn') && global.matchMedia && global.matchMedia('(pointer: coarse)').matches) {
+        canvas.setAttribute('aria-label', label.replace(/wheel( or pinch)? to zoom/, 'pinch to zoom').replace(/\bclick\b/, 'tap'));
       }
       this._on(canvas, 'webglcontextlost', (e) => {
         const ours = this._losing;  // the loss our own loseContext() asked for
