@@ -21,14 +21,10 @@ afterEach(closeLeftovers);
 after(async () => { await browser.close(); rmSync(folder, { recursive: true, force: true }); });
 
 const SMALL = 'grid=64&sponge=8&backend=cpu';
-// Opens the file with the network off, noting every request that is not the file or a data URL.
+// Opens the file with the network off; asked(): every request so far that is not the file or a data URL.
 async function openAlone(query) {
-  const asked = [];
-  const opened = await openUrl(browser, fileUrl + '?' + query);
-  await opened.context.setOffline(true);
-  opened.page.on('request', (r) => { if (!r.url().startsWith('data:') && !r.url().startsWith(fileUrl.split('?')[0])) asked.push(r.url()); });
-  await opened.page.reload();
-  return Object.assign(opened, { asked });
+  const opened = await openUrl(browser, fileUrl + '?' + query, { offline: true });
+  return Object.assign(opened, { asked: () => opened.requests.filter((u) => !u.startsWith('data:') && !u.startsWith(fileUrl)) });
 }
 
 test('the offline file alone in a folder, network off: the water runs and nothing is fetched', async () => {
@@ -37,7 +33,7 @@ test('the offline file alone in a folder, network off: the water runs and nothin
   assert.equal(await page.evaluate(() => window.playgroundError || null), null);
   const from = await page.evaluate(() => window.playground.stats().steps);
   await page.waitForFunction((from) => window.playground.stats().steps > from + 5, from, { timeout: 20000 });
-  assert.deepEqual(asked, []);
+  assert.deepEqual(asked(), []);
   assert.deepEqual(problems(console), []);
 });
 
@@ -51,6 +47,6 @@ test('the offline file with autoplay=0: the poster from inside the file under Pl
   await page.click('#play');
   await page.waitForFunction(() => window.playground, null, { timeout: 60000 });
   assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('.stage')).backgroundImage), 'none');
-  assert.deepEqual(asked, []);
+  assert.deepEqual(asked(), []);
   assert.deepEqual(problems(console), []);
 });

@@ -105,23 +105,26 @@ export function serve(options = {}) {
 }
 
 // Opens a URL in a new context (options: viewport, hasTouch, isMobile, deviceScaleFactor,
-// reducedMotion, init); `console` collects every message and page error. init: a
-// function run before the page's scripts, or [function, argument].
+// reducedMotion, offline, init); `console` collects every message and page error, `requests`
+// every URL the page asks for. init: a function run before the page's scripts, or
+// [function, argument].
 export async function openUrl(browser, url, options = {}) {
   const context = await browser.newContext(Object.assign({ viewport: options.viewport || { width: 1000, height: 640 } },
-    ...['hasTouch', 'isMobile', 'deviceScaleFactor', 'reducedMotion'].filter((k) => k in options).map((k) => ({ [k]: options[k] }))));
+    ...['hasTouch', 'isMobile', 'deviceScaleFactor', 'reducedMotion', 'offline'].filter((k) => k in options).map((k) => ({ [k]: options[k] }))));
   openContexts.add(context);
   context.on('close', () => openContexts.delete(context));
   const page = await context.newPage();
   const console = [];
   page.on('console', (m) => console.push({ type: m.type(), text: m.text() }));
   page.on('pageerror', (e) => console.push({ type: 'error', text: 'pageerror: ' + e.message }));
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
   if (options.init) {
     const [fn, arg] = Array.isArray(options.init) ? options.init : [options.init, undefined];
     await page.addInitScript(fn, arg);
   }
   await page.goto(url);
-  return { page, context, console };
+  return { page, context, console, requests };
 }
 
 // The embed player at https://player.example (its URL options `query`) inside a host page at
