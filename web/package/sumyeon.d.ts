@@ -616,6 +616,8 @@ declare namespace SumyeonPanel {
   /** seconds for a wave's height to fall to 1% at this Dp and step (null at Dp 1: never) */
   function lifetimeSeconds(dp: number, dt: number): number | null;
   function pageWords(doc: Document, lang?: 'en' | 'ko'): void;
+  /** true on a touch screen without a mouse: the words speak of drags and pinches, not keys */
+  function coarsePointer(): boolean;
 }
 
 /** dispersion.js: the filter lab's plots (the speeds of the current filter), for any page. */
