@@ -16,7 +16,7 @@ fails kills it. A mutant of another file that names test files (the core's messa
 formatter, seen in the page) runs the same way. Before the mutants, every named file must
 pass unmutated; after them build/web is rebuilt from the restored sources.
 
-usage: scripts/mutate.py [--file PATH] [--only REGEX] [--list] [--jobs N]
+usage: scripts/mutate.py [--file PATH] [--only REGEX] [--from K] [--list] [--jobs N]
 """
 import argparse, os, re, subprocess, sys, time
 
@@ -117,6 +117,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--only", help="run the mutants whose description matches this regex")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--from", dest="start", type=int, default=1,
+                    help="start at the K-th mutant (numbered as --list does), to resume a run")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--file", default="tests/mutation/mutants.txt",
                     help="the mutants file (default tests/mutation/mutants.txt)")
@@ -128,10 +130,12 @@ def main():
             sys.exit("mutate: '%s' is not exactly once in %s (%s)" % (m["old"], m["file"], m["desc"]))
     if args.only:
         mutants = [m for m in mutants if re.search(args.only, m["desc"])]
+    if args.start > 1:
+        mutants = mutants[args.start - 1:]
     if args.list:
         for i, m in enumerate(mutants):
             tests = " (tests: %s)" % " ".join(m["tests"]) if m["tests"] else ""
-            print("%2d %s: %s%s" % (i + 1, m["file"], m["desc"], tests))
+            print("%2d %s: %s%s" % (i + args.start, m["file"], m["desc"], tests))
         return 0
     native = [m for m in mutants if not m["web"]]
     web = [m for m in mutants if m["web"]]
@@ -170,7 +174,8 @@ def main():
                 verdict = "killed by " + by if by else "SURVIVED"
         finally:
             open(path, "w").write(original)
-        print("%2d/%d %-55s %s" % (i + 1, len(mutants), m["desc"][:55], verdict), flush=True)
+        print("%2d/%d %-55s %s" % (i + args.start, len(mutants) + args.start - 1, m["desc"][:55], verdict),
+              flush=True)
     if native:
         build(args.jobs)
     if web:
