@@ -35,12 +35,18 @@ done <<'CASES'
 --drop 0,0,0.2,1 --steps 200 --weights 0,0.5,0,0.5,0,0.5,0,0.5,0 --kernel custom --scenario drop
 --drop 1,-2,0.3,2 --steps 2500 --dp 0.95 --grid 64 --boundary reflect
 --drop 1,-2,0.3,2 --steps 2500 --dp 0.95 --grid 64 --kernel 4
+--setup refraction --steps 300 --grid 96
+--setup lens --steps 300 --grid 161
+--setup round-shoal --steps 300 --grid 161 --kernel iso
 CASES
 # The last two: waves that have died out at Dp 0.95 (issue 20): equation (2)'s flush on both
 # builds (the WASM build's SIMD128 loop included), not subnormals on one and zeros on the other.
+# The three setups: the wave lab's media, whose rows of one speed the step takes with that
+# speed as a constant (LabField::rowSpeed2) and whose other rows read it per cell.
 # The recorded hashes (src/tools/README.md, water-sim reference): a change of the core's numbers fails here
 # even when both builds change alike. Re-record them only for an intended change of numbers
-# (last: issue 20's flush of |h[t+1]| < 2^-64 to 0, which the wave fronts reach).
+# (last: issue 20's flush of |h[t+1]| < 2^-64 to 0, which the wave fronts reach). The two
+# setups' hashes were recorded before the rows of one speed took their constant: the same numbers.
 while read -r want args; do
   [ -z "$want" ] && continue
   got=$("$native" $args --hash)
@@ -52,6 +58,8 @@ while read -r want args; do
 done <<'PINNED'
 0a1a8bce63049686 --scenario cannon --steps 300
 15a8cfa358bf073f --scenario fish --steps 200
+fdaab9227a468e32 --setup refraction --steps 300 --grid 96
+87a87f7fedf17daf --setup lens --steps 300 --grid 161
 PINNED
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]

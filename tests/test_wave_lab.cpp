@@ -594,3 +594,63 @@ TEST(Setups, TheStatedAngleOfIncidenceIsTheGeometrys) {
     EXPECT_EQ(k[1].str(), m[1].str()) << name << ": the Korean text says another angle";
   }
 }
+
+// A row whose slowed cells all share one s^2 (a box, disc or lens row) is stepped with that
+// s^2 as a constant (LabField::rowSpeed2), not read per cell: the same bits as the per-cell
+// path, and both equal equation (2) with the spread 2h + s^2 (temp - 2h) written out here
+// (kernel 8, reflecting edges, Dp 1), at grids 33 and 64, with rows of two speeds (a box and
+// a disc side by side) and rows of one (a lens, a prism) in one lab.
+TEST(WaveLab, ARowOfOneSpeedStepsAsItsCellsDo) {
+  for (int n : {33, 64}) {
+    const float size = 0.5f * static_cast<float>(n - 1);
+    const double H = 0.5 * size;  // the water spans [-H, H]
+    std::vector<LabItem> items(4);
+    for (LabItem& it : items) it.kind = LabKind::Medium;
+    // A box and a disc of other speeds in the same rows (rows of two s^2), a lens and a
+    // prism alone in theirs (rows of one).
+    items[0].shape = MediumShape::Box, items[0].x0 = -H, items[0].z0 = 0.1 * H, items[0].x1 = -0.1 * H, items[0].z1 = 0.5 * H, items[0].s = 0.5;
+    items[1].shape = MediumShape::Disc, items[1].x0 = 0.4 * H, items[1].z0 = 0.3 * H, items[1].r = 0.2 * H, items[1].s = 0.7;
+    items[2].shape = MediumShape::Lens, items[2].x0 = 0.2 * H, items[2].z0 = -0.25 * H, items[2].r = 0.25 * H, items[2].w = 0.15 * H, items[2].s = 0.6;
+    items[3].shape = MediumShape::Prism, items[3].x0 = -0.6 * H, items[3].z0 = -0.95 * H, items[3].x1 = 0.6 * H,
+    items[3].z1 = -0.95 * H, items[3].x2 = 0.0, items[3].z2 = -0.6 * H, items[3].s = 0.4;
+    LabField lab = rasterizeLab(items, n, size);
+    LabField perCell = lab;
+    perCell.rowSpeed2.assign(perCell.rowSpeed2.size(), 0.0f);
+    int constant = 0, varying = 0;
+    for (int y = 0; y < n; ++y)
+      if (lab.slowFrom[y] < lab.slowTo[y]) (lab.rowSpeed2[y] > 0.0f ? constant : varying)++;
+    ASSERT_GT(constant, 3) << "grid " << n;
+    ASSERT_GT(varying, 1) << "grid " << n;
+    StepOptions o;
+    o.damping = 1.0f;
+    o.boundary = Boundary::Reflect;
+    HeightField a(n, size), b(n, size);
+    for (HeightField* f : {&a, &b})
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          float v = 0.01f * std::sin(0.7f * x + 1.3f * y) * std::cos(0.4f * x - 0.9f * y);
+          f->current()[static_cast<size_t>(y) * n + x] = v;
+          f->previous()[static_cast<size_t>(y) * n + x] = 0.9f * v;
+        }
+    for (int k = 0; k < 40; ++k) {
+      std::vector<float> cur = a.current(), prev = a.previous(), want(cur.size());
+      auto h = [&](int x, int y) { return cur[static_cast<size_t>(std::clamp(y, 0, n - 1)) * n + std::clamp(x, 0, n - 1)]; };
+      for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+          double t = 0.0;
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+              if (dx || dy) t += 0.25 * h(x + dx, y + dy);
+          double s2 = lab.speed2[static_cast<size_t>(y) * n + x], two = 2.0 * h(x, y);
+          want[static_cast<size_t>(y) * n + x] = static_cast<float>(two + s2 * (t - two) - prev[static_cast<size_t>(y) * n + x]);
+        }
+      o.lab = &lab;
+      a.step(o);
+      o.lab = &perCell;
+      b.step(o);
+      ASSERT_EQ(a.current(), b.current()) << "grid " << n << ", step " << k;
+      for (size_t i = 0; i < want.size(); ++i)
+        ASSERT_NEAR(a.current()[i], want[i], 1e-6f) << "grid " << n << ", step " << k << ", cell " << i;
+    }
+  }
+}

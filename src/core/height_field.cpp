@@ -84,6 +84,11 @@ inline float spread(float t, float h, const float* speed, int x) {
   float s2 = speed[x], two = 2.0f * h;
   return s2 == 1.0f ? t : two + s2 * (t - two);
 }
+// The same for a run of cells that all have s^2 = s2 < 1 (LabField::rowSpeed2).
+inline float spreadBy(float t, float h, float s2) {
+  float two = 2.0f * h;
+  return two + s2 * (t - two);
+}
 
 // One output row; b = rowFriction * colFriction[x]. `band` columns at each side carry
 // friction; between them, in a row without friction, b = 1 and equation (2) is used as is:
@@ -98,9 +103,12 @@ SUMYEON_ROW_INLINE void withFriction(const float* up, const float* mid, const fl
                     rowFriction * colFriction[x], damping);
 }
 
-template <Kernel K, bool Lab>
+// Lab: speed holds each cell's s^2 (1: as no lab); Uniform: every cell of [from, to) has
+// s^2 = s2 < 1, so it is not loaded per cell (a box, disc, lens or prism's row: no memory
+// stream beside the field's, which at grid 512 made the WASM step 1.5x the uniform one).
+template <Kernel K, bool Lab, bool Uniform = false>
 SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn, const float* prev, float* out,
-           int from, int to, float damping, const float* w, const float* speed) {
+           int from, int to, float damping, const float* w, const float* speed, float s2 = 1.0f) {
   int x = from;
 #if defined(__wasm_simd128__)
   if (K != Kernel::Custom) {
@@ -122,10 +130,13 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
       v128_t h = wasm_f32x4_add(at(mid + x - 1), at(mid + x + 1));
       t = wasm_f32x4_mul(c, wasm_f32x4_add(v, h));
     }
-    if (Lab) {  // spread(): 2h + s^2 (temp - 2h) where s^2 != 1, in its order
-      v128_t s2 = at(speed + x), two = wasm_f32x4_mul(wasm_f32x4_splat(2.0f), at(mid + x));
-      v128_t slowed = wasm_f32x4_add(two, wasm_f32x4_mul(s2, wasm_f32x4_sub(t, two)));
-      t = wasm_v128_bitselect(t, slowed, wasm_f32x4_eq(s2, wasm_f32x4_splat(1.0f)));
+    if (Lab && Uniform) {  // spreadBy(): 2h + s^2 (temp - 2h), in its order
+      v128_t two = wasm_f32x4_mul(wasm_f32x4_splat(2.0f), at(mid + x));
+      t = wasm_f32x4_add(two, wasm_f32x4_mul(wasm_f32x4_splat(s2), wasm_f32x4_sub(t, two)));
+    } else if (Lab) {  // spread(): 2h + s^2 (temp - 2h) where s^2 != 1, in its order
+      v128_t s2x = at(speed + x), two = wasm_f32x4_mul(wasm_f32x4_splat(2.0f), at(mid + x));
+      v128_t slowed = wasm_f32x4_add(two, wasm_f32x4_mul(s2x, wasm_f32x4_sub(t, two)));
+      t = wasm_v128_bitselect(t, slowed, wasm_f32x4_eq(s2x, wasm_f32x4_splat(1.0f)));
     }
     v128_t next = wasm_f32x4_mul(dp, wasm_f32x4_sub(t, at(prev + x)));
     // flush(): the lanes with |h[t+1]| < 2^-64 cleared to +0.
@@ -138,6 +149,11 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
   }
   }
 #endif
+  if (Lab && Uniform) {
+    for (; x < to; ++x)
+      out[x] = flush(damping * (spreadBy(temp<K>(up, mid, dn, x - 1, x, x + 1, w), mid[x], s2) - prev[x]));
+    return;
+  }
   for (; x < to; ++x)
     out[x] = flush(damping * (spread<Lab>(temp<K>(up, mid, dn, x - 1, x, x + 1, w), mid[x], speed, x) - prev[x]));
 }
@@ -145,14 +161,17 @@ SUMYEON_ROW_INLINE void plain(const float* up, const float* mid, const float* dn
 template <Kernel K, bool Lab>
 SUMYEON_ROW_INLINE void stepRow(const float* up, const float* mid, const float* dn, const float* prev, float* out,
              int n, float damping, float rowFriction, const float* colFriction, int band,
-             const float* w, const float* speed, int slowFrom = 0, int slowTo = 0) {
+             const float* w, const float* speed, int slowFrom = 0, int slowTo = 0, float rowSpeed2 = 0.0f) {
   int lo = std::max(band, 1), hi = std::min(n - band, n - 1);
   if (rowFriction != 1.0f) lo = hi = n - 1;  // a row of the band: friction everywhere
   withFriction<K, Lab>(up, mid, dn, prev, out, 1, lo, damping, rowFriction, colFriction, w, speed);
   if (Lab) {  // only the row's slowed columns [slowFrom, slowTo) take the lab's path
     int a = std::clamp(slowFrom, lo, std::max(hi, lo)), b = std::clamp(slowTo, a, std::max(hi, lo));
     plain<K, false>(up, mid, dn, prev, out, lo, a, damping, w, nullptr);
-    plain<K, true>(up, mid, dn, prev, out, a, b, damping, w, speed);
+    if (rowSpeed2 > 0.0f)
+      plain<K, true, true>(up, mid, dn, prev, out, a, b, damping, w, nullptr, rowSpeed2);
+    else
+      plain<K, true>(up, mid, dn, prev, out, a, b, damping, w, speed);
     plain<K, false>(up, mid, dn, prev, out, b, hi, damping, w, nullptr);
   } else {
     plain<K, Lab>(up, mid, dn, prev, out, lo, hi, damping, w, speed);
@@ -180,7 +199,7 @@ SUMYEON_ROW_INLINE void stepRows(const float* cur, const float* prev, float* nex
     size_t row = static_cast<size_t>(y) * n;
     if (Lab && lab->slowFrom[y] < lab->slowTo[y])
       stepRow<K, true>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w,
-                       lab->speed2.data() + row, lab->slowFrom[y], lab->slowTo[y]);
+                       lab->speed2.data() + row, lab->slowFrom[y], lab->slowTo[y], lab->rowSpeed2[y]);
     else
       stepRow<K, false>(up, mid, dn, prev + row, next + row, n, damping, profile[y], profile, band, w, nullptr);
   }

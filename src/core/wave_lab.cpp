@@ -189,6 +189,7 @@ void findSlowSpans(LabField& f) {
   if (f.speed2.empty()) return;
   f.slowFrom.assign(static_cast<size_t>(f.n), 0);
   f.slowTo.assign(static_cast<size_t>(f.n), 0);
+  f.rowSpeed2.assign(static_cast<size_t>(f.n), 0.0f);
   for (int row = 0; row < f.n; ++row) {
     const float* s = f.speed2.data() + static_cast<size_t>(row) * f.n;
     int a = 0, b = f.n;
@@ -196,6 +197,9 @@ void findSlowSpans(LabField& f) {
     while (b > a && s[b - 1] == 1.0f) --b;
     f.slowFrom[static_cast<size_t>(row)] = a;
     f.slowTo[static_cast<size_t>(row)] = b;
+    bool uniform = a < b;
+    for (int c = a; c < b && uniform; ++c) uniform = s[c] == s[a];
+    f.rowSpeed2[static_cast<size_t>(row)] = uniform ? s[a] : 0.0f;
   }
 }
 }  // namespace

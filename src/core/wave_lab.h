@@ -92,6 +92,9 @@ struct LabField {
   // Each row's slowed columns, [slowFrom, slowTo) (empty: none): the step's lab path runs
   // only there, the plain step elsewhere (the same numbers where s^2 = 1).
   std::vector<int> slowFrom, slowTo;
+  // Each row's one s^2 (< 1) where every cell of [slowFrom, slowTo) has it, else 0: the step
+  // then need not read speed2 there (findSlowSpans, height_field.cpp's plain()).
+  std::vector<float> rowSpeed2;
   std::vector<uint8_t> wall;    // empty: no wall
   uint64_t version = 0;
   bool empty() const { return speed2.empty() && wall.empty(); }
