@@ -102,6 +102,7 @@ class Scene {
   const std::vector<ProbePoint>& probes() const { return probes_.probes(); }
   // The recording as it is now (wait: the GPU's rows still in flight read first, blocking).
   const ProbeRecorder& probeLog(bool wait = false);
+  const ProbeRecorder& probeRecorder() const { return probes_; }  // as it is, nothing taken
   // The time-averaged intensity (core/intensity.h): the mean of h[t]^2 per cell over the
   // steps after step `from` (-1: now; else now or a later step; an earlier one is refused:
   // "" or the message). Starting again restarts the mean; reset() and a new grid start it

@@ -235,6 +235,28 @@ void SceneRenderer::drawLab(const Scene& scene) {
       drawSolid(labRod_, glm::scale(m, {r, r, glm::length(d)}), {0.95f, 0.55f, 0.15f}, kPlain, 0.5f);
     }
   }
+  drawProbes(scene, r);
+}
+
+// A probe's pin, pink as its dot on the top view: a post standing on the water where the
+// probe measures, rising and falling with the height it last recorded, a head 0.35 m up.
+void SceneRenderer::drawProbes(const Scene& scene, float r) {
+  if (scene.probes().empty()) return;
+  if (probeHead_.empty()) probeHead_.upload(toMeshData(makeEllipsoidMesh(glm::vec3(0.0f), glm::vec3(1.0f), 8, 12)));
+  const glm::vec3 pink(1.0f, 0.31f, 0.64f);
+  // r: the source rod's radius (1.2 cells, at least 4 cm); a pin is as thin, its head 10-25 cm.
+  const float thin = std::min(0.6f * r, 0.04f), headRadius = std::clamp(2.0f * r, 0.1f, 0.25f);
+  const ProbeRecorder& log = scene.probeRecorder();
+  for (size_t k = 0; k < scene.probes().size(); ++k) {
+    const ProbePoint& q = scene.probes()[k];
+    float h = log.latest(k);
+    if (!std::isfinite(h)) h = 0.0f;  // nothing recorded yet
+    glm::vec3 foot(static_cast<float>(q.x), h, static_cast<float>(q.z));
+    glm::mat4 post = glm::rotate(glm::translate(glm::mat4(1.0f), foot), -1.5707963f, {1.0f, 0.0f, 0.0f});
+    drawSolid(labRod_, glm::scale(post, {thin, thin, 0.35f}), {0.95f, 0.95f, 0.95f}, kPlain, 0.4f);
+    glm::mat4 head = glm::translate(glm::mat4(1.0f), foot + glm::vec3(0.0f, 0.35f, 0.0f));
+    drawSolid(probeHead_, glm::scale(head, glm::vec3(headRadius)), pink, kPlain, 0.5f);
+  }
 }
 
 bool SceneRenderer::eyeUnderwater(const glm::vec3& eye, float size) {

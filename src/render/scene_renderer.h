@@ -71,6 +71,7 @@ class SceneRenderer {
   void drawBodies(const Scene& scene);
   // The wave lab (render/lab_shapes.h): its obstacles, and each source's rod where it is.
   void drawLab(const Scene& scene);
+  void drawProbes(const Scene& scene, float rodRadius);
   // After the water and the sky: the splash, the shot's path, the lines drawn through the water.
   void drawOverlays(const FrameView& view, const Scene& scene, const Trajectory& shot, const DrawOptions& options);
   void drawPoolInterior(const FrameView& view, float size, const WaterLook& look) const;
@@ -87,7 +88,7 @@ class SceneRenderer {
   GlProgram sky_, skyMapper_, solid_, poolInside_;
   RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
   GpuMesh pool_, poolInterior_, barrel_, base_, cheek_;
-  GpuMesh labSolids_, labLines_, labRod_, theoryLines_;
+  GpuMesh labSolids_, labLines_, labRod_, theoryLines_, probeHead_;
   std::vector<TheoryLine> theory_;  // what theoryLines_ holds
   int labVersion_ = -1;
   Caustics caustics_;

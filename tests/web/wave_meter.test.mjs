@@ -2,9 +2,10 @@
 // API and the embed protocol with the table's refusals; a source of known frequency seen by a
 // probe with the period 1/f (zero crossings, the test's own count); the cpu and gpu backends'
 // series equal at every step; the CSV and the data table against the series; the stopwatch's
-// reading against steps x dt, still while paused; the words in Korean.
+// reading against steps x dt, still while paused; the words in Korean; a probe's pin in the 3D view.
 import { test, before, after, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
+import { PNG } from 'pngjs';
 import { launch, openPage, problems, closeLeftovers, openPlayerHost } from './page_helpers.mjs';
 
 let browser;
@@ -228,4 +229,45 @@ test('a setup\'s probes open with it and setupText() writes them back; the meter
   const words = await page.evaluate(() => [...document.querySelectorAll('#meter h3, #meter button, #meter label')].map((e) => e.textContent || e.getAttribute('aria-label')));
   for (const w of ['파고계', '탐침 추가', 'CSV로 저장', '표로 보기', '초시계 (시뮬레이션 시간)', '시작', '초기화', '구간']) assert.ok(words.includes(w), w + ' in ' + words.join(' | '));
   assert.ok(!words.some((w) => /\b(Probe|Save|Show|Start|Stop|Lap)\b/.test(w)), words.join(' | '));
+});
+
+// The view's pink pixels (a probe's pin: its head has the top view's probe colour, shaded:
+// about (200, 122, 167) lit, nothing else in the pool is red over green and blue), their count
+// and their centre in the canvas.
+async function pinkPixels(page) {
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  const png = PNG.sync.read(await page.locator('#view').screenshot());
+  let count = 0, sx = 0, sy = 0;
+  for (let y = 0; y < png.height; ++y)
+    for (let x = 0; x < png.width; ++x) {
+      const i = 4 * (y * png.width + x), r = png.data[i], g = png.data[i + 1], b = png.data[i + 2];
+      if (r > 150 && r - g > 50 && b - g > 30 && r > b) { ++count; sx += x; sy += y; }
+    }
+  return { count, x: sx / count, y: sy / count, width: png.width };
+}
+
+test('a probe stands in the 3D view as a pink pin where it measures, and goes with it', async () => {
+  const { page, console } = await openPage(browser, '?backend=cpu&' + QUERY, { viewport: { width: 800, height: 600 } });
+  await page.evaluate(() => {
+    const p = window.playground;
+    p.pause();
+    p.reset();
+    p.clearProbes();
+    p.setCamera({ yaw: 0, pitch: 60, distance: 30 });
+    p.step(1);
+  });
+  const none = await pinkPixels(page);
+  await page.evaluate(() => window.playground.probe({ x: -6, z: 0 }));
+  const west = await pinkPixels(page);
+  await page.evaluate(() => { const p = window.playground; p.clearProbes(); p.probe({ x: 6, z: 0 }); });
+  const east = await pinkPixels(page);
+  await page.evaluate(() => window.playground.clearProbes());
+  const gone = await pinkPixels(page);
+  globalThis.console.log(`[measured] pink pixels: none ${none.count}, west ${west.count} at x ${west.x.toFixed(0)}, east ${east.count} at x ${east.x.toFixed(0)}, removed ${gone.count}`);
+  assert.equal(none.count, 0, 'nothing pink before a probe');
+  assert.ok(west.count > 8 && east.count > 8, `a pin is drawn (${west.count}, ${east.count} pixels)`);
+  // 12 m apart on a 20 m pool seen across its width: the pins stand far apart on screen.
+  assert.ok(Math.abs(east.x - west.x) > 0.2 * west.width, `the pin is where its probe is (x ${west.x} and ${east.x})`);
+  assert.equal(gone.count, 0, 'the pin goes with its probe');
+  assert.deepEqual(problems(console), []);
 });
