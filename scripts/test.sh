@@ -16,9 +16,12 @@ xvfb-run -a ctest --preset native -j2 || status=1
 ctest --preset asan -j2 -E wasm || status=1
 # libFuzzer: each target over its corpus, then FUZZ_SECONDS (default 20) of new inputs.
 bash scripts/fuzz.sh "${FUZZ_SECONDS:-20}" || status=1
-# Mutation testing (about 10 minutes, so not by default): SUMYEON_MUTATE=1 bash scripts/test.sh
+# Mutation testing, not by default: SUMYEON_MUTATE=1 bash scripts/test.sh runs the core's list
+# (tests/mutation/mutants.txt: 121 edits, about half a minute each on 2 cores) and the web
+# layer's (mutants_web.txt: each runs the browser test files it names).
 if [ "${SUMYEON_MUTATE:-0}" = 1 ]; then
   python3 scripts/mutate.py || status=1
+  python3 scripts/mutate.py --file tests/mutation/mutants_web.txt || status=1
 fi
 if [ -f package.json ]; then
   npm test || status=1
