@@ -22,6 +22,9 @@
 #include "core/setup.h"
 #include "tools/sim_cli.h"
 #include "core/wave_lab.h"
+#include "core/filter.h"
+#include "core/height_field.h"
+#include "test_util.h"
 
 using namespace sumyeon;
 
@@ -653,4 +656,65 @@ TEST(WaveLab, ARowOfOneSpeedStepsAsItsCellsDo) {
         ASSERT_NEAR(a.current()[i], want[i], 1e-6f) << "grid " << n << ", step " << k << ", cell " << i;
     }
   }
+}
+
+// A medium keeps a stable filter stable, so the filter lab's check of the uniform filter
+// covers the lab (issue 22 item 2): at a cell of factor s the step's filter is s^2 C plus
+// 2 (1 - s^2) at the centre, and the lab's check judges it stable for every s in (0, 1]
+// wherever it judges C stable (8, 4, iso at its limit sqrt(3)/2, iWave). And run so, at Dp 1
+// with iso near its limit (0.85), a random field under three media stays bounded for 3000
+// steps (media of s 1.3, which the table refuses, blow the same run up).
+TEST(WaveLab, AMediumKeepsAStableFilterStable) {
+  const std::vector<FilterWeights> bases = {presetWeights(Kernel::Eight), presetWeights(Kernel::Four),
+                                            isoWeights(std::sqrt(3.0) / 2.0), iwaveWeights(1.0)};
+  for (const FilterWeights& c : bases) {
+    ASSERT_TRUE(analyzeFilter(c, 1.0).stable);
+    for (double s : {0.05, 0.3, 0.6, 0.95, 1.0}) {
+      FilterWeights slowed;
+      for (int i = 0; i < 9; ++i) slowed[i] = static_cast<float>(s * s * c[i]);
+      slowed[4] += static_cast<float>(2.0 * (1.0 - s * s));
+      EXPECT_TRUE(analyzeFilter(slowed, 1.0).stable) << "s " << s << ", C(0,0) " << c[4];
+    }
+  }
+  auto peakAfter = [](double s) {
+    const int n = 65;
+    const float size = 16.0f;
+    std::vector<LabItem> items(3);
+    for (LabItem& it : items) it.kind = LabKind::Medium, it.s = s;
+    items[0].shape = MediumShape::Box, items[0].x0 = -8, items[0].z0 = -8, items[0].x1 = 0, items[0].z1 = 8;
+    items[1].shape = MediumShape::Disc, items[1].x0 = 3, items[1].z0 = 3, items[1].r = 3;
+    items[2].shape = MediumShape::Ramp, items[2].x0 = 2, items[2].z0 = -6, items[2].x1 = 6, items[2].z1 = -2;
+    LabField lab = rasterizeLab(items, n, size);
+    if (s > 1.0) {  // the table refuses it and rasterizeLab keeps the slowest: set by hand
+      for (LabItem& it : items) it.s = 0.5;
+      lab = rasterizeLab(items, n, size);
+      for (float& v : lab.speed2) if (v != 1.0f) v = static_cast<float>(s * s);
+      for (float& v : lab.rowSpeed2) if (v > 0.0f) v = static_cast<float>(s * s);
+      lab.version = 0;
+    }
+    StepOptions o;
+    o.kernel = Kernel::Iso;
+    o.weights = isoWeights(0.85);
+    o.damping = 1.0f;
+    o.boundary = Boundary::Reflect;
+    o.lab = &lab;
+    HeightField f(n, size);
+    uint32_t x = 12345u;
+    for (size_t i = 0; i < f.current().size(); ++i) {
+      x = x * 1664525u + 1013904223u;
+      f.current()[i] = f.previous()[i] = 0.01f * (static_cast<float>(x >> 8) / 16777216.0f - 0.5f);
+    }
+    float peak = 0.0f;
+    for (int k = 0; k < 3000; ++k) {
+      f.step(o);
+      if (k < 2500) continue;
+      for (float v : f.current()) peak = std::isfinite(v) ? std::max(peak, std::fabs(v)) : INFINITY;
+    }
+    return peak;
+  };
+  float inside = peakAfter(0.5), faster = peakAfter(1.3);
+  std::printf("[lab] iso at 0.85, Dp 1, 3000 steps: peak %.3g m with s 0.5 media, %.3g with s 1.3 (from 0.005)\n",
+              static_cast<double>(inside), static_cast<double>(faster));
+  EXPECT_LT(inside, 0.05f);
+  EXPECT_GT(faster, 1.0f) << "the run can see a blow-up";
 }
