@@ -363,7 +363,7 @@ void SceneRenderer::release() {
   solid_.release();
   poolInside_.release();
   caustics_.release();
-  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_, &theoryLines_}) m->release();
+  for (GpuMesh* m : fixedMeshes()) m->release();
   kindMeshes_.clear();
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
   emptyVao_ = 0;
@@ -379,7 +379,7 @@ void SceneRenderer::abandon() {
   solid_.abandon();
   poolInside_.abandon();
   caustics_.abandon();
-  for (GpuMesh* m : {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_, &theoryLines_}) m->abandon();
+  for (GpuMesh* m : fixedMeshes()) m->abandon();
   labVersion_ = -1;
   for (KindMeshes& k : kindMeshes_)
     for (auto& g : k.gpu) g->abandon();

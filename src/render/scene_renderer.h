@@ -3,6 +3,7 @@
 // bodies and lab, the predicted shot) and a height texture; owns every GL object it draws with.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -89,6 +90,11 @@ class SceneRenderer {
   RenderTarget skyMap_;  // RGBA8 latitude-longitude sky, rendered once by build()
   GpuMesh pool_, poolInterior_, barrel_, base_, cheek_;
   GpuMesh labSolids_, labLines_, labRod_, theoryLines_, probeHead_;
+  // Every GpuMesh member above, for release() and abandon() (a mesh left out of it outlives its
+  // context: the lecture page's figures, which give contexts back, then draw with a dead one).
+  std::array<GpuMesh*, 10> fixedMeshes() {
+    return {&pool_, &poolInterior_, &barrel_, &base_, &cheek_, &labSolids_, &labLines_, &labRod_, &theoryLines_, &probeHead_};
+  }
   std::vector<TheoryLine> theory_;  // what theoryLines_ holds
   int labVersion_ = -1;
   Caustics caustics_;
