@@ -78,16 +78,16 @@ inline float update(float t, float p, float b, float damping) {
 // The wave lab's speed factor (wave_lab.h): with s^2 = speed[x] below 1, equation (1)'s spread
 // about the centre is scaled, temp = 2 h + s^2 (temp - 2 h); a cell with s^2 = 1 keeps temp as
 // it is (so a lab with no medium there gives the plain step's bits). Lab = false: no lab.
-template <bool Lab>
-inline float spread(float t, float h, const float* speed, int x) {
-  if (!Lab) return t;
-  float s2 = speed[x], two = 2.0f * h;
-  return s2 == 1.0f ? t : two + s2 * (t - two);
-}
-// The same for a run of cells that all have s^2 = s2 < 1 (LabField::rowSpeed2).
+// spreadBy: at one s^2 < 1, as a run of cells that all have it takes it (LabField::rowSpeed2).
 inline float spreadBy(float t, float h, float s2) {
   float two = 2.0f * h;
   return two + s2 * (t - two);
+}
+template <bool Lab>
+inline float spread(float t, float h, const float* speed, int x) {
+  if (!Lab) return t;
+  float s2 = speed[x];
+  return s2 == 1.0f ? t : spreadBy(t, h, s2);
 }
 
 // One output row; b = rowFriction * colFriction[x]. `band` columns at each side carry

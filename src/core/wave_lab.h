@@ -93,7 +93,9 @@ struct LabField {
   // only there, the plain step elsewhere (the same numbers where s^2 = 1).
   std::vector<int> slowFrom, slowTo;
   // Each row's one s^2 (< 1) where every cell of [slowFrom, slowTo) has it, else 0: the step
-  // then need not read speed2 there (findSlowSpans, height_field.cpp's plain()).
+  // then need not read speed2 there (findSlowSpans, height_field.cpp's plain()). The spans and
+  // these are derived from speed2 by rasterizeLab: a field whose speed2 is changed by hand
+  // must change them with it (the CPU step trusts them; the GPU reads speed2 alone).
   std::vector<float> rowSpeed2;
   std::vector<uint8_t> wall;    // empty: no wall
   uint64_t version = 0;
